@@ -1,0 +1,360 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The chain handle: creation, host-driven stepping with drive and observe callbacks, the
+ * lock that keeps callbacks from mutating a running handle, and rollback on blow-up. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "chain_internal.h"
+#include "core/message.h"
+
+static const char *integrator_name(const qf_chain *c)
+{
+    static const char *const names[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
+    return names[c->cfg.integrator];
+}
+
+static qf_status fail(qf_chain *c, qf_status status, const char *format, ...)
+    QF_PRINTF_LIKE(3, 4);
+
+static qf_status fail(qf_chain *c, qf_status status, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(c->last_error, sizeof c->last_error, format, args);
+    va_end(args);
+    return status;
+}
+
+static int uses_gsl(const qf_chain *c)
+{
+    return c->cfg.integrator == QF_CHAIN_RKF45 || c->cfg.integrator == QF_CHAIN_RK8PD ||
+           c->cfg.integrator == QF_CHAIN_MSBDF;
+}
+
+static double *alloc_array(size_t count, int *ok)
+{
+    double *p = calloc(count, sizeof *p);
+    if (p == NULL)
+        *ok = 0;
+    return p;
+}
+
+static void free_arrays(qf_chain *c)
+{
+    double *arrays[] = {c->x, c->v, c->a, c->s, c->c, c->vs, c->backup,
+                        c->y, c->k1, c->k2, c->k3, c->k4, c->ytmp};
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
+        free(arrays[i]);
+}
+
+void qf_chain_destroy(qf_chain *c)
+{
+    if (c == NULL || c->busy)
+        return;
+    qf_chain_gsl_free(c);
+    qf_chain_ring_free(c);
+    if (c->rng)
+        gsl_rng_free(c->rng);
+    free_arrays(c);
+    free(c);
+}
+
+qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
+                          size_t msg_size)
+{
+    if (out == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
+                              "qf_chain_create: the handle pointer is NULL");
+    *out = NULL;
+    qf_chain_config full;
+    qf_status status = qf_chain_resolve(cfg, &full, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    qf_chain *c = calloc(1, sizeof *c);
+    if (c == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for a chain");
+    c->cfg = full;
+    qf_chain_coeffs_from(&c->cfg, &c->co);
+    size_t n1 = c->co.n + 1;
+    c->dim = 2 * n1 + 3;
+    int ok = 1;
+    c->x = alloc_array(n1, &ok);
+    c->v = alloc_array(n1, &ok);
+    c->a = alloc_array(n1, &ok);
+    c->s = alloc_array(n1, &ok);
+    c->c = alloc_array(n1, &ok);
+    c->vs = alloc_array(n1, &ok);
+    c->backup = alloc_array(3 * n1, &ok);
+    if (c->cfg.integrator != QF_CHAIN_VERLET) {
+        c->y = alloc_array(c->dim, &ok);
+        c->k1 = alloc_array(c->dim, &ok);
+        c->k2 = alloc_array(c->dim, &ok);
+    }
+    if (c->cfg.integrator == QF_CHAIN_RK4) {
+        c->k3 = alloc_array(c->dim, &ok);
+        c->k4 = alloc_array(c->dim, &ok);
+        c->ytmp = alloc_array(c->dim, &ok);
+    }
+    if (ok)
+        ok = qf_chain_ring_init(c) == QF_OK;
+    if (ok && uses_gsl(c))
+        ok = qf_chain_gsl_init(c) == QF_OK;
+    if (ok)
+        ok = (c->rng = gsl_rng_alloc(gsl_rng_mt19937)) != NULL;
+    if (!ok) {
+        qf_chain_destroy(c);
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                              "out of memory for a chain of %zu layers", n1 - 1);
+    }
+    gsl_rng_set(c->rng, (unsigned long)c->cfg.seed);
+    for (size_t i = c->co.first; i < n1 && c->cfg.initial_noise > 0; i++)
+        c->x[i] = c->cfg.initial_noise * (2.0 * gsl_rng_uniform(c->rng) - 1.0);
+    c->drive.struct_size = sizeof c->drive;
+    c->drive.velocity = c->cfg.velocity;
+    c->drive.shear_stress = c->cfg.shear_stress;
+    c->drive.pressure = c->cfg.pressure;
+    if (c->co.velocity_drive)
+        c->v[0] = c->drive.velocity * qf_chain_ramp(&c->co, 0.0);
+    c->pe0 = qf_chain_potential(c, c->x);
+    qf_chain_verlet_prepare(c);
+    qf_chain_ring_reset(c);
+    c->observe_every = 1;
+    c->stats.struct_size = sizeof c->stats;
+    c->stats.dt = c->cfg.dt;
+    c->stats.stable_dt = qf_chain_stable_dt_of(&c->cfg);
+    *out = c;
+    return QF_OK;
+}
+
+const char *qf_chain_last_error(const qf_chain *c) { return c ? c->last_error : ""; }
+
+qf_status qf_chain_get_config(const qf_chain *c, qf_chain_config *cfg)
+{
+    if (c == NULL || cfg == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = cfg->struct_size;
+    if (size < qf_chain_param_table.min_size || size > sizeof *cfg)
+        return QF_ERR_ABI_MISMATCH;
+    memcpy(cfg, &c->cfg, size);
+    cfg->struct_size = size;
+    return QF_OK;
+}
+
+static qf_status check_idle(qf_chain *c, const char *what)
+{
+    if (c->busy)
+        return fail(c, QF_ERR_BUSY, "%s: the chain is busy (called from a callback during a step)",
+                    what);
+    return QF_OK;
+}
+
+qf_status qf_chain_set_drive(qf_chain *c, qf_drive_fn fn, void *user)
+{
+    if (c == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(c, "qf_chain_set_drive");
+    if (status != QF_OK)
+        return status;
+    c->drive_fn = fn;
+    c->drive_user = user;
+    return QF_OK;
+}
+
+qf_status qf_chain_set_observer(qf_chain *c, qf_observe_fn fn, void *user,
+                                uint64_t every_n_steps)
+{
+    if (c == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(c, "qf_chain_set_observer");
+    if (status != QF_OK)
+        return status;
+    if (every_n_steps == 0)
+        return fail(c, QF_ERR_OUT_OF_RANGE,
+                    "qf_chain_set_observer: every_n_steps = 0: must be >= 1");
+    c->observe_fn = fn;
+    c->observe_user = user;
+    c->observe_every = every_n_steps;
+    return QF_OK;
+}
+
+/* Calls the drive callback and takes what it set, after checking it. */
+static qf_status apply_drive(qf_chain *c)
+{
+    qf_drive d = c->drive;
+    d.struct_size = sizeof d;
+    d.step = c->st.step;
+    d.time = c->st.time;
+    int r = c->drive_fn(&d, c->drive_user);
+    if (r > 0)
+        return QF_STOPPED;
+    if (r < 0)
+        return fail(c, QF_ERR_ABORTED, "drive callback returned %d before step %llu", r,
+                    (unsigned long long)c->st.step);
+    if (!isfinite(d.velocity) || !isfinite(d.shear_stress))
+        return fail(c, QF_ERR_INVALID_ARGUMENT,
+                    "drive callback set velocity = %g m/s, shear_stress = %g Pa before step "
+                    "%llu: both must be finite",
+                    d.velocity, d.shear_stress, (unsigned long long)c->st.step);
+    if (!(d.pressure > 0) || !isfinite(d.pressure))
+        return fail(c, QF_ERR_INVALID_ARGUMENT,
+                    "drive callback set pressure = %g Pa before step %llu: must be finite "
+                    "and > 0",
+                    d.pressure, (unsigned long long)c->st.step);
+    int changed = d.velocity != c->drive.velocity || d.shear_stress != c->drive.shear_stress;
+    c->drive.velocity = d.velocity;
+    c->drive.shear_stress = d.shear_stress;
+    c->drive.pressure = d.pressure;
+    if (changed) {
+        if (c->co.velocity_drive)
+            c->v[0] = c->drive.velocity * qf_chain_ramp(&c->co, c->st.time);
+        qf_chain_verlet_prepare(c);
+        qf_chain_gsl_reset(c);
+    }
+    return QF_OK;
+}
+
+static qf_status step_once(qf_chain *c, double h)
+{
+    if (c->drive_fn) {
+        qf_status status = apply_drive(c);
+        if (status != QF_OK)
+            return status;
+    }
+    double t1 = c->st.time + h;
+    c->st.x0_ref = c->x[0];
+    qf_status status = QF_OK;
+    switch (c->cfg.integrator) {
+    case QF_CHAIN_VERLET:
+        qf_chain_verlet_step(c, h);
+        c->stats.rhs_evaluations++;
+        c->stats.internal_steps++;
+        break;
+    case QF_CHAIN_RK4:
+        qf_chain_rk4_step(c, h);
+        break;
+    default:
+        status = qf_chain_gsl_step(c, h);
+        break;
+    }
+    if (status == QF_OK && c->cfg.integrator != QF_CHAIN_VERLET && c->co.velocity_drive)
+        qf_chain_set_top(c, t1, &c->x[0], &c->v[0]);
+    if (status == QF_OK && !(isfinite(c->st.w_diss) && isfinite(c->st.tau_int) &&
+                             isfinite(c->x[c->co.n]) && isfinite(c->v[c->co.n])))
+        status = QF_ERR_UNSTABLE;
+    if (status == QF_ERR_UNSTABLE)
+        return fail(c, status,
+                    "chain state became non-finite in step %llu (t = %.6g s), integrator "
+                    "'%s', dt = %.6g s (stable limit %.6g s); the state of the start of the "
+                    "call is restored",
+                    (unsigned long long)c->st.step, c->st.time, integrator_name(c), h,
+                    c->stats.stable_dt);
+    if (status == QF_ERR_SOLVER)
+        return fail(c, status,
+                    "integrator '%s' failed in step %llu (t = %.6g s): no progress within the "
+                    "tolerances rtol = %g, atol = %g; the state of the start of the call is "
+                    "restored",
+                    integrator_name(c), (unsigned long long)c->st.step, c->st.time,
+                    c->cfg.rtol, c->cfg.atol);
+    c->st.time = t1;
+    c->st.step++;
+    c->stats.steps = c->st.step;
+    qf_chain_ring_update(c);
+    if (c->observe_fn && c->st.step % c->observe_every == 0) {
+        qf_observation obs;
+        qf_chain_fill_observation(c, &obs);
+        int r = c->observe_fn(&obs, c->observe_user);
+        if (r > 0)
+            return QF_STOPPED;
+        if (r < 0)
+            return fail(c, QF_ERR_ABORTED, "observe callback returned %d after step %llu", r,
+                        (unsigned long long)c->st.step);
+    }
+    return QF_OK;
+}
+
+static void save(qf_chain *c, qf_drive *drive)
+{
+    size_t n1 = c->co.n + 1;
+    memcpy(c->backup, c->x, n1 * sizeof *c->x);
+    memcpy(c->backup + n1, c->v, n1 * sizeof *c->v);
+    memcpy(c->backup + 2 * n1, c->a, n1 * sizeof *c->a);
+    c->backup_st = c->st;
+    *drive = c->drive;
+}
+
+static void restore(qf_chain *c, const qf_drive *drive)
+{
+    size_t n1 = c->co.n + 1;
+    memcpy(c->x, c->backup, n1 * sizeof *c->x);
+    memcpy(c->v, c->backup + n1, n1 * sizeof *c->v);
+    memcpy(c->a, c->backup + 2 * n1, n1 * sizeof *c->a);
+    c->st = c->backup_st;
+    c->drive = *drive;
+    c->stats.steps = c->st.step;
+    qf_chain_verlet_prepare(c);
+    qf_chain_gsl_reset(c);
+    qf_chain_ring_trim(c);
+}
+
+/* Runs steps of dt until `t_end` (or `count` steps when t_end is NaN). */
+static qf_status run_steps(qf_chain *c, uint64_t count, double t_end)
+{
+    qf_drive drive;
+    c->last_error[0] = '\0';
+    save(c, &drive);
+    c->busy = 1;
+    qf_status status = QF_OK;
+    double dt = c->cfg.dt;
+    if (isnan(t_end)) {
+        for (uint64_t i = 0; i < count && status == QF_OK; i++)
+            status = step_once(c, dt);
+    } else {
+        while (status == QF_OK && c->st.time < t_end) {
+            double left = t_end - c->st.time;
+            double h = left <= dt * (1.0 + 1e-9) ? left : dt;
+            status = step_once(c, h);
+            if (h == left && status == QF_OK)
+                c->st.time = t_end; /* land exactly */
+        }
+    }
+    c->busy = 0;
+    if (status == QF_ERR_UNSTABLE || status == QF_ERR_SOLVER)
+        restore(c, &drive);
+    return status;
+}
+
+qf_status qf_chain_step(qf_chain *c, uint64_t n)
+{
+    if (c == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(c, "qf_chain_step");
+    return status != QF_OK ? status : run_steps(c, n, NAN);
+}
+
+qf_status qf_chain_advance(qf_chain *c, double duration)
+{
+    if (c == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(c, "qf_chain_advance");
+    if (status != QF_OK)
+        return status;
+    if (!isfinite(duration) || duration < 0)
+        return fail(c, QF_ERR_OUT_OF_RANGE,
+                    "qf_chain_advance: duration = %g s: must be finite and >= 0", duration);
+    return run_steps(c, 0, c->st.time + duration);
+}
+
+qf_status qf_chain_run(qf_chain *c)
+{
+    if (c == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(c, "qf_chain_run");
+    if (status != QF_OK)
+        return status;
+    if (c->st.time >= c->cfg.duration)
+        return QF_OK;
+    return run_steps(c, 0, c->cfg.duration);
+}

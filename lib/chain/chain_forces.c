@@ -1,0 +1,107 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The forces of eq. (2) for the general (non-fused) integrators, the prescribed drive, and
+ * the energies. Interface i carries f_i = s_i + d_i (conservative + damping); a free sheet n
+ * feels f_{n-1} - f_n, with f_{-1} the applied stress in the stress drive.
+ */
+#include <math.h>
+
+#include "chain_internal.h"
+
+double qf_chain_ramp(const chain_coeffs *co, double t)
+{
+    if (co->ramp_time <= 0.0 || t >= co->ramp_time)
+        return 1.0;
+    return t > 0.0 ? t / co->ramp_time : 0.0;
+}
+
+double qf_chain_ramp_integral(const chain_coeffs *co, double t)
+{
+    if (t <= 0.0)
+        return 0.0;
+    if (co->ramp_time <= 0.0)
+        return t;
+    if (t < co->ramp_time)
+        return 0.5 * t * t / co->ramp_time;
+    return t - 0.5 * co->ramp_time;
+}
+
+/* The drive values hold for a whole step; the ramp varies inside it. */
+void qf_chain_set_top(const qf_chain *c, double t, double *x0, double *v0)
+{
+    const chain_coeffs *co = &c->co;
+    double v = c->drive.velocity;
+    *x0 = c->st.x0_ref +
+          v * (qf_chain_ramp_integral(co, t) - qf_chain_ramp_integral(co, c->st.time));
+    *v0 = v * qf_chain_ramp(co, t);
+}
+
+double qf_chain_applied_stress(const qf_chain *c, double t)
+{
+    return c->drive.shear_stress * qf_chain_ramp(&c->co, t);
+}
+
+static inline double interaction(const chain_coeffs *co, double dx)
+{
+    return co->f0 * sin(co->k * dx);
+}
+
+double qf_chain_accelerations(const qf_chain *c, double t, const double *x, const double *v,
+                              double *acc, double *p_in, double *p_diss)
+{
+    const chain_coeffs *co = &c->co;
+    size_t n = co->n;
+    double f0 = co->f0, k = co->k, alpha = co->alpha;
+    /* The top sheet: prescribed at time t in the velocity drive, else from the state. */
+    double x0 = x[0], v0 = v[0];
+    if (co->velocity_drive)
+        qf_chain_set_top(c, t, &x0, &v0);
+    double above = co->velocity_drive ? 0.0 : qf_chain_applied_stress(c, t);
+    double tau_top = above;
+    double diss = 0.0;
+    for (size_t i = 0; i <= n; i++) {
+        double xi = i == 0 ? x0 : x[i], vi = i == 0 ? v0 : v[i];
+        double s, d;
+        if (i < n) {
+            double dv = vi - v[i + 1];
+            s = f0 * sin(k * (xi - x[i + 1]));
+            d = alpha * dv;
+            diss += alpha * dv * dv;
+        } else {
+            s = co->bottom_spring ? f0 * k * xi : interaction(co, xi);
+            d = co->alpha1 * vi;
+            diss += co->alpha1 * vi * vi;
+        }
+        double f = s + d;
+        if (i == 0 && co->velocity_drive)
+            tau_top = f;
+        if (i >= co->first)
+            acc[i] = (above - f) * co->inv_m;
+        above = f;
+    }
+    if (co->velocity_drive)
+        acc[0] = 0.0;
+    *p_in = tau_top * v0;
+    *p_diss = diss;
+    return tau_top;
+}
+
+double qf_chain_potential(const qf_chain *c, const double *x)
+{
+    const chain_coeffs *co = &c->co;
+    double pe = 0.0;
+    for (size_t i = 0; i < co->n; i++)
+        pe += (co->f0 / co->k) * (1.0 - cos(co->k * (x[i] - x[i + 1])));
+    double xn = x[co->n];
+    pe += co->bottom_spring ? 0.5 * co->f0 * co->k * xn * xn
+                            : (co->f0 / co->k) * (1.0 - cos(co->k * xn));
+    return pe;
+}
+
+double qf_chain_kinetic(const qf_chain *c, const double *v)
+{
+    double ke = 0.0;
+    for (size_t i = c->co.first; i <= c->co.n; i++)
+        ke += v[i] * v[i];
+    return 0.5 * c->co.m * ke;
+}

@@ -1,0 +1,119 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The sheet chain's private state, shared by the files of lib/chain/. */
+#ifndef QF_CHAIN_INTERNAL_H
+#define QF_CHAIN_INTERNAL_H
+
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_rng.h>
+
+#include "core/params.h"
+#include "quasifluid/qf_chain.h"
+
+extern const qf_param_table qf_chain_param_table;
+
+/* Largest chain the dense-Jacobian implicit integrator accepts (2N x 2N doubles). */
+#define QF_CHAIN_MSBDF_MAX_LAYERS 1000
+/* Snapshots of the trailing averaging window: resolution average_time / slots. */
+#define QF_CHAIN_RING_SLOTS 16
+
+/* Physical coefficients derived once from the config. */
+typedef struct chain_coeffs {
+    size_t n;      /* N: index of the last sheet */
+    size_t first;  /* first free sheet: 1 in the velocity drive, 0 in the stress drive */
+    int velocity_drive;
+    int bottom_spring;
+    double m, inv_m, f0, k, alpha, alpha1, ramp_time;
+} chain_coeffs;
+
+/* Snapshots for trailing time averages: mean rates are differences of cumulative values. */
+typedef struct chain_ring {
+    size_t slots, count, head; /* head: next slot to write */
+    double interval;           /* time between snapshots */
+    double *x;                 /* slots x (N+1) positions */
+    double *t;                 /* time of each snapshot */
+    double *tau;               /* cumulative integral of the top shear stress */
+} chain_ring;
+
+/* The dynamic state; everything a rollback restores. */
+typedef struct chain_state {
+    double time;
+    uint64_t step;
+    double w_in, w_diss; /* input work, dissipated energy, J/m^2 */
+    double tau_int;      /* integral of the top shear stress over time, Pa*s */
+    double x0_ref;       /* prescribed top position at the start of the step */
+} chain_state;
+
+struct qf_chain {
+    qf_chain_config cfg; /* resolved: no automatic values left */
+    chain_coeffs co;
+    chain_state st;
+    double *x, *v, *a;       /* sheets 0..N; a is valid for the verlet scheme */
+    double *s, *c, *vs;      /* verlet scratch: interface forces, accelerations, velocities */
+    double *y; /* first-order state for rk4 and GSL: x, v, w_in, w_diss, tau_int */
+    double *k1, *k2, *k3, *k4, *ytmp; /* rk4 stages */
+    double *backup;          /* x, v, a at the start of a stepping call */
+    chain_state backup_st;
+    size_t dim; /* 2(N+1) + 3 */
+    double pe0; /* potential energy at creation */
+    double p_in, p_diss, tau_top; /* rates at the current state */
+    qf_drive drive;           /* boundary conditions of the current step */
+    qf_drive_fn drive_fn;
+    void *drive_user;
+    qf_observe_fn observe_fn;
+    void *observe_user;
+    uint64_t observe_every;
+    int busy;
+    chain_ring ring;
+    gsl_rng *rng;
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_driver *gsl_driver; /* rkf45, rk8pd, msbdf */
+    qf_chain_stats stats;
+    char last_error[QF_ERROR_MESSAGE_SIZE];
+};
+
+/* chain_resolve.c: full validation, automatic values, stability limit. */
+qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
+                           size_t msg_size);
+void qf_chain_coeffs_from(const qf_chain_config *cfg, chain_coeffs *co);
+double qf_chain_stable_dt_of(const qf_chain_config *cfg);
+
+/* chain_forces.c */
+double qf_chain_ramp(const chain_coeffs *co, double t);
+double qf_chain_ramp_integral(const chain_coeffs *co, double t);
+void qf_chain_set_top(const qf_chain *c, double t, double *x0, double *v0);
+double qf_chain_applied_stress(const qf_chain *c, double t);
+/* Accelerations of the free sheets and the power ledgers at (t, x, v); x[0], v[0] must hold
+ * the top sheet (prescribed in the velocity drive). Returns the top shear stress. */
+double qf_chain_accelerations(const qf_chain *c, double t, const double *x, const double *v,
+                              double *acc, double *p_in, double *p_diss);
+double qf_chain_potential(const qf_chain *c, const double *x);
+double qf_chain_kinetic(const qf_chain *c, const double *v);
+
+/* chain_verlet.c */
+void qf_chain_verlet_prepare(qf_chain *c);
+void qf_chain_verlet_step(qf_chain *c, double h);
+
+/* chain_rk4.c and chain_gsl.c: integrate the first-order system y over [t, t+h]. */
+void qf_chain_pack(const qf_chain *c, double *y);
+void qf_chain_unpack(qf_chain *c, const double *y);
+int qf_chain_rhs(double t, const double y[], double dydt[], void *params);
+void qf_chain_rk4_step(qf_chain *c, double h);
+qf_status qf_chain_gsl_init(qf_chain *c);
+void qf_chain_gsl_free(qf_chain *c);
+void qf_chain_gsl_reset(qf_chain *c);
+qf_status qf_chain_gsl_step(qf_chain *c, double h);
+
+/* chain_observe.c */
+void qf_chain_fill_observation(const qf_chain *c, qf_observation *o);
+
+/* chain_window.c: trailing averages. */
+qf_status qf_chain_ring_init(qf_chain *c);
+void qf_chain_ring_free(qf_chain *c);
+void qf_chain_ring_reset(qf_chain *c);
+void qf_chain_ring_update(qf_chain *c);
+/* Drops snapshots newer than the current time (after a rollback). */
+void qf_chain_ring_trim(qf_chain *c);
+/* Index of the oldest snapshot (the window start). */
+size_t qf_chain_ring_oldest(const qf_chain *c);
+
+#endif

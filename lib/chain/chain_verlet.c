@@ -1,0 +1,198 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The "verlet" scheme, fused and vectorisable: velocity Verlet for the conservative force with
+ * a corrected velocity-dependent kick, which keeps second order although the damping force
+ * depends on the velocity (plain velocity Verlet that evaluates the damping at the half-step
+ * velocity is only first order):
+ *
+ *   v_h   = v_n + h/2 a_n                    x_{n+1} = x_n + h v_h
+ *   c     = F_cons(x_{n+1}) / m
+ *   v*    = v_h + h/2 (c + D(v_h))           (predictor, O(h^2) error)
+ *   v_n+1 = v_h + h/2 (c + D(v*))            (corrector, O(h^3) local error)
+ *   a_n+1 = c + D(v_n+1)
+ *
+ * One sine per interface and step (the expensive part), three cheap damping stencils. The
+ * ledgers (input work, dissipation, integral of the top stress) use the trapezoid rule,
+ * consistent with the scheme's order. Loops are written for the compiler's vectoriser: no
+ * calls, no branches in the bodies, restrict pointers; with the vector sine and multiversioned
+ * clones (AVX-512, AVX2, baseline) they run as SIMD. The fixed operation order of ISO C mode
+ * (no contraction, no reassociation) gives the same bits in every clone.
+ */
+#include <math.h>
+
+#include "chain_internal.h"
+#include "core/vector_sin.h"
+
+#if defined(QF_HAVE_TARGET_CLONES)
+#define QF_MULTIVERSIONED __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", \
+                                                       "default")))
+#else
+#define QF_MULTIVERSIONED
+#endif
+
+/* v += h/2 a; x += h v over the free sheets. */
+QF_MULTIVERSIONED
+static void kick_drift(double *restrict x, double *restrict v, const double *restrict a,
+                       size_t count, double h)
+{
+    double hh = 0.5 * h;
+    for (size_t i = 0; i < count; i++) {
+        double vh = v[i] + hh * a[i];
+        v[i] = vh;
+        x[i] += h * vh;
+    }
+}
+
+/* s_i = f0 sin k(x_i - x_{i+1}) for i < count; returns nonzero if an argument was beyond the
+ * accurate range of the vector sine (the caller then recomputes with libm). */
+QF_MULTIVERSIONED
+static int interface_forces(double *restrict s, const double *restrict x, size_t count,
+                            double f0, double k)
+{
+    int out_of_range = 0;
+#if defined(QF_USE_VECTOR_SIN)
+    for (size_t i = 0; i < count; i++) {
+        double arg = k * (x[i] - x[i + 1]);
+        out_of_range |= fabs(arg) >= QF_VSIN_LIMIT;
+        s[i] = f0 * qf_vsin(arg);
+    }
+#else
+    out_of_range = 1;
+#endif
+    return out_of_range;
+}
+
+static void interface_forces_libm(double *s, const double *x, size_t count, double f0,
+                                  double k)
+{
+    for (size_t i = 0; i < count; i++)
+        s[i] = f0 * sin(k * (x[i] - x[i + 1]));
+}
+
+/* c_n = (s_{n-1} - s_n)/m for sheets lo..hi-1 (interior: both neighbours are sheets). */
+QF_MULTIVERSIONED
+static void conservative_accel(double *restrict c, const double *restrict s, size_t lo,
+                               size_t hi, double inv_m)
+{
+    for (size_t i = lo; i < hi; i++)
+        c[i] = (s[i - 1] - s[i]) * inv_m;
+}
+
+/* out_n = base_n + h/2 (c_n + alpha (u_{n-1} - 2 u_n + u_{n+1}) / m) for interior sheets.
+ * `base` may be `out` (element-wise update). */
+QF_MULTIVERSIONED
+static void damped_kick(double *out, const double *base, const double *restrict u,
+                        const double *restrict c, size_t lo, size_t hi, double hh,
+                        double alpha_over_m)
+{
+    for (size_t i = lo; i < hi; i++)
+        out[i] = base[i] + hh * (c[i] + alpha_over_m * ((u[i - 1] - u[i]) - (u[i] - u[i + 1])));
+}
+
+/* a_n = c_n + D(v)_n for interior sheets. */
+QF_MULTIVERSIONED
+static void final_accel(double *restrict a, const double *restrict v, const double *restrict c,
+                        size_t lo, size_t hi, double alpha_over_m)
+{
+    for (size_t i = lo; i < hi; i++)
+        a[i] = c[i] + alpha_over_m * ((v[i - 1] - v[i]) - (v[i] - v[i + 1]));
+}
+
+/* Sum over interfaces i < count of (v_i - v_{i+1})^2, in eight fixed partial sums. */
+QF_MULTIVERSIONED
+static double sum_squared_slip(const double *restrict v, size_t count)
+{
+    double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    size_t i = 0;
+    for (; i + 8 <= count; i += 8)
+        for (size_t j = 0; j < 8; j++) {
+            double dv = v[i + j] - v[i + j + 1];
+            part[j] += dv * dv;
+        }
+    for (; i < count; i++) {
+        double dv = v[i] - v[i + 1];
+        part[0] += dv * dv;
+    }
+    return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+}
+
+/* Damping acceleration of one boundary sheet n (top free sheet or the last sheet). */
+static double damping_at(const chain_coeffs *co, const double *u, size_t n)
+{
+    double above = n == 0 ? 0.0 : co->alpha * (u[n - 1] - u[n]);
+    double below = n == co->n ? co->alpha1 * u[n] : co->alpha * (u[n] - u[n + 1]);
+    return (above - below) * co->inv_m;
+}
+
+/* Conservative acceleration of one boundary sheet n. */
+static double conservative_at(const qf_chain *c, const double *s, size_t n, double t)
+{
+    double above = n == 0 ? qf_chain_applied_stress(c, t) : s[n - 1];
+    return (above - s[n]) * c->co.inv_m;
+}
+
+void qf_chain_verlet_prepare(qf_chain *c)
+{
+    c->tau_top = qf_chain_accelerations(c, c->st.time, c->x, c->v, c->a, &c->p_in, &c->p_diss);
+}
+
+void qf_chain_verlet_step(qf_chain *c, double h)
+{
+    const chain_coeffs *co = &c->co;
+    size_t n = co->n, first = co->first;
+    double *x = c->x, *v = c->v, *a = c->a, *s = c->s, *cc = c->c, *vs = c->vs;
+    double t1 = c->st.time + h, hh = 0.5 * h;
+    double aom = co->alpha * co->inv_m;
+    /* Interior sheets have a sheet on both sides; the boundary ones are done one by one. */
+    size_t lo = first > 0 ? first : 1, hi = n;
+    int top_is_boundary = first == 0;
+
+    kick_drift(x + first, v + first, a + first, n + 1 - first, h);
+    if (co->velocity_drive)
+        qf_chain_set_top(c, t1, &x[0], &v[0]);
+
+    if (interface_forces(s, x, n, co->f0, co->k))
+        interface_forces_libm(s, x, n, co->f0, co->k);
+    s[n] = co->bottom_spring ? co->f0 * co->k * x[n] : co->f0 * sin(co->k * x[n]);
+
+    if (hi > lo)
+        conservative_accel(cc, s, lo, hi, co->inv_m);
+    if (top_is_boundary)
+        cc[0] = conservative_at(c, s, 0, t1);
+    if (n >= lo || !top_is_boundary)
+        cc[n] = conservative_at(c, s, n, t1);
+
+    /* predictor v*, then the corrected velocities */
+    vs[0] = v[0];
+    if (hi > lo)
+        damped_kick(vs, v, v, cc, lo, hi, hh, aom);
+    if (top_is_boundary)
+        vs[0] = v[0] + hh * (cc[0] + damping_at(co, v, 0));
+    if (n != 0)
+        vs[n] = v[n] + hh * (cc[n] + damping_at(co, v, n));
+
+    if (hi > lo)
+        damped_kick(v, v, vs, cc, lo, hi, hh, aom);
+    double v0_new = top_is_boundary ? v[0] + hh * (cc[0] + damping_at(co, vs, 0)) : v[0];
+    double vn_new = n != 0 ? v[n] + hh * (cc[n] + damping_at(co, vs, n)) : v0_new;
+    v[0] = v0_new;
+    v[n] = vn_new;
+
+    if (hi > lo)
+        final_accel(a, v, cc, lo, hi, aom);
+    if (top_is_boundary)
+        a[0] = cc[0] + damping_at(co, v, 0);
+    if (n != 0)
+        a[n] = cc[n] + damping_at(co, v, n);
+
+    double p_diss = co->alpha * sum_squared_slip(v, n) + co->alpha1 * v[n] * v[n];
+    double tau_top = co->velocity_drive ? s[0] + co->alpha * (v[0] - v[1])
+                                        : qf_chain_applied_stress(c, t1);
+    double p_in = tau_top * v[0];
+    c->st.w_in += hh * (c->p_in + p_in);
+    c->st.w_diss += hh * (c->p_diss + p_diss);
+    c->st.tau_int += hh * (c->tau_top + tau_top);
+    c->p_in = p_in;
+    c->p_diss = p_diss;
+    c->tau_top = tau_top;
+}

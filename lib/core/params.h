@@ -1,0 +1,76 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The parameter-table machinery shared by every model: one table per model (name, SI unit,
+ * default, bounds, one-line doc, where the field lives in the config struct) drives defaults,
+ * validation, set/get by name, text parsing and introspection.
+ *
+ * Config structs start with `size_t struct_size` (the caller's sizeof) and keep their message
+ * buffer (`char last_error[QF_ERROR_MESSAGE_SIZE]`) at a fixed offset; parameter fields are
+ * 8 bytes (double for REAL, int64_t for INTEGER and CHOICE).
+ */
+#ifndef QF_CORE_PARAMS_H
+#define QF_CORE_PARAMS_H
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "quasifluid/qf_common.h"
+
+/** One parameter: the public row plus where the value is stored. */
+typedef struct qf_param_def {
+    const char *name;
+    const char *unit;
+    const char *doc;
+    int kind;  /* qf_param_kind */
+    int flags; /* qf_param_flags */
+    double default_value;
+    double lower;
+    double upper;
+    const char *choices; /* "a|b|c" for QF_PARAM_CHOICE */
+    size_t offset;       /* of the 8-byte field in the config struct */
+} qf_param_def;
+
+/** A model's table and the shape of its config struct. */
+typedef struct qf_param_table {
+    const char *model; /* "chain", used in messages */
+    const qf_param_def *defs;
+    size_t count;
+    size_t config_size;  /* sizeof the library's config struct */
+    size_t min_size;     /* smallest struct_size accepted (the first release's struct) */
+    size_t error_offset; /* offset of last_error */
+} qf_param_table;
+
+/** pi (M_PI is not ISO C). */
+#define QF_PI 3.14159265358979323846
+
+/** Bounds shorthand for table rows. */
+#define QF_INF HUGE_VAL
+#define QF_GE (QF_PARAM_LOWER_INCLUSIVE)
+#define QF_GT 0
+#define QF_GE_LE (QF_PARAM_LOWER_INCLUSIVE | QF_PARAM_UPPER_INCLUSIVE)
+
+qf_status qf_params_init(const qf_param_table *t, void *cfg, size_t size);
+/** Copies a caller's (possibly older, smaller) config into a full-size one with defaults. */
+qf_status qf_params_load(const qf_param_table *t, const void *cfg, void *full, char *msg,
+                         size_t msg_size);
+qf_status qf_params_info(const qf_param_table *t, size_t index, qf_param_info *info);
+qf_status qf_params_find(const qf_param_table *t, const char *name, size_t *index);
+qf_status qf_params_set(const qf_param_table *t, void *cfg, const char *name, double value);
+qf_status qf_params_get(const qf_param_table *t, const void *cfg, const char *name,
+                        double *value);
+qf_status qf_params_set_string(const qf_param_table *t, void *cfg, const char *name,
+                               const char *value);
+qf_status qf_params_get_string(const qf_param_table *t, const void *cfg, const char *name,
+                               char *buffer, size_t size);
+/** Checks every field of a full-size config; the message goes to msg. */
+qf_status qf_params_check_all(const qf_param_table *t, const void *cfg, char *msg,
+                              size_t msg_size);
+/** The config's message buffer (NULL if the struct is too small to hold one). */
+char *qf_params_error_buffer(const qf_param_table *t, void *cfg);
+const char *qf_params_last_error(const qf_param_table *t, const void *cfg);
+
+/** Reads the field of row `d` as a double. */
+double qf_params_read(const qf_param_def *d, const void *cfg);
+
+#endif

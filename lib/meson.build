@@ -1,0 +1,72 @@
+lib_sources = files(
+  'core/status.c',
+  'core/version.c',
+  'core/message.c',
+  'core/hash.c',
+  'core/params.c',
+  'chain/chain_params.c',
+  'chain/chain_resolve.c',
+  'chain/chain_forces.c',
+  'chain/chain_verlet.c',
+  'chain/chain_ode.c',
+  'chain/chain_window.c',
+  'chain/chain_observe.c',
+  'chain/chain.c',
+)
+
+lib_c_args = ['-DQF_BUILDING_LIBRARY']
+if get_option('vector_sin')
+  lib_c_args += '-DQF_USE_VECTOR_SIN'
+endif
+if get_option('multiversion') and host_machine.cpu_family() == 'x86_64' and cc.compiles('''
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+    int f(int x) { return x + 1; }
+    int main(void) { return f(0) - 1; }''', name: 'target_clones with x86-64 levels')
+  lib_c_args += '-DQF_HAVE_TARGET_CLONES'
+endif
+
+# The public headers live in include/quasifluid; the generated qf_version.h in the build dir.
+public_include = include_directories('../include', '../include/quasifluid')
+private_include = include_directories('.')
+
+map_file = meson.current_source_dir() / 'libquasifluid.map'
+
+libquasifluid_shared = shared_library('quasifluid', lib_sources, version_h,
+  c_args: lib_c_args,
+  include_directories: [public_include, private_include],
+  dependencies: [gsl_dep, m_dep],
+  gnu_symbol_visibility: 'hidden',
+  link_args: ['-Wl,--version-script=' + map_file, '-Wl,--no-undefined'],
+  link_depends: map_file,
+  version: '@0@.@1@.@2@'.format(abi_version, version_parts[1], version_parts[2]),
+  soversion: abi_version,
+  install: true)
+
+libquasifluid_static = static_library('quasifluid', lib_sources, version_h,
+  c_args: lib_c_args,
+  include_directories: [public_include, private_include],
+  dependencies: [gsl_dep, m_dep],
+  gnu_symbol_visibility: 'hidden',
+  install: true)
+
+install_headers(public_headers, version_h, subdir: 'quasifluid')
+
+quasifluid_dep = declare_dependency(link_with: libquasifluid_shared,
+  include_directories: public_include,
+  sources: version_h,
+  dependencies: [m_dep])
+meson.override_dependency('libquasifluid', quasifluid_dep)
+
+# For tests that reach private functions: the static archive and lib/ headers.
+quasifluid_internal_dep = declare_dependency(link_with: libquasifluid_static,
+  include_directories: [public_include, private_include],
+  sources: version_h,
+  dependencies: [gsl_dep, m_dep])
+
+pkg = import('pkgconfig')
+pkg.generate(libquasifluid_shared,
+  name: 'libquasifluid',
+  description: 'Dynamic surface layers in friction: MCA domain, sheet chain, wear estimator',
+  subdirs: 'quasifluid',
+  requires_private: ['gsl'],
+  libraries_private: ['-lm'])

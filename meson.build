@@ -1,0 +1,34 @@
+project('libquasifluid', 'c',
+  version: '0.1.0',
+  license: 'GPL-3.0-or-later',
+  meson_version: '>= 1.0',
+  default_options: ['c_std=c11', 'warning_level=3', 'optimization=3', 'debug=true', 'b_ndebug=if-release'])
+
+# The ABI version is the soversion: bump it (and say so in docs/abi.md) when the ABI breaks.
+abi_version = 1
+
+cc = meson.get_compiler('c')
+version_parts = meson.project_version().split('.')
+
+m_dep = cc.find_library('m', required: false)
+gsl_dep = dependency('gsl')
+thread_dep = dependency('threads')
+
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', language: 'c')
+# optimization=3 (default) for the vectoriser; ISO C keeps -ffp-contract=off, so results do not depend on FMA.
+add_project_arguments(cc.get_supported_arguments(['-fno-math-errno']), language: 'c')
+
+subdir('include/quasifluid')
+
+
+subdir('lib')
+
+if get_option('tools')
+  subdir('tools')
+endif
+if get_option('examples')
+  subdir('examples')
+endif
+if get_option('tests')
+  subdir('tests')
+endif

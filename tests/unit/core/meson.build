@@ -1,0 +1,4 @@
+foreach t : ['test_status', 'test_vector_sin']
+  test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
+    suite: ['unit', 'core'], protocol: 'tap', env: test_env)
+endforeach

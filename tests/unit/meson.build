@@ -1,0 +1,5 @@
+foreach model : ['core', 'chain', 'wear', 'surface', 'mca', 'scene', 'io']
+  if fs.exists(model / 'meson.build')
+    subdir(model)
+  endif
+endforeach
