@@ -8,6 +8,7 @@ project('libquasifluid', 'c',
 abi_version = 1
 
 cc = meson.get_compiler('c')
+fs = import('fs')
 version_parts = meson.project_version().split('.')
 
 m_dep = cc.find_library('m', required: false)

@@ -1,18 +1,10 @@
-lib_sources = files(
-  'core/status.c',
-  'core/version.c',
-  'core/message.c',
-  'core/hash.c',
-  'core/params.c',
-  'chain/chain_params.c',
-  'chain/chain_resolve.c',
-  'chain/chain_forces.c',
-  'chain/chain_verlet.c',
-  'chain/chain_ode.c',
-  'chain/chain_window.c',
-  'chain/chain_observe.c',
-  'chain/chain.c',
-)
+# Each model's directory adds its sources to lib_sources (lib/<model>/meson.build).
+lib_sources = []
+foreach part : ['core', 'chain', 'wear', 'surface', 'mca', 'scene', 'io']
+  if fs.exists(part / 'meson.build')
+    subdir(part)
+  endif
+endforeach
 
 lib_c_args = ['-DQF_BUILDING_LIBRARY']
 if get_option('vector_sin')

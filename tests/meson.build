@@ -1,6 +1,5 @@
 # Test suites: unit, validation, abi, python, fuzz; benchmarks under bench (meson benchmark).
 # Each model adds its own subdirectory; missing ones are skipped so that suites land alone.
-fs = import('fs')
 cmocka_dep = dependency('cmocka')
 test_include = include_directories('common')
 test_deps = [quasifluid_internal_dep, cmocka_dep, m_dep, thread_dep]

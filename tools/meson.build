@@ -1,1 +1,3 @@
-
+if fs.exists('quasifluid/meson.build')
+  subdir('quasifluid')
+endif

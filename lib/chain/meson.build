@@ -1,0 +1,10 @@
+lib_sources += files(
+  'chain_params.c',
+  'chain_resolve.c',
+  'chain_forces.c',
+  'chain_verlet.c',
+  'chain_ode.c',
+  'chain_window.c',
+  'chain_observe.c',
+  'chain.c',
+)

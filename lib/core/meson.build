@@ -1,0 +1,1 @@
+lib_sources += files('status.c', 'version.c', 'message.c', 'hash.c', 'params.c')

@@ -1,0 +1,6 @@
+# Benchmarks (meson benchmark): one subdirectory per model.
+foreach model : ['chain', 'wear', 'surface', 'mca']
+  if fs.exists(model / 'meson.build')
+    subdir(model)
+  endif
+endforeach
