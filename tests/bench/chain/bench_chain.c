@@ -1,0 +1,459 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Benchmarks of the sheet chain (meson benchmark, never part of `meson test`):
+ *
+ *   throughput  layer-steps per second of each integrator at N = 100 ... 100 000, and the
+ *               same arithmetic as a plain C loop (naive, libm sin) measured in the same run;
+ *   workprec    error of the final state and of the layer depth against a tight rk8pd
+ *               reference versus wall time, on a short, non-chaotic horizon;
+ *   hash        prints the state hash of a fixed verlet run (compared across builds by
+ *               check_bits.py: the kernel's clones must give identical bits).
+ *
+ * Markdown tables go to stdout, machine-readable rows to the CSV file (--csv FILE). Every
+ * timing is the median of REPS repetitions, each at least MIN_REP_S long.
+ * Usage: bench_chain [--quick] [--csv FILE] [throughput|workprec|hash|all]
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "quasifluid/qf_chain.h"
+
+#define REPS 5
+#define MIN_REP_S 0.2
+/* A combination whose single rep would exceed this is skipped (and reported). */
+#define MAX_REP_S 6.0
+
+static FILE *csv;
+static int quick;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The reference case of the benchmarks (also the scipy peer's case): reduced units
+ * m = f0 = k = 1, damping 0.5 (also to the base), top driven at 0.5 with no ramp, sinusoidal
+ * base interface, at rest at t = 0. */
+static qf_chain *make_chain(const char *integrator, long layers, double dt, double rtol,
+                            double duration)
+{
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    int bad = 0;
+    bad |= qf_chain_config_set(&cfg, "layers", (double)layers) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "damping", 0.5) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "bottom_damping", 0.5) != QF_OK;
+    bad |= qf_chain_config_set_string(&cfg, "bottom_interface", "sinusoid") != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "velocity", 0.5) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "ramp_time", 0.0) != QF_OK;
+    bad |= qf_chain_config_set_string(&cfg, "integrator", integrator) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "dt", dt) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "duration", duration) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "average_time", duration) != QF_OK;
+    if (rtol > 0) {
+        bad |= qf_chain_config_set(&cfg, "rtol", rtol) != QF_OK;
+        bad |= qf_chain_config_set(&cfg, "atol", 1e-3 * rtol) != QF_OK;
+    }
+    if (bad) {
+        fprintf(stderr, "config: %s\n", qf_chain_config_last_error(&cfg));
+        return NULL;
+    }
+    qf_chain *c = NULL;
+    char msg[256];
+    if (qf_chain_create(&cfg, &c, msg, sizeof msg) != QF_OK) {
+        fprintf(stderr, "create %s N=%ld: %s\n", integrator, layers, msg);
+        return NULL;
+    }
+    return c;
+}
+
+/* ---- the plain C loop: the same eq. (2) forces and the same corrected Verlet update,
+ * written the obvious way with libm sin; sheet 0 is the driven top, N the last sheet. ---- */
+typedef struct plain {
+    size_t n;
+    double h, t, *x, *v, *a, *c, *vh, *vs;
+} plain;
+
+static double plain_damping(const plain *p, const double *u, size_t i)
+{
+    double above = 0.5 * (u[i - 1] - u[i]);
+    double below = i == p->n ? 0.5 * u[i] : 0.5 * (u[i] - u[i + 1]);
+    return above - below;
+}
+
+static void plain_conservative(plain *p)
+{
+    for (size_t i = 1; i <= p->n; i++) {
+        double above = sin(p->x[i - 1] - p->x[i]);
+        double below = i == p->n ? sin(p->x[i]) : sin(p->x[i] - p->x[i + 1]);
+        p->c[i] = above - below;
+    }
+}
+
+static void plain_step(plain *p)
+{
+    size_t n = p->n;
+    double h = p->h;
+    for (size_t i = 1; i <= n; i++) {
+        p->vh[i] = p->v[i] + 0.5 * h * p->a[i];
+        p->x[i] += h * p->vh[i];
+    }
+    p->t += h;
+    p->x[0] = 0.5 * p->t;
+    p->vh[0] = p->vs[0] = p->v[0] = 0.5;
+    plain_conservative(p);
+    for (size_t i = 1; i <= n; i++)
+        p->vs[i] = p->vh[i] + 0.5 * h * (p->c[i] + plain_damping(p, p->vh, i));
+    for (size_t i = 1; i <= n; i++)
+        p->v[i] = p->vh[i] + 0.5 * h * (p->c[i] + plain_damping(p, p->vs, i));
+    for (size_t i = 1; i <= n; i++)
+        p->a[i] = p->c[i] + plain_damping(p, p->v, i);
+}
+
+static int plain_init(plain *p, size_t n, double h)
+{
+    p->n = n;
+    p->h = h;
+    p->t = 0;
+    double **arr[] = {&p->x, &p->v, &p->a, &p->c, &p->vh, &p->vs};
+    for (size_t j = 0; j < sizeof arr / sizeof *arr; j++) {
+        *arr[j] = calloc(n + 2, sizeof(double));
+        if (*arr[j] == NULL)
+            return -1;
+    }
+    p->v[0] = 0.5;
+    plain_conservative(p);
+    for (size_t i = 1; i <= n; i++)
+        p->a[i] = p->c[i] + plain_damping(p, p->v, i);
+    return 0;
+}
+
+static void plain_free(plain *p)
+{
+    free(p->x);
+    free(p->v);
+    free(p->a);
+    free(p->c);
+    free(p->vh);
+    free(p->vs);
+}
+
+/* ---- throughput ---- */
+typedef struct timing {
+    double median_s, min_s, max_s;
+    unsigned long long steps; /* per repetition */
+    unsigned long long internal; /* internal steps per repetition */
+} timing;
+
+/* Times `steps` steps of the chain (or the plain loop when c is NULL). */
+static double run_block(qf_chain *c, plain *p, unsigned long long steps, int *failed)
+{
+    double t0 = now();
+    if (c) {
+        if (qf_chain_step(c, steps) != QF_OK) {
+            fprintf(stderr, "step: %s\n", qf_chain_last_error(c));
+            *failed = 1;
+        }
+    } else {
+        for (unsigned long long i = 0; i < steps; i++)
+            plain_step(p);
+    }
+    return now() - t0;
+}
+
+static uint64_t internal_steps(qf_chain *c)
+{
+    qf_chain_stats st;
+    st.struct_size = sizeof st;
+    qf_chain_stats_get(c, &st);
+    return st.internal_steps;
+}
+
+/* Calibrates the step count so one rep lasts >= MIN_REP_S, then times REPS reps.
+ * Returns 0, or 1 when skipped (too slow), -1 on failure. */
+static int measure(qf_chain *c, plain *p, timing *t)
+{
+    int failed = 0;
+    unsigned long long steps = 1;
+    double el = run_block(c, p, 1, &failed); /* warm-up and first estimate */
+    if (failed)
+        return -1;
+    if (el > MAX_REP_S / 2)
+        return 1;
+    while (el < MIN_REP_S) {
+        double grow = el > 0 ? 1.3 * MIN_REP_S / el : 10.0;
+        steps = (unsigned long long)ceil((double)steps * (grow > 10 ? 10 : grow));
+        if (steps < 1)
+            steps = 1;
+        el = run_block(c, p, steps, &failed);
+        if (failed)
+            return -1;
+    }
+    if (el > MAX_REP_S)
+        return 1;
+    double r[REPS];
+    uint64_t before = c ? internal_steps(c) : 0;
+    for (int i = 0; i < REPS; i++) {
+        r[i] = run_block(c, p, steps, &failed);
+        if (failed)
+            return -1;
+    }
+    t->steps = steps;
+    t->internal = c ? (internal_steps(c) - before) / REPS : steps;
+    t->min_s = r[0];
+    t->max_s = r[0];
+    for (int i = 1; i < REPS; i++) {
+        t->min_s = fmin(t->min_s, r[i]);
+        t->max_s = fmax(t->max_s, r[i]);
+    }
+    t->median_s = median(r, REPS);
+    return 0;
+}
+
+/* One long-format CSV row: section, integrator, N, dt (or rtol), metric, value. */
+static void csv_row(const char *section, const char *integrator, long n, double param,
+                    const char *metric, double value)
+{
+    fprintf(csv, "%s,%s,%ld,%g,%s,%.6g\n", section, integrator, n, param, metric, value);
+}
+
+static void csv_timing(const char *integrator, long n, double dt, const timing *t, double ns)
+{
+    csv_row("throughput", integrator, n, dt, "repetitions", REPS);
+    csv_row("throughput", integrator, n, dt, "steps_per_rep", (double)t->steps);
+    csv_row("throughput", integrator, n, dt, "internal_steps_per_rep", (double)t->internal);
+    csv_row("throughput", integrator, n, dt, "median_s", t->median_s);
+    csv_row("throughput", integrator, n, dt, "min_s", t->min_s);
+    csv_row("throughput", integrator, n, dt, "max_s", t->max_s);
+    csv_row("throughput", integrator, n, dt, "ns_per_layer_step", ns);
+    csv_row("throughput", integrator, n, dt, "layer_steps_per_s", 1e9 / ns);
+}
+
+static const char *const integrators[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
+#define N_INTEGRATORS 5
+
+static void throughput(void)
+{
+    static const long sizes[] = {100, 1000, 10000, 100000};
+    const double dt = 0.05; /* output interval for the adaptive ones */
+    printf("## Throughput (case: m=f0=k=1, damping 0.5, V=0.5, dt=%g)\n\n", dt);
+    printf("Median of %d repetitions, each >= %.1f s. Layer-steps = N x internal steps.\n\n",
+           REPS, MIN_REP_S);
+    printf("| integrator | N | steps/rep | internal/rep | median s | ns/layer-step | "
+           "layer-steps/s | min..max s |\n|---|---|---|---|---|---|---|---|\n");
+    double plain_ns[4] = {0}, verlet_ns[4] = {0};
+    for (int k = 0; k < 4; k++) {
+        plain p;
+        timing t;
+        if (plain_init(&p, (size_t)sizes[k], dt) == 0 && measure(NULL, &p, &t) == 0) {
+            double ns = 1e9 * t.median_s / ((double)t.steps * (double)sizes[k]);
+            plain_ns[k] = ns;
+            printf("| plain C loop (libm sin) | %ld | %llu | %llu | %.4f | %.3f | %.4g | "
+                   "%.4f..%.4f |\n",
+                   sizes[k], t.steps, t.steps, t.median_s, ns, 1e9 / ns, t.min_s, t.max_s);
+            csv_timing("plain", sizes[k], dt, &t, ns);
+        }
+        plain_free(&p);
+    }
+    for (int i = 0; i < N_INTEGRATORS; i++) {
+        for (int k = 0; k < 4; k++) {
+            long n = sizes[k];
+            if (strcmp(integrators[i], "msbdf") == 0 && n > 1000) {
+                printf("| %s | %ld | skipped: msbdf is limited to <= 1000 layers | | | | | |\n",
+                       integrators[i], n);
+                continue;
+            }
+            if (quick && n > 10000 && i > 0)
+                continue;
+            qf_chain *c = make_chain(integrators[i], n, dt, i >= 2 ? 1e-6 : 0, 1e9);
+            timing t;
+            int r = c ? measure(c, NULL, &t) : -1;
+            if (r == 1)
+                printf("| %s | %ld | skipped: one step interval takes > %.0f s | | | | | |\n",
+                       integrators[i], n, MAX_REP_S / 2);
+            if (r == 0) {
+                double ns = 1e9 * t.median_s / ((double)t.internal * (double)n);
+                if (i == 0)
+                    verlet_ns[k] = ns;
+                printf("| %s | %ld | %llu | %llu | %.4f | %.3f | %.4g | %.4f..%.4f |\n",
+                       integrators[i], n, t.steps, t.internal, t.median_s, ns, 1e9 / ns,
+                       t.min_s, t.max_s);
+                csv_timing(integrators[i], n, dt, &t, ns);
+            }
+            qf_chain_destroy(c);
+        }
+    }
+    printf("\n## Verlet against the plain C loop (same run)\n\n| N | verlet ns | plain ns | "
+           "speed-up plain/verlet |\n|---|---|---|---|\n");
+    for (int k = 0; k < 4; k++)
+        if (verlet_ns[k] > 0 && plain_ns[k] > 0) {
+            printf("| %ld | %.3f | %.3f | %.2f |\n", sizes[k], verlet_ns[k], plain_ns[k],
+                   plain_ns[k] / verlet_ns[k]);
+            csv_row("ratio", "verlet", sizes[k], dt, "plain_ns_over_verlet_ns",
+                    plain_ns[k] / verlet_ns[k]);
+        }
+    printf("\n");
+}
+
+/* ---- work-precision ---- */
+typedef struct final_state {
+    double *x;
+    double depth, wall;
+    size_t n1;
+} final_state;
+
+static int run_to_end(const char *integrator, long n, double dt, double rtol, double horizon,
+                      final_state *out)
+{
+    qf_chain *c = make_chain(integrator, n, dt, rtol, horizon);
+    if (c == NULL)
+        return -1;
+    double t0 = now();
+    qf_status s = qf_chain_run(c);
+    out->wall = now() - t0;
+    if (s != QF_OK) {
+        fprintf(stderr, "%s: %s\n", integrator, qf_chain_last_error(c));
+        qf_chain_destroy(c);
+        return -1;
+    }
+    qf_chain_copy_array(c, QF_CHAIN_POSITIONS, NULL, 0, &out->n1);
+    out->x = malloc(out->n1 * sizeof *out->x);
+    qf_observation o;
+    o.struct_size = sizeof o;
+    qf_chain_observe(c, &o);
+    out->depth = o.layer_depth;
+    qf_chain_copy_array(c, QF_CHAIN_POSITIONS, out->x, out->n1, &out->n1);
+    qf_chain_destroy(c);
+    return 0;
+}
+
+static void workprec(void)
+{
+    const long n = 1000;
+    const double horizon = 20.0;
+    final_state ref;
+    /* The tight reference: rk8pd at rtol 1e-12, output interval = horizon / 20. */
+    if (run_to_end("rk8pd", n, horizon / 20, 1e-12, horizon, &ref) != 0)
+        return;
+    /* Its own error estimate: against rtol 1e-11 (should be far below every row). */
+    final_state chk;
+    double ref_err = NAN;
+    if (run_to_end("rk8pd", n, horizon / 20, 1e-11, horizon, &chk) == 0) {
+        ref_err = 0;
+        for (size_t i = 0; i < ref.n1; i++)
+            ref_err = fmax(ref_err, fabs(chk.x[i] - ref.x[i]));
+        free(chk.x);
+    }
+    printf("## Work-precision (N = %ld, horizon %g: top moved %g, short enough to be "
+           "non-chaotic)\n\n",
+           n, horizon, 0.5 * horizon);
+    printf("Reference: rk8pd rtol 1e-12 (%.3f s; differs from rtol 1e-11 by %.2g), layer depth "
+           "%g. Error = max over sheets of |x - x_ref|. Wall = one run (median of %d for "
+           "runs < 1 s).\n\n",
+           ref.wall, ref_err, ref.depth, REPS);
+    printf("| integrator | dt or rtol | wall s | max abs x error | layer depth error |\n"
+           "|---|---|---|---|---|\n");
+    static const double dts[] = {0.2, 0.1, 0.05, 0.025, 0.0125};
+    static const double rtols[] = {1e-3, 1e-5, 1e-7, 1e-9, 1e-11};
+    for (int i = 0; i < N_INTEGRATORS; i++) {
+        int adaptive = i >= 2;
+        for (int j = 0; j < 5; j++) {
+            double dt = adaptive ? horizon / 20 : dts[j], rtol = adaptive ? rtols[j] : 0;
+            if (quick && j > 2)
+                continue;
+            double walls[REPS];
+            int reps = 0, ok = 1;
+            final_state f = {0};
+            while (reps < REPS) {
+                free(f.x);
+                if (run_to_end(integrators[i], n, dt, rtol, horizon, &f) != 0) {
+                    ok = 0;
+                    break;
+                }
+                walls[reps++] = f.wall;
+                if (f.wall > 1.0)
+                    break;
+            }
+            if (!ok) {
+                printf("| %s | %g | failed or refused (see stderr) | | |\n", integrators[i],
+                       adaptive ? rtol : dt);
+                continue;
+            }
+            double err = 0;
+            for (size_t s = 0; s < f.n1; s++)
+                err = fmax(err, fabs(f.x[s] - ref.x[s]));
+            double wall = median(walls, reps);
+            printf("| %s | %s %g | %.4f | %.3e | %g |\n", integrators[i],
+                   adaptive ? "rtol" : "dt", adaptive ? rtol : dt, wall, err,
+                   fabs(f.depth - ref.depth));
+            double par = adaptive ? rtol : dt;
+            csv_row("workprec", integrators[i], n, par, "repetitions", reps);
+            csv_row("workprec", integrators[i], n, par, "wall_s", wall);
+            csv_row("workprec", integrators[i], n, par, "max_abs_x_error", err);
+            csv_row("workprec", integrators[i], n, par, "layer_depth_error",
+                    fabs(f.depth - ref.depth));
+            free(f.x);
+        }
+    }
+    free(ref.x);
+    printf("\n");
+}
+
+/* A fixed verlet run whose state hash must not depend on the kernel clone. */
+static int hash(void)
+{
+    qf_chain *c = make_chain("verlet", 1001, 0.05, 0, 1e9);
+    if (c == NULL || qf_chain_step(c, 400) != QF_OK)
+        return 1;
+    uint64_t h;
+    qf_chain_state_hash(c, &h);
+    printf("%016llx\n", (unsigned long long)h);
+    qf_chain_destroy(c);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *mode = "all", *csv_path = "bench_chain.csv";
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--quick") == 0)
+            quick = 1;
+        else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
+            csv_path = argv[++i];
+        else
+            mode = argv[i];
+    }
+    if (strcmp(mode, "hash") == 0)
+        return hash();
+    csv = fopen(csv_path, "w");
+    if (csv == NULL) {
+        perror(csv_path);
+        return 1;
+    }
+    fprintf(csv, "section,integrator,N,dt_or_rtol,metric,value\n");
+    int all = strcmp(mode, "all") == 0;
+    if (all || strcmp(mode, "throughput") == 0)
+        throughput();
+    if (all || strcmp(mode, "workprec") == 0)
+        workprec();
+    fclose(csv);
+    fprintf(stderr, "CSV written to %s\n", csv_path);
+    return 0;
+}
