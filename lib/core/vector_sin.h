@@ -45,8 +45,17 @@ static inline double qf_vsin(double x)
                               z * (-2.75573143513906633035e-07 +
                                    z * (2.08757232129817482790e-09 +
                                         z * -1.13596475577881948265e-11)))));
-    double v = (quadrant & 1u) ? c : s;
-    return (quadrant & 2u) ? -v : v;
+    /* Quadrant selection and sign flip on the bit patterns (exact, like the ternaries it
+     * replaces): integer masks vectorise with AVX2 too, where a select on doubles chosen by
+     * a 64-bit integer condition is "control flow" to GCC's vectoriser. */
+    uint64_t s_bits, c_bits;
+    memcpy(&s_bits, &s, sizeof s_bits);
+    memcpy(&c_bits, &c, sizeof c_bits);
+    uint64_t pick_c = (uint64_t)0 - (quadrant & 1u);
+    uint64_t out = ((c_bits & pick_c) | (s_bits & ~pick_c)) ^ ((quadrant & 2u) << 62);
+    double result;
+    memcpy(&result, &out, sizeof result);
+    return result;
 }
 
 #endif

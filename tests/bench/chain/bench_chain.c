@@ -6,12 +6,12 @@
  *               same arithmetic as a plain C loop (naive, libm sin) measured in the same run;
  *   workprec    error of the final state and of the layer depth against a tight rk8pd
  *               reference versus wall time, on a short, non-chaotic horizon;
- *   hash        prints the state hash of a fixed verlet run (compared across builds by
+ *   hash LEVEL  prints the state hash of a fixed verlet run (compared across builds by
  *               check_bits.py: the kernel's clones must give identical bits).
  *
  * Markdown tables go to stdout, machine-readable rows to the CSV file (--csv FILE). Every
  * timing is the median of REPS repetitions, each at least MIN_REP_S long.
- * Usage: bench_chain [--quick] [--csv FILE] [throughput|workprec|hash|all]
+ * Usage: bench_chain [--quick] [--csv FILE] [throughput|workprec|hash LEVEL|all]
  */
 #include <math.h>
 #include <stdio.h>
@@ -416,9 +416,26 @@ static void workprec(void)
     printf("\n");
 }
 
-/* A fixed verlet run whose state hash must not depend on the kernel clone. */
-static int hash(void)
+/* A fixed verlet run whose state hash must not depend on the kernel clone. `level` names
+ * the instruction set the kernel of this executable was compiled for: exit 77 (skip) if
+ * this CPU lacks it. */
+static int hash(const char *level)
 {
+#if defined(__x86_64__) && defined(__GNUC__)
+    __builtin_cpu_init();
+    int has_v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                 __builtin_cpu_supports("bmi2");
+    int has_v4 = has_v3 && __builtin_cpu_supports("avx512f") &&
+                 __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+                 __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512cd");
+    if ((strcmp(level, "x86-64-v3") == 0 && !has_v3) ||
+        (strcmp(level, "x86-64-v4") == 0 && !has_v4)) {
+        printf("unsupported\n");
+        return 77;
+    }
+#else
+    (void)level;
+#endif
     qf_chain *c = make_chain("verlet", 1001, 0.05, 0, 1e9);
     if (c == NULL || qf_chain_step(c, 400) != QF_OK)
         return 1;
@@ -431,17 +448,19 @@ static int hash(void)
 
 int main(int argc, char **argv)
 {
-    const char *mode = "all", *csv_path = "bench_chain.csv";
+    const char *mode = "all", *csv_path = "bench_chain.csv", *hash_level = "dispatched";
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--quick") == 0)
             quick = 1;
         else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
             csv_path = argv[++i];
+        else if (strcmp(argv[i], "hash") == 0 && i + 1 < argc)
+            mode = argv[i], hash_level = argv[++i];
         else
             mode = argv[i];
     }
     if (strcmp(mode, "hash") == 0)
-        return hash();
+        return hash(hash_level);
     csv = fopen(csv_path, "w");
     if (csv == NULL) {
         perror(csv_path);

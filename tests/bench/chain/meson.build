@@ -6,3 +6,41 @@ if get_option('benchmarks')
   benchmark('chain', bench_chain, args: ['--csv', meson.current_build_dir() / 'bench_chain.csv'],
     suite: ['bench', 'chain'], timeout: 1800, verbose: true)
 endif
+
+# Same bits from every kernel build: the verlet kernel compiled alone for baseline x86-64
+# (= -Dmultiversion=false), x86-64-v3 and x86-64-v4 (no clones), linked with the other
+# library objects, must give the state hash of the dispatched library. Cheap (one file
+# compiled three times, a 0.1 s run each), so it is a test in suite 'bench-check'.
+if host_machine.cpu_family() == 'x86_64' and lib_c_args.contains('-DQF_HAVE_TARGET_CLONES')
+  other_sources = []
+  foreach f : lib_sources
+    if fs.name(f) != 'chain_verlet.c'
+      other_sources += f
+    endif
+  endforeach
+  other_objects = libquasifluid_static.extract_objects(other_sources)
+  # the variants keep every library define except the clone switch
+  variant_args = []
+  foreach a : lib_c_args
+    if a != '-DQF_HAVE_TARGET_CLONES'
+      variant_args += a
+    endif
+  endforeach
+  bits_args = ['dispatched', executable('bench_chain_bits_dispatched', 'bench_chain.c',
+    dependencies: [quasifluid_internal_dep])]
+  foreach level : ['x86-64', 'x86-64-v3', 'x86-64-v4']
+    kernel = static_library('chain_verlet_' + level.underscorify(),
+      '../../../lib/chain/chain_verlet.c', version_h,
+      c_args: variant_args + ['-march=' + level],
+      include_directories: [public_include, private_include],
+      dependencies: [gsl_dep, m_dep])
+    exe = executable('bench_chain_bits_' + level.underscorify(), 'bench_chain.c',
+      objects: other_objects, link_with: kernel,
+      include_directories: [public_include, private_include],
+      dependencies: [gsl_dep, m_dep])
+    bits_args += [level, exe]
+  endforeach
+  test('kernel_bits', find_program('python3'),
+    args: [files('check_bits.py')] + bits_args,
+    suite: ['bench-check'], protocol: 'tap', timeout: 60)
+endif
