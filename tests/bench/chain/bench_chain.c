@@ -11,6 +11,8 @@
  *
  * Markdown tables go to stdout, machine-readable rows to the CSV file (--csv FILE). Every
  * timing is the median of REPS repetitions, each at least MIN_REP_S long.
+ *   count WHAT N STEPS  a fixed amount of work (WHAT = integrator or plain) for callgrind.
+ *
  * Usage: bench_chain [--quick] [--csv FILE] [throughput|workprec|hash LEVEL|all]
  */
 #include <math.h>
@@ -50,9 +52,9 @@ static double median(double *v, int n)
 
 /* The reference case of the benchmarks (also the scipy peer's case): reduced units
  * m = f0 = k = 1, damping 0.5 (also to the base), top driven at 0.5 with no ramp, sinusoidal
- * base interface, at rest at t = 0. */
+ * base interface, at rest at t = 0 plus seeded displacements of up to `noise`. */
 static qf_chain *make_chain(const char *integrator, long layers, double dt, double rtol,
-                            double duration)
+                            double duration, double noise)
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
@@ -67,6 +69,7 @@ static qf_chain *make_chain(const char *integrator, long layers, double dt, doub
     bad |= qf_chain_config_set(&cfg, "dt", dt) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "duration", duration) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "average_time", duration) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "initial_noise", noise) != QF_OK;
     if (rtol > 0) {
         bad |= qf_chain_config_set(&cfg, "rtol", rtol) != QF_OK;
         bad |= qf_chain_config_set(&cfg, "atol", 1e-3 * rtol) != QF_OK;
@@ -84,11 +87,28 @@ static qf_chain *make_chain(const char *integrator, long layers, double dt, doub
     return c;
 }
 
+#define THROUGHPUT_NOISE 1.0
+
+/* The initial positions (sheets 0..N) of the throughput case, from the library's seeded
+ * noise, so that the plain loop starts where the chain does. */
+static double *initial_positions(long n)
+{
+    qf_chain *c = make_chain("verlet", n, 0.05, 0, 1e9, THROUGHPUT_NOISE);
+    double *x = c ? malloc((size_t)(n + 1) * sizeof *x) : NULL;
+    size_t got = 0;
+    if (x && qf_chain_copy_array(c, QF_CHAIN_POSITIONS, x, (size_t)n + 1, &got) != QF_OK) {
+        free(x);
+        x = NULL;
+    }
+    qf_chain_destroy(c);
+    return x;
+}
+
 /* ---- the plain C loop: the same eq. (2) forces and the same corrected Verlet update,
  * written the obvious way with libm sin; sheet 0 is the driven top, N the last sheet. ---- */
 typedef struct plain {
     size_t n;
-    double h, t, *x, *v, *a, *c, *vh, *vs;
+    double h, t, *x, *v, *a, *s, *c, *vh, *vs;
 } plain;
 
 static double plain_damping(const plain *p, const double *u, size_t i)
@@ -98,13 +118,14 @@ static double plain_damping(const plain *p, const double *u, size_t i)
     return above - below;
 }
 
+/* One sine per interface (s_i between sheets i and i+1, s_N to the base), as the kernel. */
 static void plain_conservative(plain *p)
 {
-    for (size_t i = 1; i <= p->n; i++) {
-        double above = sin(p->x[i - 1] - p->x[i]);
-        double below = i == p->n ? sin(p->x[i]) : sin(p->x[i] - p->x[i + 1]);
-        p->c[i] = above - below;
-    }
+    for (size_t i = 0; i < p->n; i++)
+        p->s[i] = sin(p->x[i] - p->x[i + 1]);
+    p->s[p->n] = sin(p->x[p->n]);
+    for (size_t i = 1; i <= p->n; i++)
+        p->c[i] = p->s[i - 1] - p->s[i];
 }
 
 static void plain_step(plain *p)
@@ -127,17 +148,19 @@ static void plain_step(plain *p)
         p->a[i] = p->c[i] + plain_damping(p, p->v, i);
 }
 
-static int plain_init(plain *p, size_t n, double h)
+/* Starts the plain loop from the chain's initial positions (x0: sheets 0..N). */
+static int plain_init(plain *p, size_t n, double h, const double *x0)
 {
     p->n = n;
     p->h = h;
     p->t = 0;
-    double **arr[] = {&p->x, &p->v, &p->a, &p->c, &p->vh, &p->vs};
+    double **arr[] = {&p->x, &p->v, &p->a, &p->s, &p->c, &p->vh, &p->vs};
     for (size_t j = 0; j < sizeof arr / sizeof *arr; j++) {
         *arr[j] = calloc(n + 2, sizeof(double));
         if (*arr[j] == NULL)
             return -1;
     }
+    memcpy(p->x, x0, (n + 1) * sizeof *x0);
     p->v[0] = 0.5;
     plain_conservative(p);
     for (size_t i = 1; i <= n; i++)
@@ -150,9 +173,35 @@ static void plain_free(plain *p)
     free(p->x);
     free(p->v);
     free(p->a);
+    free(p->s);
     free(p->c);
     free(p->vh);
     free(p->vs);
+}
+
+/* Largest position difference between the plain loop and the library's verlet after
+ * `steps` steps from the same start. */
+static double same_arithmetic_gap(long n, unsigned long long steps)
+{
+    double *x0 = initial_positions(n);
+    qf_chain *c = make_chain("verlet", n, 0.05, 0, 1e9, THROUGHPUT_NOISE);
+    double *x = malloc((size_t)(n + 1) * sizeof *x), gap = NAN;
+    plain p = {0};
+    size_t got;
+    if (x0 && c && x && plain_init(&p, (size_t)n, 0.05, x0) == 0 &&
+        qf_chain_step(c, steps) == QF_OK &&
+        qf_chain_copy_array(c, QF_CHAIN_POSITIONS, x, (size_t)n + 1, &got) == QF_OK) {
+        for (unsigned long long i = 0; i < steps; i++)
+            plain_step(&p);
+        gap = 0;
+        for (long i = 0; i <= n; i++)
+            gap = fmax(gap, fabs(x[i] - p.x[i]));
+    }
+    plain_free(&p);
+    free(x0);
+    free(x);
+    qf_chain_destroy(c);
+    return gap;
 }
 
 /* ---- throughput ---- */
@@ -209,11 +258,23 @@ static int measure(qf_chain *c, plain *p, timing *t)
     if (el > MAX_REP_S)
         return 1;
     double r[REPS];
-    uint64_t before = c ? internal_steps(c) : 0;
-    for (int i = 0; i < REPS; i++) {
-        r[i] = run_block(c, p, steps, &failed);
-        if (failed)
-            return -1;
+    uint64_t before = 0;
+    for (int attempt = 0; attempt < 4; attempt++) {
+        before = c ? internal_steps(c) : 0;
+        for (int i = 0; i < REPS; i++) {
+            r[i] = run_block(c, p, steps, &failed);
+            if (failed)
+                return -1;
+        }
+        double shortest = r[0];
+        for (int i = 1; i < REPS; i++)
+            shortest = fmin(shortest, r[i]);
+        if (shortest >= MIN_REP_S)
+            break;
+        /* the calibration included a costly start (adaptive step-size search, first
+         * Jacobian): lengthen the reps and time again */
+        steps = (unsigned long long)ceil((double)steps * 1.3 * MIN_REP_S /
+                                         (shortest > 0 ? shortest : 1e-3 * MIN_REP_S));
     }
     t->steps = steps;
     t->internal = c ? (internal_steps(c) - before) / REPS : steps;
@@ -253,6 +314,8 @@ static void throughput(void)
 {
     static const long sizes[] = {100, 1000, 10000, 100000};
     const double dt = 0.05; /* output interval for the adaptive ones */
+    /* Displacements of up to THROUGHPUT_NOISE rad: every sine argument is generic (libm's sin
+     * has fast paths for tiny arguments, which a chain at rest would hit). */
     printf("## Throughput (case: m=f0=k=1, damping 0.5, V=0.5, dt=%g)\n\n", dt);
     printf("Median of %d repetitions, each >= %.1f s. Layer-steps = N x internal steps.\n\n",
            REPS, MIN_REP_S);
@@ -260,9 +323,12 @@ static void throughput(void)
            "layer-steps/s | min..max s |\n|---|---|---|---|---|---|---|---|\n");
     double plain_ns[4] = {0}, verlet_ns[4] = {0};
     for (int k = 0; k < 4; k++) {
-        plain p;
+        plain p = {0};
         timing t;
-        if (plain_init(&p, (size_t)sizes[k], dt) == 0 && measure(NULL, &p, &t) == 0) {
+        double *x0 = initial_positions(sizes[k]);
+        int ok = x0 && plain_init(&p, (size_t)sizes[k], dt, x0) == 0;
+        free(x0);
+        if (ok && measure(NULL, &p, &t) == 0) {
             double ns = 1e9 * t.median_s / ((double)t.steps * (double)sizes[k]);
             plain_ns[k] = ns;
             printf("| plain C loop (libm sin) | %ld | %llu | %llu | %.4f | %.3f | %.4g | "
@@ -282,7 +348,8 @@ static void throughput(void)
             }
             if (quick && n > 10000 && i > 0)
                 continue;
-            qf_chain *c = make_chain(integrators[i], n, dt, i >= 2 ? 1e-6 : 0, 1e9);
+            qf_chain *c =
+                make_chain(integrators[i], n, dt, i >= 2 ? 1e-6 : 0, 1e9, THROUGHPUT_NOISE);
             timing t;
             int r = c ? measure(c, NULL, &t) : -1;
             if (r == 1)
@@ -300,6 +367,12 @@ static void throughput(void)
             qf_chain_destroy(c);
         }
     }
+    /* the plain loop does the same arithmetic: after 200 steps at N = 1000 it must agree with
+     * the kernel to rounding (the sines differ by < 2 ulp) */
+    double gap = same_arithmetic_gap(1000, 200);
+    printf("\nPlain loop against the kernel after 200 steps at N = 1000: max |x_plain - x_verlet|"
+           " = %.3g (rounding of the two sines only).\n", gap);
+    csv_row("check", "plain_vs_verlet", 1000, dt, "max_abs_x_difference", gap);
     printf("\n## Verlet against the plain C loop (same run)\n\n| N | verlet ns | plain ns | "
            "speed-up plain/verlet |\n|---|---|---|---|\n");
     for (int k = 0; k < 4; k++)
@@ -322,7 +395,7 @@ typedef struct final_state {
 static int run_to_end(const char *integrator, long n, double dt, double rtol, double horizon,
                       final_state *out)
 {
-    qf_chain *c = make_chain(integrator, n, dt, rtol, horizon);
+    qf_chain *c = make_chain(integrator, n, dt, rtol, horizon, 0.0);
     if (c == NULL)
         return -1;
     double t0 = now();
@@ -346,7 +419,8 @@ static int run_to_end(const char *integrator, long n, double dt, double rtol, do
 
 static void workprec(void)
 {
-    const long n = 1000;
+    /* N = 100 keeps the implicit msbdf (dense 2N x 2N Jacobian) to seconds per run. */
+    const long n = 100;
     const double horizon = 20.0;
     final_state ref;
     /* The tight reference: rk8pd at rtol 1e-12, output interval = horizon / 20. */
@@ -436,7 +510,7 @@ static int hash(const char *level)
 #else
     (void)level;
 #endif
-    qf_chain *c = make_chain("verlet", 1001, 0.05, 0, 1e9);
+    qf_chain *c = make_chain("verlet", 1001, 0.05, 0, 1e9, THROUGHPUT_NOISE);
     if (c == NULL || qf_chain_step(c, 400) != QF_OK)
         return 1;
     uint64_t h;
@@ -446,8 +520,35 @@ static int hash(const char *level)
     return 0;
 }
 
+/* A fixed amount of work for instruction counting under callgrind:
+ * `count WHAT N STEPS` with WHAT an integrator name or "plain". */
+static int count(const char *what, long n, unsigned long long steps)
+{
+    if (strcmp(what, "plain") == 0) {
+        plain p = {0};
+        double *x0 = initial_positions(n);
+        int r = x0 ? plain_init(&p, (size_t)n, 0.05, x0) : -1;
+        free(x0);
+        for (unsigned long long i = 0; r == 0 && i < steps; i++)
+            plain_step(&p);
+        printf("plain N=%ld steps=%llu x_N=%.17g\n", n, steps, r == 0 ? p.x[n] : NAN);
+        plain_free(&p);
+        return r != 0;
+    }
+    qf_chain *c = make_chain(what, n, 0.05, 1e-6, 1e9, THROUGHPUT_NOISE);
+    if (c == NULL || qf_chain_step(c, steps) != QF_OK)
+        return 1;
+    printf("%s N=%ld steps=%llu internal=%llu\n", what, n, steps,
+           (unsigned long long)internal_steps(c));
+    qf_chain_destroy(c);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    setvbuf(stdout, NULL, _IOLBF, 0); /* tables appear as they are measured */
+    if (argc == 5 && strcmp(argv[1], "count") == 0)
+        return count(argv[2], atol(argv[3]), strtoull(argv[4], NULL, 10));
     const char *mode = "all", *csv_path = "bench_chain.csv", *hash_level = "dispatched";
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--quick") == 0)

@@ -5,6 +5,20 @@ if get_option('benchmarks')
     dependencies: [quasifluid_dep, m_dep])
   benchmark('chain', bench_chain, args: ['--csv', meson.current_build_dir() / 'bench_chain.csv'],
     suite: ['bench', 'chain'], timeout: 1800, verbose: true)
+
+  # Against scipy's solve_ivp and the numpy Verlet of the peer workload (exits 77, skipped,
+  # without numpy/scipy). The peer script is used when ../shared/bench is present.
+  bench_python = find_program('/usr/bin/python3', 'python3', required: false)
+  if bench_python.found()
+    peer = meson.project_source_root() / '..' / 'shared' / 'bench' / 'scipy' / 'chain_scipy.py'
+    scipy_args = [files('compare_scipy.py'), '--lib', libquasifluid_shared,
+      '--csv', meson.current_build_dir() / 'compare_scipy.csv']
+    if fs.exists(peer)
+      scipy_args += ['--peer', peer]
+    endif
+    benchmark('chain_scipy', bench_python, args: scipy_args,
+      suite: ['bench', 'chain'], timeout: 1800, verbose: true)
+  endif
 endif
 
 # Same bits from every kernel build: the verlet kernel compiled alone for baseline x86-64

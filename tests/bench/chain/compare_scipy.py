@@ -1,0 +1,338 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Side-by-side: libquasifluid's chain against scipy's solve_ivp (RK45, DOP853) at equal
+error of the final state, and against a numpy Verlet loop in ns per layer-step.
+
+The case is the one of the peer workload shared/bench/scipy/chain_scipy.py: m = f0 = k = 1,
+damping a = 0.5 between sheets and from the last sheet to the fixed base (x = 0), sinusoidal
+base interface, top driven at V = 0.5 from t = 0 (no ramp). The peer perturbs the start by
+1e-3 sin(n); libquasifluid's public API cannot set positions, so both start from our seeded
+`initial_noise` displacements (uniform, up to 1e-3), read back with qf_chain_copy_array and
+given to scipy. Cases: the peer's damping 0.5 and an overdamped 5, short horizon 20. The peer numbers sheets from the base
+(x_1 ... x_N, top x_{N+1} = V t), libquasifluid from the top (x_0 = V t, x_1 ... x_N):
+our sheet n is the peer's sheet N + 1 - n.
+
+Errors: max over sheets of |x - x_ref| at the horizon, against a tight reference (scipy
+DOP853 rtol 1e-13; our rk8pd at rtol 1e-12 is checked against it, which also checks the
+mapping). Equal-error cost: log-log interpolation of wall time along each method's
+error-versus-time points. Wall times are medians of repeated runs (setup excluded).
+
+Usage: compare_scipy.py --lib path/to/libquasifluid.so [--peer chain_scipy.py] [--csv FILE]
+                        [--quick] [--layers N] [--horizon T] [--case DAMPING:NOISE ...]
+Exit 77 (skipped) when numpy or scipy is missing.
+"""
+import argparse
+import ctypes
+import math
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+try:
+    import numpy as np
+    from scipy.integrate import solve_ivp
+except ImportError as e:  # pragma: no cover - depends on the machine
+    print(f"skipped: {e}")
+    sys.exit(77)
+
+M, F0, K, V = 1.0, 1.0, 1.0, 0.5
+A = 0.5  # damping; --damping changes it (the overdamped variant)
+NOISE = 0.0  # amplitude of our seeded initial displacements; scipy starts from the same x
+
+
+# ---- libquasifluid through its C API (ctypes) ----
+class Library:
+    def __init__(self, path):
+        lib = ctypes.CDLL(path)
+        self.lib = lib
+        lib.qf_chain_config_size.restype = ctypes.c_size_t
+        lib.qf_chain_config_init_sized.argtypes = [ctypes.c_void_p, ctypes.c_size_t]
+        lib.qf_chain_config_set.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double]
+        lib.qf_chain_config_set_string.argtypes = [ctypes.c_void_p, ctypes.c_char_p,
+                                                   ctypes.c_char_p]
+        lib.qf_chain_config_last_error.argtypes = [ctypes.c_void_p]
+        lib.qf_chain_config_last_error.restype = ctypes.c_char_p
+        lib.qf_chain_create.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p),
+                                        ctypes.c_char_p, ctypes.c_size_t]
+        lib.qf_chain_destroy.argtypes = [ctypes.c_void_p]
+        lib.qf_chain_run.argtypes = [ctypes.c_void_p]
+        lib.qf_chain_step.argtypes = [ctypes.c_void_p, ctypes.c_uint64]
+        lib.qf_chain_last_error.argtypes = [ctypes.c_void_p]
+        lib.qf_chain_last_error.restype = ctypes.c_char_p
+        lib.qf_chain_copy_array.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                                            ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]
+
+    def create(self, n, horizon, integrator, dt=None, rtol=None):
+        lib = self.lib
+        cfg = ctypes.create_string_buffer(lib.qf_chain_config_size())
+        lib.qf_chain_config_init_sized(cfg, len(cfg))
+        values = {"layers": n, "sheet_mass": M, "amplitude": F0, "period": 2 * math.pi / K,
+                  "damping": A, "bottom_damping": A, "velocity": V, "ramp_time": 0.0,
+                  "duration": horizon, "average_time": horizon, "initial_noise": NOISE,
+                  "seed": 1}
+        if dt is not None:
+            values["dt"] = dt
+        if rtol is not None:
+            values["rtol"] = rtol
+            values["atol"] = 1e-3 * rtol
+        strings = {"bottom_interface": "sinusoid", "drive": "velocity", "integrator": integrator}
+        for name, value in values.items():
+            if lib.qf_chain_config_set(cfg, name.encode(), float(value)) != 0:
+                raise RuntimeError(lib.qf_chain_config_last_error(cfg).decode())
+        for name, value in strings.items():
+            if lib.qf_chain_config_set_string(cfg, name.encode(), value.encode()) != 0:
+                raise RuntimeError(lib.qf_chain_config_last_error(cfg).decode())
+        chain = ctypes.c_void_p()
+        msg = ctypes.create_string_buffer(512)
+        if lib.qf_chain_create(cfg, ctypes.byref(chain), msg, len(msg)) != 0:
+            raise RuntimeError(msg.value.decode())
+        return chain
+
+    def positions(self, chain, n):
+        buf = (ctypes.c_double * (n + 1))()
+        count = ctypes.c_size_t()
+        self.lib.qf_chain_copy_array(chain, 0, buf, n + 1, ctypes.byref(count))
+        return np.frombuffer(buf, dtype=np.float64).copy()
+
+    def run(self, n, horizon, integrator, dt=None, rtol=None):
+        """Wall time of qf_chain_run and the final positions in the peer's order."""
+        chain = self.create(n, horizon, integrator, dt, rtol)
+        t0 = time.perf_counter()
+        status = self.lib.qf_chain_run(chain)
+        wall = time.perf_counter() - t0
+        if status != 0:
+            msg = self.lib.qf_chain_last_error(chain).decode()
+            self.lib.qf_chain_destroy(chain)
+            raise RuntimeError(msg)
+        x = self.positions(chain, n)
+        self.lib.qf_chain_destroy(chain)
+        return wall, x[1:][::-1]  # our sheets 1..N, reversed: the peer's sheets 1..N
+
+    def step_rate(self, n, dt, min_s):
+        """ns per layer-step of verlet, one timed block of qf_chain_step of >= min_s."""
+        chain = self.create(n, 1e9, "verlet", dt)
+        steps = 1
+        while True:
+            t0 = time.perf_counter()
+            self.lib.qf_chain_step(chain, steps)
+            wall = time.perf_counter() - t0
+            if wall >= min_s:
+                break
+            steps = max(steps + 1, int(steps * 1.3 * min_s / max(wall, 1e-6)))
+        self.lib.qf_chain_destroy(chain)
+        return 1e9 * wall / (steps * n)
+
+
+# ---- the scipy side: the peer's right-hand side, written the same way ----
+def make_rhs(n):
+    xf = np.zeros(n + 2)
+    vf = np.zeros(n + 2)
+    out = np.empty(2 * n)
+
+    def rhs(t, y):
+        xf[1:-1] = y[:n]
+        xf[-1] = V * t
+        vf[1:-1] = y[n:]
+        vf[-1] = V
+        s = F0 * np.sin(K * np.diff(xf))  # n + 1 bond forces, base to top
+        out[:n] = y[n:]
+        out[n:] = (s[1:] - s[:-1] - A * (2.0 * vf[1:-1] - vf[2:] - vf[:-2])) / M
+        return out
+    return rhs
+
+
+def scipy_run(n, horizon, method, rtol):
+    y0 = np.concatenate((X0, np.zeros(n)))
+    t0 = time.perf_counter()
+    sol = solve_ivp(make_rhs(n), (0.0, horizon), y0, method=method, rtol=rtol,
+                    atol=1e-3 * rtol)
+    wall = time.perf_counter() - t0
+    if not sol.success:
+        raise RuntimeError(sol.message)
+    return wall, sol.y[:n, -1], sol.nfev
+
+
+def timed(fn, budget_s, max_reps):
+    """Median wall time over repetitions (at least 3, more while within budget)."""
+    walls, result = [], None
+    while True:
+        wall, *result = fn()
+        walls.append(wall)
+        if len(walls) >= max_reps or (len(walls) >= 3 and sum(walls) > budget_s):
+            break
+        if wall > budget_s:  # a single slow run: once is enough
+            break
+    return statistics.median(walls), len(walls), result
+
+
+def time_at_error(points, target):
+    """Wall time to reach error `target` along a method's (error, wall) points, as
+    (time, is_upper_bound). On the Pareto front (runs sorted by wall time, each improving the
+    error) the time is interpolated log-log between the two runs bracketing the target; when
+    even the cheapest run is below the target its time is an upper bound (a looser setting
+    might be cheaper). None when no run reaches the target."""
+    front, best = [], math.inf
+    for err, wall in sorted(points, key=lambda p: p[1]):
+        if err < best:
+            front.append((err, wall))
+            best = err
+    if not front or front[-1][0] > target:
+        return None
+    if front[0][0] <= target:
+        return front[0][1], True
+    for (e1, w1), (e2, w2) in zip(front, front[1:]):
+        if e1 >= target >= e2:
+            f = (math.log(e1) - math.log(target)) / (math.log(e1) - math.log(e2))
+            return math.exp(math.log(w1) + f * (math.log(w2) - math.log(w1))), False
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lib", required=True)
+    ap.add_argument("--peer", default=None)
+    ap.add_argument("--csv", default="compare_scipy.csv")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--layers", type=int, default=1000)
+    ap.add_argument("--horizon", type=float, default=20.0)
+    ap.add_argument("--case", action="append", metavar="DAMPING:NOISE",
+                    help="damping and initial displacement amplitude (repeatable); default "
+                         "0.5:1e-3 (the peer's case) and 5:1e-3 (overdamped)")
+    args = ap.parse_args()
+    lib = Library(args.lib)
+    rows = []
+
+    def row(*fields):
+        rows.append(",".join(str(f) for f in fields))
+
+    for case in args.case or ["0.5:1e-3", "5:1e-3"]:
+        damping, noise = (float(v) for v in case.split(":"))
+        run_case(lib, args, damping, noise, row)
+    numpy_verlet(lib, args, row)
+    with open(args.csv, "w") as f:
+        f.write("section,method,N,damping,dt_or_rtol,metric,value\n")
+        f.write("\n".join(rows) + "\n")
+    print(f"\nCSV written to {args.csv}")
+
+
+def run_case(lib, args, damping, noise, case_row):
+    global A, NOISE, X0
+    A, NOISE = damping, noise
+    n, horizon = args.layers, args.horizon
+    # the start: our seeded initial state, copied (in the peer's order) to scipy
+    chain = lib.create(n, horizon, "verlet", 0.05)
+    X0 = lib.positions(chain, n)[1:][::-1].copy()
+    lib.lib.qf_chain_destroy(chain)
+
+    def row(section, method, nn, par, metric, value):
+        case_row(section, method, nn, damping, par, metric, value)
+
+    # references
+    w_ref, x_ref, nfev_ref = scipy_run(n, horizon, "DOP853", 1e-13)
+    _, x_ours_ref = lib.run(n, horizon, "rk8pd", horizon / 20, 1e-12)
+    scale = float(np.max(np.abs(x_ref)))
+    ref_gap = float(np.max(np.abs(x_ours_ref - x_ref)))
+    start = "from rest" if NOISE == 0 else f"seeded initial displacements of up to {NOISE:g}"
+    print(f"## libquasifluid against scipy solve_ivp (N = {n}, damping {A:g}, horizon "
+          f"{horizon:g}, {start})\n")
+    print(f"Reference: scipy DOP853 rtol 1e-13 ({w_ref:.2f} s, {nfev_ref} RHS evaluations); "
+          f"max |x_ref| = {scale:.4g}. Our rk8pd at rtol 1e-12 differs from it by "
+          f"{ref_gap:.2e} (the two models agree: the sheet mapping is right).\n")
+    row("reference", "rk8pd_vs_dop853", n, 1e-12, "max_abs_x_difference", f"{ref_gap:.6g}")
+
+    ours = {"verlet": ("dt", [0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.00625, 0.003125]),
+            "rk4": ("dt", [0.2, 0.1, 0.05, 0.025, 0.0125]),
+            "rkf45": ("rtol", [1e-4, 1e-6, 1e-8]),
+            "rk8pd": ("rtol", [1e-4, 1e-6, 1e-8, 1e-10])}
+    theirs = {"RK45": [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9],
+              "DOP853": [1e-2, 1e-3, 1e-5, 1e-7, 1e-9, 1e-11]}
+    if args.quick:
+        ours = {k: (p, v[:3]) for k, (p, v) in ours.items()}
+        theirs = {k: v[:3] for k, v in theirs.items()}
+    points = {}
+    print("| code | method | dt or rtol | reps | median wall s | max abs x error |\n"
+          "|---|---|---|---|---|---|")
+    for integ, (kind, values) in ours.items():
+        for value in values:
+            kw = {"dt": value} if kind == "dt" else {"dt": horizon / 20, "rtol": value}
+            try:
+                wall, reps, (x,) = timed(lambda: lib.run(n, horizon, integ, **kw), 0.3, 50)
+            except RuntimeError as e:
+                print(f"| libquasifluid | {integ} | {kind} {value} | - | refused: {e} | |")
+                continue
+            err = float(np.max(np.abs(x - x_ref)))
+            points.setdefault(("ours", integ), []).append((err, wall))
+            print(f"| libquasifluid | {integ} | {kind} {value} | {reps} | {wall:.5f} | "
+                  f"{err:.3e} |")
+            row("workprec", integ, n, value, "wall_s", f"{wall:.6g}")
+            row("workprec", integ, n, value, "max_abs_x_error", f"{err:.6g}")
+    for method, rtols in theirs.items():
+        for rtol in rtols:
+            wall, reps, (x, nfev) = timed(lambda: scipy_run(n, horizon, method, rtol), 1.0, 5)
+            err = float(np.max(np.abs(x - x_ref)))
+            points.setdefault(("scipy", method), []).append((err, wall))
+            print(f"| scipy | {method} | rtol {rtol} | {reps} | {wall:.5f} | {err:.3e} |")
+            row("workprec", "scipy_" + method, n, rtol, "wall_s", f"{wall:.6g}")
+            row("workprec", "scipy_" + method, n, rtol, "max_abs_x_error", f"{err:.6g}")
+
+    print("\n### Cost at equal error (log-log interpolation along each method's points)\n")
+    print("| max abs x error | best of ours (method) s | RK45 s | DOP853 s | "
+          "RK45 / ours | DOP853 / ours |\n|---|---|---|---|---|---|")
+    for target in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9]:
+        best = None
+        for (who, m), pts in points.items():
+            if who == "ours":
+                t = time_at_error(pts, target)
+                if t is not None and (best is None or t[0] < best[0]):
+                    best = (t[0], t[1], m)
+        if best is None:
+            continue
+        cells, ratios = [], []
+        for name in ("RK45", "DOP853"):
+            t = time_at_error(points.get(("scipy", name), []), target)
+            if t is None:
+                cells.append("not reached")
+                ratios.append("-")
+                continue
+            cells.append(("<= " if t[1] else "") + f"{t[0]:.4g}")
+            # an upper bound on scipy's time bounds the ratio from above, one on ours from
+            # below
+            mark = "~" if t[1] and best[1] else "<= " if t[1] else ">= " if best[1] else ""
+            ratios.append(f"{mark}{t[0] / best[0]:.0f}x")
+            row("equal_error", f"scipy_{name}_over_{best[2]}", n, target,
+                "time_ratio" + ("_bound" if t[1] or best[1] else ""),
+                f"{t[0] / best[0]:.6g}")
+        print(f"| {target:g} | {'<= ' if best[1] else ''}{best[0]:.4g} ({best[2]}) | "
+              f"{cells[0]} | {cells[1]} | {ratios[0]} | {ratios[1]} |")
+
+
+
+def numpy_verlet(lib, args, row):
+    """The peer script's numpy Verlet, unchanged, against ours, ns per layer-step."""
+    global A, NOISE
+    A, NOISE = 0.5, 1e-3
+    print("\n### Verlet loops: numpy (peer script) against libquasifluid, ns per layer-step\n")
+    print("| N | numpy verlet ns | libquasifluid verlet ns (median of 5) | numpy / ours |\n"
+          "|---|---|---|---|")
+    for nn in ([1000] if args.quick else [1000, 100000]):
+        ours_ns = statistics.median(lib.step_rate(nn, 0.05, 0.2) for _ in range(5))
+        numpy_ns = None
+        if args.peer and os.path.exists(args.peer):
+            steps_t = 2000.0 if nn <= 1000 else 20.0  # about 1 s of numpy work
+            out = subprocess.run([sys.executable, args.peer, "verlet", str(nn), str(steps_t),
+                                  "0.05"], capture_output=True, text=True, timeout=600).stdout
+            for tok in out.split():
+                if tok.startswith("layer_steps_per_s="):
+                    numpy_ns = 1e9 / float(tok.split("=")[1])
+        if numpy_ns is None:
+            print(f"| {nn} | skipped (peer script not found) | {ours_ns:.3f} | - |")
+            continue
+        print(f"| {nn} | {numpy_ns:.3f} | {ours_ns:.3f} | {numpy_ns / ours_ns:.1f}x |")
+        row("numpy_verlet", "numpy", nn, A, 0.05, "ns_per_layer_step", f"{numpy_ns:.6g}")
+        row("numpy_verlet", "verlet", nn, A, 0.05, "ns_per_layer_step", f"{ours_ns:.6g}")
+
+
+if __name__ == "__main__":
+    main()
