@@ -30,11 +30,23 @@
 
 static FILE *csv;
 static int quick;
+/* Damping of the benchmark case (between sheets and to the base), Pa*s/m. */
+static double case_damping = 0.5;
+static double case_velocity = 0.5; /* top velocity, m/s */
 
 static double now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* CPU time of the process: unlike wall time it does not count the time the scheduler gives
+ * to other programs on a shared machine. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -51,7 +63,7 @@ static double median(double *v, int n)
 }
 
 /* The reference case of the benchmarks (also the scipy peer's case): reduced units
- * m = f0 = k = 1, damping 0.5 (also to the base), top driven at 0.5 with no ramp, sinusoidal
+ * m = f0 = k = 1, damping case_damping (0.5; also to the base), top driven at 0.5 with no ramp, sinusoidal
  * base interface, at rest at t = 0 plus seeded displacements of up to `noise`. */
 static qf_chain *make_chain(const char *integrator, long layers, double dt, double rtol,
                             double duration, double noise)
@@ -60,10 +72,10 @@ static qf_chain *make_chain(const char *integrator, long layers, double dt, doub
     qf_chain_config_init(&cfg);
     int bad = 0;
     bad |= qf_chain_config_set(&cfg, "layers", (double)layers) != QF_OK;
-    bad |= qf_chain_config_set(&cfg, "damping", 0.5) != QF_OK;
-    bad |= qf_chain_config_set(&cfg, "bottom_damping", 0.5) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "damping", case_damping) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "bottom_damping", case_damping) != QF_OK;
     bad |= qf_chain_config_set_string(&cfg, "bottom_interface", "sinusoid") != QF_OK;
-    bad |= qf_chain_config_set(&cfg, "velocity", 0.5) != QF_OK;
+    bad |= qf_chain_config_set(&cfg, "velocity", case_velocity) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "ramp_time", 0.0) != QF_OK;
     bad |= qf_chain_config_set_string(&cfg, "integrator", integrator) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "dt", dt) != QF_OK;
@@ -102,6 +114,19 @@ static double *initial_positions(long n)
     }
     qf_chain_destroy(c);
     return x;
+}
+
+/* The 1-minute load average (how busy the shared machine was), as text. */
+static const char *load_average(void)
+{
+    static char text[32] = "unknown";
+    FILE *f = fopen("/proc/loadavg", "r");
+    if (f) {
+        if (fscanf(f, "%31s", text) != 1)
+            strcpy(text, "unknown");
+        fclose(f);
+    }
+    return text;
 }
 
 /* ---- the plain C loop: the same eq. (2) forces and the same corrected Verlet update,
@@ -206,15 +231,19 @@ static double same_arithmetic_gap(long n, unsigned long long steps)
 
 /* ---- throughput ---- */
 typedef struct timing {
-    double median_s, min_s, max_s;
+    double median_s, min_s, max_s; /* wall time */
+    double cpu_median_s;            /* CPU time */
     unsigned long long steps; /* per repetition */
     unsigned long long internal; /* internal steps per repetition */
 } timing;
 
-/* Times `steps` steps of the chain (or the plain loop when c is NULL). */
+static double last_cpu_s; /* CPU time of the last run_block */
+
+/* Times `steps` steps of the chain (or the plain loop when c is NULL): returns the wall
+ * time, leaves the CPU time in last_cpu_s. */
 static double run_block(qf_chain *c, plain *p, unsigned long long steps, int *failed)
 {
-    double t0 = now();
+    double c0 = cpu_now(), t0 = now();
     if (c) {
         if (qf_chain_step(c, steps) != QF_OK) {
             fprintf(stderr, "step: %s\n", qf_chain_last_error(c));
@@ -224,7 +253,9 @@ static double run_block(qf_chain *c, plain *p, unsigned long long steps, int *fa
         for (unsigned long long i = 0; i < steps; i++)
             plain_step(p);
     }
-    return now() - t0;
+    double wall = now() - t0;
+    last_cpu_s = cpu_now() - c0;
+    return wall;
 }
 
 static uint64_t internal_steps(qf_chain *c)
@@ -257,12 +288,13 @@ static int measure(qf_chain *c, plain *p, timing *t)
     }
     if (el > MAX_REP_S)
         return 1;
-    double r[REPS];
+    double r[REPS], cpu[REPS];
     uint64_t before = 0;
     for (int attempt = 0; attempt < 4; attempt++) {
         before = c ? internal_steps(c) : 0;
         for (int i = 0; i < REPS; i++) {
             r[i] = run_block(c, p, steps, &failed);
+            cpu[i] = last_cpu_s;
             if (failed)
                 return -1;
         }
@@ -285,6 +317,7 @@ static int measure(qf_chain *c, plain *p, timing *t)
         t->max_s = fmax(t->max_s, r[i]);
     }
     t->median_s = median(r, REPS);
+    t->cpu_median_s = median(cpu, REPS);
     return 0;
 }
 
@@ -295,8 +328,11 @@ static void csv_row(const char *section, const char *integrator, long n, double 
     fprintf(csv, "%s,%s,%ld,%g,%s,%.6g\n", section, integrator, n, param, metric, value);
 }
 
-static void csv_timing(const char *integrator, long n, double dt, const timing *t, double ns)
+static void csv_timing(const char *integrator, long n, double dt, const timing *t, double ns,
+                       double cpu_ns)
 {
+    csv_row("throughput", integrator, n, dt, "cpu_median_s", t->cpu_median_s);
+    csv_row("throughput", integrator, n, dt, "cpu_ns_per_layer_step", cpu_ns);
     csv_row("throughput", integrator, n, dt, "repetitions", REPS);
     csv_row("throughput", integrator, n, dt, "steps_per_rep", (double)t->steps);
     csv_row("throughput", integrator, n, dt, "internal_steps_per_rep", (double)t->internal);
@@ -319,9 +355,12 @@ static void throughput(void)
     printf("## Throughput (case: m=f0=k=1, damping 0.5, V=0.5, dt=%g)\n\n", dt);
     printf("Median of %d repetitions, each >= %.1f s. Layer-steps = N x internal steps.\n\n",
            REPS, MIN_REP_S);
-    printf("| integrator | N | steps/rep | internal/rep | median s | ns/layer-step | "
-           "layer-steps/s | min..max s |\n|---|---|---|---|---|---|---|---|\n");
-    double plain_ns[4] = {0}, verlet_ns[4] = {0};
+    printf("Wall time is what a user waits; CPU time excludes the time the shared machine gave "
+           "to other programs (load average at start: %s).\n\n", load_average());
+    printf("| integrator | N | steps/rep | internal/rep | median wall s | ns/layer-step (wall) "
+           "| layer-steps/s (wall) | min..max wall s | ns/layer-step (CPU) |\n"
+           "|---|---|---|---|---|---|---|---|---|\n");
+    double plain_ns[4] = {0}, verlet_ns[4] = {0}, plain_cpu[4] = {0}, verlet_cpu[4] = {0};
     for (int k = 0; k < 4; k++) {
         plain p = {0};
         timing t;
@@ -330,11 +369,14 @@ static void throughput(void)
         free(x0);
         if (ok && measure(NULL, &p, &t) == 0) {
             double ns = 1e9 * t.median_s / ((double)t.steps * (double)sizes[k]);
+            double cpu_ns = 1e9 * t.cpu_median_s / ((double)t.steps * (double)sizes[k]);
             plain_ns[k] = ns;
+            plain_cpu[k] = cpu_ns;
             printf("| plain C loop (libm sin) | %ld | %llu | %llu | %.4f | %.3f | %.4g | "
-                   "%.4f..%.4f |\n",
-                   sizes[k], t.steps, t.steps, t.median_s, ns, 1e9 / ns, t.min_s, t.max_s);
-            csv_timing("plain", sizes[k], dt, &t, ns);
+                   "%.4f..%.4f | %.3f |\n",
+                   sizes[k], t.steps, t.steps, t.median_s, ns, 1e9 / ns, t.min_s, t.max_s,
+                   cpu_ns);
+            csv_timing("plain", sizes[k], dt, &t, ns, cpu_ns);
         }
         plain_free(&p);
     }
@@ -342,7 +384,7 @@ static void throughput(void)
         for (int k = 0; k < 4; k++) {
             long n = sizes[k];
             if (strcmp(integrators[i], "msbdf") == 0 && n > 1000) {
-                printf("| %s | %ld | skipped: msbdf is limited to <= 1000 layers | | | | | |\n",
+                printf("| %s | %ld | skipped: msbdf is limited to <= 1000 layers | | | | | | |\n",
                        integrators[i], n);
                 continue;
             }
@@ -353,16 +395,19 @@ static void throughput(void)
             timing t;
             int r = c ? measure(c, NULL, &t) : -1;
             if (r == 1)
-                printf("| %s | %ld | skipped: one step interval takes > %.0f s | | | | | |\n",
+                printf("| %s | %ld | skipped: one step interval takes > %.0f s | | | | | | |\n",
                        integrators[i], n, MAX_REP_S / 2);
             if (r == 0) {
                 double ns = 1e9 * t.median_s / ((double)t.internal * (double)n);
-                if (i == 0)
+                double cpu_ns = 1e9 * t.cpu_median_s / ((double)t.internal * (double)n);
+                if (i == 0) {
                     verlet_ns[k] = ns;
-                printf("| %s | %ld | %llu | %llu | %.4f | %.3f | %.4g | %.4f..%.4f |\n",
+                    verlet_cpu[k] = cpu_ns;
+                }
+                printf("| %s | %ld | %llu | %llu | %.4f | %.3f | %.4g | %.4f..%.4f | %.3f |\n",
                        integrators[i], n, t.steps, t.internal, t.median_s, ns, 1e9 / ns,
-                       t.min_s, t.max_s);
-                csv_timing(integrators[i], n, dt, &t, ns);
+                       t.min_s, t.max_s, cpu_ns);
+                csv_timing(integrators[i], n, dt, &t, ns, cpu_ns);
             }
             qf_chain_destroy(c);
         }
@@ -373,14 +418,18 @@ static void throughput(void)
     printf("\nPlain loop against the kernel after 200 steps at N = 1000: max |x_plain - x_verlet|"
            " = %.3g (rounding of the two sines only).\n", gap);
     csv_row("check", "plain_vs_verlet", 1000, dt, "max_abs_x_difference", gap);
-    printf("\n## Verlet against the plain C loop (same run)\n\n| N | verlet ns | plain ns | "
-           "speed-up plain/verlet |\n|---|---|---|---|\n");
+    printf("\n## Verlet against the plain C loop (same run)\n\n| N | verlet ns (wall) | plain "
+           "ns (wall) | plain/verlet (wall) | verlet ns (CPU) | plain ns (CPU) | plain/verlet "
+           "(CPU) |\n|---|---|---|---|---|---|---|\n");
     for (int k = 0; k < 4; k++)
         if (verlet_ns[k] > 0 && plain_ns[k] > 0) {
-            printf("| %ld | %.3f | %.3f | %.2f |\n", sizes[k], verlet_ns[k], plain_ns[k],
-                   plain_ns[k] / verlet_ns[k]);
-            csv_row("ratio", "verlet", sizes[k], dt, "plain_ns_over_verlet_ns",
+            printf("| %ld | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f |\n", sizes[k],
+                   verlet_ns[k], plain_ns[k], plain_ns[k] / verlet_ns[k], verlet_cpu[k],
+                   plain_cpu[k], plain_cpu[k] / verlet_cpu[k]);
+            csv_row("ratio", "verlet", sizes[k], dt, "plain_over_verlet_wall",
                     plain_ns[k] / verlet_ns[k]);
+            csv_row("ratio", "verlet", sizes[k], dt, "plain_over_verlet_cpu",
+                    plain_cpu[k] / verlet_cpu[k]);
         }
     printf("\n");
 }
@@ -388,7 +437,7 @@ static void throughput(void)
 /* ---- work-precision ---- */
 typedef struct final_state {
     double *x;
-    double depth, wall;
+    double depth, wall, cpu;
     size_t n1;
 } final_state;
 
@@ -398,9 +447,10 @@ static int run_to_end(const char *integrator, long n, double dt, double rtol, do
     qf_chain *c = make_chain(integrator, n, dt, rtol, horizon, 0.0);
     if (c == NULL)
         return -1;
-    double t0 = now();
+    double t0 = now(), c0 = cpu_now();
     qf_status s = qf_chain_run(c);
     out->wall = now() - t0;
+    out->cpu = cpu_now() - c0;
     if (s != QF_OK) {
         fprintf(stderr, "%s: %s\n", integrator, qf_chain_last_error(c));
         qf_chain_destroy(c);
@@ -417,11 +467,20 @@ static int run_to_end(const char *integrator, long n, double dt, double rtol, do
     return 0;
 }
 
+/* --wp-damping, --wp-velocity, --wp-horizon */
+static double wp_damping = 5.0, wp_velocity = 5.0, wp_horizon = 40.0;
+
 static void workprec(void)
 {
-    /* N = 100 keeps the implicit msbdf (dense 2N x 2N Jacobian) to seconds per run. */
+    /* Default: overdamped (damping 5, no chaos: rk8pd at rtol 1e-11 and 1e-12 agree to
+     * 1e-11), so the errors measure the integrators, not the divergence of trajectories;
+     * V = 5 over a horizon of 40 shears a layer of 13 interfaces, so that the layer depth
+     * is not trivially 0.
+     * N = 100 keeps the implicit msbdf (dense 2N x 2N Jacobian) to a fraction of a second. */
     const long n = 100;
-    const double horizon = 20.0;
+    const double horizon = wp_horizon;
+    case_damping = wp_damping;
+    case_velocity = wp_velocity;
     final_state ref;
     /* The tight reference: rk8pd at rtol 1e-12, output interval = horizon / 20. */
     if (run_to_end("rk8pd", n, horizon / 20, 1e-12, horizon, &ref) != 0)
@@ -435,16 +494,16 @@ static void workprec(void)
             ref_err = fmax(ref_err, fabs(chk.x[i] - ref.x[i]));
         free(chk.x);
     }
-    printf("## Work-precision (N = %ld, horizon %g: top moved %g, short enough to be "
-           "non-chaotic)\n\n",
-           n, horizon, 0.5 * horizon);
-    printf("Reference: rk8pd rtol 1e-12 (%.3f s; differs from rtol 1e-11 by %.2g), layer depth "
-           "%g. Error = max over sheets of |x - x_ref|. Wall = one run (median of %d for "
-           "runs < 1 s).\n\n",
+    printf("## Work-precision (N = %ld, damping %g, V = %g, horizon %g: the top moved %g)\n\n",
+           n, wp_damping, wp_velocity, horizon, wp_velocity * horizon);
+    printf("Reference: rk8pd rtol 1e-12 (%.3g s; differs from rtol 1e-11 by %.2g), layer depth "
+           "%g (sliding interfaces over the whole run). Error = max over sheets of "
+           "|x - x_ref|. Times: median of >= %d runs (more until 0.3 s in all, at most 50; "
+           "one run when it alone takes > 1 s).\n\n",
            ref.wall, ref_err, ref.depth, REPS);
-    printf("| integrator | dt or rtol | wall s | max abs x error | layer depth error |\n"
-           "|---|---|---|---|---|\n");
-    static const double dts[] = {0.2, 0.1, 0.05, 0.025, 0.0125};
+    printf("| integrator | dt or rtol | runs | median wall s | median CPU s | max abs x error "
+           "| layer depth error |\n|---|---|---|---|---|---|---|\n");
+    static const double dts[] = {0.1, 0.05, 0.025, 0.0125, 0.00625};
     static const double rtols[] = {1e-3, 1e-5, 1e-7, 1e-9, 1e-11};
     for (int i = 0; i < N_INTEGRATORS; i++) {
         int adaptive = i >= 2;
@@ -452,34 +511,38 @@ static void workprec(void)
             double dt = adaptive ? horizon / 20 : dts[j], rtol = adaptive ? rtols[j] : 0;
             if (quick && j > 2)
                 continue;
-            double walls[REPS];
+            double walls[50], cpus[50], total = 0;
             int reps = 0, ok = 1;
             final_state f = {0};
-            while (reps < REPS) {
+            while (reps < 50) {
                 free(f.x);
+                f.x = NULL;
                 if (run_to_end(integrators[i], n, dt, rtol, horizon, &f) != 0) {
                     ok = 0;
                     break;
                 }
-                walls[reps++] = f.wall;
-                if (f.wall > 1.0)
+                walls[reps] = f.wall;
+                cpus[reps++] = f.cpu;
+                total += f.wall;
+                if (f.wall > 1.0 || (reps >= REPS && total > 0.3))
                     break;
             }
             if (!ok) {
-                printf("| %s | %g | failed or refused (see stderr) | | |\n", integrators[i],
-                       adaptive ? rtol : dt);
+                printf("| %s | %g | failed or refused (see stderr) | | | | |\n",
+                       integrators[i], adaptive ? rtol : dt);
                 continue;
             }
             double err = 0;
             for (size_t s = 0; s < f.n1; s++)
                 err = fmax(err, fabs(f.x[s] - ref.x[s]));
-            double wall = median(walls, reps);
-            printf("| %s | %s %g | %.4f | %.3e | %g |\n", integrators[i],
-                   adaptive ? "rtol" : "dt", adaptive ? rtol : dt, wall, err,
+            double wall = median(walls, reps), cpu = median(cpus, reps);
+            printf("| %s | %s %g | %d | %.3g | %.3g | %.3e | %g |\n", integrators[i],
+                   adaptive ? "rtol" : "dt", adaptive ? rtol : dt, reps, wall, cpu, err,
                    fabs(f.depth - ref.depth));
             double par = adaptive ? rtol : dt;
             csv_row("workprec", integrators[i], n, par, "repetitions", reps);
             csv_row("workprec", integrators[i], n, par, "wall_s", wall);
+            csv_row("workprec", integrators[i], n, par, "cpu_s", cpu);
             csv_row("workprec", integrators[i], n, par, "max_abs_x_error", err);
             csv_row("workprec", integrators[i], n, par, "layer_depth_error",
                     fabs(f.depth - ref.depth));
@@ -487,6 +550,8 @@ static void workprec(void)
         }
     }
     free(ref.x);
+    case_damping = 0.5;
+    case_velocity = 0.5;
     printf("\n");
 }
 
@@ -553,6 +618,12 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--quick") == 0)
             quick = 1;
+        else if (strcmp(argv[i], "--wp-damping") == 0 && i + 1 < argc)
+            wp_damping = atof(argv[++i]);
+        else if (strcmp(argv[i], "--wp-velocity") == 0 && i + 1 < argc)
+            wp_velocity = atof(argv[++i]);
+        else if (strcmp(argv[i], "--wp-horizon") == 0 && i + 1 < argc)
+            wp_horizon = atof(argv[++i]);
         else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
             csv_path = argv[++i];
         else if (strcmp(argv[i], "hash") == 0 && i + 1 < argc)

@@ -14,8 +14,9 @@ our sheet n is the peer's sheet N + 1 - n.
 
 Errors: max over sheets of |x - x_ref| at the horizon, against a tight reference (scipy
 DOP853 rtol 1e-13; our rk8pd at rtol 1e-12 is checked against it, which also checks the
-mapping). Equal-error cost: log-log interpolation of wall time along each method's
-error-versus-time points. Wall times are medians of repeated runs (setup excluded).
+mapping). Equal-error cost: log-log interpolation of CPU time (process time: robust on a
+shared, loaded machine; wall time is printed too) along each method's error-versus-time
+points. Times are medians of repeated runs (setup excluded).
 
 Usage: compare_scipy.py --lib path/to/libquasifluid.so [--peer chain_scipy.py] [--csv FILE]
                         [--quick] [--layers N] [--horizon T] [--case DAMPING:NOISE ...]
@@ -97,27 +98,27 @@ class Library:
         return np.frombuffer(buf, dtype=np.float64).copy()
 
     def run(self, n, horizon, integrator, dt=None, rtol=None):
-        """Wall time of qf_chain_run and the final positions in the peer's order."""
+        """(wall, CPU) time of qf_chain_run and the final positions in the peer's order."""
         chain = self.create(n, horizon, integrator, dt, rtol)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         status = self.lib.qf_chain_run(chain)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         if status != 0:
             msg = self.lib.qf_chain_last_error(chain).decode()
             self.lib.qf_chain_destroy(chain)
             raise RuntimeError(msg)
         x = self.positions(chain, n)
         self.lib.qf_chain_destroy(chain)
-        return wall, x[1:][::-1]  # our sheets 1..N, reversed: the peer's sheets 1..N
+        return (wall, cpu), x[1:][::-1]  # our sheets 1..N, reversed: the peer's sheets 1..N
 
     def step_rate(self, n, dt, min_s):
-        """ns per layer-step of verlet, one timed block of qf_chain_step of >= min_s."""
+        """CPU ns per layer-step of verlet, one timed block of qf_chain_step of >= min_s."""
         chain = self.create(n, 1e9, "verlet", dt)
         steps = 1
         while True:
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             self.lib.qf_chain_step(chain, steps)
-            wall = time.perf_counter() - t0
+            wall = time.process_time() - t0
             if wall >= min_s:
                 break
             steps = max(steps + 1, int(steps * 1.3 * min_s / max(wall, 1e-6)))
@@ -145,26 +146,28 @@ def make_rhs(n):
 
 def scipy_run(n, horizon, method, rtol):
     y0 = np.concatenate((X0, np.zeros(n)))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     sol = solve_ivp(make_rhs(n), (0.0, horizon), y0, method=method, rtol=rtol,
                     atol=1e-3 * rtol)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     if not sol.success:
         raise RuntimeError(sol.message)
-    return wall, sol.y[:n, -1], sol.nfev
+    return (wall, cpu), sol.y[:n, -1], sol.nfev
 
 
 def timed(fn, budget_s, max_reps):
-    """Median wall time over repetitions (at least 3, more while within budget)."""
-    walls, result = [], None
+    """Median (wall, CPU) times over repetitions (at least 3, more while within budget; a
+    single run when it alone exceeds the budget)."""
+    walls, cpus, result = [], [], None
     while True:
-        wall, *result = fn()
+        (wall, cpu), *result = fn()
         walls.append(wall)
+        cpus.append(cpu)
         if len(walls) >= max_reps or (len(walls) >= 3 and sum(walls) > budget_s):
             break
-        if wall > budget_s:  # a single slow run: once is enough
+        if wall > budget_s:
             break
-    return statistics.median(walls), len(walls), result
+    return (statistics.median(walls), statistics.median(cpus)), len(walls), result
 
 
 def time_at_error(points, target):
@@ -230,7 +233,7 @@ def run_case(lib, args, damping, noise, case_row):
         case_row(section, method, nn, damping, par, metric, value)
 
     # references
-    w_ref, x_ref, nfev_ref = scipy_run(n, horizon, "DOP853", 1e-13)
+    (w_ref, _), x_ref, nfev_ref = scipy_run(n, horizon, "DOP853", 1e-13)
     _, x_ours_ref = lib.run(n, horizon, "rk8pd", horizon / 20, 1e-12)
     scale = float(np.max(np.abs(x_ref)))
     ref_gap = float(np.max(np.abs(x_ours_ref - x_ref)))
@@ -252,33 +255,38 @@ def run_case(lib, args, damping, noise, case_row):
         ours = {k: (p, v[:3]) for k, (p, v) in ours.items()}
         theirs = {k: v[:3] for k, v in theirs.items()}
     points = {}
-    print("| code | method | dt or rtol | reps | median wall s | max abs x error |\n"
-          "|---|---|---|---|---|---|")
+    print("| code | method | dt or rtol | reps | median wall s | median CPU s | max abs x error |\n"
+          "|---|---|---|---|---|---|---|")
     for integ, (kind, values) in ours.items():
         for value in values:
             kw = {"dt": value} if kind == "dt" else {"dt": horizon / 20, "rtol": value}
             try:
-                wall, reps, (x,) = timed(lambda: lib.run(n, horizon, integ, **kw), 0.3, 50)
+                (wall, cpu), reps, (x,) = timed(lambda: lib.run(n, horizon, integ, **kw), 0.3,
+                                                50)
             except RuntimeError as e:
                 print(f"| libquasifluid | {integ} | {kind} {value} | - | refused: {e} | |")
                 continue
             err = float(np.max(np.abs(x - x_ref)))
-            points.setdefault(("ours", integ), []).append((err, wall))
+            points.setdefault(("ours", integ), []).append((err, cpu))
             print(f"| libquasifluid | {integ} | {kind} {value} | {reps} | {wall:.5f} | "
-                  f"{err:.3e} |")
+                  f"{cpu:.5f} | {err:.3e} |")
             row("workprec", integ, n, value, "wall_s", f"{wall:.6g}")
+            row("workprec", integ, n, value, "cpu_s", f"{cpu:.6g}")
             row("workprec", integ, n, value, "max_abs_x_error", f"{err:.6g}")
     for method, rtols in theirs.items():
         for rtol in rtols:
-            wall, reps, (x, nfev) = timed(lambda: scipy_run(n, horizon, method, rtol), 1.0, 5)
+            (wall, cpu), reps, (x, nfev) = timed(lambda: scipy_run(n, horizon, method, rtol),
+                                                 1.0, 5)
             err = float(np.max(np.abs(x - x_ref)))
-            points.setdefault(("scipy", method), []).append((err, wall))
-            print(f"| scipy | {method} | rtol {rtol} | {reps} | {wall:.5f} | {err:.3e} |")
+            points.setdefault(("scipy", method), []).append((err, cpu))
+            print(f"| scipy | {method} | rtol {rtol} | {reps} | {wall:.5f} | {cpu:.5f} | "
+                  f"{err:.3e} |")
             row("workprec", "scipy_" + method, n, rtol, "wall_s", f"{wall:.6g}")
+            row("workprec", "scipy_" + method, n, rtol, "cpu_s", f"{cpu:.6g}")
             row("workprec", "scipy_" + method, n, rtol, "max_abs_x_error", f"{err:.6g}")
 
-    print("\n### Cost at equal error (log-log interpolation along each method's points)\n")
-    print("| max abs x error | best of ours (method) s | RK45 s | DOP853 s | "
+    print("\n### CPU time at equal error (log-log interpolation along each method's points)\n")
+    print("| max abs x error | best of ours (method) CPU s | RK45 CPU s | DOP853 CPU s | "
           "RK45 / ours | DOP853 / ours |\n|---|---|---|---|---|---|")
     for target in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9]:
         best = None
@@ -314,7 +322,10 @@ def numpy_verlet(lib, args, row):
     global A, NOISE
     A, NOISE = 0.5, 1e-3
     print("\n### Verlet loops: numpy (peer script) against libquasifluid, ns per layer-step\n")
-    print("| N | numpy verlet ns | libquasifluid verlet ns (median of 5) | numpy / ours |\n"
+    print("(the peer's numpy Verlet evaluates the damping at the half-step velocity: one force "
+          "evaluation per step like ours, ours adds the predictor-corrector kick.)\n")
+    print("| N | numpy verlet ns (wall, peer's own timer) | libquasifluid verlet ns (CPU, median "
+          "of 5) | numpy / ours |\n"
           "|---|---|---|---|")
     for nn in ([1000] if args.quick else [1000, 100000]):
         ours_ns = statistics.median(lib.step_rate(nn, 0.05, 0.2) for _ in range(5))
