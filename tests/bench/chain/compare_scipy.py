@@ -112,18 +112,18 @@ class Library:
         return (wall, cpu), x[1:][::-1]  # our sheets 1..N, reversed: the peer's sheets 1..N
 
     def step_rate(self, n, dt, min_s):
-        """CPU ns per layer-step of verlet, one timed block of qf_chain_step of >= min_s."""
+        """(wall, CPU) ns per layer-step of verlet: one block of qf_chain_step >= min_s."""
         chain = self.create(n, 1e9, "verlet", dt)
         steps = 1
         while True:
-            t0 = time.process_time()
+            t0, c0 = time.perf_counter(), time.process_time()
             self.lib.qf_chain_step(chain, steps)
-            wall = time.process_time() - t0
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
             if wall >= min_s:
                 break
             steps = max(steps + 1, int(steps * 1.3 * min_s / max(wall, 1e-6)))
         self.lib.qf_chain_destroy(chain)
-        return 1e9 * wall / (steps * n)
+        return 1e9 * wall / (steps * n), 1e9 * cpu / (steps * n)
 
 
 # ---- the scipy side: the peer's right-hand side, written the same way ----
@@ -324,11 +324,12 @@ def numpy_verlet(lib, args, row):
     print("\n### Verlet loops: numpy (peer script) against libquasifluid, ns per layer-step\n")
     print("(the peer's numpy Verlet evaluates the damping at the half-step velocity: one force "
           "evaluation per step like ours, ours adds the predictor-corrector kick.)\n")
-    print("| N | numpy verlet ns (wall, peer's own timer) | libquasifluid verlet ns (CPU, median "
-          "of 5) | numpy / ours |\n"
-          "|---|---|---|---|")
+    print("| N | numpy verlet ns (wall, peer's own timer) | ours ns (wall) | ours ns (CPU) | "
+          "numpy / ours (wall) |\n|---|---|---|---|---|")
     for nn in ([1000] if args.quick else [1000, 100000]):
-        ours_ns = statistics.median(lib.step_rate(nn, 0.05, 0.2) for _ in range(5))
+        rates = [lib.step_rate(nn, 0.05, 0.2) for _ in range(5)]
+        ours_ns = statistics.median(r[0] for r in rates)
+        ours_cpu = statistics.median(r[1] for r in rates)
         numpy_ns = None
         if args.peer and os.path.exists(args.peer):
             steps_t = 2000.0 if nn <= 1000 else 20.0  # about 1 s of numpy work
@@ -338,9 +339,12 @@ def numpy_verlet(lib, args, row):
                 if tok.startswith("layer_steps_per_s="):
                     numpy_ns = 1e9 / float(tok.split("=")[1])
         if numpy_ns is None:
-            print(f"| {nn} | skipped (peer script not found) | {ours_ns:.3f} | - |")
+            print(f"| {nn} | skipped (peer script not found) | {ours_ns:.3f} | {ours_cpu:.3f} "
+                  f"| - |")
             continue
-        print(f"| {nn} | {numpy_ns:.3f} | {ours_ns:.3f} | {numpy_ns / ours_ns:.1f}x |")
+        print(f"| {nn} | {numpy_ns:.3f} | {ours_ns:.3f} | {ours_cpu:.3f} | "
+              f"{numpy_ns / ours_ns:.1f}x |")
+        row("numpy_verlet", "verlet_cpu", nn, A, 0.05, "ns_per_layer_step", f"{ours_cpu:.6g}")
         row("numpy_verlet", "numpy", nn, A, 0.05, "ns_per_layer_step", f"{numpy_ns:.6g}")
         row("numpy_verlet", "verlet", nn, A, 0.05, "ns_per_layer_step", f"{ours_ns:.6g}")
 
