@@ -75,8 +75,9 @@ static long choice_index(const char *choices, const char *name)
     return -1;
 }
 
-/* Copies choice number `index` of "a|b|c" into buffer. */
-static void choice_name(const char *choices, long index, char *buffer, size_t size)
+/* Copies choice number `index` of "a|b|c" into buffer; a name that does not fit is an error,
+ * as for numbers, rather than a silently truncated (and then unparseable) name. */
+static qf_status choice_name(const char *choices, long index, char *buffer, size_t size)
 {
     const char *p = choices;
     for (long i = 0; i < index && p; i++) {
@@ -84,18 +85,20 @@ static void choice_name(const char *choices, long index, char *buffer, size_t si
         if (p)
             p++;
     }
-    if (!p) {
+    if (!p || index < 0) {
         qf_message_copy(buffer, size, "?");
-        return;
+        return QF_ERR_OUT_OF_RANGE;
     }
     const char *end = strchr(p, '|');
     size_t n = end ? (size_t)(end - p) : strlen(p);
-    if (buffer && size > 0) {
-        if (n >= size)
-            n = size - 1;
-        memcpy(buffer, p, n);
-        buffer[n] = '\0';
+    qf_status status = QF_OK;
+    if (n >= size) {
+        n = size - 1;
+        status = QF_ERR_BUFFER_TOO_SMALL;
     }
+    memcpy(buffer, p, n);
+    buffer[n] = '\0';
+    return status;
 }
 
 char *qf_params_error_buffer(const qf_param_table *t, void *cfg)
@@ -191,6 +194,28 @@ qf_status qf_params_find(const qf_param_table *t, const char *name, size_t *inde
     return QF_ERR_UNKNOWN_PARAMETER;
 }
 
+/* Writes `v` so that reading the text back gives exactly `v`, in as few digits as that takes:
+ * a message must not say "rtol = 1 is out of range: must be <= 1" for 1 + 2^-52. Integral
+ * values of integer rows are written as integers. */
+typedef struct number_text {
+    char s[40];
+} number_text;
+
+static number_text number(const qf_param_def *d, double v)
+{
+    number_text out;
+    if (d->kind != QF_PARAM_REAL && isfinite(v) && v == floor(v) && fabs(v) < 1e18) {
+        snprintf(out.s, sizeof out.s, "%.0f", v);
+        return out;
+    }
+    for (int digits = 1; digits <= 17; digits++) {
+        snprintf(out.s, sizeof out.s, "%.*g", digits, v);
+        if (!isfinite(v) || strtod(out.s, NULL) == v)
+            break;
+    }
+    return out;
+}
+
 /* Checks one value against its row; the message names parameter, value and bound. */
 static qf_status check_value(const qf_param_table *t, const qf_param_def *d, double v,
                              char *msg, size_t n)
@@ -208,30 +233,35 @@ static qf_status check_value(const qf_param_table *t, const qf_param_def *d, dou
         size_t count = choice_count(d->choices);
         if (v != floor(v) || v < 0 || v >= (double)count)
             return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
-                                  "%s parameter '%s' = %g: must be one of %s (or its index 0 "
+                                  "%s parameter '%s' = %s: must be one of %s (or its index 0 "
                                   "to %zu)",
-                                  t->model, d->name, v, d->choices, count - 1);
+                                  t->model, d->name, number(d, v).s, d->choices, count - 1);
         return QF_OK;
     }
-    if (d->kind == QF_PARAM_INTEGER && (v != floor(v) || fabs(v) > QF_MAX_EXACT_INTEGER))
+    if (d->kind == QF_PARAM_INTEGER && v != floor(v))
         return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
-                              "%s parameter '%s' = %.17g: must be an integer of magnitude at "
-                              "most 2^53",
-                              t->model, d->name, v);
+                              "%s parameter '%s' = %s: must be an integer", t->model, d->name,
+                              number(d, v).s);
+    /* The bounds come before the 2^53 limit, so that the message names the row's bound. */
     int lower_ok = (d->flags & QF_PARAM_LOWER_INCLUSIVE) ? v >= d->lower : v > d->lower;
     if (!lower_ok)
         return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
-                              "%s parameter '%s' = %.9g%s%s is out of range: must be %s %.9g%s%s",
-                              t->model, d->name, v, sep, unit,
-                              (d->flags & QF_PARAM_LOWER_INCLUSIVE) ? ">=" : ">", d->lower, sep,
-                              unit);
+                              "%s parameter '%s' = %s%s%s is out of range: must be %s %s%s%s",
+                              t->model, d->name, number(d, v).s, sep, unit,
+                              (d->flags & QF_PARAM_LOWER_INCLUSIVE) ? ">=" : ">",
+                              number(d, d->lower).s, sep, unit);
     int upper_ok = (d->flags & QF_PARAM_UPPER_INCLUSIVE) ? v <= d->upper : v < d->upper;
     if (!upper_ok)
         return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
-                              "%s parameter '%s' = %.9g%s%s is out of range: must be %s %.9g%s%s",
-                              t->model, d->name, v, sep, unit,
-                              (d->flags & QF_PARAM_UPPER_INCLUSIVE) ? "<=" : "<", d->upper, sep,
-                              unit);
+                              "%s parameter '%s' = %s%s%s is out of range: must be %s %s%s%s",
+                              t->model, d->name, number(d, v).s, sep, unit,
+                              (d->flags & QF_PARAM_UPPER_INCLUSIVE) ? "<=" : "<",
+                              number(d, d->upper).s, sep, unit);
+    if (d->kind == QF_PARAM_INTEGER && fabs(v) > QF_MAX_EXACT_INTEGER)
+        return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
+                              "%s parameter '%s' = %s: must be an integer of magnitude at most "
+                              "2^53 = 9007199254740992",
+                              t->model, d->name, number(d, v).s);
     return QF_OK;
 }
 
@@ -320,8 +350,11 @@ qf_status qf_params_set_string(const qf_param_table *t, void *cfg, const char *n
     qf_status status = lookup(t, cfg, name, &d, msg, sizeof msg);
     if (status != QF_OK)
         return cfg ? fail(t, cfg, status, msg) : status;
-    if (value == NULL)
-        return fail(t, cfg, QF_ERR_NULL_ARGUMENT, "parameter value text is NULL");
+    if (value == NULL) {
+        qf_message_set(msg, sizeof msg, QF_ERR_NULL_ARGUMENT,
+                       "%s parameter '%s': the value text is NULL", t->model, d->name);
+        return fail(t, cfg, QF_ERR_NULL_ARGUMENT, msg);
+    }
     double v;
     if (d->kind == QF_PARAM_CHOICE) {
         long index = choice_index(d->choices, value);
@@ -352,10 +385,8 @@ qf_status qf_params_get_string(const qf_param_table *t, const void *cfg, const c
         return status;
     double v = qf_params_read(d, cfg);
     int written;
-    if (d->kind == QF_PARAM_CHOICE) {
-        choice_name(d->choices, (long)v, buffer, size);
-        return QF_OK;
-    }
+    if (d->kind == QF_PARAM_CHOICE)
+        return choice_name(d->choices, (long)v, buffer, size);
     if (d->kind == QF_PARAM_INTEGER)
         written = snprintf(buffer, size, "%.0f", v);
     else if (isnan(v))

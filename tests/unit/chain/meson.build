@@ -1,0 +1,9 @@
+# Contract tests of the chain API and the core conventions it carries (issue 2).
+chain_contract_tests = [
+  'test_chain_param_table',
+  'test_chain_bad_input',
+]
+foreach t : chain_contract_tests
+  test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
+    suite: ['unit', 'chain'], protocol: 'tap', env: test_env, timeout: 60)
+endforeach
