@@ -193,11 +193,15 @@ static qf_status apply_drive(qf_chain *c)
     if (r < 0)
         return fail(c, QF_ERR_ABORTED, "drive callback returned %d before step %llu", r,
                     (unsigned long long)c->st.step);
-    if (!isfinite(d.velocity) || !isfinite(d.shear_stress))
+    /* One message per field, so that the host learns which value was bad. */
+    if (!isfinite(d.velocity))
         return fail(c, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set velocity = %g m/s, shear_stress = %g Pa before step "
-                    "%llu: both must be finite",
-                    d.velocity, d.shear_stress, (unsigned long long)c->st.step);
+                    "drive callback set velocity = %g m/s before step %llu: must be finite",
+                    d.velocity, (unsigned long long)c->st.step);
+    if (!isfinite(d.shear_stress))
+        return fail(c, QF_ERR_INVALID_ARGUMENT,
+                    "drive callback set shear_stress = %g Pa before step %llu: must be finite",
+                    d.shear_stress, (unsigned long long)c->st.step);
     if (!(d.pressure > 0) || !isfinite(d.pressure))
         return fail(c, QF_ERR_INVALID_ARGUMENT,
                     "drive callback set pressure = %g Pa before step %llu: must be finite "

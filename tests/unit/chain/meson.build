@@ -2,6 +2,8 @@
 chain_contract_tests = [
   'test_chain_param_table',
   'test_chain_bad_input',
+  'test_chain_cross_field',
+  'test_chain_callbacks',
 ]
 foreach t : chain_contract_tests
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
