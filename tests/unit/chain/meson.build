@@ -4,6 +4,9 @@ chain_contract_tests = [
   'test_chain_bad_input',
   'test_chain_cross_field',
   'test_chain_callbacks',
+  'test_chain_sizes',
+  'test_chain_reproducible',
+  'test_chain_ledger',
 ]
 foreach t : chain_contract_tests
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),

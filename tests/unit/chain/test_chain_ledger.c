@@ -1,0 +1,161 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The observation's ledger is consistent: input_work = dissipated_energy + kinetic_energy +
+ * potential_energy up to the integrator's error, shown by how the residual shrinks with dt
+ * (order p: halving dt divides it by about 2^p, which a bookkeeping error would not do), and
+ * layer_depth = spacing x (sliding interfaces in all), matching the copy-out arrays.
+ *
+ * Case: N = 10, reduced units (m = f0 = k = 1), gamma = 0.1, V0 = 5 ramped over 5 s, 20 s:
+ * the top interfaces slide, so all ledger terms are of order 1 to 100.
+ */
+#include <stdio.h>
+
+#include "chain_contract.h"
+
+static qf_chain *ledger_chain(const char *integrator, const char *drive, double dt,
+                              double spacing)
+{
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 5), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "velocity", 5), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "average_time", 5), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "duration", 20), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "spacing", spacing), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "dt", dt), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "rtol", 1e-10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "atol", 1e-12), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "shear_stress", 1.5), QF_OK);
+    assert_int_equal(qf_chain_config_set_string(&cfg, "integrator", integrator), QF_OK);
+    assert_int_equal(qf_chain_config_set_string(&cfg, "drive", drive), QF_OK);
+    qf_chain *c = make_chain(&cfg);
+    assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    return c;
+}
+
+/* input - (dissipated + kinetic + potential), and the input work for scale. */
+static double residual(const char *integrator, const char *drive, double dt, double *work)
+{
+    qf_chain *c = ledger_chain(integrator, drive, dt, 1.0);
+    qf_observation o = observe(c);
+    assert_true(o.time == 20.0);
+    assert_true(o.input_work > 1.0);
+    assert_true(o.dissipated_energy > 0.0 && o.kinetic_energy > 0.0);
+    assert_true(o.dissipated_energy < o.input_work);
+    *work = o.input_work;
+    qf_chain_destroy(c);
+    return o.input_work - (o.dissipated_energy + o.kinetic_energy + o.potential_energy);
+}
+
+/* Fixed-step schemes: the residual is the scheme's error, of its order. */
+static void test_fixed_step_ledger_converges(void **state)
+{
+    (void)state;
+    /* Each case's dt is in the asymptotic range and above the round-off floor (about
+     * 1e-13 W), from a ladder dt = 0.04 ... 0.00125: rk4's residual changes sign near
+     * dt = 0.02 in the stress drive (its leading terms cancel there), so rk4 starts lower. */
+    const struct {
+        const char *name, *drive;
+        int order;
+        double dt;
+    } cases[] = {{"verlet", "velocity", 2, 0.02},
+                 {"verlet", "stress", 2, 0.02},
+                 {"rk4", "velocity", 4, 0.01},
+                 {"rk4", "stress", 4, 0.005}};
+    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+        double w1, w2;
+        double h = cases[k].dt;
+        double r1 = residual(cases[k].name, cases[k].drive, h, &w1);
+        double r2 = residual(cases[k].name, cases[k].drive, h / 2, &w2);
+        double ratio = fabs(r1) / fabs(r2);
+        printf("# %s %s: residual %.3e (dt %g), %.3e (dt %g), ratio %.2f, W %.4g\n",
+               cases[k].name, cases[k].drive, r1, h, r2, h / 2, ratio, w1);
+        /* small against the energy that went through the ledger */
+        assert_true(fabs(r1) <= 1e-4 * w1);
+        /* and shrinking at the scheme's order: 2^p, approached from below at finite dt
+         * (next-order terms), so with a 25% margin */
+        double want = 0.75 * pow(2.0, cases[k].order);
+        if (!(ratio >= want)) {
+            print_error("%s %s: ratio %.3g, expected >= %.3g\n", cases[k].name,
+                        cases[k].drive, ratio, want);
+            fail();
+        }
+    }
+}
+
+/* Adaptive and implicit schemes integrate the ledger with the state, to the tolerance:
+ * a global error of at most 1000 x rtol relative (20 s at dt output 0.02: 1000 intervals). */
+static void test_adaptive_ledger_within_tolerance(void **state)
+{
+    (void)state;
+    const char *schemes[] = {"rkf45", "rk8pd", "msbdf"};
+    for (size_t k = 0; k < 3; k++) {
+        double w;
+        double r = residual(schemes[k], "velocity", 0.02, &w);
+        printf("# %s: residual %.3e of W %.4g\n", schemes[k], r, w);
+        assert_true(fabs(r) <= 1e3 * 1e-10 * w);
+    }
+}
+
+/* layer_depth = spacing x total sliding interfaces; the arrays and counts agree. */
+static void test_layer_depth(void **state)
+{
+    (void)state;
+    const double spacings[] = {0.37, 2.5e-9};
+    const double velocities[] = {5, 50};
+    for (size_t s = 0; s < 2; s++) {
+        qf_chain *c = ledger_chain("verlet", "velocity", 0.02, spacings[s]);
+        for (size_t v = 0; v < 2; v++) {
+            if (v == 1) { /* faster: more interfaces slide */
+                qf_chain_destroy(c);
+                qf_chain_config cfg;
+                qf_chain_config_init(&cfg);
+                qf_chain_config_set(&cfg, "layers", 10);
+                qf_chain_config_set(&cfg, "ramp_time", 5);
+                qf_chain_config_set(&cfg, "velocity", velocities[v]);
+                qf_chain_config_set(&cfg, "average_time", 5);
+                qf_chain_config_set(&cfg, "spacing", spacings[s]);
+                qf_chain_config_set(&cfg, "dt", 0.01);
+                qf_chain_config_set(&cfg, "duration", 20);
+                c = make_chain(&cfg);
+                assert_int_equal(qf_chain_run(c), QF_OK);
+            }
+            qf_observation o = observe(c);
+            uint64_t total = 0, top = 0;
+            assert_int_equal(qf_chain_sliding_interfaces(c, &total, &top), QF_OK);
+            assert_true(total >= 1);
+            assert_true(top <= total);
+            assert_true(o.layer_depth == spacings[s] * (double)total);
+            double sl[11], rate[11];
+            size_t n;
+            assert_int_equal(qf_chain_copy_array(c, QF_CHAIN_SLIDING, sl, 11, &n), QF_OK);
+            assert_int_equal(
+                qf_chain_copy_array(c, QF_CHAIN_MEAN_SLIP_RATES, rate, 11, &n), QF_OK);
+            double sum = 0;
+            for (size_t i = 0; i < n; i++)
+                sum += sl[i];
+            assert_true(sum == (double)total);
+            for (size_t i = 0; i < top; i++)
+                assert_true(sl[i] == 1.0);
+            if (top < n)
+                assert_true(sl[top] == 0.0);
+            /* the top interface slides at about the drive speed minus sheet 1's: positive */
+            assert_true(sl[0] == 1.0 && rate[0] > 0);
+            printf("# spacing %g V0 %g: %llu sliding (%llu from the top), depth %g\n",
+                   spacings[s], velocities[v], (unsigned long long)total,
+                   (unsigned long long)top, o.layer_depth);
+        }
+        qf_chain_destroy(c);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fixed_step_ledger_converges),
+        cmocka_unit_test(test_adaptive_ledger_within_tolerance),
+        cmocka_unit_test(test_layer_depth),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
