@@ -87,7 +87,7 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     c->s = alloc_array(n1, &ok);
     c->c = alloc_array(n1, &ok);
     c->vs = alloc_array(n1, &ok);
-    c->backup = alloc_array(3 * n1, &ok);
+    c->backup = alloc_array(3 * n1 + 3, &ok); /* x, v, a, then p_in, p_diss, tau_top */
     if (c->cfg.integrator != QF_CHAIN_VERLET) {
         c->y = alloc_array(c->dim, &ok);
         c->k1 = alloc_array(c->dim, &ok);
@@ -285,8 +285,12 @@ static void save(qf_chain *c, qf_drive *drive)
     memcpy(c->backup, c->x, n1 * sizeof *c->x);
     memcpy(c->backup + n1, c->v, n1 * sizeof *c->v);
     memcpy(c->backup + 2 * n1, c->a, n1 * sizeof *c->a);
+    c->backup[3 * n1] = c->p_in;
+    c->backup[3 * n1 + 1] = c->p_diss;
+    c->backup[3 * n1 + 2] = c->tau_top;
     c->backup_st = c->st;
     *drive = c->drive;
+    qf_chain_ring_mark(c);
 }
 
 static void restore(qf_chain *c, const qf_drive *drive)
@@ -295,12 +299,17 @@ static void restore(qf_chain *c, const qf_drive *drive)
     memcpy(c->x, c->backup, n1 * sizeof *c->x);
     memcpy(c->v, c->backup + n1, n1 * sizeof *c->v);
     memcpy(c->a, c->backup + 2 * n1, n1 * sizeof *c->a);
+    /* The saved accelerations and rates, not recomputed ones: the verlet kernel's vector
+     * sine and the general force routine's libm sine differ in the last bits, and the
+     * chain must continue exactly as if the failed call had never been made. */
+    c->p_in = c->backup[3 * n1];
+    c->p_diss = c->backup[3 * n1 + 1];
+    c->tau_top = c->backup[3 * n1 + 2];
     c->st = c->backup_st;
     c->drive = *drive;
     c->stats.steps = c->st.step;
-    qf_chain_verlet_prepare(c);
     qf_chain_gsl_reset(c);
-    qf_chain_ring_trim(c);
+    qf_chain_ring_rollback(c);
 }
 
 /* Runs steps of dt until `t_end` (or `count` steps when t_end is NaN). */

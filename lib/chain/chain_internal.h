@@ -32,6 +32,11 @@ typedef struct chain_ring {
     double *x;                 /* slots x (N+1) positions */
     double *t;                 /* time of each snapshot */
     double *tau;               /* cumulative integral of the top shear stress */
+    /* Undo log of one stepping call, so that a rollback restores the window too: the
+     * snapshots a push overwrote (the first `slots` of them, consecutive from undo_first). */
+    double *undo_x, *undo_t, *undo_tau;
+    size_t mark_head, mark_count; /* head and count when the call started */
+    size_t undo_first, undo_saved;
 } chain_ring;
 
 /* The dynamic state; everything a rollback restores. */
@@ -111,8 +116,9 @@ qf_status qf_chain_ring_init(qf_chain *c);
 void qf_chain_ring_free(qf_chain *c);
 void qf_chain_ring_reset(qf_chain *c);
 void qf_chain_ring_update(qf_chain *c);
-/* Drops snapshots newer than the current time (after a rollback). */
-void qf_chain_ring_trim(qf_chain *c);
+/* Starts the undo log of a stepping call; rollback puts the ring back as it was then. */
+void qf_chain_ring_mark(qf_chain *c);
+void qf_chain_ring_rollback(qf_chain *c);
 /* Index of the oldest snapshot (the window start). */
 size_t qf_chain_ring_oldest(const qf_chain *c);
 

@@ -20,7 +20,10 @@ qf_status qf_chain_ring_init(qf_chain *c)
     r->x = malloc(r->slots * n1 * sizeof *r->x);
     r->t = malloc(r->slots * sizeof *r->t);
     r->tau = malloc(r->slots * sizeof *r->tau);
-    if (!r->x || !r->t || !r->tau)
+    r->undo_x = malloc(r->slots * n1 * sizeof *r->undo_x);
+    r->undo_t = malloc(r->slots * sizeof *r->undo_t);
+    r->undo_tau = malloc(r->slots * sizeof *r->undo_tau);
+    if (!r->x || !r->t || !r->tau || !r->undo_x || !r->undo_t || !r->undo_tau)
         return QF_ERR_OUT_OF_MEMORY;
     qf_chain_ring_reset(c);
     return QF_OK;
@@ -31,12 +34,25 @@ void qf_chain_ring_free(qf_chain *c)
     free(c->ring.x);
     free(c->ring.t);
     free(c->ring.tau);
+    free(c->ring.undo_x);
+    free(c->ring.undo_t);
+    free(c->ring.undo_tau);
 }
 
 static void push(qf_chain *c)
 {
     chain_ring *r = &c->ring;
     size_t n1 = c->co.n + 1;
+    if (r->count == r->slots && r->undo_saved < r->slots) {
+        /* about to overwrite the oldest snapshot: keep it for a rollback. Heads advance one
+         * slot per push, so the saved slots are consecutive from undo_first. */
+        if (r->undo_saved == 0)
+            r->undo_first = r->head;
+        size_t j = r->undo_saved++;
+        memcpy(r->undo_x + j * n1, r->x + r->head * n1, n1 * sizeof *r->x);
+        r->undo_t[j] = r->t[r->head];
+        r->undo_tau[j] = r->tau[r->head];
+    }
     memcpy(r->x + r->head * n1, c->x, n1 * sizeof *c->x);
     r->t[r->head] = c->st.time;
     r->tau[r->head] = c->st.tau_int;
@@ -49,7 +65,33 @@ void qf_chain_ring_reset(qf_chain *c)
 {
     c->ring.count = 0;
     c->ring.head = 0;
+    c->ring.undo_saved = 0;
     push(c);
+    qf_chain_ring_mark(c);
+}
+
+void qf_chain_ring_mark(qf_chain *c)
+{
+    chain_ring *r = &c->ring;
+    r->mark_head = r->head;
+    r->mark_count = r->count;
+    r->undo_saved = 0;
+}
+
+void qf_chain_ring_rollback(qf_chain *c)
+{
+    chain_ring *r = &c->ring;
+    size_t n1 = c->co.n + 1;
+    for (size_t j = 0; j < r->undo_saved; j++) {
+        size_t slot = (r->undo_first + j) % r->slots;
+        memcpy(r->x + slot * n1, r->undo_x + j * n1, n1 * sizeof *r->x);
+        r->t[slot] = r->undo_t[j];
+        r->tau[slot] = r->undo_tau[j];
+    }
+    /* snapshots pushed into slots that were empty at the mark are dropped by the count */
+    r->head = r->mark_head;
+    r->count = r->mark_count;
+    r->undo_saved = 0;
 }
 
 static size_t newest(const chain_ring *r) { return (r->head + r->slots - 1) % r->slots; }
@@ -59,17 +101,6 @@ void qf_chain_ring_update(qf_chain *c)
     chain_ring *r = &c->ring;
     if (c->st.time >= r->t[newest(r)] + r->interval)
         push(c);
-}
-
-void qf_chain_ring_trim(qf_chain *c)
-{
-    chain_ring *r = &c->ring;
-    while (r->count > 1 && r->t[newest(r)] > c->st.time) {
-        r->head = newest(r);
-        r->count--;
-    }
-    if (r->t[newest(r)] > c->st.time)
-        qf_chain_ring_reset(c);
 }
 
 size_t qf_chain_ring_oldest(const qf_chain *c)

@@ -66,13 +66,16 @@ static inline int message_states(const char *msg, double v, double rel_tol)
 }
 
 /* Fails with the message shown unless `needle` occurs in `msg`. */
-#define assert_mentions(msg, needle)                                                           \
-    do {                                                                                       \
-        if (strstr((msg), (needle)) == NULL) {                                                 \
-            print_error("message \"%s\" does not mention \"%s\"\n", (msg), (needle));          \
-            fail();                                                                            \
-        }                                                                                      \
-    } while (0)
+static inline void qf_test_mentions(const char *msg, const char *needle, const char *file,
+                                    int line)
+{
+    if (msg == NULL || needle == NULL || strstr(msg, needle) == NULL) {
+        print_error("message \"%s\" does not mention \"%s\"\n", msg ? msg : "(null)",
+                    needle ? needle : "(null)");
+        _fail(file, line);
+    }
+}
+#define assert_mentions(msg, needle) qf_test_mentions((msg), (needle), __FILE__, __LINE__)
 
 /* A small chain that runs in microseconds per step: N sheets, abrupt start. */
 static inline void small_config(qf_chain_config *cfg, long layers)

@@ -5,7 +5,9 @@
  * calls does not matter; advance and run land exactly on their end times; two handles stepped
  * in two threads give the same bits as one after the other (no shared mutable state).
  */
+#ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L
+#endif
 
 #include <pthread.h>
 
