@@ -59,15 +59,19 @@ static void amplification(int integrator, double w2, double c, double h, double 
     }
 }
 
+/* Largest |eigenvalue| of a 2x2 matrix. The discriminant is formed from the entries, not as
+ * tr^2 - 4 det, which cancels catastrophically for nearly-identity matrices (small steps). */
 static double spectral_radius(double m[2][2])
 {
     double tr = m[0][0] + m[1][1];
     double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    double disc = tr * tr - 4.0 * det;
+    double diff = m[0][0] - m[1][1];
+    double disc = diff * diff + 4.0 * m[0][1] * m[1][0];
     if (disc < 0)
         return sqrt(fabs(det));
-    double r = sqrt(disc);
-    return fmax(fabs(0.5 * (tr + r)), fabs(0.5 * (tr - r)));
+    double big = 0.5 * (tr + copysign(sqrt(disc), tr));
+    double small = big != 0.0 ? det / big : 0.0;
+    return fmax(fabs(big), fabs(small));
 }
 
 static int stable(int integrator, double w2, double c, double h)
