@@ -1,0 +1,293 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * `quasifluid chain [name=value ...]`: runs the sheet chain (eq. 2) over `duration` with an
+ * observer that records every `observe_every` steps, then prints the layer depth, mu, the
+ * sliding interfaces and the energy balance; writes the observations as CSV and the
+ * window-averaged velocity of sheet n against its depth n*spacing as SVG (the paper's Fig. 4).
+ *
+ * Files: without --json the CSV and SVG go to chain.csv and chain.svg in the current
+ * directory unless --csv/--svg name other paths or --no-files is given; with --json only the
+ * files asked for are written, so that a toolchain gets no side effects.
+ */
+#include <inttypes.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_csv.h"
+#include "cli_json.h"
+#include "cli_observation.h"
+#include "cli_params.h"
+#include "cli_svg.h"
+#include "commands.h"
+#include "quasifluid/qf_chain.h"
+
+CLI_MODEL_DEFINE(chain_model, chain);
+
+#define DEFAULT_CSV "chain.csv"
+#define DEFAULT_SVG "chain.svg"
+/* Rows of the CSV when observe_every is automatic: enough to plot, small enough to read. */
+#define AUTO_ROWS 1000
+
+static const char synopsis[] =
+    "Runs the multi-layer sheet chain of Popov & Psakhie (2006), eq. (2), over `duration`\n"
+    "and reports the depth of the sliding (quasi-fluid) layer, the friction coefficient\n"
+    "mu = shear_stress/pressure, the sliding interfaces (net slip of more than one period\n"
+    "over the averaging window) and the energy balance. The defaults are the underdamped\n"
+    "reduced-unit set (m = f0 = k = a = 1, gamma = 0.1, v = 50, N = 60) that forms a layer.\n"
+    "Without --json the observations go to " DEFAULT_CSV " and the velocity profile to\n"
+    DEFAULT_SVG " in the current directory (--csv/--svg choose other paths, --no-files\n"
+    "writes none); with --json only the files asked for are written.";
+
+typedef struct run_state {
+    cli_csv csv;
+    int csv_open;
+    uint64_t last_row_step;
+    int have_row;
+    uint64_t rows;
+} run_state;
+
+static int observe(const qf_observation *obs, void *user)
+{
+    run_state *rs = user;
+    if (rs->csv_open) {
+        cli_csv_observation_row(&rs->csv, obs);
+        rs->last_row_step = obs->step;
+        rs->have_row = 1;
+        rs->rows++;
+    }
+    return 0;
+}
+
+typedef struct summary {
+    qf_observation obs;
+    qf_chain_stats stats;
+    qf_chain_config eff; /* effective config: automatic values resolved */
+    uint64_t sliding, top_sliding;
+    char integrator[32];
+    double residual; /* (W - D - K - U) / W */
+    size_t n1;
+    double *depth, *mean_velocity;
+} summary;
+
+static int gather(qf_chain *chain, summary *s)
+{
+    memset(s, 0, sizeof *s);
+    s->obs.struct_size = sizeof s->obs;
+    s->stats.struct_size = sizeof s->stats;
+    s->eff.struct_size = sizeof s->eff;
+    if (qf_chain_observe(chain, &s->obs) != QF_OK ||
+        qf_chain_stats_get(chain, &s->stats) != QF_OK ||
+        qf_chain_get_config(chain, &s->eff) != QF_OK ||
+        qf_chain_sliding_interfaces(chain, &s->sliding, &s->top_sliding) != QF_OK ||
+        qf_chain_config_get_string(&s->eff, "integrator", s->integrator,
+                                   sizeof s->integrator) != QF_OK ||
+        qf_chain_copy_array(chain, QF_CHAIN_MEAN_VELOCITIES, NULL, 0, &s->n1) != QF_OK)
+        return 1;
+    s->depth = malloc(s->n1 * sizeof *s->depth);
+    s->mean_velocity = malloc(s->n1 * sizeof *s->mean_velocity);
+    if (s->depth == NULL || s->mean_velocity == NULL)
+        return 1;
+    size_t count = 0;
+    if (qf_chain_copy_array(chain, QF_CHAIN_MEAN_VELOCITIES, s->mean_velocity, s->n1, &count) !=
+        QF_OK)
+        return 1;
+    for (size_t n = 0; n < s->n1; n++)
+        s->depth[n] = (double)n * s->eff.spacing;
+    const qf_observation *o = &s->obs;
+    double rest = o->input_work - o->dissipated_energy - o->kinetic_energy - o->potential_energy;
+    s->residual = o->input_work != 0 ? rest / o->input_work : NAN;
+    return 0;
+}
+
+static void print_json(const summary *s)
+{
+    cli_json j;
+    cli_json_init(&j, stdout);
+    cli_json_begin_object(&j, NULL);
+    cli_observation_json(&j, &s->obs);
+    cli_json_uint(&j, "sliding_interfaces", s->sliding);
+    cli_json_uint(&j, "top_sliding_interfaces", s->top_sliding);
+    cli_json_int(&j, "layers", s->eff.layers);
+    cli_json_string(&j, "integrator", s->integrator);
+    cli_json_uint(&j, "steps", s->stats.steps);
+    cli_json_number(&j, "dt", s->eff.dt);
+    cli_json_number(&j, "duration", s->eff.duration);
+    cli_json_number(&j, "average_time", s->eff.average_time);
+    cli_json_number(&j, "spacing", s->eff.spacing);
+    cli_json_number(&j, "energy_residual", s->residual);
+    cli_json_uint(&j, "rhs_evaluations", s->stats.rhs_evaluations);
+    cli_json_uint(&j, "rejected_steps", s->stats.rejected_steps);
+    cli_json_number(&j, "stable_dt", s->stats.stable_dt);
+    cli_json_begin_array(&j, "depth");
+    for (size_t n = 0; n < s->n1; n++)
+        cli_json_number(&j, NULL, s->depth[n]);
+    cli_json_end_array(&j);
+    cli_json_begin_array(&j, "mean_velocity");
+    for (size_t n = 0; n < s->n1; n++)
+        cli_json_number(&j, NULL, s->mean_velocity[n]);
+    cli_json_end_array(&j);
+    cli_json_end_object(&j);
+}
+
+static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
+                          const char *svg_path)
+{
+    const qf_observation *o = &s->obs;
+    printf("quasifluid chain: %" PRId64 " layers, integrator %s, dt = %.6g s, %" PRIu64
+           " steps, t = %.6g s\n",
+           s->eff.layers, s->integrator, s->eff.dt, s->stats.steps, o->time);
+    printf("  sliding interfaces  %" PRIu64 " in all, %" PRIu64
+           " contiguous from the top (over the last %.6g s)\n",
+           s->sliding, s->top_sliding, s->eff.average_time);
+    printf("  layer depth         %.6g m  (= spacing %.6g m x %" PRIu64 ")\n", o->layer_depth,
+           s->eff.spacing, s->sliding);
+    printf("  friction            shear stress %.6g Pa, mu = %.6g  (P = %.6g Pa, V = %.6g m/s)\n",
+           o->shear_stress, o->friction_coefficient, o->normal_stress, o->sliding_velocity);
+    printf("  energy, J/m^2       input %.6g = dissipated %.6g + kinetic %.6g + potential "
+           "%.6g; residual %.2e of the input\n",
+           o->input_work, o->dissipated_energy, o->kinetic_energy, o->potential_energy,
+           s->residual);
+    if (s->stats.rejected_steps || s->eff.integrator >= QF_CHAIN_RKF45)
+        printf("  work                %" PRIu64 " internal steps, %" PRIu64
+               " force evaluations, %" PRIu64 " rejected\n",
+               s->stats.internal_steps, s->stats.rhs_evaluations, s->stats.rejected_steps);
+    if (csv_path)
+        printf("  wrote %s (%" PRIu64 " observations)\n", csv_path, rows);
+    if (svg_path)
+        printf("  wrote %s (mean velocity of sheet n against depth n*spacing)\n", svg_path);
+}
+
+static int write_svg(const summary *s, const char *path)
+{
+    char title[128], message[256];
+    snprintf(title, sizeof title, "Velocity profile: %" PRId64 " layers, %" PRIu64
+             " sliding interfaces", s->eff.layers, s->sliding);
+    cli_svg_series series = {"mean velocity of sheet n", s->depth, s->mean_velocity, s->n1,
+                             CLI_SVG_LINE | CLI_SVG_MARKERS, NULL};
+    cli_svg_plot plot = {title, "depth n*spacing, m", "window-averaged velocity, m/s", 0, 0,
+                         &series, 1, 0, 0};
+    if (cli_svg_write(path, &plot, message, sizeof message) != 0) {
+        cli_error("chain", "%s", message);
+        return 1;
+    }
+    return 0;
+}
+
+/* The extras of this command, in help order. */
+enum { EXTRA_OBSERVE_EVERY, EXTRA_COUNT };
+
+int cmd_chain(int argc, char **argv)
+{
+    cli_extra extras[EXTRA_COUNT] = {
+        {"observe_every", "1", "auto",
+         "steps between observations (CSV rows); auto = about " "1000 rows over the run",
+         NULL},
+    };
+    cli_spec spec = {"chain", synopsis, &chain_model, extras, EXTRA_COUNT};
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+
+    int no_files = 0;
+    /* --no-files is specific to this command: strip it before the generic parser. */
+    char **args = malloc((size_t)(argc + 1) * sizeof *args);
+    if (args == NULL)
+        return CLI_EXIT_RUNTIME;
+    int nargs = 0;
+    for (int i = 0; i < argc; i++) {
+        if (i > 0 && strcmp(argv[i], "--no-files") == 0)
+            no_files = 1;
+        else
+            args[nargs++] = argv[i];
+    }
+    args[nargs] = NULL;
+    cli_options opt;
+    int r = cli_parse(&spec, &cfg, nargs, args, &opt);
+    free(args);
+    if (r != 0)
+        return r;
+    if (opt.help) {
+        cli_print_help(&spec, stdout);
+        printf("  %-18s %-8s %-10s %-24s %s\n", "--no-files", "", "", "",
+               "write no CSV or SVG by default");
+        return CLI_EXIT_OK;
+    }
+    if (opt.help_markdown) {
+        cli_print_markdown(&spec, stdout);
+        return CLI_EXIT_OK;
+    }
+    uint64_t every = 0; /* 0 = auto */
+    if (cli_parse_uint("chain", &extras[EXTRA_OBSERVE_EVERY], 1, UINT64_MAX, &every) != 0)
+        return CLI_EXIT_USAGE;
+
+    if (qf_chain_config_validate(&cfg) != QF_OK) {
+        cli_error("chain", "%s", qf_chain_config_last_error(&cfg));
+        return CLI_EXIT_USAGE;
+    }
+    const char *csv_path = opt.csv_path, *svg_path = opt.svg_path;
+    if (!opt.json && !no_files) {
+        csv_path = csv_path ? csv_path : DEFAULT_CSV;
+        svg_path = svg_path ? svg_path : DEFAULT_SVG;
+    }
+
+    char message[QF_ERROR_MESSAGE_SIZE] = "";
+    qf_chain *chain = NULL;
+    qf_status status = qf_chain_create(&cfg, &chain, message, sizeof message);
+    if (status != QF_OK) {
+        cli_error("chain", "%s", message[0] ? message : qf_status_string(status));
+        return status == QF_ERR_OUT_OF_MEMORY ? CLI_EXIT_RUNTIME : CLI_EXIT_USAGE;
+    }
+    if (every == 0) {
+        qf_chain_config eff;
+        eff.struct_size = sizeof eff;
+        qf_chain_get_config(chain, &eff);
+        double steps = ceil(eff.duration / eff.dt);
+        every = steps > AUTO_ROWS ? (uint64_t)(steps / AUTO_ROWS) : 1;
+    }
+
+    run_state rs;
+    memset(&rs, 0, sizeof rs);
+    int exit_code = CLI_EXIT_OK;
+    if (csv_path) {
+        if (cli_csv_open(&rs.csv, "chain", csv_path) != 0) {
+            qf_chain_destroy(chain);
+            return CLI_EXIT_RUNTIME;
+        }
+        rs.csv_open = 1;
+        cli_csv_observation_header(&rs.csv);
+        qf_observation first;
+        first.struct_size = sizeof first;
+        qf_chain_observe(chain, &first);
+        observe(&first, &rs);
+    }
+    qf_chain_set_observer(chain, observe, &rs, every);
+    status = qf_chain_run(chain);
+
+    summary s;
+    if (status != QF_OK) {
+        cli_error("chain", "%s", qf_chain_last_error(chain)[0] ? qf_chain_last_error(chain)
+                                                               : qf_status_string(status));
+        exit_code = CLI_EXIT_RUNTIME;
+    } else if (gather(chain, &s) != 0) {
+        cli_error("chain", "cannot read the results: %s", qf_chain_last_error(chain));
+        exit_code = CLI_EXIT_RUNTIME;
+    } else {
+        if (rs.csv_open && (!rs.have_row || rs.last_row_step != s.obs.step))
+            observe(&s.obs, &rs); /* the final state closes the series */
+        if (svg_path && write_svg(&s, svg_path) != 0)
+            exit_code = CLI_EXIT_RUNTIME;
+        if (opt.json)
+            print_json(&s);
+        else if (!opt.quiet)
+            print_summary(&s, csv_path, rs.rows, svg_path);
+    }
+    if (rs.csv_open && cli_csv_close(&rs.csv, "chain", csv_path) != 0)
+        exit_code = CLI_EXIT_RUNTIME;
+    if (status == QF_OK) {
+        free(s.depth);
+        free(s.mean_velocity);
+    }
+    qf_chain_destroy(chain);
+    return exit_code;
+}
