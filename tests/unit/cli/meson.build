@@ -1,0 +1,12 @@
+# The command-line program, run as a user would: test_cli.py (python3 standard library only)
+# runs the built quasifluid and checks the --json contract listed in docs/cli.md, exit
+# statuses, the CSV and SVG files, and that --help shows the library's whole table.
+python3_prog = find_program('/usr/bin/python3', 'python3', required: false)
+if is_variable('quasifluid_exe') and python3_prog.found()
+  list_params = executable('list_params', 'list_params.c', dependencies: [quasifluid_dep])
+  test('cli', python3_prog,
+    args: [files('test_cli.py'), quasifluid_exe, list_params,
+      meson.project_source_root() / 'docs' / 'cli.md',
+      meson.project_source_root() / 'docs' / 'chain.md'],
+    suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
+endif

@@ -1,0 +1,246 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs the built `quasifluid` program as a user or a toolchain would and checks its contract.
+
+Usage: test_cli.py QUASIFLUID LIST_PARAMS DOCS_CLI_MD DOCS_CHAIN_MD   (output: TAP)
+
+The --json keys are read from the list between the `contract-keys` markers of docs/cli.md, the
+parameter names from the library (LIST_PARAMS prints qf_chain_param_info's names), so neither
+is copied here. Runs are short (a small chain) to keep the test within a few seconds.
+"""
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+QF, LIST_PARAMS, CLI_MD, CHAIN_MD = (os.path.abspath(p) for p in sys.argv[1:5])
+# A small chain that still forms a layer quickly: enough for the file and contract checks.
+SMALL = ["layers=12", "duration=400", "ramp_time=100", "average_time=100"]
+
+results = []
+
+
+def case(fn):
+    results.append(fn)
+    return fn
+
+
+def run(*args, cwd=None):
+    return subprocess.run([QF, *args], capture_output=True, text=True, cwd=cwd, timeout=30)
+
+
+def documented_keys(block):
+    """`- name: type` lines between the <!-- block --> markers of docs/cli.md, in order."""
+    text = open(CLI_MD, encoding="utf-8").read()
+    m = re.search(rf"<!-- {block} -->(.*?)<!-- /{block} -->", text, re.S)
+    assert m, f"docs/cli.md has no {block} block"
+    return re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+
+
+def observation_keys():
+    """The observation's fields: CSV columns in this order and --json keys."""
+    keys = documented_keys("observation-keys")
+    assert len(keys) >= 13, keys
+    return keys
+
+
+def contract_keys():
+    """Every key --json promises: the observation's fields and the chain's own."""
+    return observation_keys() + documented_keys("chain-keys")
+
+
+def library_params():
+    out = subprocess.run([LIST_PARAMS], capture_output=True, text=True, check=True).stdout
+    names = out.split()
+    assert len(names) > 10
+    return names
+
+
+def check_type(key, kind, value):
+    if kind == "integer":
+        assert isinstance(value, int) and not isinstance(value, bool) and value >= 0, (key, value)
+    elif kind == "number":
+        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
+        assert math.isfinite(value), (key, value)
+    elif kind == "nullable":  # a number, or null where the model cannot know the value
+        assert value is None or isinstance(value, (int, float)), (key, value)
+    elif kind == "string":
+        assert isinstance(value, str) and value, (key, value)
+    elif kind == "array":
+        assert isinstance(value, list), (key, value)
+    else:
+        raise AssertionError(f"docs/cli.md: unknown type {kind} for {key}")
+
+
+@case
+def json_contract():
+    r = run("chain", "--json", *SMALL)
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)  # one object and nothing else on stdout
+    assert isinstance(obj, dict)
+    for key, kind in contract_keys():
+        assert key in obj, f"--json lacks contract key {key}"
+        check_type(key, kind, obj[key])
+    # The values obey the definitions of docs/chain.md.
+    assert obj["layers"] == 12 and obj["steps"] == obj["step"] > 0
+    assert 0 <= obj["top_sliding_interfaces"] <= obj["sliding_interfaces"] <= obj["layers"] + 1
+    assert obj["layer_depth"] == obj["spacing"] * obj["sliding_interfaces"]
+    assert abs(obj["friction_coefficient"] * obj["normal_stress"] - obj["shear_stress"]) <= \
+        1e-12 * abs(obj["shear_stress"])
+    assert obj["time"] == 400 and obj["integrator"] == "verlet"
+    assert obj["wear_velocity"] is None  # the chain cannot know it: NaN -> null
+    assert len(obj["depth"]) == len(obj["mean_velocity"]) == 13
+    # Energy ledger W = D + K + U (physics.md check C7: within 1%).
+    w = obj["input_work"]
+    assert w > 0 and abs(w - obj["dissipated_energy"] - obj["kinetic_energy"]
+                         - obj["potential_energy"]) <= 0.01 * w
+
+
+@case
+def json_follows_parameters():
+    r = run("chain", "--json", *SMALL, "integrator=rk4", "spacing=2.5", "layers=5")
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)
+    assert obj["integrator"] == "rk4" and obj["layers"] == 5 and obj["spacing"] == 2.5
+    assert obj["layer_depth"] == 2.5 * obj["sliding_interfaces"]
+
+
+@case
+def unknown_name_exits_2():
+    r = run("chain", "--json", "no_such_parameter=1")
+    assert r.returncode == 2, r.returncode
+    assert r.stdout == "" and "no_such_parameter" in r.stderr, r.stderr
+
+
+@case
+def bad_values_exit_2_with_library_message():
+    for arg, name, value in [("damping=-1", "damping", "-1"),
+                             ("integrator=foo", "integrator", "foo"),
+                             ("layers=abc", "layers", "abc"),
+                             ("duration=nan", "duration", "nan"),
+                             ("dt=10", "dt", "10")]:
+        r = run("chain", "--json", arg)
+        assert r.returncode == 2, (arg, r.returncode)
+        assert r.stdout == "", arg
+        line = r.stderr.strip()
+        assert line.startswith("quasifluid chain: ") and "\n" not in line, line
+        assert f"'{name}'" in line and value in line.lower(), (arg, line)
+
+
+@case
+def usage_errors_exit_2():
+    for args in [["chain", "notanassignment"], ["chain", "--bogus"], ["nosuchcommand"], [],
+                 ["chain", "observe_every=0"], ["chain", "observe_every=x"]]:
+        r = run(*args)
+        assert r.returncode == 2, (args, r.returncode)
+        assert r.stderr.strip(), args
+
+
+@case
+def runtime_failure_exits_1():
+    r = run("chain", "--json", *SMALL, "--csv=/nonexistent-dir/x.csv")
+    assert r.returncode == 1, r.returncode
+    assert "/nonexistent-dir/x.csv" in r.stderr
+
+
+@case
+def csv_header_and_rows():
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "obs.csv")
+        r = run("chain", "--json", *SMALL, "observe_every=700", f"--csv={path}")
+        assert r.returncode == 0, r.stderr
+        steps = json.loads(r.stdout)["steps"]
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    fields = [k for k, kind in observation_keys()]
+    assert rows[0] == fields, rows[0]
+    body = rows[1:]
+    # A row at step 0, one every 700 steps, and the final state when it is not on the grid.
+    expected = 1 + steps // 700 + (1 if steps % 700 else 0)
+    assert len(body) == expected, (len(body), expected)
+    step_col = [int(row[0]) for row in body]
+    assert step_col[0] == 0 and step_col[-1] == steps
+    assert all(b > a for a, b in zip(step_col, step_col[1:]))
+    assert all(len(row) == len(fields) for row in body)
+    for row in body:
+        [float(v) for v in row]  # every cell is a number (nan allowed)
+
+
+@case
+def svg_well_formed():
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "profile.svg")
+        r = run("chain", "--quiet", *SMALL, "--no-files", f"--svg={path}")
+        assert r.returncode == 0, r.stderr
+        assert r.stdout == "", "--quiet printed something"
+        root = ET.parse(path).getroot()
+    ns = "{http://www.w3.org/2000/svg}"
+    assert root.tag == ns + "svg"
+    assert len(root.findall(ns + "circle")) == 13  # one marker per sheet 0..N
+    assert root.findall(ns + "path")
+    texts = " ".join(t.text or "" for t in root.iter(ns + "text"))
+    assert "depth" in texts and "velocity" in texts
+
+
+@case
+def default_run_writes_files_and_summary():
+    with tempfile.TemporaryDirectory() as d:
+        r = run("chain", *SMALL, cwd=d)
+        assert r.returncode == 0, r.stderr
+        assert sorted(os.listdir(d)) == ["chain.csv", "chain.svg"], os.listdir(d)
+        for word in ["layer depth", "mu =", "sliding interfaces", "verlet", "steps"]:
+            assert word in r.stdout, word
+    with tempfile.TemporaryDirectory() as d:
+        assert run("chain", *SMALL, "--no-files", cwd=d).returncode == 0
+        assert run("chain", "--json", *SMALL, cwd=d).returncode == 0
+        assert os.listdir(d) == [], os.listdir(d)
+
+
+@case
+def help_lists_every_parameter():
+    r = run("chain", "--help")
+    assert r.returncode == 0
+    lines = r.stdout.splitlines()
+    for name in library_params():
+        assert any(re.match(rf"\s+{name}\s", line) for line in lines), name
+    r = run("--help")
+    assert r.returncode == 0 and "chain" in r.stdout
+    r = run("--version")
+    assert r.returncode == 0 and re.search(r"\d+\.\d+\.\d+", r.stdout)
+
+
+@case
+def docs_table_is_current():
+    """docs/chain.md holds the output of `quasifluid chain --help-markdown`, verbatim."""
+    r = run("chain", "--help-markdown")
+    assert r.returncode == 0
+    text = open(CHAIN_MD, encoding="utf-8").read()
+    m = re.search(r"<!-- chain-help-markdown -->\n(.*?)<!-- /chain-help-markdown -->", text, re.S)
+    assert m, "docs/chain.md lacks the chain-help-markdown block"
+    assert m.group(1) == r.stdout, "docs/chain.md's table is stale: paste --help-markdown again"
+    for name in library_params():
+        assert f"| `{name}` |" in r.stdout, name
+
+
+def main():
+    print(f"1..{len(results)}")
+    failed = 0
+    for i, fn in enumerate(results, 1):
+        try:
+            fn()
+            print(f"ok {i} - {fn.__name__}")
+        except Exception as e:  # report and go on: one TAP line per check
+            failed += 1
+            print(f"not ok {i} - {fn.__name__}")
+            for line in repr(e).splitlines():
+                print(f"# {line}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
