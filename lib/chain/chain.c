@@ -77,6 +77,9 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     if (c == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for a chain");
     c->cfg = full;
+    /* the caller's config may carry the message of an earlier failed set; the effective
+     * config handed back by qf_chain_get_config must not */
+    c->cfg.last_error[0] = '\0';
     qf_chain_coeffs_from(&c->cfg, &c->co);
     size_t n1 = c->co.n + 1;
     c->dim = 2 * n1 + 3;

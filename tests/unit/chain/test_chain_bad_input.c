@@ -320,6 +320,8 @@ static void test_wrong_struct_size(void **state)
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
     qf_chain_config_set(&cfg, "layers", 4);
+    /* a failed set leaves a message in the caller's config, which create must not carry */
+    assert_int_equal(qf_chain_config_set(&cfg, "layers", -3), QF_ERR_OUT_OF_RANGE);
     qf_chain *c = make_chain(&cfg);
     cfg.struct_size = sizeof cfg + 8;
     assert_int_equal(qf_chain_get_config(c, &cfg), QF_ERR_ABI_MISMATCH);
@@ -328,6 +330,7 @@ static void test_wrong_struct_size(void **state)
     cfg.struct_size = sizeof cfg;
     assert_int_equal(qf_chain_get_config(c, &cfg), QF_OK);
     assert_false(isnan(cfg.bottom_damping)); /* automatic values resolved */
+    assert_string_equal(qf_chain_config_last_error(&cfg), ""); /* no stale message */
     assert_false(isnan(cfg.dt));
     assert_int_equal(cfg.layers, 4);
     qf_chain_destroy(c);
