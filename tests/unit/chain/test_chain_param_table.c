@@ -146,8 +146,11 @@ static void test_rows_are_complete(void **state)
             assert_true(strlen(d->unit) > 0);
             assert_null(d->choices);
         }
-        if (d->kind == QF_PARAM_INTEGER)
+        if (d->kind == QF_PARAM_INTEGER) {
             assert_true(d->lower == floor(d->lower) || isinf(d->lower));
+            /* an int64_t field cannot hold NaN: "auto" is for real rows only */
+            assert_false(d->flags & QF_PARAM_NAN_IS_AUTO);
+        }
     }
 }
 
