@@ -221,6 +221,10 @@ int cmd_chain(int argc, char **argv)
     if (cli_parse_uint("chain", &extras[EXTRA_OBSERVE_EVERY], 1, UINT64_MAX, &every) != 0)
         return CLI_EXIT_USAGE;
 
+    if (opt.json && opt.csv_path && strcmp(opt.csv_path, "-") == 0) {
+        cli_error("chain", "--json and --csv=- would both write to stdout: give --csv a file");
+        return CLI_EXIT_USAGE;
+    }
     if (qf_chain_config_validate(&cfg) != QF_OK) {
         cli_error("chain", "%s", qf_chain_config_last_error(&cfg));
         return CLI_EXIT_USAGE;

@@ -10,3 +10,11 @@ if is_variable('quasifluid_exe') and python3_prog.found()
       meson.project_source_root() / 'docs' / 'chain.md'],
     suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# The writers the subcommands share, compiled from the program's sources.
+cli_writer_dir = meson.project_source_root() / 'tools' / 'quasifluid'
+test('test_cli_writers', executable('test_cli_writers', 'test_cli_writers.c',
+    cli_writer_dir / 'cli_json.c', cli_writer_dir / 'cli_svg.c',
+    include_directories: [test_include, include_directories('../../../tools/quasifluid')],
+    dependencies: test_deps),
+  suite: ['unit', 'cli'], protocol: 'tap', env: test_env)

@@ -135,7 +135,8 @@ def bad_values_exit_2_with_library_message():
 @case
 def usage_errors_exit_2():
     for args in [["chain", "notanassignment"], ["chain", "--bogus"], ["nosuchcommand"], [],
-                 ["chain", "observe_every=0"], ["chain", "observe_every=x"]]:
+                 ["chain", "observe_every=0"], ["chain", "observe_every=x"],
+                 ["chain", "--json", "--csv=-"]]:
         r = run(*args)
         assert r.returncode == 2, (args, r.returncode)
         assert r.stderr.strip(), args
