@@ -78,6 +78,15 @@ static int parse_flag(const cli_spec *spec, int argc, char **argv, int *i, cli_o
 int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_options *opt)
 {
     memset(opt, 0, sizeof *opt);
+    /* Help wins over everything else on the line, even over bad arguments. */
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
+            opt->help = 1;
+        else if (strcmp(argv[i], "--help-markdown") == 0)
+            opt->help_markdown = 1;
+    }
+    if (opt->help || opt->help_markdown)
+        return 0;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (arg[0] == '-') {

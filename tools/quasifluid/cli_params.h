@@ -76,7 +76,8 @@ typedef struct cli_spec {
  * Parses argv[1..argc-1] (argv[0] is the subcommand): flags into `opt`, extras into
  * spec->extras, everything else as name=value into `cfg` through the model. Returns 0, or
  * CLI_EXIT_USAGE after printing "quasifluid <command>: <message>" to stderr.
- * Arguments are applied left to right: a later value of the same name wins.
+ * Arguments are applied left to right: a later value of the same name wins. With --help or
+ * --help-markdown anywhere on the line only those flags are set and 0 is returned.
  */
 int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_options *opt);
 

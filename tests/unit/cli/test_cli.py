@@ -209,6 +209,8 @@ def help_lists_every_parameter():
     lines = r.stdout.splitlines()
     for name in library_params():
         assert any(re.match(rf"\s+{name}\s", line) for line in lines), name
+    r = run("chain", "no_such_parameter=1", "--help")  # help wins over a bad argument
+    assert r.returncode == 0 and "damping" in r.stdout, r.returncode
     r = run("--help")
     assert r.returncode == 0 and "chain" in r.stdout
     r = run("--version")
