@@ -135,7 +135,8 @@ def bad_values_exit_2_with_library_message():
 @case
 def usage_errors_exit_2():
     for args in [["chain", "notanassignment"], ["chain", "--bogus"], ["nosuchcommand"], [],
-                 ["chain", "observe_every=0"], ["chain", "observe_every=x"]]:
+                 ["chain", "observe_every=0"], ["chain", "observe_every=x"],
+                 ["chain", "--json", "--csv=-"]]:
         r = run(*args)
         assert r.returncode == 2, (args, r.returncode)
         assert r.stderr.strip(), args
@@ -208,6 +209,8 @@ def help_lists_every_parameter():
     lines = r.stdout.splitlines()
     for name in library_params():
         assert any(re.match(rf"\s+{name}\s", line) for line in lines), name
+    r = run("chain", "no_such_parameter=1", "--help")  # help wins over a bad argument
+    assert r.returncode == 0 and "damping" in r.stdout, r.returncode
     r = run("--help")
     assert r.returncode == 0 and "chain" in r.stdout
     r = run("--version")
