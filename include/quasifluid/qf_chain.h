@@ -139,7 +139,8 @@ QF_API qf_status qf_chain_stable_dt(const qf_chain_config *cfg, double *dt_max);
  */
 QF_API qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **chain, char *message,
                                  size_t message_size);
-/** Frees the chain; NULL is ignored. */
+/** Frees the chain; NULL is ignored. Ignored (the chain stays alive) when called from one of
+ * the chain's own callbacks during a step: destroy it after the stepping call returns. */
 QF_API void qf_chain_destroy(qf_chain *chain);
 /** Message of the last failure on this handle ("" if none). */
 QF_API const char *qf_chain_last_error(const qf_chain *chain);

@@ -328,12 +328,17 @@ static qf_status run_steps(qf_chain *c, uint64_t count, double t_end)
         for (uint64_t i = 0; i < count && status == QF_OK; i++)
             status = step_once(c, dt);
     } else {
-        while (status == QF_OK && c->st.time < t_end) {
-            double left = t_end - c->st.time;
-            double h = left <= dt * (1.0 + 1e-9) ? left : dt;
+        /* Count the steps up front: summed step times drift by rounding, and a tolerance on
+         * the remainder would add a spurious sliver step. The last step lands on t_end. */
+        double span = t_end - c->st.time;
+        uint64_t steps = span > 0 ? (uint64_t)ceil(span / dt - 1e-6) : 0;
+        if (span > 0 && steps == 0)
+            steps = 1;
+        for (uint64_t k = 1; k <= steps && status == QF_OK; k++) {
+            double h = k == steps ? t_end - c->st.time : dt;
             status = step_once(c, h);
-            if (h == left && status == QF_OK)
-                c->st.time = t_end; /* land exactly */
+            if (k == steps && status == QF_OK)
+                c->st.time = t_end;
         }
     }
     c->busy = 0;

@@ -58,8 +58,8 @@ static const qf_param_def chain_params[] = {
         "trailing window of the time averages (slip rates, profile, shear stress)"),
     ROW(initial_noise, "m", QF_PARAM_REAL, QF_GE, 0, 0, QF_INF, NULL,
         "amplitude of uniform random initial displacements of the free sheets"),
-    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 9007199254740992.0, NULL,
-        "seed of the handle's random number generator (mt19937)"),
+    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
+        "seed of the handle's mt19937 generator, 1 to 2^32-1 (all distinct streams)"),
 };
 
 const qf_param_table qf_chain_param_table = {

@@ -366,9 +366,11 @@ qf_status qf_params_set_string(const qf_param_table *t, void *cfg, const char *n
         }
         v = (double)index;
     } else if (!parse_number(value, &v)) {
+        int dimensionless = strcmp(d->unit, "1") == 0;
         qf_message_set(msg, sizeof msg, QF_ERR_WRONG_TYPE,
-                       "%s parameter '%s' = '%.60s': not a number (expected a value in %s)",
-                       t->model, d->name, value, d->unit);
+                       "%s parameter '%s' = '%.60s': not a number (expected a %s value%s%s)",
+                       t->model, d->name, value, dimensionless ? "dimensionless" : "real",
+                       dimensionless ? "" : " in ", dimensionless ? "" : d->unit);
         return fail(t, cfg, QF_ERR_WRONG_TYPE, msg);
     }
     return qf_params_set(t, cfg, name, v);
