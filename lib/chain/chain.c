@@ -77,6 +77,9 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     if (c == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for a chain");
     c->cfg = full;
+    /* the caller's config may carry the message of an earlier failed set; the effective
+     * config handed back by qf_chain_get_config must not */
+    c->cfg.last_error[0] = '\0';
     qf_chain_coeffs_from(&c->cfg, &c->co);
     size_t n1 = c->co.n + 1;
     c->dim = 2 * n1 + 3;
@@ -87,7 +90,7 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     c->s = alloc_array(n1, &ok);
     c->c = alloc_array(n1, &ok);
     c->vs = alloc_array(n1, &ok);
-    c->backup = alloc_array(3 * n1, &ok);
+    c->backup = alloc_array(3 * n1 + 3, &ok); /* x, v, a, then p_in, p_diss, tau_top */
     if (c->cfg.integrator != QF_CHAIN_VERLET) {
         c->y = alloc_array(c->dim, &ok);
         c->k1 = alloc_array(c->dim, &ok);
@@ -193,11 +196,15 @@ static qf_status apply_drive(qf_chain *c)
     if (r < 0)
         return fail(c, QF_ERR_ABORTED, "drive callback returned %d before step %llu", r,
                     (unsigned long long)c->st.step);
-    if (!isfinite(d.velocity) || !isfinite(d.shear_stress))
+    /* One message per field, so that the host learns which value was bad. */
+    if (!isfinite(d.velocity))
         return fail(c, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set velocity = %g m/s, shear_stress = %g Pa before step "
-                    "%llu: both must be finite",
-                    d.velocity, d.shear_stress, (unsigned long long)c->st.step);
+                    "drive callback set velocity = %g m/s before step %llu: must be finite",
+                    d.velocity, (unsigned long long)c->st.step);
+    if (!isfinite(d.shear_stress))
+        return fail(c, QF_ERR_INVALID_ARGUMENT,
+                    "drive callback set shear_stress = %g Pa before step %llu: must be finite",
+                    d.shear_stress, (unsigned long long)c->st.step);
     if (!(d.pressure > 0) || !isfinite(d.pressure))
         return fail(c, QF_ERR_INVALID_ARGUMENT,
                     "drive callback set pressure = %g Pa before step %llu: must be finite "
@@ -281,8 +288,12 @@ static void save(qf_chain *c, qf_drive *drive)
     memcpy(c->backup, c->x, n1 * sizeof *c->x);
     memcpy(c->backup + n1, c->v, n1 * sizeof *c->v);
     memcpy(c->backup + 2 * n1, c->a, n1 * sizeof *c->a);
+    c->backup[3 * n1] = c->p_in;
+    c->backup[3 * n1 + 1] = c->p_diss;
+    c->backup[3 * n1 + 2] = c->tau_top;
     c->backup_st = c->st;
     *drive = c->drive;
+    qf_chain_ring_mark(c);
 }
 
 static void restore(qf_chain *c, const qf_drive *drive)
@@ -291,12 +302,17 @@ static void restore(qf_chain *c, const qf_drive *drive)
     memcpy(c->x, c->backup, n1 * sizeof *c->x);
     memcpy(c->v, c->backup + n1, n1 * sizeof *c->v);
     memcpy(c->a, c->backup + 2 * n1, n1 * sizeof *c->a);
+    /* The saved accelerations and rates, not recomputed ones: the verlet kernel's vector
+     * sine and the general force routine's libm sine differ in the last bits, and the
+     * chain must continue exactly as if the failed call had never been made. */
+    c->p_in = c->backup[3 * n1];
+    c->p_diss = c->backup[3 * n1 + 1];
+    c->tau_top = c->backup[3 * n1 + 2];
     c->st = c->backup_st;
     c->drive = *drive;
     c->stats.steps = c->st.step;
-    qf_chain_verlet_prepare(c);
     qf_chain_gsl_reset(c);
-    qf_chain_ring_trim(c);
+    qf_chain_ring_rollback(c);
 }
 
 /* Runs steps of dt until `t_end` (or `count` steps when t_end is NaN). */
@@ -312,12 +328,17 @@ static qf_status run_steps(qf_chain *c, uint64_t count, double t_end)
         for (uint64_t i = 0; i < count && status == QF_OK; i++)
             status = step_once(c, dt);
     } else {
-        while (status == QF_OK && c->st.time < t_end) {
-            double left = t_end - c->st.time;
-            double h = left <= dt * (1.0 + 1e-9) ? left : dt;
+        /* Count the steps up front: summed step times drift by rounding, and a tolerance on
+         * the remainder would add a spurious sliver step. The last step lands on t_end. */
+        double span = t_end - c->st.time;
+        uint64_t steps = span > 0 ? (uint64_t)ceil(span / dt - 1e-6) : 0;
+        if (span > 0 && steps == 0)
+            steps = 1;
+        for (uint64_t k = 1; k <= steps && status == QF_OK; k++) {
+            double h = k == steps ? t_end - c->st.time : dt;
             status = step_once(c, h);
-            if (h == left && status == QF_OK)
-                c->st.time = t_end; /* land exactly */
+            if (k == steps && status == QF_OK)
+                c->st.time = t_end;
         }
     }
     c->busy = 0;
