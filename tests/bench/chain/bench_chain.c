@@ -5,15 +5,17 @@
  *   throughput  layer-steps per second of each integrator at N = 100 ... 100 000, and the
  *               same arithmetic as a plain C loop (naive, libm sin) measured in the same run;
  *   workprec    error of the final state and of the layer depth against a tight rk8pd
- *               reference versus wall time, on a short, non-chaotic horizon;
+ *               reference versus time, on an overdamped (non-chaotic) case;
  *   hash LEVEL  prints the state hash of a fixed verlet run (compared across builds by
- *               check_bits.py: the kernel's clones must give identical bits).
- *
- * Markdown tables go to stdout, machine-readable rows to the CSV file (--csv FILE). Every
- * timing is the median of REPS repetitions, each at least MIN_REP_S long.
+ *               check_bits.py: the kernel's clones must give identical bits);
  *   count WHAT N STEPS  a fixed amount of work (WHAT = integrator or plain) for callgrind.
  *
- * Usage: bench_chain [--quick] [--csv FILE] [throughput|workprec|hash LEVEL|all]
+ * Markdown tables go to stdout, machine-readable rows to the CSV file (--csv FILE). Every
+ * throughput timing is the median of REPS repetitions, each at least MIN_REP_S long, in wall
+ * and in CPU time. Results: docs/performance.md.
+ *
+ * Usage: bench_chain [--quick] [--csv FILE] [--wp-damping A] [--wp-velocity V]
+ *                    [--wp-horizon T] [throughput|workprec|all]
  */
 #include <math.h>
 #include <stdio.h>

@@ -54,7 +54,9 @@ if host_machine.cpu_family() == 'x86_64' and lib_c_args.contains('-DQF_HAVE_TARG
       dependencies: [gsl_dep, m_dep])
     bits_args += [level, exe]
   endforeach
-  test('kernel_bits', find_program('python3'),
-    args: [files('check_bits.py')] + bits_args,
-    suite: ['bench-check'], protocol: 'tap', timeout: 60)
+  check_python = find_program('/usr/bin/python3', 'python3', required: false)
+  if check_python.found()
+    test('kernel_bits', check_python, args: [files('check_bits.py')] + bits_args,
+      suite: ['bench-check'], protocol: 'tap', timeout: 60)
+  endif
 endif
