@@ -98,22 +98,30 @@ static void final_accel(double *restrict a, const double *restrict v, const doub
         a[i] = c[i] + alpha_over_m * ((v[i - 1] - v[i]) - (v[i] - v[i + 1]));
 }
 
-/* Sum over interfaces i < count of (v_i - v_{i+1})^2, in eight fixed partial sums. */
+/* Adds (v_i - v_{i+1})^2 for interfaces from <= i < to (from a multiple of 8) to eight
+ * fixed partial sums: part[i % 8] for the whole groups of eight below `count`, part[0] for the
+ * last count % 8. Called tile by tile in increasing order, it sums in the same order as one
+ * call over [0, count). */
 QF_MULTIVERSIONED
-static double sum_squared_slip(const double *restrict v, size_t count)
+static void add_squared_slip(double *restrict part, const double *restrict v, size_t from,
+                             size_t to, size_t count)
 {
-    double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    size_t i = 0;
-    for (; i + 8 <= count; i += 8)
+    double acc[8];
+    for (size_t j = 0; j < 8; j++)
+        acc[j] = part[j];
+    size_t i = from;
+    for (; i + 8 <= to; i += 8)
         for (size_t j = 0; j < 8; j++) {
             double dv = v[i + j] - v[i + j + 1];
-            part[j] += dv * dv;
+            acc[j] += dv * dv;
         }
-    for (; i < count; i++) {
-        double dv = v[i] - v[i + 1];
-        part[0] += dv * dv;
-    }
-    return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+    if (to == count)
+        for (; i < count; i++) {
+            double dv = v[i] - v[i + 1];
+            acc[0] += dv * dv;
+        }
+    for (size_t j = 0; j < 8; j++)
+        part[j] = acc[j];
 }
 
 /* Damping acceleration of one boundary sheet n (top free sheet or the last sheet). */
@@ -136,6 +144,30 @@ void qf_chain_verlet_prepare(qf_chain *c)
     c->tau_top = qf_chain_accelerations(c, c->st.time, c->x, c->v, c->a, &c->p_in, &c->p_diss);
 }
 
+/* Sheets per tile: the six arrays of one tile (x, v, a, s, c, vs: 24 KiB) stay in L1. */
+#define QF_VERLET_TILE 512
+
+/* [a, b) clipped to [lo, hi); nonzero when not empty. */
+static int clip(long a, long b, long lo, long hi, size_t *r0, size_t *r1)
+{
+    long from = a > lo ? a : lo, to = b < hi ? b : hi;
+    *r0 = (size_t)(from > 0 ? from : 0);
+    *r1 = (size_t)(to > 0 ? to : 0);
+    return from < to;
+}
+
+static int holds(long a, long b, size_t i) { return a <= (long)i && (long)i < b; }
+
+/*
+ * One step, tiled: the six passes (kick-drift, interface forces, conservative accelerations,
+ * predictor, corrector, final accelerations) run tile by tile, each pass lagging the one before
+ * it by one sheet, which is all its stencil needs (the dissipation sum lags by 8), so a tile's data is reused from L1 instead of
+ * streaming the whole chain six times (at N = 1e5 the arrays are 5.6 MB, beyond L2). Every
+ * element gets the same operations in the same order as in the untiled passes: the result does
+ * not depend on the tile size. Lags: pass k covers [p - k, q - k) of tile [p, q); a pass reads
+ * only neighbours that the passes before it have finished, and the corrector overwrites v[i]
+ * only after the predictor has read it (the predictor runs one sheet ahead).
+ */
 void qf_chain_verlet_step(qf_chain *c, double h)
 {
     const chain_coeffs *co = &c->co;
@@ -144,48 +176,63 @@ void qf_chain_verlet_step(qf_chain *c, double h)
     double t1 = c->st.time + h, hh = 0.5 * h;
     double aom = co->alpha * co->inv_m;
     /* Interior sheets have a sheet on both sides; the boundary ones are done one by one. */
-    size_t lo = first > 0 ? first : 1, hi = n;
+    long lo = first > 0 ? (long)first : 1, hi = (long)n, end = (long)n + 1;
     int top_is_boundary = first == 0;
+    size_t r0, r1;
+    double part[8] = {0, 0, 0, 0, 0, 0, 0, 0}; /* partial sums of the squared slip rates */
 
-    kick_drift(x + first, v + first, a + first, n + 1 - first, h);
-    if (co->velocity_drive)
-        qf_chain_set_top(c, t1, &x[0], &v[0]);
+    for (long p = 0; p - 8 < end; p += QF_VERLET_TILE) {
+        long q = p + QF_VERLET_TILE;
+        /* 1. kick and drift (the prescribed top in the velocity drive) */
+        if (clip(p, q, (long)first, end, &r0, &r1))
+            kick_drift(x + r0, v + r0, a + r0, r1 - r0, h);
+        if (co->velocity_drive && holds(p, q, 0))
+            qf_chain_set_top(c, t1, &x[0], &v[0]);
+        /* 2. interface forces s_i, i < N, and the base interface s_N */
+        if (clip(p - 1, q - 1, 0, hi, &r0, &r1) &&
+            interface_forces(s + r0, x + r0, r1 - r0, co->f0, co->k))
+            interface_forces_libm(s + r0, x + r0, r1 - r0, co->f0, co->k);
+        if (holds(p - 1, q - 1, n))
+            s[n] = co->bottom_spring ? co->f0 * co->k * x[n] : co->f0 * sin(co->k * x[n]);
+        /* 3. conservative accelerations */
+        if (clip(p - 2, q - 2, lo, hi, &r0, &r1))
+            conservative_accel(cc, s, r0, r1, co->inv_m);
+        if (top_is_boundary && holds(p - 2, q - 2, 0))
+            cc[0] = conservative_at(c, s, 0, t1);
+        if (((long)n >= lo || !top_is_boundary) && holds(p - 2, q - 2, n))
+            cc[n] = conservative_at(c, s, n, t1);
+        /* 4. predictor v* */
+        if (holds(p - 3, q - 3, 0))
+            vs[0] = v[0];
+        if (clip(p - 3, q - 3, lo, hi, &r0, &r1))
+            damped_kick(vs, v, v, cc, r0, r1, hh, aom);
+        if (top_is_boundary && holds(p - 3, q - 3, 0))
+            vs[0] = v[0] + hh * (cc[0] + damping_at(co, v, 0));
+        if (n != 0 && holds(p - 3, q - 3, n))
+            vs[n] = v[n] + hh * (cc[n] + damping_at(co, v, n));
+        /* 5. corrected velocities (element-wise in place: reads v[i] and v*) */
+        if (clip(p - 4, q - 4, lo, hi, &r0, &r1))
+            damped_kick(v, v, vs, cc, r0, r1, hh, aom);
+        if (top_is_boundary && holds(p - 4, q - 4, 0))
+            v[0] = v[0] + hh * (cc[0] + damping_at(co, vs, 0));
+        if (n != 0 && holds(p - 4, q - 4, n))
+            v[n] = v[n] + hh * (cc[n] + damping_at(co, vs, n));
+        /* 6. accelerations at the new state */
+        if (clip(p - 5, q - 5, lo, hi, &r0, &r1))
+            final_accel(a, v, cc, r0, r1, aom);
+        if (top_is_boundary && holds(p - 5, q - 5, 0))
+            a[0] = cc[0] + damping_at(co, v, 0);
+        if (n != 0 && holds(p - 5, q - 5, n))
+            a[n] = cc[n] + damping_at(co, v, n);
+        /* 7. dissipation: interfaces whose two sheets are final (8 behind keeps groups of
+         * eight aligned) */
+        if (clip(p - 8, q - 8, 0, hi, &r0, &r1))
+            add_squared_slip(part, v, r0, r1, n);
+    }
 
-    if (interface_forces(s, x, n, co->f0, co->k))
-        interface_forces_libm(s, x, n, co->f0, co->k);
-    s[n] = co->bottom_spring ? co->f0 * co->k * x[n] : co->f0 * sin(co->k * x[n]);
-
-    if (hi > lo)
-        conservative_accel(cc, s, lo, hi, co->inv_m);
-    if (top_is_boundary)
-        cc[0] = conservative_at(c, s, 0, t1);
-    if (n >= lo || !top_is_boundary)
-        cc[n] = conservative_at(c, s, n, t1);
-
-    /* predictor v*, then the corrected velocities */
-    vs[0] = v[0];
-    if (hi > lo)
-        damped_kick(vs, v, v, cc, lo, hi, hh, aom);
-    if (top_is_boundary)
-        vs[0] = v[0] + hh * (cc[0] + damping_at(co, v, 0));
-    if (n != 0)
-        vs[n] = v[n] + hh * (cc[n] + damping_at(co, v, n));
-
-    if (hi > lo)
-        damped_kick(v, v, vs, cc, lo, hi, hh, aom);
-    double v0_new = top_is_boundary ? v[0] + hh * (cc[0] + damping_at(co, vs, 0)) : v[0];
-    double vn_new = n != 0 ? v[n] + hh * (cc[n] + damping_at(co, vs, n)) : v0_new;
-    v[0] = v0_new;
-    v[n] = vn_new;
-
-    if (hi > lo)
-        final_accel(a, v, cc, lo, hi, aom);
-    if (top_is_boundary)
-        a[0] = cc[0] + damping_at(co, v, 0);
-    if (n != 0)
-        a[n] = cc[n] + damping_at(co, v, n);
-
-    double p_diss = co->alpha * sum_squared_slip(v, n) + co->alpha1 * v[n] * v[n];
+    double slip2 = ((part[0] + part[1]) + (part[2] + part[3])) +
+                   ((part[4] + part[5]) + (part[6] + part[7]));
+    double p_diss = co->alpha * slip2 + co->alpha1 * v[n] * v[n];
     double tau_top = co->velocity_drive ? s[0] + co->alpha * (v[0] - v[1])
                                         : qf_chain_applied_stress(c, t1);
     double p_in = tau_top * v[0];
