@@ -144,8 +144,12 @@ void qf_chain_verlet_prepare(qf_chain *c)
     c->tau_top = qf_chain_accelerations(c, c->st.time, c->x, c->v, c->a, &c->p_in, &c->p_diss);
 }
 
-/* Sheets per tile: the six arrays of one tile (x, v, a, s, c, vs: 24 KiB) stay in L1. */
+/* Sheets per tile: the six arrays of one tile (x, v, a, s, c, vs: 24 KiB) stay in L1. A
+ * multiple of 8 (the dissipation sum's groups); overridable so that a test can check that the
+ * result does not depend on it. */
+#ifndef QF_VERLET_TILE
 #define QF_VERLET_TILE 512
+#endif
 
 /* [a, b) clipped to [lo, hi); nonzero when not empty. */
 static int clip(long a, long b, long lo, long hi, size_t *r0, size_t *r1)

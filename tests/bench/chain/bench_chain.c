@@ -577,13 +577,37 @@ static int hash(const char *level)
 #else
     (void)level;
 #endif
-    qf_chain *c = make_chain("verlet", 1001, 0.05, 0, 1e9, THROUGHPUT_NOISE);
-    if (c == NULL || qf_chain_step(c, 400) != QF_OK)
-        return 1;
-    uint64_t h;
-    qf_chain_state_hash(c, &h);
-    printf("%016llx\n", (unsigned long long)h);
-    qf_chain_destroy(c);
+    /* Both drives and both base interfaces, sizes around the kernel's tile edges (512) and
+     * its lags; one combined hash. */
+    static const long sizes[] = {1, 2, 7, 511, 512, 513, 517, 1001, 1030};
+    uint64_t combined = 1469598103934665603ull;
+    for (size_t i = 0; i < sizeof sizes / sizeof *sizes; i++)
+        for (int mode = 0; mode < 4; mode++) {
+            qf_chain_config cfg;
+            qf_chain_config_init(&cfg);
+            int bad = qf_chain_config_set(&cfg, "layers", (double)sizes[i]) != QF_OK;
+            bad |= qf_chain_config_set_string(&cfg, "drive",
+                                              mode & 1 ? "stress" : "velocity") != QF_OK;
+            bad |= qf_chain_config_set_string(&cfg, "bottom_interface",
+                                              mode & 2 ? "spring" : "sinusoid") != QF_OK;
+            bad |= qf_chain_config_set(&cfg, "shear_stress", 0.7) != QF_OK;
+            bad |= qf_chain_config_set(&cfg, "velocity", 0.5) != QF_OK;
+            bad |= qf_chain_config_set(&cfg, "ramp_time", 3.0) != QF_OK;
+            bad |= qf_chain_config_set(&cfg, "initial_noise", THROUGHPUT_NOISE) != QF_OK;
+            bad |= qf_chain_config_set(&cfg, "dt", 0.05) != QF_OK;
+            qf_chain *c = NULL;
+            if (bad || qf_chain_create(&cfg, &c, NULL, 0) != QF_OK ||
+                qf_chain_step(c, 300) != QF_OK) {
+                fprintf(stderr, "hash run N=%ld mode %d failed\n", sizes[i], mode);
+                qf_chain_destroy(c);
+                return 1;
+            }
+            uint64_t h;
+            qf_chain_state_hash(c, &h);
+            qf_chain_destroy(c);
+            combined = (combined ^ h) * 1099511628211ull;
+        }
+    printf("%016llx\n", (unsigned long long)combined);
     return 0;
 }
 

@@ -11,7 +11,8 @@ print(f"1..{len(pairs)}")
 first = None
 failed = False
 for i, (level, program) in enumerate(pairs, 1):
-    run = subprocess.run([program, "hash", level], capture_output=True, text=True, timeout=50)
+    arch = level.split("-tile")[0]
+    run = subprocess.run([program, "hash", arch], capture_output=True, text=True, timeout=50)
     out = run.stdout.strip()
     if run.returncode == 77:
         print(f"ok {i} - {level} # SKIP this CPU lacks {level}")

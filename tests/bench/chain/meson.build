@@ -22,8 +22,9 @@ if get_option('benchmarks')
 endif
 
 # Same bits from every kernel build: the verlet kernel compiled alone for baseline x86-64
-# (= -Dmultiversion=false), x86-64-v3 and x86-64-v4 (no clones), linked with the other
-# library objects, must give the state hash of the dispatched library. Cheap (one file
+# (= -Dmultiversion=false), x86-64-v3 and x86-64-v4 (no clones), and for v4 with 8-sheet
+# tiles, linked with the other library objects, must give the state hash of the dispatched
+# library (36 runs: both drives and base interfaces, sizes around the tile edges). Cheap (one file
 # compiled three times, a 0.1 s run each), so it is a test in suite 'bench-check'.
 if host_machine.cpu_family() == 'x86_64' and lib_c_args.contains('-DQF_HAVE_TARGET_CLONES')
   other_sources = []
@@ -42,10 +43,13 @@ if host_machine.cpu_family() == 'x86_64' and lib_c_args.contains('-DQF_HAVE_TARG
   endforeach
   bits_args = ['dispatched', executable('bench_chain_bits_dispatched', 'bench_chain.c',
     dependencies: [quasifluid_internal_dep])]
-  foreach level : ['x86-64', 'x86-64-v3', 'x86-64-v4']
+  # 'x86-64-v4-tile8': the v4 kernel with 8-sheet tiles: the result must not depend on it
+  foreach level : ['x86-64', 'x86-64-v3', 'x86-64-v4', 'x86-64-v4-tile8']
+    arch = level.split('-tile')[0]
+    tile = level.endswith('-tile8') ? ['-DQF_VERLET_TILE=8'] : []
     kernel = static_library('chain_verlet_' + level.underscorify(),
       '../../../lib/chain/chain_verlet.c', version_h,
-      c_args: variant_args + ['-march=' + level],
+      c_args: variant_args + ['-march=' + arch] + tile,
       include_directories: [public_include, private_include],
       dependencies: [gsl_dep, m_dep])
     exe = executable('bench_chain_bits_' + level.underscorify(), 'bench_chain.c',
