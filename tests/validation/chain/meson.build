@@ -3,6 +3,7 @@
 chain_validation_tests = {
   'test_chain_single': 60,
   'test_chain_layer': 60,
+  'test_chain_numerics': 60,
 }
 foreach name, timeout : chain_validation_tests
   test(name, executable(name, name + '.c', include_directories: test_include,
