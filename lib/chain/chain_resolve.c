@@ -59,15 +59,25 @@ static void amplification(int integrator, double w2, double c, double h, double 
     }
 }
 
+/*
+ * Largest |eigenvalue| of a 2x2 matrix. The discriminant is formed as (a-d)^2 + 4bc, not
+ * tr^2 - 4 det: for small steps both eigenvalues are near 1, and tr^2 - 4 det cancels to
+ * an absolute error of ~1e-15, i.e. eigenvalue errors of ~sqrt(1e-15) = 3e-8, which made a
+ * stiff, overdamped chain (alpha = 1e4 m omega0) look unstable at every step and gave a
+ * "limit" of 1e-6/(omega + c) instead of about 2m/(4 alpha). The larger root is taken
+ * without cancellation and the other from the product (det).
+ */
 static double spectral_radius(double m[2][2])
 {
-    double tr = m[0][0] + m[1][1];
-    double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    double disc = tr * tr - 4.0 * det;
+    double a = m[0][0], b = m[0][1], c = m[1][0], d = m[1][1];
+    double tr = a + d, det = a * d - b * c;
+    double disc = (a - d) * (a - d) + 4.0 * b * c;
     if (disc < 0)
         return sqrt(fabs(det));
     double r = sqrt(disc);
-    return fmax(fabs(0.5 * (tr + r)), fabs(0.5 * (tr - r)));
+    double big = 0.5 * (tr + (tr >= 0 ? r : -r));
+    double small = big != 0 ? det / big : 0.5 * (tr - r);
+    return fmax(fabs(big), fabs(small));
 }
 
 static int stable(int integrator, double w2, double c, double h)

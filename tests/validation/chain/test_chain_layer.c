@@ -238,7 +238,7 @@ static void check_energy(const char *integrator, double dt, double duration)
 }
 
 static void test_c7_energy_verlet(void **state) { (void)state; check_energy("verlet", 0.01, 12000); }
-static void test_c7_energy_rk4(void **state) { (void)state; check_energy("rk4", 0.02, 12000); }
+static void test_c7_energy_rk4(void **state) { (void)state; check_energy("rk4", 0.04, 12000); }
 
 int main(void)
 {

@@ -244,6 +244,75 @@ static void test_order_rk4(void **state)
     check_order("rk4", dts, 5, 4.0, 0.2);
 }
 
+
+/*
+ * A host-driven velocity: the drive callback sets, before every step, the mean of
+ * V(t) = 1 + 0.5 sin(0.7 t) over the coming step (exact integral), so the top follows
+ * x0(t) = integral of V exactly at the step ends and the discrete problem converges to the
+ * smooth one at second order. Every step then changes the drive, which makes the verlet
+ * scheme recompute its cached accelerations: with the top sheet misplaced by V dt in that
+ * recomputation (the bug fixed in chain_forces.c) the measured order was 1.1-1.2 and the
+ * error at dt = 0.1 85x larger (0.119 against 1.4e-3). rk4 shows 2.00 here too: the
+ * host's step-mean drive limits it. Reference: rk8pd with the same callback at output
+ * interval 1e-3 (drive error ~1e-6 of the measured errors). The error is over the free
+ * sheets; the top's velocity is by definition the host's mean over the last step.
+ */
+typedef struct host_drive {
+    double h;
+} host_drive;
+
+static double host_x0(double t) { return t - 0.5 / 0.7 * (cos(0.7 * t) - 1.0); }
+
+static int host_velocity(qf_drive *d, void *user)
+{
+    const host_drive *hd = user;
+    d->velocity = (host_x0(d->time + hd->h) - host_x0(d->time)) / hd->h;
+    return 0;
+}
+
+static void host_final_state(const char *integrator, double dt, double *xv, size_t *n1)
+{
+    qf_chain_config cfg = order_config(integrator, dt);
+    if (strcmp(integrator, "rk8pd") == 0) {
+        cv_set(&cfg, "rtol", 1e-13);
+        cv_set(&cfg, "atol", 1e-13);
+    }
+    qf_chain *c = cv_create(&cfg);
+    host_drive hd = {dt};
+    assert_status(qf_chain_set_drive(c, host_velocity, &hd), QF_OK, "set_drive");
+    cv_step(c, (uint64_t)(16 / dt + 0.5));
+    size_t cnt;
+    assert_status(qf_chain_copy_array(c, QF_CHAIN_POSITIONS, xv, 16, &cnt), QF_OK, "x");
+    assert_status(qf_chain_copy_array(c, QF_CHAIN_VELOCITIES, xv + cnt, 16, &cnt), QF_OK, "v");
+    *n1 = cnt;
+    qf_chain_destroy(c);
+}
+
+static void test_order_host_drive(void **state)
+{
+    (void)state;
+    order_drive = "velocity";
+    double ref[32], got[32], err[4];
+    size_t n1;
+    host_final_state("rk8pd", 1e-3, ref, &n1);
+    const double dts[] = {0.1, 0.05, 0.025, 0.0125};
+    for (int j = 0; j < 4; j++) {
+        host_final_state("verlet", dts[j], got, &n1);
+        err[j] = 0;
+        /* the free sheets only: the top's velocity is the host's mean over the last step */
+        for (size_t i = 1; i < n1; i++)
+            err[j] = fmax(err[j], fmax(fabs(got[i] - ref[i]), fabs(got[n1 + i] - ref[n1 + i])));
+    }
+    for (int j = 1; j < 4; j++) {
+        double order = log2(err[j - 1] / err[j]);
+        printf("# order verlet, host drive changing every step: dt %g -> %g: error %.3e -> "
+               "%.3e, order %.3f\n",
+               dts[j - 1], dts[j], err[j - 1], err[j], order);
+        if (j >= 2)
+            assert_close(order, 2.0, 0.1, 0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -252,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_c8_scaling_si),
         cmocka_unit_test(test_order_verlet),
         cmocka_unit_test(test_order_rk4),
+        cmocka_unit_test(test_order_host_drive),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
