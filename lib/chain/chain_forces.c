@@ -49,19 +49,21 @@ static inline double interaction(const chain_coeffs *co, double dx)
 double qf_chain_accelerations(const qf_chain *c, double t, const double *x, const double *v,
                               double *acc, double *p_in, double *p_diss)
 {
+    return qf_chain_accelerations_from(c, t, x[0], x, v, acc, p_in, p_diss);
+}
+
+double qf_chain_accelerations_from(const qf_chain *c, double t, double x0_now, const double *x,
+                                   const double *v, double *acc, double *p_in, double *p_diss)
+{
     const chain_coeffs *co = &c->co;
     size_t n = co->n;
     double f0 = co->f0, k = co->k, alpha = co->alpha;
     /* The top sheet: prescribed at time t in the velocity drive, else from the state. The
-     * prescribed motion starts from x[0], the top position at the current time st.time, not
-     * from st.x0_ref: inside a step the two agree (rk4 and GSL keep y[0] = x0_ref, its
-     * derivative is zero), but when the verlet scheme caches the accelerations between steps
-     * (after a drive change or a rollback) x0_ref still holds the start of the previous step,
-     * which displaced the top by one step's travel V dt in the cached force on sheet 1. */
+     * prescribed motion starts from x0_now, the top position at the current time st.time. */
     double x0 = x[0], v0 = v[0];
     if (co->velocity_drive) {
         double vel = c->drive.velocity;
-        x0 = x[0] + vel * (qf_chain_ramp_integral(co, t) - qf_chain_ramp_integral(co, c->st.time));
+        x0 = x0_now + vel * (qf_chain_ramp_integral(co, t) - qf_chain_ramp_integral(co, c->st.time));
         v0 = vel * qf_chain_ramp(co, t);
     }
     double above = co->velocity_drive ? 0.0 : qf_chain_applied_stress(c, t);

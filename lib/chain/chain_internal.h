@@ -83,9 +83,18 @@ double qf_chain_ramp_integral(const chain_coeffs *co, double t);
 void qf_chain_set_top(const qf_chain *c, double t, double *x0, double *v0);
 double qf_chain_applied_stress(const qf_chain *c, double t);
 /* Accelerations of the free sheets and the power ledgers at (t, x, v); x[0], v[0] must hold
- * the top sheet (prescribed in the velocity drive). Returns the top shear stress. */
+ * the top sheet, which in the velocity drive is prescribed from its position x[0] at the
+ * current time st.time (used between steps: verlet's cached accelerations). Returns the top
+ * shear stress. */
 double qf_chain_accelerations(const qf_chain *c, double t, const double *x, const double *v,
                               double *acc, double *p_in, double *p_diss);
+/* The same with the top's position at st.time given: the integrators' right-hand side passes
+ * st.x0_ref (set at the start of each step), not y[0], which a multistep method (msbdf) may
+ * carry over from its history of the previous step. The cached verlet accelerations used
+ * x0_ref between steps too, which after a drive change or a rollback still held the start of
+ * the previous step and so displaced the top by V dt in the force on sheet 1. */
+double qf_chain_accelerations_from(const qf_chain *c, double t, double x0_now, const double *x,
+                                   const double *v, double *acc, double *p_in, double *p_diss);
 double qf_chain_potential(const qf_chain *c, const double *x);
 double qf_chain_kinetic(const qf_chain *c, const double *v);
 

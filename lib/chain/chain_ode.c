@@ -43,7 +43,8 @@ int qf_chain_rhs(double t, const double y[], double dydt[], void *params)
     qf_chain *c = params;
     size_t n1 = c->co.n + 1;
     double p_in, p_diss;
-    double tau = qf_chain_accelerations(c, t, y, y + n1, dydt + n1, &p_in, &p_diss);
+    double tau = qf_chain_accelerations_from(c, t, c->st.x0_ref, y, y + n1, dydt + n1, &p_in,
+                                             &p_diss);
     memcpy(dydt, y + n1, n1 * sizeof *dydt);
     if (c->co.velocity_drive)
         dydt[0] = 0.0;

@@ -17,10 +17,10 @@ typedef struct layer_run {
     uint64_t total, top;  /* sliding interfaces (net slip > one period over the window) */
     uint64_t lib_total, lib_top; /* the library's count over its own window */
     double shear;         /* mean top shear stress / f0 = input work / (V0 T f0) */
-    double bottom_stress; /* mean f0 k x_N + alpha1 x_N' / f0 (sampled every 10 steps) */
+    double bottom_stress; /* mean f0 k x_N + alpha1 x_N' / f0 (sampled, see run_layer) */
     double bottom_max;    /* largest |spring stress| / f0 seen in the window */
     double momentum_change; /* (P(end) - P(start)) / (T f0) of the free sheets */
-    double diss_sampled;  /* our own trapezoid sum of alpha (dv)^2 + alpha1 v_N^2 over the window */
+    double diss_sampled;  /* our trapezoid sum of alpha (dv)^2 + alpha1 v_N^2 (every = 1 only) */
     qf_observation at_window, at_end;
 } layer_run;
 
@@ -43,7 +43,9 @@ static double dissipation(const qf_chain_config *eff, const double *v, size_t n)
     return p;
 }
 
-static layer_run run_layer(const qf_chain_config *cfg)
+/* Runs the configured chain; the base stress (and, with every = 1, the dissipation) is
+ * sampled every `every` steps of the window. */
+static layer_run run_layer(const qf_chain_config *cfg, uint64_t every)
 {
     layer_run r;
     memset(&r, 0, sizeof r);
@@ -66,8 +68,8 @@ static layer_run run_layer(const qf_chain_config *cfg)
     uint64_t steps = (uint64_t)(span / h + 0.5);
     double p_prev = dissipation(&eff, v0, n), diss = 0;
     assert_close((double)steps * h, span, 1e-9 * span, 0); /* whole steps fill the window */
-    for (uint64_t i = 0; i < steps; i++) {
-        cv_step(c, 1);
+    for (uint64_t i = 0; i < steps; i += every) {
+        cv_step(c, steps - i < every ? steps - i : every);
         assert_status(qf_chain_copy_array(c, QF_CHAIN_POSITIONS, x, n1, &cnt), QF_OK, "x");
         assert_status(qf_chain_copy_array(c, QF_CHAIN_VELOCITIES, v, n1, &cnt), QF_OK, "v");
         double spring = eff.amplitude * k * x[n];
@@ -79,7 +81,7 @@ static layer_run run_layer(const qf_chain_config *cfg)
         samples++;
     }
     r.bottom_stress = sum / (double)samples / eff.amplitude;
-    r.diss_sampled = diss;
+    r.diss_sampled = every == 1 ? diss : NAN;
     r.bottom_max /= eff.amplitude;
     r.at_end = cv_observe(c);
     double dp = 0;
@@ -127,7 +129,7 @@ static void check_layer(double v, double dt)
     double gamma = 0.1;
     qf_chain_config cfg = layer_config(gamma, v, dt);
     cv_set(&cfg, "duration", 12000);
-    layer_run r = run_layer(&cfg);
+    layer_run r = run_layer(&cfg, 10);
     double fr = 4.0 / CV_PI * gamma * 0.9975; /* retrapping force, physics.md §2.3 */
     double lo = gamma * v, hi = gamma * v / fr;
     double mean = 0, dev = 0, sum = 0;
@@ -181,7 +183,7 @@ static void check_overdamped(double gamma, double v, int layers, const char *bot
     cv_set(&cfg, "layers", layers);
     cv_set_s(&cfg, "bottom_interface", bottom);
     cv_set(&cfg, "duration", 12000);
-    layer_run r = run_layer(&cfg);
+    layer_run r = run_layer(&cfg, 10);
     size_t last = strcmp(bottom, "spring") == 0 ? r.n1 - 1 : r.n1; /* interfaces that can slip */
     double lo = HUGE_VAL, hi = 0;
     for (size_t i = 0; i < last; i++) {
@@ -220,7 +222,7 @@ static void check_energy(const char *integrator, double dt, double duration)
     qf_chain_config cfg = layer_config(0.1, 50, dt);
     cv_set_s(&cfg, "integrator", integrator);
     cv_set(&cfg, "duration", duration);
-    layer_run r = run_layer(&cfg);
+    layer_run r = run_layer(&cfg, 1);
     qf_observation e = r.at_end, w = r.at_window;
     double ledger = (e.input_work - e.dissipated_energy - e.kinetic_energy - e.potential_energy) /
                     e.input_work;

@@ -313,6 +313,55 @@ static void test_order_host_drive(void **state)
     }
 }
 
+
+/*
+ * The adaptive and implicit integrators on the same case, output every 0.1 (160 intervals,
+ * so the drive is re-packed 160 times): the deviation from the rk8pd reference must follow
+ * the tolerance (tolerance proportionality: 100x tighter rtol = atol gives > 10x smaller
+ * error) and stay below 1e-6 at rtol = atol = 1e-10 (global error of a BDF/RK local-error
+ * control over 160 intervals). msbdf carries y[0] over from its own history, so the
+ * right-hand side takes the top position from st.x0_ref; with y[0] its error was 4.5e-7.
+ */
+static double adaptive_error(const char *integrator, double tol, const double *ref)
+{
+    double got[32];
+    size_t n1;
+    qf_chain_config cfg = order_config(integrator, 0.1);
+    cv_set(&cfg, "rtol", tol);
+    cv_set(&cfg, "atol", tol);
+    final_state(&cfg, got, &n1);
+    double err = 0;
+    for (size_t i = 0; i < 2 * n1; i++)
+        err = fmax(err, fabs(got[i] - ref[i]));
+    return err;
+}
+
+static void test_adaptive_accuracy(void **state)
+{
+    (void)state;
+    const char *drives[] = {"velocity", "stress"};
+    const char *names[] = {"rkf45", "rk8pd", "msbdf"};
+    for (int d = 0; d < 2; d++) {
+        order_drive = drives[d];
+        double ref[32];
+        size_t n1;
+        qf_chain_config rc = order_config("rk8pd", 16);
+        cv_set(&rc, "rtol", 1e-14);
+        cv_set(&rc, "atol", 1e-14);
+        final_state(&rc, ref, &n1);
+        for (int j = 0; j < 3; j++) {
+            double e8 = adaptive_error(names[j], 1e-8, ref);
+            double e10 = adaptive_error(names[j], 1e-10, ref);
+            printf("# %s (%s drive), output every 0.1: deviation from rk8pd(1e-14) %.2e at "
+                   "tol 1e-8, %.2e at tol 1e-10\n",
+                   names[j], drives[d], e8, e10);
+            assert_true(e10 < 1e-6);
+            /* rk8pd's steps are capped by the 0.1 output interval: already at 1e-12 */
+            assert_true(e8 > 10 * e10 || e8 < 1e-10);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -322,6 +371,7 @@ int main(void)
         cmocka_unit_test(test_order_verlet),
         cmocka_unit_test(test_order_rk4),
         cmocka_unit_test(test_order_host_drive),
+        cmocka_unit_test(test_adaptive_accuracy),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
