@@ -110,7 +110,6 @@ static void test_stiff_damping(void **state)
     for (int j = 0; j < 2; j++) {
         qf_chain_config cfg = stiff_config(names[j], 1e-3);
         assert_status(qf_chain_stable_dt(&cfg, &limits[j]), QF_OK, "stable_dt");
-        printf("# stiff %s: stable_dt = %.6g\n", names[j], limits[j]);
         /* damping, not stiffness, sets the step (physics.md §8.1): with the Gershgorin damping
          * rate c = 4 alpha/m = 4e4, rk4's real-axis bound is 2.785/c and verlet's predictor-
          * corrector kick (1-z)(1-z+z^2) = -1, z = hc/2, gives 3.087/c */
@@ -329,9 +328,9 @@ static void check_blowup(const char *integrator, const char *drive, double avera
     assert_true(o.layer_depth == o_before.layer_depth);
     assert_int_equal(b.nonfinite_seen, 0);
     /* the handle stays usable, and the fixed-step schemes continue bit for bit like a twin
-     * that never failed (this caught the stale top position in the verlet scheme's cached
-     * accelerations after a rollback: 1.6e-2 off after 100 steps). The GSL drivers are reset
-     * by the rollback, so their step-size history differs from the twin's. */
+     * that never failed (this caught verlet's cached accelerations being recomputed with a
+     * stale top position after a rollback: 1.6e-2 off after 100 steps). The GSL drivers are
+     * reset by the rollback, so their step-size history differs from the twin's. */
     assert_status(qf_chain_set_drive(c, NULL, NULL), QF_OK, "clear drive");
     cv_step(c, 100);
     cv_step(twin, 100);
@@ -366,26 +365,19 @@ static void test_forced_blowup(void **state)
 /*
  * The rollback must restore the window averages too. With a short window (snapshots every
  * 5 steps, the ring of 17 full after 85 steps) the failing call pushes snapshots over the
- * oldest ones; qf_chain_ring_trim then drops the new ones but cannot bring the overwritten
- * ones back, so the window after the rollback is shorter and shear_stress (and the profiles,
- * the sliding counts) differ from before the call: measured 4.5223 -> 4.3797. A known bug in
- * chain.c/chain_window.c (not owned by this suite): run as a separate meson test
- * (`--known-bugs`) marked should_fail, which turns into an unexpected pass once fixed.
+ * oldest ones. Before main's 12de8aa the rollback could not bring them back and shear_stress
+ * changed from 4.5223 to 4.3797 across a failed call.
  */
 static void test_rollback_window(void **state)
 {
     (void)state;
     check_blowup("verlet", "velocity", 1.6);
+    check_blowup("rk4", "stress", 1.6);
+    check_blowup("msbdf", "velocity", 1.6);
 }
 
-int main(int argc, char **argv)
+int main(void)
 {
-    if (argc > 1 && strcmp(argv[1], "--known-bugs") == 0) {
-        const struct CMUnitTest known[] = {
-            cmocka_unit_test(test_rollback_window),
-        };
-        return cmocka_run_group_tests(known, NULL, NULL);
-    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_no_damping_energy),
         cmocka_unit_test(test_stiff_damping),
@@ -393,6 +385,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_one_layer),
         cmocka_unit_test(test_huge_chain),
         cmocka_unit_test(test_forced_blowup),
+        cmocka_unit_test(test_rollback_window),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
