@@ -59,6 +59,8 @@ pkg = import('pkgconfig')
 pkg.generate(libquasifluid_shared,
   name: 'libquasifluid',
   description: 'Dynamic surface layers in friction: MCA domain, sheet chain, wear estimator',
-  subdirs: 'quasifluid',
+  # -I${includedir} for <quasifluid/quasifluid.h> (the documented form), and
+  # -I${includedir}/quasifluid so that <quasifluid.h> works as it does in the tree.
+  subdirs: ['.', 'quasifluid'],
   requires_private: ['gsl'],
   libraries_private: ['-lm'])

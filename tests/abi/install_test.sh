@@ -1,0 +1,113 @@
+#!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Install test (TAP): `meson install --destdir` into a temporary tree, then build programs
+# from outside the tree against it with nothing but pkg-config, as a user would:
+#   cc prog.c $(pkg-config --cflags --libs libquasifluid)
+# PKG_CONFIG_PATH points at the installed .pc and PKG_CONFIG_SYSROOT_DIR at the destdir, so
+# the installed prefix (for example /usr/local) is looked up inside the temporary tree; the
+# programs run with LD_LIBRARY_PATH into it, and ldd proves that the installed copy is used.
+#
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR   (CC overrides the compiler, default cc)
+set -uo pipefail
+builddir=$(cd "$1" && pwd) srcdir=$(cd "$2" && pwd)
+cc=${CC:-cc}
+strict=(-std=c11 -Wall -Wextra -Wpedantic -Werror)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+dest=$tmp/dest
+
+n=0 failed=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+skip() { n=$((n + 1)); echo "ok $n - $1 # SKIP $2"; }
+not_ok() {
+    n=$((n + 1)) failed=$((failed + 1))
+    echo "not ok $n - $1"
+    [ -s "$tmp/log" ] && sed 's/^/#   /' "$tmp/log" | head -40
+}
+check() { # check DESCRIPTION COMMAND...: runs COMMAND with its output in $tmp/log
+    local what=$1
+    shift
+    if "$@" >"$tmp/log" 2>&1; then ok "$what"; else not_ok "$what"; fi
+}
+finish() { echo "1..$n"; exit $((failed > 0)); }
+
+check "meson install --destdir into a temporary tree" \
+    meson install -C "$builddir" --no-rebuild --destdir "$dest"
+pcs=$(find "$dest" -name libquasifluid.pc)
+if [ "$(echo "$pcs" | grep -c .)" -ne 1 ]; then
+    echo "found: $pcs" >"$tmp/log"
+    not_ok "exactly one libquasifluid.pc installed"
+    finish
+fi
+ok "libquasifluid.pc installed ($(echo "${pcs#"$dest"}"))"
+export PKG_CONFIG_PATH=$(dirname "$pcs")
+export PKG_CONFIG_SYSROOT_DIR=$dest
+libdir=$dest$(pkg-config --variable=libdir libquasifluid | sed "s|^$dest||")
+incdir=$dest$(pkg-config --variable=includedir libquasifluid | sed "s|^$dest||")
+abi=$(sed -n 's/^#define QF_ABI_VERSION \([0-9]*\)$/\1/p' "$incdir/quasifluid/qf_version.h")
+
+# What must and must not be installed.
+missing=()
+for f in quasifluid.h qf_common.h qf_chain.h qf_version.h; do
+    [ -f "$incdir/quasifluid/$f" ] || missing+=("include/quasifluid/$f")
+done
+for f in libquasifluid.so "libquasifluid.so.$abi" libquasifluid.a; do
+    [ -e "$libdir/$f" ] || missing+=("$f")
+done
+echo "missing: ${missing[*]}" >"$tmp/log"
+if [ ${#missing[@]} -eq 0 ]; then ok "headers, libquasifluid.so.$abi, .so link and .a installed"
+else not_ok "headers, libquasifluid.so.$abi, .so link and .a installed"; fi
+private=$(find "$dest" -name '*_internal.h' -o -name 'params.h' -o -name 'message.h' -o -name 'hash.h')
+echo "private headers installed: $private" >"$tmp/log"
+if [ -z "$private" ]; then ok "no private header installed"; else not_ok "no private header installed"; fi
+
+read -r -a flags <<<"$(pkg-config --cflags --libs libquasifluid)"
+check "cc outside.c \$(pkg-config --cflags --libs libquasifluid) (C11, -Werror)" \
+    "$cc" "${strict[@]}" "$srcdir/tests/abi/outside.c" -o "$tmp/outside" "${flags[@]}"
+export LD_LIBRARY_PATH=$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+if [ -x "$tmp/outside" ]; then
+    ldd "$tmp/outside" >"$tmp/log" 2>&1
+    if grep -q "libquasifluid.so.$abi => $dest/" "$tmp/log"; then
+        ok "the outside program loads libquasifluid.so.$abi from the destdir"
+    else
+        not_ok "the outside program loads libquasifluid.so.$abi from the destdir"
+    fi
+    check "the outside program runs against the installed library" "$tmp/outside"
+    sed 's/^/# /' "$tmp/log"
+fi
+
+# Static linking: the installed archive plus the private requirements from pkg-config.
+sflags=()
+for f in $(pkg-config --static --libs libquasifluid); do
+    [ "$f" = -lquasifluid ] || sflags+=("$f")
+done
+check "outside.c links statically against the installed libquasifluid.a" \
+    "$cc" "${strict[@]}" "$srcdir/tests/abi/outside.c" -o "$tmp/outside_static" \
+    $(pkg-config --cflags libquasifluid) "$libdir/libquasifluid.a" "${sflags[@]}"
+if [ -x "$tmp/outside_static" ]; then
+    check "the statically linked program runs without libquasifluid.so" \
+        env LD_LIBRARY_PATH= "$tmp/outside_static"
+fi
+
+# The public headers also work from C++ (extern "C" guards, no C-only syntax).
+if command -v c++ >/dev/null; then
+    echo '#include <quasifluid/quasifluid.h>' >"$tmp/cxx.cc"
+    check "the public headers compile as C++11 (-Wall -Wextra -Werror)" \
+        c++ -std=c++11 -Wall -Wextra -Werror -fsyntax-only $(pkg-config --cflags libquasifluid) \
+        "$tmp/cxx.cc"
+else
+    skip "the public headers compile as C++11" "no c++ compiler"
+fi
+
+# The C examples build out of tree exactly like a user's program.
+shopt -s nullglob
+examples=("$srcdir"/examples/c/*.c)
+if [ ${#examples[@]} -eq 0 ]; then
+    skip "examples/c/*.c build against the installed library" "no examples yet"
+fi
+for example in "${examples[@]}"; do
+    name=$(basename "$example" .c)
+    check "examples/c/$name.c builds with pkg-config against the installed library" \
+        "$cc" "${strict[@]}" "$example" -o "$tmp/$name" "${flags[@]}" -lm
+done
+finish
