@@ -34,3 +34,8 @@ test('abi-install', bash,
   env: {'CC': cc.cmd_array()[0]},
   depends: [libquasifluid_shared, libquasifluid_static],
   suite: 'abi', protocol: 'tap', timeout: 120)
+
+# A host meson project gets the library as a subproject (meson.override_dependency).
+test('abi-subproject', bash,
+  args: [files('subproject_test.sh'), meson.project_source_root()],
+  suite: 'abi', timeout: 180)
