@@ -12,9 +12,8 @@ if ! command -v dpkg-query >/dev/null; then
     exit 0
 fi
 for package in "$@"; do
-    if ! dpkg-query -W -f='${Status}\n' "$package" 2>/dev/null | grep -q 'install ok installed'; then
-        missing+=("$package")
-    fi
+    status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+    [ "$status" = "install ok installed" ] || missing+=("$package")
 done
 if [ ${#missing[@]} -eq 0 ]; then
     echo "install-deps: all $# packages present"

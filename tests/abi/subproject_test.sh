@@ -21,6 +21,6 @@ run() { # keeps the output for the log only when a step fails
 run meson setup "$tmp/build" "$tmp/user" --force-fallback-for=libquasifluid
 grep -q 'Dependency libquasifluid found: YES .*(overridden)' "$tmp/build/meson-logs/meson-log.txt" ||
     { echo "FAILED: libquasifluid was not configured as a subproject"; exit 1; }
-run ninja -C "$tmp/build" -j"${JOBS:-2}"
+run ninja -C "$tmp/build" -j"${JOBS:-2}" outside  # only what the program needs (not the .a)
 "$tmp/build/outside"
 echo "ok: a meson project built libquasifluid as a subproject and ran outside.c against it"
