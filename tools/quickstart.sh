@@ -8,7 +8,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh meson ninja-build pkg-config gcc libc6-dev libgsl-dev libcmocka-dev
-if [ ! -f build/build.ninja ]; then
+# Reconfigure an existing build/: the build picks up model and tool directories with
+# fs.exists() at configure time, so a directory merged since would be missed otherwise.
+if [ -f build/build.ninja ]; then
+    meson setup --reconfigure build >/dev/null
+else
     meson setup build
 fi
 ninja -C build -j"${JOBS:-2}"
