@@ -16,6 +16,9 @@ import subprocess
 import sys
 
 PREFIX = "qf_"
+# Globals the compiler itself adds to instrumented objects (AddressSanitizer's ODR
+# indicators, one per instrumented global variable): not names the library chose.
+COMPILER_GENERATED = re.compile(r"^__odr_asan[._]")
 
 
 def strip_comments(text):
@@ -335,7 +338,8 @@ def main():
     tap.check(has_static, "the static library exists", [a.static])
     if has_static:
         statics = static_globals(a.nm, a.static)
-        static_leaks = sorted(s for s in statics if not s.startswith(PREFIX))
+        static_leaks = sorted(s for s in statics
+                              if not s.startswith(PREFIX) and not COMPILER_GENERATED.match(s))
         tap.check(not static_leaks, f"every global symbol of the static library has the "
                   f"{PREFIX} prefix (no clash with the host's names)", static_leaks)
         missing = sorted(set(headers) - statics)

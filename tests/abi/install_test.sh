@@ -7,8 +7,14 @@
 # the installed prefix (for example /usr/local) is looked up inside the temporary tree; the
 # programs run with LD_LIBRARY_PATH into it, and ldd proves that the installed copy is used.
 #
-# Usage: install_test.sh BUILD_DIR SOURCE_DIR   (CC overrides the compiler, default cc)
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR [SANITIZE]   (CC overrides the compiler)
+# SANITIZE is meson's b_sanitize: a sanitized library needs its runtime linked first into
+# every program, which a plain outside program does not do, so the test skips then.
 set -uo pipefail
+if [ "${3:-none}" != none ]; then
+    echo "1..0 # SKIP the library is built with -fsanitize=$3"
+    exit 0
+fi
 builddir=$(cd "$1" && pwd) srcdir=$(cd "$2" && pwd)
 cc=${CC:-cc}
 strict=(-std=c11 -Wall -Wextra -Wpedantic -Werror)

@@ -30,7 +30,8 @@ test('abi-diff', bash,
 
 # meson install --destdir, then outside programs built with pkg-config only.
 test('abi-install', bash,
-  args: [files('install_test.sh'), meson.project_build_root(), meson.project_source_root()],
+  args: [files('install_test.sh'), meson.project_build_root(), meson.project_source_root(),
+    get_option('b_sanitize')],
   env: {'CC': cc.cmd_array()[0]},
   depends: [libquasifluid_shared, libquasifluid_static],
   suite: 'abi', protocol: 'tap', timeout: 120)
