@@ -9,8 +9,10 @@
 # --drop-private-types keeps only types declared in the public headers: the opaque handles
 # stay declarations, so the library's internals can change freely.
 # --exported-interfaces-only keeps the exported functions only (no hidden helpers).
-# --no-corpus-path, --no-comp-dir-path and --short-locs keep the checkout and build paths
-# out, so that the file is the same whatever directory it was built in.
+# --no-corpus-path, --no-comp-dir-path, --no-show-locs and --short-locs (translation units
+# by file name only) keep paths and line numbers out, so that the file is the same whatever
+# directories the source and build are in, and changes only when the ABI does (not when a
+# function moves down a .c file).
 # --type-id-style hash gives ids that do not shift when a type is added, so the baseline's
 # diffs in git stay readable.
 set -euo pipefail
@@ -23,7 +25,7 @@ if ! readelf -S --wide "$lib" | grep -q '\.debug_info'; then
     echo "$lib has no DWARF debug info: configure the build with -Ddebug=true" >&2
     exit 1
 fi
-exec abidw --no-corpus-path --no-comp-dir-path --short-locs --type-id-style hash \
+exec abidw --no-corpus-path --no-comp-dir-path --no-show-locs --short-locs --type-id-style hash \
     --drop-private-types --exported-interfaces-only \
     --headers-dir "$src_headers" --headers-dir "$build_headers" \
     --out-file "$out" "$lib"
