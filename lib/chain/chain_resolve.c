@@ -138,16 +138,21 @@ qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, ch
     double omega0 = sqrt(co.f0 * co.k * co.inv_m);
     double limit = qf_chain_stable_dt_of(full);
     if (isnan(full->dt)) {
+        /* Resolve the fastest of: the sheet oscillation (0.02 rad per step at omega0), the
+         * top dragged across the washboard (0.25 rad of k*V*dt per step) and the stability
+         * limit (half of it). */
         full->dt = 0.02 / omega0;
+        if (full->drive == QF_CHAIN_DRIVE_VELOCITY && full->velocity != 0.0)
+            full->dt = fmin(full->dt, 0.25 / (co.k * fabs(full->velocity)));
         if (isfinite(limit) && 0.5 * limit < full->dt)
             full->dt = 0.5 * limit;
     } else if (full->dt > limit) {
         char name[16];
         qf_chain_config_get_string(full, "integrator", name, sizeof name);
         return qf_message_set(msg, msg_size, QF_ERR_STEP_TOO_LARGE,
-                              "chain parameter 'dt' = %.6g s exceeds the stability limit %.6g s "
+                              "chain parameter 'dt' = %.17g s exceeds the stability limit %.17g s "
                               "of integrator '%s' (omega_max = %.4g 1/s, damping %.4g 1/s); "
-                              "use dt <= %.6g s or integrator 'msbdf'",
+                              "use dt <= %.17g s or integrator 'msbdf'",
                               full->dt, limit, name, 2.0 * omega0,
                               fmax(4.0 * co.alpha, 2.0 * co.alpha + co.alpha1) * co.inv_m,
                               limit);

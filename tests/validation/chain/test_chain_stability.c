@@ -120,7 +120,7 @@ static void test_stiff_damping(void **state)
         cv_set(&cfg, "dt", 1.01 * limits[j]);
         assert_status(qf_chain_create(&cfg, &c, msg, sizeof msg), QF_ERR_STEP_TOO_LARGE, msg);
         assert_null(c);
-        snprintf(limit_text, sizeof limit_text, "%.6g", limits[j]);
+        snprintf(limit_text, sizeof limit_text, "%.17g", limits[j]);
         printf("# stiff %s: stable_dt = %.6g; dt = 1.01x refused: \"%s\"\n", names[j], limits[j],
                msg);
         assert_non_null(strstr(msg, "'dt'"));
