@@ -1,0 +1,7 @@
+lib_sources += files(
+  'wear_params.c',
+  'wear_estimate.c',
+  'wear.c',
+  'wear_mc.c',
+  'wear_engine.c',
+)

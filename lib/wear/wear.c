@@ -1,0 +1,324 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The wear handle: creation, the closed form at the handle's inputs, host-driven
+ * accumulation of the worn depth with drive and observe callbacks, and the busy lock. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "wear_internal.h"
+
+qf_status qf_wear_fail(qf_wear *w, qf_status status, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(w->last_error, sizeof w->last_error, format, args);
+    va_end(args);
+    return status;
+}
+
+size_t qf_wear_estimate_size(void) { return sizeof(qf_wear_estimate); }
+size_t qf_wear_mc_result_size(void) { return sizeof(qf_wear_mc_result); }
+size_t qf_wear_engine_point_size(void) { return sizeof(qf_wear_engine_point); }
+size_t qf_wear_engine_result_size(void) { return sizeof(qf_wear_engine_result); }
+
+void qf_wear_destroy(qf_wear *w)
+{
+    if (w == NULL || w->busy)
+        return;
+    qf_wear_engine_free(w);
+    if (w->rng)
+        gsl_rng_free(w->rng);
+    free(w->exit_times);
+    free(w);
+}
+
+qf_status qf_wear_create(const qf_wear_config *cfg, qf_wear **out, char *msg, size_t msg_size)
+{
+    if (out == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
+                              "qf_wear_create: the handle pointer is NULL");
+    *out = NULL;
+    qf_wear_config full;
+    qf_status status = qf_wear_resolve(cfg, &full, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    qf_wear *w = calloc(1, sizeof *w);
+    if (w == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                              "out of memory for a wear estimator");
+    w->cfg = full;
+    w->in.velocity = full.velocity;
+    w->in.pressure = full.pressure;
+    w->in.layer_depth = NAN;
+    w->observed_depth = NAN;
+    w->prefactor = 1.0;
+    w->observe_every = 1;
+    w->st.wear_velocity = NAN;
+    w->st.last.velocity = NAN;
+    w->st.last.pressure = NAN;
+    w->st.last.layer_depth = NAN;
+    w->rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (w->rng == NULL || qf_wear_engine_init(w) != QF_OK) {
+        qf_wear_destroy(w);
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                              "out of memory for a wear estimator");
+    }
+    gsl_rng_set(w->rng, (unsigned long)full.seed);
+    if (full.model == QF_WEAR_MONTECARLO) {
+        qf_wear_mc_result res;
+        res.struct_size = sizeof res;
+        status = qf_wear_mc_run(w, &res, msg, msg_size);
+        if (status != QF_OK) {
+            qf_wear_destroy(w);
+            return status;
+        }
+        w->prefactor = res.prefactor;
+    }
+    *out = w;
+    return QF_OK;
+}
+
+const char *qf_wear_last_error(const qf_wear *w) { return w ? w->last_error : ""; }
+
+qf_status qf_wear_get_config(const qf_wear *w, qf_wear_config *cfg)
+{
+    if (w == NULL || cfg == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = cfg->struct_size;
+    if (size < qf_wear_param_table.min_size || size > sizeof *cfg)
+        return QF_ERR_ABI_MISMATCH;
+    memcpy(cfg, &w->cfg, size);
+    cfg->struct_size = size;
+    return QF_OK;
+}
+
+static qf_status check_idle(qf_wear *w, const char *what)
+{
+    if (w->busy)
+        return qf_wear_fail(w, QF_ERR_BUSY,
+                            "%s: the wear estimator is busy (called from a callback)", what);
+    return QF_OK;
+}
+
+/* Copies the first struct_size bytes of `full` into a caller's record. */
+static qf_status copy_out(void *dst, const void *full, size_t full_size)
+{
+    size_t size;
+    memcpy(&size, dst, sizeof size);
+    if (size < sizeof(size_t) || size > full_size)
+        return QF_ERR_ABI_MISMATCH;
+    memcpy((char *)dst + sizeof size, (const char *)full + sizeof size, size - sizeof size);
+    return QF_OK;
+}
+
+qf_status qf_wear_evaluate(qf_wear *w, double velocity, double pressure, double layer_depth,
+                           qf_wear_estimate *est)
+{
+    if (w == NULL || est == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_wear_estimate full;
+    full.struct_size = sizeof full;
+    double h = isnan(layer_depth) ? qf_wear_depth_for(&w->cfg, fabs(velocity), w->observed_depth)
+                                  : layer_depth;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    qf_status status =
+        qf_wear_closed_form(&w->cfg, w->prefactor, velocity, pressure, h, &full, msg, sizeof msg);
+    if (status != QF_OK)
+        return qf_wear_fail(w, status, "%s", msg);
+    status = copy_out(est, &full, sizeof full);
+    if (status != QF_OK)
+        return qf_wear_fail(w, status, "qf_wear_estimate struct_size not supported");
+    return QF_OK;
+}
+
+qf_status qf_wear_estimate_get(qf_wear *w, qf_wear_estimate *est)
+{
+    if (w == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    return qf_wear_evaluate(w, w->cfg.velocity, w->cfg.pressure, NAN, est);
+}
+
+static void fill(const qf_wear *w, qf_observation *o)
+{
+    o->struct_size = sizeof *o;
+    o->step = w->st.step;
+    o->time = w->st.time;
+    o->sliding_velocity = w->st.last.velocity;
+    o->normal_stress = w->st.last.pressure;
+    o->shear_stress = NAN;
+    o->friction_coefficient = NAN;
+    o->layer_depth = w->st.last.layer_depth;
+    o->wear_velocity = w->st.wear_velocity;
+    o->worn_depth = w->st.worn_depth;
+    o->kinetic_energy = NAN;
+    o->potential_energy = NAN;
+    o->input_work = NAN;
+    o->dissipated_energy = NAN;
+}
+
+qf_status qf_wear_observe(const qf_wear *w, qf_observation *obs)
+{
+    if (w == NULL || obs == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = obs->struct_size;
+    if (size < sizeof(size_t) || size > sizeof(qf_observation))
+        return QF_ERR_ABI_MISMATCH;
+    qf_observation full;
+    fill(w, &full);
+    full.struct_size = size;
+    memcpy(obs, &full, size);
+    return QF_OK;
+}
+
+/* One update: checks everything first, then commits and calls the observer. */
+static qf_status update_once(qf_wear *w, double v, double p, double h, double dt)
+{
+    if (!isfinite(dt) || dt < 0)
+        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
+                            "wear input 'dt' = %g s is out of range: must be finite and >= 0",
+                            dt);
+    int observed = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED;
+    double depth = isnan(h) ? qf_wear_depth_for(&w->cfg, fabs(v), w->observed_depth) : h;
+    qf_wear_estimate e;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    qf_status status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, depth, &e, msg, sizeof msg);
+    if (status != QF_OK)
+        return qf_wear_fail(w, status, "qf_wear_update at step %llu: %s",
+                            (unsigned long long)w->st.step, msg);
+    if (observed && !isnan(h))
+        w->observed_depth = h;
+    w->st.worn_depth += e.wear_velocity * dt;
+    w->st.time += dt;
+    w->st.step++;
+    w->st.wear_velocity = e.wear_velocity;
+    w->st.last.velocity = v;
+    w->st.last.pressure = p;
+    w->st.last.layer_depth = e.layer_depth;
+    if (w->observe_fn && w->st.step % w->observe_every == 0) {
+        qf_observation obs;
+        fill(w, &obs);
+        w->busy = 1;
+        int r = w->observe_fn(&obs, w->observe_user);
+        w->busy = 0;
+        if (r > 0)
+            return QF_STOPPED;
+        if (r < 0)
+            return qf_wear_fail(w, QF_ERR_ABORTED, "observe callback returned %d after update %llu",
+                                r, (unsigned long long)w->st.step);
+    }
+    return QF_OK;
+}
+
+qf_status qf_wear_update_inputs(qf_wear *w, double velocity, double pressure,
+                                double layer_depth, double dt)
+{
+    if (w == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(w, "qf_wear_update");
+    if (status != QF_OK)
+        return status;
+    return update_once(w, velocity, pressure, layer_depth, dt);
+}
+
+qf_status qf_wear_update(qf_wear *w, const qf_observation *obs, double dt)
+{
+    if (w == NULL || obs == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(w, "qf_wear_update");
+    if (status != QF_OK)
+        return status;
+    /* Only the leading fields are read: an old, short record is fine. */
+    if (obs->struct_size < offsetof(qf_observation, layer_depth) + sizeof(double))
+        return qf_wear_fail(w, QF_ERR_ABI_MISMATCH,
+                            "qf_wear_update: observation struct_size = %zu is too small",
+                            obs->struct_size);
+    double v = isnan(obs->sliding_velocity) ? w->cfg.velocity : obs->sliding_velocity;
+    double p = isnan(obs->normal_stress) ? w->cfg.pressure : obs->normal_stress;
+    double h = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED ? obs->layer_depth : NAN;
+    return update_once(w, v, p, h, dt);
+}
+
+qf_status qf_wear_set_drive(qf_wear *w, qf_drive_fn fn, void *user)
+{
+    if (w == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(w, "qf_wear_set_drive");
+    if (status != QF_OK)
+        return status;
+    w->drive_fn = fn;
+    w->drive_user = user;
+    return QF_OK;
+}
+
+qf_status qf_wear_set_observer(qf_wear *w, qf_observe_fn fn, void *user, uint64_t every)
+{
+    if (w == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(w, "qf_wear_set_observer");
+    if (status != QF_OK)
+        return status;
+    if (every == 0)
+        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
+                            "qf_wear_set_observer: every_n_steps = 0: must be >= 1");
+    w->observe_fn = fn;
+    w->observe_user = user;
+    w->observe_every = every;
+    return QF_OK;
+}
+
+qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
+{
+    if (w == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(w, "qf_wear_step");
+    if (status != QF_OK)
+        return status;
+    for (uint64_t i = 0; i < n && status == QF_OK; i++) {
+        if (w->drive_fn) {
+            qf_drive d;
+            memset(&d, 0, sizeof d);
+            d.struct_size = sizeof d;
+            d.step = w->st.step;
+            d.time = w->st.time;
+            d.velocity = w->in.velocity;
+            d.pressure = w->in.pressure;
+            d.shear_stress = NAN;
+            w->busy = 1;
+            int r = w->drive_fn(&d, w->drive_user);
+            w->busy = 0;
+            if (r > 0)
+                return QF_STOPPED;
+            if (r < 0)
+                return qf_wear_fail(w, QF_ERR_ABORTED, "drive callback returned %d before update "
+                                    "%llu", r, (unsigned long long)w->st.step);
+            /* Checked by the update; the inputs are taken only when it succeeds. */
+            status = update_once(w, d.velocity, d.pressure, NAN, dt);
+            if (status == QF_OK || status == QF_STOPPED) {
+                w->in.velocity = d.velocity;
+                w->in.pressure = d.pressure;
+            }
+        } else {
+            status = update_once(w, w->in.velocity, w->in.pressure, NAN, dt);
+        }
+    }
+    return status;
+}
+
+qf_status qf_wear_reset(qf_wear *w)
+{
+    if (w == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = check_idle(w, "qf_wear_reset");
+    if (status != QF_OK)
+        return status;
+    w->st.time = 0;
+    w->st.step = 0;
+    w->st.worn_depth = 0;
+    w->st.wear_velocity = NAN;
+    w->st.last.velocity = NAN;
+    w->st.last.pressure = NAN;
+    w->st.last.layer_depth = NAN;
+    return QF_OK;
+}
