@@ -205,7 +205,8 @@ QF_API qf_status qf_wear_evaluate(qf_wear *wear, double velocity, double pressur
 /**
  * Integrates the worn depth over `dt` seconds at the inputs of an observation (e.g. one from
  * qf_chain_observe): |sliding_velocity|, normal_stress and, for layer_depth_source =
- * observed, layer_depth. A NaN field falls back to the config's value. v = 0 is allowed
+ * observed, layer_depth (an observed depth of 0, no sliding layer, wears nothing). A NaN
+ * field falls back to the config's value. v = 0 is allowed
  * and wears nothing. Calls the observe callback. On error the state is unchanged.
  */
 QF_API qf_status qf_wear_update(qf_wear *wear, const qf_observation *obs, double dt);

@@ -173,7 +173,7 @@ qf_status qf_wear_observe(const qf_wear *w, qf_observation *obs)
 }
 
 /* One update: checks everything first, then commits and calls the observer. */
-static qf_status update_once(qf_wear *w, double v, double p, double h, double dt)
+static qf_status update_once(qf_wear *w, double v, double p, double h, double dt, int zero_ok)
 {
     if (!isfinite(dt) || dt < 0)
         return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
@@ -183,11 +183,20 @@ static qf_status update_once(qf_wear *w, double v, double p, double h, double dt
     double depth = isnan(h) ? qf_wear_depth_for(&w->cfg, fabs(v), w->observed_depth) : h;
     qf_wear_estimate e;
     char msg[QF_ERROR_MESSAGE_SIZE];
-    qf_status status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, depth, &e, msg, sizeof msg);
+    qf_status status;
+    if (zero_ok && depth == 0) {
+        /* an observed run without a sliding layer: nothing is carried out */
+        status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, w->cfg.layer_depth, &e, msg,
+                                     sizeof msg);
+        e.layer_depth = 0;
+        e.wear_velocity = 0;
+    } else {
+        status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, depth, &e, msg, sizeof msg);
+    }
     if (status != QF_OK)
         return qf_wear_fail(w, status, "qf_wear_update at step %llu: %s",
                             (unsigned long long)w->st.step, msg);
-    if (observed && !isnan(h))
+    if (observed && h > 0)
         w->observed_depth = h;
     w->st.worn_depth += e.wear_velocity * dt;
     w->st.time += dt;
@@ -219,7 +228,7 @@ qf_status qf_wear_update_inputs(qf_wear *w, double velocity, double pressure,
     qf_status status = check_idle(w, "qf_wear_update");
     if (status != QF_OK)
         return status;
-    return update_once(w, velocity, pressure, layer_depth, dt);
+    return update_once(w, velocity, pressure, layer_depth, dt, 0);
 }
 
 qf_status qf_wear_update(qf_wear *w, const qf_observation *obs, double dt)
@@ -237,7 +246,7 @@ qf_status qf_wear_update(qf_wear *w, const qf_observation *obs, double dt)
     double v = isnan(obs->sliding_velocity) ? w->cfg.velocity : obs->sliding_velocity;
     double p = isnan(obs->normal_stress) ? w->cfg.pressure : obs->normal_stress;
     double h = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED ? obs->layer_depth : NAN;
-    return update_once(w, v, p, h, dt);
+    return update_once(w, v, p, h, dt, h == 0);
 }
 
 qf_status qf_wear_set_drive(qf_wear *w, qf_drive_fn fn, void *user)
@@ -294,13 +303,13 @@ qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
                 return qf_wear_fail(w, QF_ERR_ABORTED, "drive callback returned %d before update "
                                     "%llu", r, (unsigned long long)w->st.step);
             /* Checked by the update; the inputs are taken only when it succeeds. */
-            status = update_once(w, d.velocity, d.pressure, NAN, dt);
+            status = update_once(w, d.velocity, d.pressure, NAN, dt, 0);
             if (status == QF_OK || status == QF_STOPPED) {
                 w->in.velocity = d.velocity;
                 w->in.pressure = d.pressure;
             }
         } else {
-            status = update_once(w, w->in.velocity, w->in.pressure, NAN, dt);
+            status = update_once(w, w->in.velocity, w->in.pressure, NAN, dt, 0);
         }
     }
     return status;
