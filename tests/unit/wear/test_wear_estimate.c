@@ -69,7 +69,8 @@ static void test_closed_form_terms(void **state)
     assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
     assert_close(e.archard_wear_velocity, 1e-4 * P * v / 2e9, 0, REL);
     assert_close(e.archard_equivalent_k, (2e9 / sy) * (h / L) * (h / L), 0, REL);
-    assert_true(e.archard_wear_velocity > 1e5 * e.wear_velocity);
+    assert_close(e.archard_wear_velocity / e.wear_velocity, 1e-4 / e.archard_equivalent_k, 0, 1e-12);
+    assert_true(e.archard_wear_velocity > 1e4 * e.wear_velocity); /* orders of magnitude */
     qf_wear_destroy(w);
 }
 
