@@ -279,6 +279,13 @@ QF_API size_t qf_wear_mc_result_size(void);
 QF_API qf_status qf_wear_monte_carlo(qf_wear *wear, qf_wear_mc_result *result);
 
 /**
+ * The result of the last Monte Carlo run on this handle (with model = montecarlo: the run
+ * made at creation, whose prefactor the estimate uses). ::QF_ERR_INVALID_ARGUMENT if no run
+ * has been made. Set result->struct_size first.
+ */
+QF_API qf_status qf_wear_mc_result_get(const qf_wear *wear, qf_wear_mc_result *result);
+
+/**
  * Copies the exit times (s, out-of-contact waits included) of the last Monte Carlo run into
  * `buffer`; with `buffer` NULL only `*count` is set.
  */

@@ -43,6 +43,7 @@ struct qf_wear {
     gsl_rng *rng;
     double *exit_times; /* of the last Monte Carlo run */
     size_t exit_count;
+    qf_wear_mc_result mc_last; /* struct_size 0 until a run */
     /* gas-pressure trace: angles (rad) and pressures (Pa) over one cycle */
     double *table_angle, *table_pressure;
     size_t table_count;

@@ -215,6 +215,7 @@ qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t n
     r.paper_wear_velocity = v * c * (h / L) * (h / L);
     r.prefactor = r.wear_velocity / r.paper_wear_velocity;
     r.prefactor_stderr = r.wear_velocity_stderr / r.paper_wear_velocity;
+    w->mc_last = r;
     size_t size = res->struct_size;
     if (size < sizeof(size_t) || size > sizeof r)
         return qf_message_set(msg, n, QF_ERR_ABI_MISMATCH,
@@ -232,6 +233,20 @@ qf_status qf_wear_monte_carlo(qf_wear *w, qf_wear_mc_result *result)
     char msg[QF_ERROR_MESSAGE_SIZE];
     qf_status status = qf_wear_mc_run(w, result, msg, sizeof msg);
     return status == QF_OK ? status : qf_wear_fail(w, status, "%s", msg);
+}
+
+qf_status qf_wear_mc_result_get(const qf_wear *w, qf_wear_mc_result *result)
+{
+    if (w == NULL || result == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (w->mc_last.struct_size == 0)
+        return QF_ERR_INVALID_ARGUMENT;
+    size_t size = result->struct_size;
+    if (size < sizeof(size_t) || size > sizeof w->mc_last)
+        return QF_ERR_ABI_MISMATCH;
+    memcpy((char *)result + sizeof size, (const char *)&w->mc_last + sizeof size,
+           size - sizeof size);
+    return QF_OK;
 }
 
 qf_status qf_wear_mc_exit_times(const qf_wear *w, double *buffer, size_t capacity,

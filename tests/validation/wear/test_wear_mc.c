@@ -221,6 +221,7 @@ static void test_budget_and_montecarlo_model(void **state)
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_int_equal(qf_wear_create(&cfg, &w, msg, sizeof msg), QF_OK);
     qf_wear_mc_result r = {.struct_size = sizeof r};
+    assert_int_equal(qf_wear_mc_result_get(w, &r), QF_ERR_INVALID_ARGUMENT);
     assert_int_equal(qf_wear_monte_carlo(w, &r), QF_ERR_NOT_SUPPORTED);
     assert_non_null(strstr(qf_wear_last_error(w), "max_particle_steps"));
     qf_wear_estimate e = {.struct_size = sizeof e};
@@ -235,6 +236,9 @@ static void test_budget_and_montecarlo_model(void **state)
     assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
     assert_close(e.prefactor, 6 * 32.0 / 33, 0, 0.05);
     assert_close(e.wear_velocity, e.prefactor * e.paper_wear_velocity, 0, 1e-12);
+    r.struct_size = sizeof r;
+    assert_int_equal(qf_wear_mc_result_get(w, &r), QF_OK);
+    assert_close(r.prefactor, e.prefactor, 0, 0);
     qf_wear_destroy(w);
 }
 
