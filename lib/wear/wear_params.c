@@ -3,7 +3,8 @@
  * The wear estimator's parameter table: the one source of truth for names, SI units,
  * defaults, bounds and docs. The defaults are the engine input set of physics.md §9/§9.1:
  * grey-iron liner sigma_y = 250 MPa, h = 20 nm, P = 1 MPa, L = b = 1.5 mm ring face,
- * S = 86 mm, lambda = 0.3, 3000 rpm.
+ * S = 86 mm, lambda = 0.3, 3000 rpm; ring tension 0.25 MPa, 6 MPa gas peak behind the ring,
+ * half the load in boundary contact mid-stroke, the film collapsing below 2 m/s.
  */
 #include <math.h>
 #include <stddef.h>
@@ -64,19 +65,19 @@ static const qf_param_def wear_params[] = {
         "crank speed n in revolutions per minute"),
     ROW(cycle, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "four_stroke|two_stroke",
         "engine cycle: gas-pressure trace period 4*pi or 2*pi, firing TDC at crank angle 0"),
-    ROW(ring_pressure, "Pa", QF_PARAM_REAL, QF_GT, 0.2e6, 0, QF_INF, NULL,
+    ROW(ring_pressure, "Pa", QF_PARAM_REAL, QF_GT, 0.25e6, 0, QF_INF, NULL,
         "ring-liner contact pressure from the ring's own tension (0.12-0.25 MPa)"),
     ROW(ring_width, "m", QF_PARAM_REAL, QF_GT, 1.5e-3, 0, QF_INF, NULL,
         "ring face width b = the friction-zone length L for ring and liner in the engine"),
-    ROW(gas_pressure_peak, "Pa", QF_PARAM_REAL, QF_GE, 3e6, 0, QF_INF, NULL,
+    ROW(gas_pressure_peak, "Pa", QF_PARAM_REAL, QF_GE, 6e6, 0, QF_INF, NULL,
         "peak of the built-in gas pressure behind the ring (0 = motored, no gas load)"),
     ROW(gas_peak_angle, "rad", QF_PARAM_REAL, QF_GT, 15 * DEG, -QF_INF, QF_INF, NULL,
         "crank angle of the built-in gas-pressure peak after firing TDC"),
     ROW(gas_peak_width, "rad", QF_PARAM_REAL, QF_GT, 25 * DEG, 0, 2 * QF_PI, NULL,
         "standard deviation (crank angle) of the built-in gaussian gas-pressure peak"),
-    ROW(boundary_fraction, "1", QF_PARAM_REAL, QF_GE_LE, 0.3, 0, 1, NULL,
+    ROW(boundary_fraction, "1", QF_PARAM_REAL, QF_GE_LE, 0.5, 0, 1, NULL,
         "share of the ring load in solid (boundary) contact at speeds >> film_velocity"),
-    ROW(film_velocity, "m/s", QF_PARAM_REAL, QF_GE, 1.0, 0, QF_INF, NULL,
+    ROW(film_velocity, "m/s", QF_PARAM_REAL, QF_GE, 2.0, 0, QF_INF, NULL,
         "speed below which the oil film collapses to full boundary contact (0 = never)"),
     ROW(crank_steps, "1", QF_PARAM_INTEGER, QF_GE_LE, 3600, 36, 1e7, NULL,
         "crank-angle steps per revolution in the engine cycle integral"),

@@ -108,8 +108,8 @@ static void test_pressure_table(void **state)
     qf_wear_engine_point pt = {.struct_size = sizeof pt};
     assert_int_equal(qf_wear_engine_at(w, 0.5 * PI, &pt), QF_OK);
     assert_close(pt.gas_pressure, 2.5e6, 0, 1e-12);
-    assert_close(pt.pressure, 0.2e6 + 2.5e6, 0, 1e-12);
-    assert_close(pt.contact_fraction, 2.7e6 / 250e6, 0, 1e-12);
+    assert_close(pt.pressure, cfg.ring_pressure + 2.5e6, 0, 1e-12);
+    assert_close(pt.contact_fraction, (cfg.ring_pressure + 2.5e6) / 250e6, 0, 1e-12);
     assert_int_equal(qf_wear_engine_at(w, 4 * PI + 0.5 * PI, &pt), QF_OK); /* wraps */
     assert_close(pt.gas_pressure, 2.5e6, 0, 1e-9);
     assert_int_equal(qf_wear_engine_at(w, -3.5 * PI, &pt), QF_OK);

@@ -1,0 +1,260 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * engine-wear: a small engine-wear toolchain around libquasifluid's wear estimator.
+ *
+ *     engine-wear [DUTY_CYCLE.csv [PROFILE.csv [PROFILE.svg]]] [name=value ...]
+ *
+ * Reads a duty cycle (CSV: crank angle in degrees from firing TDC, gas pressure behind the
+ * ring in Pa; '#' comments and a header line are skipped; one four-stroke cycle 0-720 deg),
+ * hands it to the estimator as the gas-pressure table, integrates the cycle, prints the
+ * liner's mean wear rate in nm/h and writes the wear profile along the stroke as CSV and as
+ * an SVG plot. Any parameter of the wear table can be set as name=value (e.g.
+ * layer_depth=40e-9 ring_width=1.2e-3 rpm=2000). Uses only the public API; builds in-tree
+ * (meson) and out of tree:
+ *
+ *     cc engine_wear.c $(pkg-config --cflags --libs libquasifluid) -lm -o engine-wear
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <quasifluid.h> /* pkg-config adds <prefix>/include/quasifluid */
+
+#define PI 3.14159265358979323846
+#define NM_PER_H (1e9 * 3600.0) /* m/s -> nm/h */
+
+typedef struct table {
+    double *angle, *pressure; /* rad, Pa */
+    size_t count, capacity;
+} table;
+
+static int push(table *t, double a, double p)
+{
+    if (t->count == t->capacity) {
+        size_t cap = t->capacity ? 2 * t->capacity : 256;
+        double *na = realloc(t->angle, cap * sizeof *na);
+        if (na == NULL)
+            return 1;
+        t->angle = na;
+        double *np = realloc(t->pressure, cap * sizeof *np);
+        if (np == NULL)
+            return 1;
+        t->pressure = np;
+        t->capacity = cap;
+    }
+    t->angle[t->count] = a;
+    t->pressure[t->count] = p;
+    t->count++;
+    return 0;
+}
+
+/* Reads "deg,Pa" rows; returns 0, or 1 after printing where it went wrong. */
+static int read_duty_cycle(const char *path, table *t)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        fprintf(stderr, "engine-wear: cannot open %s: %s\n", path, strerror(errno));
+        return 1;
+    }
+    char line[512];
+    int lineno = 0, header_seen = 0;
+    while (fgets(line, sizeof line, f)) {
+        lineno++;
+        char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (*p == '#' || *p == '\n' || *p == '\r' || *p == '\0')
+            continue;
+        char *end;
+        double deg = strtod(p, &end);
+        if (end == p) {
+            if (!header_seen) { /* the column names */
+                header_seen = 1;
+                continue;
+            }
+            fprintf(stderr, "engine-wear: %s:%d: not a number: %s", path, lineno, line);
+            fclose(f);
+            return 1;
+        }
+        while (*end == ' ' || *end == '\t')
+            end++;
+        if (*end != ',' && *end != ';') {
+            fprintf(stderr, "engine-wear: %s:%d: expected 'crank_angle_deg,gas_pressure_pa'\n",
+                    path, lineno);
+            fclose(f);
+            return 1;
+        }
+        char *q = end + 1, *end2;
+        double pa = strtod(q, &end2);
+        if (end2 == q) {
+            fprintf(stderr, "engine-wear: %s:%d: the pressure is not a number\n", path, lineno);
+            fclose(f);
+            return 1;
+        }
+        if (push(t, deg * PI / 180.0, pa) != 0) {
+            fprintf(stderr, "engine-wear: out of memory\n");
+            fclose(f);
+            return 1;
+        }
+    }
+    fclose(f);
+    return 0;
+}
+
+static int write_profile_csv(const char *path, const double *y, const double *z, size_t n)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        fprintf(stderr, "engine-wear: cannot write %s: %s\n", path, strerror(errno));
+        return 1;
+    }
+    fprintf(f, "position_m,wear_velocity_m_per_s,wear_rate_nm_per_h\n");
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "%.9g,%.9g,%.9g\n", y[i], z[i], z[i] * NM_PER_H);
+    return fclose(f) != 0;
+}
+
+/* A line plot of nm/h against position in mm, with axes, ticks and the reversals marked. */
+static int write_profile_svg(const char *path, const double *y, const double *z, size_t n,
+                             double stroke, double mean_nm_h)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        fprintf(stderr, "engine-wear: cannot write %s: %s\n", path, strerror(errno));
+        return 1;
+    }
+    const double W = 720, H = 420, left = 70, right = 20, top = 40, bottom = 55;
+    double xmin = y[0] * 1e3, xmax = y[n - 1] * 1e3, zmax = 0;
+    for (size_t i = 0; i < n; i++)
+        zmax = fmax(zmax, z[i] * NM_PER_H);
+    if (!(zmax > 0))
+        zmax = 1;
+    double step = pow(10, floor(log10(zmax / 4)));
+    double ztop = ceil(zmax / step) * step;
+#define PX(v) (left + ((v) - xmin) / (xmax - xmin) * (W - left - right))
+#define PY(v) (H - bottom - (v) / ztop * (H - top - bottom))
+    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
+               "font-family=\"sans-serif\" font-size=\"12\">\n", W, H);
+    fprintf(f, "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
+    fprintf(f, "<text x=\"%g\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">Liner wear "
+               "along the stroke (mean %.3g nm/h)</text>\n", W / 2, mean_nm_h);
+    fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n", left,
+            H - bottom, W - right, H - bottom);
+    fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n", left, top,
+            left, H - bottom);
+    for (double t = 0; t <= ztop * (1 + 1e-9); t += step) {
+        fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"#ddd\"/>\n", left,
+                PY(t), W - right, PY(t));
+        fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%g</text>\n", left - 6,
+                PY(t) + 4, t);
+    }
+    for (double t = 0; t <= xmax; t += 10) {
+        fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n", PX(t),
+                H - bottom, PX(t), H - bottom + 5);
+        fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%g</text>\n", PX(t),
+                H - bottom + 18, t);
+    }
+    const char *names[2] = {"TDC", "BDC"};
+    double at[2] = {0, stroke * 1e3};
+    for (int k = 0; k < 2; k++)
+        fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"#c33\" "
+                   "stroke-dasharray=\"4 3\"/><text x=\"%g\" y=\"%g\" fill=\"#c33\" "
+                   "text-anchor=\"middle\">%s</text>\n",
+                PX(at[k]), top, PX(at[k]), H - bottom, PX(at[k]), top - 4, names[k]);
+    fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">position of the ring centre "
+               "from its TDC position, mm</text>\n", (left + W - right) / 2, H - 15);
+    fprintf(f, "<text transform=\"translate(18 %g) rotate(-90)\" text-anchor=\"middle\">liner "
+               "wear rate, nm/h</text>\n", (top + H - bottom) / 2);
+    fprintf(f, "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\"");
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "%.2f,%.2f ", PX(y[i] * 1e3), PY(z[i] * NM_PER_H));
+    fprintf(f, "\"/>\n</svg>\n");
+#undef PX
+#undef PY
+    return fclose(f) != 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *files[3] = {NULL, "wear_profile.csv", "wear_profile.svg"};
+    int nfiles = 0;
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    for (int i = 1; i < argc; i++) {
+        char *eq = strchr(argv[i], '=');
+        if (eq == NULL) {
+            if (nfiles == 3) {
+                fprintf(stderr, "usage: engine-wear [DUTY.csv [PROFILE.csv [PROFILE.svg]]] "
+                                "[name=value ...]\n");
+                return 2;
+            }
+            files[nfiles++] = argv[i];
+            continue;
+        }
+        *eq = '\0';
+        if (qf_wear_config_set_string(&cfg, argv[i], eq + 1) != QF_OK) {
+            fprintf(stderr, "engine-wear: %s\n", qf_wear_config_last_error(&cfg));
+            return 2;
+        }
+    }
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    qf_wear *w = NULL;
+    if (qf_wear_create(&cfg, &w, msg, sizeof msg) != QF_OK) {
+        fprintf(stderr, "engine-wear: %s\n", msg);
+        return 2;
+    }
+    int status = 0;
+    table t = {0};
+    if (files[0]) {
+        if (read_duty_cycle(files[0], &t) != 0) {
+            status = 1;
+        } else if (qf_wear_set_pressure_table(w, t.angle, t.pressure, t.count) != QF_OK) {
+            fprintf(stderr, "engine-wear: %s: %s\n", files[0], qf_wear_last_error(w));
+            status = 1;
+        }
+    }
+    qf_wear_engine_result r = {.struct_size = sizeof r};
+    if (status == 0 && qf_wear_engine(w, &r) != QF_OK) {
+        fprintf(stderr, "engine-wear: %s\n", qf_wear_last_error(w));
+        status = 1;
+    }
+    if (status == 0) {
+        size_t n;
+        qf_wear_engine_profile(w, NULL, NULL, 0, &n);
+        double *y = malloc(n * sizeof *y), *z = malloc(n * sizeof *z);
+        if (y == NULL || z == NULL || qf_wear_engine_profile(w, y, z, n, &n) != QF_OK) {
+            fprintf(stderr, "engine-wear: out of memory\n");
+            status = 1;
+        } else {
+            printf("duty cycle      %s (%zu points)\n", files[0] ? files[0] : "built-in",
+                   files[0] ? t.count : (size_t)0);
+            printf("engine          S = %.4g m, lambda = %.3g, %.0f rpm, c_m = %.3g m/s, "
+                   "v_max = %.3g m/s\n",
+                   cfg.stroke, r.rod_ratio, cfg.rpm, r.mean_piston_speed, r.max_piston_speed);
+            printf("contact         L = ring width %.3g m, h = %.3g m, sigma_y = %.3g Pa, "
+                   "mean P = %.3g Pa\n",
+                   cfg.ring_width, cfg.layer_depth, cfg.yield_stress, r.mean_pressure);
+            printf("ring face       %.4g nm/h\n", r.mean_ring_wear_velocity * NM_PER_H);
+            printf("liner, mean     %.4g nm/h\n", r.mean_liner_wear_nm_per_hour);
+            printf("liner, mid      %.4g nm/h (%.3g m per pass)\n",
+                   r.mid_stroke_wear_velocity * NM_PER_H, r.mid_stroke_wear_per_pass);
+            printf("liner, TDC zone %.4g nm/h (maximum at %.4g m)\n",
+                   r.reversal_wear_velocity_tdc * NM_PER_H, r.max_wear_position);
+            printf("liner, BDC zone %.4g nm/h\n", r.reversal_wear_velocity_bdc * NM_PER_H);
+            if (write_profile_csv(files[1], y, z, n) != 0 ||
+                write_profile_svg(files[2], y, z, n, cfg.stroke,
+                                  r.mean_liner_wear_nm_per_hour) != 0)
+                status = 1;
+            else
+                printf("wrote           %s, %s\n", files[1], files[2]);
+        }
+        free(y);
+        free(z);
+    }
+    free(t.angle);
+    free(t.pressure);
+    qf_wear_destroy(w);
+    return status;
+}
