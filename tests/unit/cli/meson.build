@@ -10,3 +10,15 @@ if is_variable('quasifluid_exe') and python3_prog.found()
       meson.project_source_root() / 'docs' / 'chain.md'],
     suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# The wear and engine subcommands: contract keys read from docs/wear.md.
+if is_variable('quasifluid_exe') and python3_prog.found() and fs.exists(
+    meson.project_source_root() / 'tools' / 'quasifluid' / 'cmd_wear.c')
+  list_wear_params = executable('list_wear_params', 'list_wear_params.c',
+    dependencies: [quasifluid_dep])
+  test('cli_wear', python3_prog,
+    args: [files('test_cli_wear.py'), quasifluid_exe, list_wear_params,
+      meson.project_source_root() / 'docs' / 'wear.md',
+      meson.project_source_root() / 'examples' / 'engine-wear' / 'duty_cycle.csv'],
+    suite: ['unit', 'cli', 'wear'], protocol: 'tap', env: test_env, timeout: 60)
+endif

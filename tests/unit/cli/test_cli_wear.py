@@ -1,0 +1,216 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs `quasifluid wear` and `quasifluid engine` as a toolchain would and checks their contract.
+
+Usage: test_cli_wear.py QUASIFLUID LIST_WEAR_PARAMS DOCS_WEAR_MD DUTY_CYCLE_CSV   (output: TAP)
+
+The --json keys are read from the `wear-keys` and `engine-keys` blocks of docs/wear.md and the
+parameter names from the library (LIST_WEAR_PARAMS), so neither is copied here. The values are
+checked against the formulas of physics.md §3 and §9.1 for the inputs given on the command line.
+"""
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+QF, LIST_PARAMS, WEAR_MD, DUTY = (os.path.abspath(p) for p in sys.argv[1:5])
+results = []
+
+
+def case(fn):
+    results.append(fn)
+    return fn
+
+
+def run(*args, cwd=None):
+    return subprocess.run([QF, *args], capture_output=True, text=True, cwd=cwd, timeout=30)
+
+
+def documented_keys(block):
+    text = open(WEAR_MD, encoding="utf-8").read()
+    m = re.search(rf"<!-- {block} -->(.*?)<!-- /{block} -->", text, re.S)
+    assert m, f"docs/wear.md has no {block} block"
+    keys = re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+    assert len(keys) >= 5, keys
+    return keys
+
+
+def check_type(key, kind, value):
+    if kind == "number":
+        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
+        assert math.isfinite(value), (key, value)
+    elif kind == "nullable":
+        assert value is None or isinstance(value, (int, float)), (key, value)
+    elif kind == "integer":
+        assert isinstance(value, int) and value >= 0, (key, value)
+    elif kind == "array":
+        assert isinstance(value, list), (key, value)
+    elif kind == "object":
+        assert isinstance(value, dict), (key, value)
+    else:
+        raise AssertionError(f"docs/wear.md: unknown type {kind} for {key}")
+
+
+def close(a, b, rel=1e-12):
+    return abs(a - b) <= rel * abs(b)
+
+
+@case
+def wear_json_contract_and_formula():
+    # v = 8.6 m/s, P = 1 MPa, sigma_y = 250 MPa, L = 1.5 mm, h = 20 nm: 22 nm/h (physics.md §9)
+    args = ["velocity=8.6", "pressure=1e6", "yield_stress=250e6", "zone_length=1.5e-3",
+            "layer_depth=20e-9", "duration=7200"]
+    r = run("wear", "--json", *args)
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)
+    for key, kind in documented_keys("wear-keys"):
+        assert key in obj, f"--json lacks {key}"
+        check_type(key, kind, obj[key])
+    v, P, sy, L, h = 8.6, 1e6, 250e6, 1.5e-3, 20e-9
+    assert close(obj["wear_velocity"], v * (P / sy) * (h / L) ** 2)
+    assert close(obj["diffusion_coefficient"], h * v / 2)
+    assert close(obj["escape_time"], L * L / (h * v))
+    assert close(obj["contact_fraction"], P / sy)
+    assert close(obj["layer_depth"], h)
+    assert close(obj["worn_depth"], obj["wear_velocity"] * 7200)
+    assert abs(obj["wear_rate_nm_per_hour"] - 22.0) < 0.05
+    assert obj["sensitivity"]["zone_length"] == -2 and obj["sensitivity"]["layer_depth"] == 2
+    assert obj["shear_stress"] is None  # the wear model cannot know it
+
+
+@case
+def wear_eq1_and_montecarlo():
+    r = run("wear", "--json", "layer_depth_source=eq1", "velocity=5")
+    obj = json.loads(r.stdout)
+    assert r.returncode == 0 and close(obj["layer_depth"], 0.41 * 5 / 552e6)
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "exit.csv")
+        r = run("wear", "--json", "model=montecarlo", "zone_length=64e-8", "layer_depth=1e-8",
+                "particles=4000", f"--csv={path}")
+        assert r.returncode == 0, r.stderr
+        obj = json.loads(r.stdout)
+        mc = obj["monte_carlo"]
+        # 1D lattice renewal rate of a uniform layer: 6 M/(M+1), M = 64; 5 standard errors
+        assert abs(mc["prefactor"] - 6 * 64 / 65) < 5 * mc["prefactor_stderr"], mc
+        assert close(obj["prefactor"], mc["prefactor"])
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+        assert rows[0] == ["exit_time"] and len(rows) == 4001
+
+
+@case
+def wear_bad_values_exit_2_with_library_message():
+    for arg, name in [("velocity=0", "velocity"), ("velocity=-3", "velocity"),
+                      ("pressure=nan", "pressure"), ("pressure=3e8", "pressure"),
+                      ("zone_length=1e-9", "zone_length"), ("layer_depth=inf", "layer_depth"),
+                      ("model=exact", "model"), ("contact_fraction=2", "contact_fraction"),
+                      ("no_such=1", "no_such")]:
+        r = run("wear", "--json", arg)
+        assert r.returncode == 2, (arg, r.returncode)
+        assert r.stdout == "", arg
+        line = r.stderr.strip()
+        assert line.startswith("quasifluid wear: ") and "\n" not in line, line
+        assert name in line, (arg, line)
+    r = run("wear", "model=montecarlo")  # the default zone is 75000 cells: over the budget
+    assert r.returncode == 2 and "max_particle_steps" in r.stderr, r.stderr
+
+
+@case
+def engine_json_contract_and_profile():
+    r = run("engine", "--json")
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)
+    for key, kind in documented_keys("engine-keys"):
+        assert key in obj, f"--json lacks {key}"
+        check_type(key, kind, obj[key])
+    prof = obj["profile"]
+    assert len(prof) == 401 and all(set(p) == {"position", "wear_velocity"} for p in prof)
+    # the documented default input set: 0.1-10 nm/h, peak in the TDC zone
+    assert 0.1 <= obj["mean_wear_nm_per_hour"] <= 10, obj["mean_wear_nm_per_hour"]
+    assert close(obj["mean_wear_nm_per_hour"], obj["mean_wear_velocity"] * 3.6e12)
+    top = max(prof, key=lambda p: p["wear_velocity"])
+    assert -0.00075 <= top["position"] <= 0.0015, top
+    assert close(obj["mean_piston_speed"], 8.6) and abs(obj["max_piston_speed"] - 14.1) < 0.05
+
+
+@case
+def engine_per_pass_law():
+    # constant pressure 1 MPa, all boundary contact: mid stroke loses c h^2/b per pass (§9.1)
+    r = run("engine", "--json", "ring_pressure=1e6", "gas_pressure_peak=0",
+            "boundary_fraction=1", "film_velocity=0", "layer_depth=20e-9", "ring_width=1.5e-3")
+    obj = json.loads(r.stdout)
+    dz = (1e6 / 250e6) * (20e-9) ** 2 / 1.5e-3
+    assert close(obj["mid_stroke_wear_per_pass"], dz, 1e-4), obj["mid_stroke_wear_per_pass"]
+    assert abs(obj["mid_stroke_wear_velocity"] * 3.6e12 - 0.38) < 0.01
+
+
+@case
+def engine_table_files_and_errors():
+    with tempfile.TemporaryDirectory() as d:
+        r = run("engine", f"pressure_table={DUTY}", cwd=d)
+        assert r.returncode == 0, r.stderr
+        assert sorted(os.listdir(d)) == ["engine.csv", "engine.svg"], os.listdir(d)
+        assert "nm/h" in r.stdout
+        with open(os.path.join(d, "engine.csv"), newline="") as f:
+            rows = list(csv.reader(f))
+        assert rows[0] == ["position", "wear_velocity", "wear_nm_per_hour"] and len(rows) == 402
+        root = ET.parse(os.path.join(d, "engine.svg")).getroot()
+        assert root.tag == "{http://www.w3.org/2000/svg}svg"
+        bad = os.path.join(d, "bad.csv")
+        with open(bad, "w") as f:
+            f.write("crank_angle_deg,gas_pressure_pa\n0,1e6\n360,2e6\n200,1e6\n720,1e6\n")
+        r = run("engine", "--json", f"pressure_table={bad}")
+        assert r.returncode == 2 and "strictly increasing" in r.stderr, r.stderr
+        r = run("engine", "--json", f"pressure_table={os.path.join(d, 'missing.csv')}")
+        assert r.returncode == 2 and "missing.csv" in r.stderr
+    for arg, name in [("rod_length=0.04", "rod_length"), ("rpm=0", "rpm"),
+                      ("ring_width=-1", "ring_width"), ("stroke=nan", "stroke"),
+                      ("zone_length=1e-3", "ring_width")]:
+        r = run("engine", "--json", arg)
+        assert r.returncode == 2 and r.stdout == "", arg
+        assert r.stderr.startswith("quasifluid engine: ") and name in r.stderr, (arg, r.stderr)
+    r = run("engine", "--json", "--csv=/nonexistent-dir/x.csv")
+    assert r.returncode == 1 and "/nonexistent-dir/x.csv" in r.stderr
+
+
+@case
+def help_lists_every_parameter_and_docs_current():
+    names = subprocess.run([LIST_PARAMS], capture_output=True, text=True,
+                           check=True).stdout.split()
+    assert len(names) > 20
+    for command in ["wear", "engine"]:
+        r = run(command, "--help")
+        assert r.returncode == 0
+        for name in names:
+            assert any(re.match(rf"\s+{name}\s", line) for line in r.stdout.splitlines()), name
+    r = run("wear", "--help-markdown")
+    text = open(WEAR_MD, encoding="utf-8").read()
+    m = re.search(r"<!-- wear-help-markdown -->\n(.*?)<!-- /wear-help-markdown -->", text, re.S)
+    assert m, "docs/wear.md lacks the wear-help-markdown block"
+    assert m.group(1) == r.stdout, "docs/wear.md's table is stale: paste --help-markdown again"
+    r = run("--help")
+    assert "wear" in r.stdout and "engine" in r.stdout
+
+
+def main():
+    print(f"1..{len(results)}")
+    failed = 0
+    for i, fn in enumerate(results, 1):
+        try:
+            fn()
+            print(f"ok {i} - {fn.__name__}")
+        except Exception as e:
+            failed += 1
+            print(f"not ok {i} - {fn.__name__}")
+            for line in repr(e).splitlines():
+                print(f"# {line}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
