@@ -192,7 +192,7 @@ QF_API qf_status qf_wear_estimate_get(qf_wear *wear, qf_wear_estimate *est);
 
 /**
  * The closed form at explicit inputs (velocity: m/s, its magnitude is used; pressure: Pa;
- * layer_depth: m, NaN = per layer_depth_source). Bad inputs give ::QF_ERR_OUT_OF_RANGE with
+ * layer_depth: m, NaN = per layer_depth_source; with "eq1" h always comes from eq. (1)). Bad inputs give ::QF_ERR_OUT_OF_RANGE with
  * a message naming the input; the handle is unchanged.
  */
 QF_API qf_status qf_wear_evaluate(qf_wear *wear, double velocity, double pressure,
@@ -212,7 +212,8 @@ QF_API qf_status qf_wear_evaluate(qf_wear *wear, double velocity, double pressur
 QF_API qf_status qf_wear_update(qf_wear *wear, const qf_observation *obs, double dt);
 
 /**
- * As qf_wear_update with explicit inputs (m/s, Pa, m; layer_depth NaN = per source).
+ * As qf_wear_update with explicit inputs (m/s, Pa, m; layer_depth NaN = per source; with
+ * "eq1" h always comes from eq. (1)).
  */
 QF_API qf_status qf_wear_update_inputs(qf_wear *wear, double velocity, double pressure,
                                        double layer_depth, double dt);
@@ -274,7 +275,7 @@ QF_API size_t qf_wear_mc_result_size(void);
  * is [0, L] (1D) or [0, L]^2 (2D) with absorbing edges; each particle that leaves counts as
  * wear and a new one is seeded (mc_start). Stores the exit times for
  * qf_wear_mc_exit_times(). Returns ::QF_ERR_NOT_SUPPORTED when the expected work
- * particles * M^2 / c exceeds max_particle_steps.
+ * particles * M^2 / 4 jumps (0.3 M^2 in 2D) exceeds max_particle_steps, or M > 1e9.
  */
 QF_API qf_status qf_wear_monte_carlo(qf_wear *wear, qf_wear_mc_result *result);
 

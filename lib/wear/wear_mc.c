@@ -143,6 +143,11 @@ qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t n
                               "wear Monte Carlo: zone_length/layer_depth = %.6g gives %.0f cells: "
                               "needs at least 2 (zone_length >= 1.5 layer_depth)",
                               cfg->zone_length / h, cells);
+    if (cells > 1e9) /* the seeding draws sites with gsl_rng_uniform_int (32-bit range) */
+        return qf_message_set(msg, n, QF_ERR_NOT_SUPPORTED,
+                              "wear Monte Carlo: zone_length/layer_depth = %.6g cells: at most "
+                              "1e9 are supported",
+                              cells);
     double per_particle = cfg->dimension == 1 ? 0.25 * cells * cells : 0.3 * cells * cells;
     double expected = (double)cfg->particles * per_particle;
     if (!(expected <= cfg->max_particle_steps))

@@ -56,7 +56,7 @@ static const qf_param_def wear_params[] = {
     ROW(mc_start, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "uniform|centre",
         "where Monte Carlo particles are seeded: uniformly (renewed layer) or at the centre"),
     ROW(max_particle_steps, "1", QF_PARAM_REAL, QF_GT, 2e9, 0, QF_INF, NULL,
-        "budget of expected jump times per Monte Carlo run (particles*M^2/c); larger is refused"),
+        "budget of expected jumps per Monte Carlo run (particles*M^2/4); larger runs are refused"),
     ROW(stroke, "m", QF_PARAM_REAL, QF_GT, 0.086, 0, QF_INF, NULL,
         "piston stroke S; crank radius r = S/2"),
     ROW(rod_length, "m", QF_PARAM_REAL, QF_GT, 0.043 / 0.3, 0, QF_INF, NULL,
