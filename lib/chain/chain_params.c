@@ -32,11 +32,11 @@ static const qf_param_def chain_params[] = {
         "damping alpha on the relative velocity of neighbouring sheets (eta = alpha*a)"),
     ROW(bottom_damping, "Pa*s/m", QF_PARAM_REAL, QF_GE | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF,
         NULL, "dashpot alpha1 from the last sheet to the base; auto = sqrt(m*f0*k), matched"),
-    ROW(bottom_interface, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "spring|sinusoid",
+    ROW(bottom_interface, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 1, "spring|sinusoid",
         "interface to the base: unbreakable spring f0*k*x or the same sinusoid"),
     ROW(pressure, "Pa", QF_PARAM_REAL, QF_GT, 1, 0, QF_INF, NULL,
         "normal pressure P; friction_coefficient = shear_stress / P"),
-    ROW(drive, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "velocity|stress",
+    ROW(drive, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 1, "velocity|stress",
         "drive of the top sheet: prescribed velocity or applied shear stress"),
     ROW(velocity, "m/s", QF_PARAM_REAL, QF_GT, 50, -QF_INF, QF_INF, NULL,
         "sliding velocity V0 of the top sheet (velocity drive)"),
@@ -44,7 +44,7 @@ static const qf_param_def chain_params[] = {
         "time over which the drive rises linearly from 0 (0 = abrupt start)"),
     ROW(shear_stress, "Pa", QF_PARAM_REAL, QF_GT, 0, -QF_INF, QF_INF, NULL,
         "shear stress applied to the free top sheet (stress drive)"),
-    ROW(integrator, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 4, "verlet|rk4|rkf45|rk8pd|msbdf",
+    ROW(integrator, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 4, "verlet|rk4|rkf45|rk8pd|msbdf",
         "time integrator: verlet, rk4 (fixed step), rkf45, rk8pd (adaptive), msbdf (implicit)"),
     ROW(dt, "s", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
         "step (fixed-step) or output interval (adaptive); auto = min(0.5 stable, 0.02/omega0)"),
@@ -58,8 +58,8 @@ static const qf_param_def chain_params[] = {
         "trailing window of the time averages (slip rates, profile, shear stress)"),
     ROW(initial_noise, "m", QF_PARAM_REAL, QF_GE, 0, 0, QF_INF, NULL,
         "amplitude of uniform random initial displacements of the free sheets"),
-    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 9007199254740992.0, NULL,
-        "seed of the handle's random number generator (mt19937)"),
+    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
+        "seed of the handle's mt19937 generator, 1 to 2^32-1 (all distinct streams)"),
 };
 
 const qf_param_table qf_chain_param_table = {
