@@ -8,8 +8,54 @@
  */
 #include <string.h>
 
+#include <stdlib.h>
+
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
+#include "wear/wear_internal.h"
+
+static int by_offset(const void *a, const void *b)
+{
+    size_t x = (*(const qf_param_def *const *)a)->offset;
+    size_t y = (*(const qf_param_def *const *)b)->offset;
+    return x < y ? -1 : x > y;
+}
+
+/* struct_size + one 8-byte field per row + last_error tile the struct: no gap, no overlap,
+ * and every row's kind matches its field (REAL = double, others int64_t: NaN-is-auto only
+ * on real rows). */
+static void test_rows_tile_the_struct(void **state)
+{
+    (void)state;
+    const qf_param_table *t = &qf_wear_param_table;
+    assert_int_equal(t->config_size, sizeof(qf_wear_config));
+    assert_int_equal(t->error_offset, offsetof(qf_wear_config, last_error));
+    const qf_param_def *sorted[64];
+    assert_true(t->count > 0 && t->count <= 64);
+    for (size_t i = 0; i < t->count; i++) {
+        sorted[i] = &t->defs[i];
+        if (t->defs[i].kind != QF_PARAM_REAL)
+            assert_false(t->defs[i].flags & QF_PARAM_NAN_IS_AUTO);
+    }
+    qsort(sorted, t->count, sizeof sorted[0], by_offset);
+    size_t next = sizeof(size_t);
+    for (size_t i = 0; i < t->count; i++) {
+        if (sorted[i]->offset != next)
+            fail_msg("row '%s' at offset %zu, expected %zu", sorted[i]->name,
+                     sorted[i]->offset, next);
+        next += 8;
+    }
+    assert_int_equal(next, offsetof(qf_wear_config, last_error));
+    /* defaults lie within the bounds */
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    for (size_t i = 0; i < t->count; i++) {
+        double v = qf_params_read(&t->defs[i], &cfg);
+        qf_wear_config copy = cfg;
+        assert_status(qf_wear_config_set(&copy, t->defs[i].name, v), QF_OK,
+                      qf_wear_config_last_error(&copy));
+    }
+}
 
 static void test_table_covers_config(void **state)
 {
@@ -237,6 +283,7 @@ static void test_null_and_abi(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rows_tile_the_struct),
         cmocka_unit_test(test_table_covers_config),
         cmocka_unit_test(test_bad_values_named),
         cmocka_unit_test(test_choices_by_name),
