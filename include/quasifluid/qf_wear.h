@@ -239,6 +239,13 @@ QF_API qf_status qf_wear_observe(const qf_wear *wear, qf_observation *obs);
 /** Sets time, step and worn depth back to zero (callbacks and inputs stay). */
 QF_API qf_status qf_wear_reset(qf_wear *wear);
 
+/**
+ * 64-bit hash of the state: time, step, worn depth, the last inputs and rate, the observed
+ * depth, the exit times of the last Monte Carlo run and the last engine profile. The same
+ * seed, inputs and build give the same hash.
+ */
+QF_API qf_status qf_wear_state_hash(const qf_wear *wear, uint64_t *hash);
+
 /* ---------------------------------------------------------------------------------------- */
 /* Monte Carlo of the transport                                                              */
 /* ---------------------------------------------------------------------------------------- */

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/hash.h"
 #include "wear_internal.h"
 
 qf_status qf_wear_fail(qf_wear *w, qf_status status, const char *format, ...)
@@ -329,5 +330,26 @@ qf_status qf_wear_reset(qf_wear *w)
     w->st.last.velocity = NAN;
     w->st.last.pressure = NAN;
     w->st.last.layer_depth = NAN;
+    return QF_OK;
+}
+
+qf_status qf_wear_state_hash(const qf_wear *w, uint64_t *hash)
+{
+    if (w == NULL || hash == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    uint64_t h = QF_HASH_INIT;
+    h = qf_hash_bytes(h, &w->st.time, sizeof w->st.time);
+    h = qf_hash_bytes(h, &w->st.step, sizeof w->st.step);
+    h = qf_hash_bytes(h, &w->st.worn_depth, sizeof w->st.worn_depth);
+    h = qf_hash_bytes(h, &w->st.wear_velocity, sizeof w->st.wear_velocity);
+    h = qf_hash_bytes(h, &w->st.last, sizeof w->st.last);
+    h = qf_hash_bytes(h, &w->in, sizeof w->in);
+    h = qf_hash_bytes(h, &w->observed_depth, sizeof w->observed_depth);
+    h = qf_hash_bytes(h, &w->prefactor, sizeof w->prefactor);
+    if (w->exit_count)
+        h = qf_hash_bytes(h, w->exit_times, w->exit_count * sizeof *w->exit_times);
+    if (w->profile_count)
+        h = qf_hash_bytes(h, w->profile_rate, w->profile_count * sizeof *w->profile_rate);
+    *hash = h;
     return QF_OK;
 }

@@ -193,14 +193,34 @@ static void test_reproducible_bits(void **state)
     (void)state;
     double a[500], b[500];
     size_t n;
+    uint64_t hash[2];
     for (int k = 0; k < 2; k++) {
         qf_wear *w = make_mc(2, 24, 500, "uniform", NAN);
         qf_wear_mc_result r;
         run(w, &r);
         assert_int_equal(qf_wear_mc_exit_times(w, k ? b : a, 500, &n), QF_OK);
+        assert_int_equal(qf_wear_state_hash(w, &hash[k]), QF_OK);
         qf_wear_destroy(w);
     }
     assert_memory_equal(a, b, sizeof a);
+    assert_true(hash[0] == hash[1]);
+    {   /* another seed: another stream */
+        qf_wear_config cfg;
+        qf_wear_config_init(&cfg);
+        qf_wear_config_set(&cfg, "zone_length", 24 * H);
+        qf_wear_config_set(&cfg, "dimension", 2);
+        qf_wear_config_set(&cfg, "particles", 500);
+        qf_wear_config_set(&cfg, "seed", 2);
+        qf_wear *w = NULL;
+        char msg[QF_ERROR_MESSAGE_SIZE];
+        assert_status(qf_wear_create(&cfg, &w, msg, sizeof msg), QF_OK, msg);
+        qf_wear_mc_result r;
+        run(w, &r);
+        uint64_t other;
+        assert_int_equal(qf_wear_state_hash(w, &other), QF_OK);
+        assert_true(other != hash[0]);
+        qf_wear_destroy(w);
+    }
     /* a second run on the same handle continues the stream: different times */
     qf_wear *w = make_mc(2, 24, 500, "uniform", NAN);
     qf_wear_mc_result r;
