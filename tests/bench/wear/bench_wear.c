@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Benchmark of the wear estimator (meson benchmark -C build --suite wear), one core:
+ * Benchmark of the wear estimator (meson test -C build --benchmark --suite wear -v), one core:
  *  1. closed-form evaluations per second (qf_wear_evaluate at varying inputs);
  *  2. Monte Carlo particle-steps (jumps) per second, 1D and 2D, uniform seeding
  *     (goal >= 5e7 on one core);
