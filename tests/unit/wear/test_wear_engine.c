@@ -151,12 +151,48 @@ static void test_pressure_table(void **state)
     qf_wear_destroy(w);
 }
 
+/* Two-stroke tables span 2 pi; eq. (1) makes the reversals the least worn (h ~ |v| -> 0). */
+static void test_two_stroke_and_eq1(void **state)
+{
+    (void)state;
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    qf_wear_config_set_string(&cfg, "cycle", "two_stroke");
+    qf_wear *w = make(&cfg);
+    double a2[] = {0, PI, 2 * PI}, a4[] = {0, 2 * PI, 4 * PI}, p[] = {1e6, 0, 1e6};
+    assert_int_equal(qf_wear_set_pressure_table(w, a4, p, 3), QF_ERR_FORMAT);
+    assert_non_null(strstr(qf_wear_last_error(w), "two_stroke"));
+    assert_int_equal(qf_wear_set_pressure_table(w, a2, p, 3), QF_OK);
+    qf_wear_engine_point pt = {.struct_size = sizeof pt};
+    assert_int_equal(qf_wear_engine_at(w, 2 * PI + 0.5 * PI, &pt), QF_OK);
+    assert_close(pt.gas_pressure, 0.5e6, 0, 1e-9);
+    qf_wear_engine_result r = {.struct_size = sizeof r};
+    assert_int_equal(qf_wear_engine(w, &r), QF_OK);
+    qf_wear_destroy(w);
+
+    qf_wear_config_init(&cfg);
+    qf_wear_config_set_string(&cfg, "layer_depth_source", "eq1");
+    qf_wear_config_set(&cfg, "gas_pressure_peak", 0);
+    qf_wear_config_set(&cfg, "film_velocity", 0);
+    w = make(&cfg);
+    assert_int_equal(qf_wear_engine_at(w, 0.5 * PI, &pt), QF_OK);
+    assert_close(pt.layer_depth, 0.41 * fabs(pt.velocity) / 552e6, 0, 1e-12);
+    assert_int_equal(qf_wear_engine(w, &r), QF_OK);
+    assert_true(r.reversal_wear_velocity_tdc < r.mid_stroke_wear_velocity);
+    assert_true(r.reversal_wear_velocity_bdc < r.mid_stroke_wear_velocity);
+    /* wear ~ h^2 ~ v^2: the profile peaks where the piston is fastest (74.6 deg, 37.8 mm) */
+    assert_int_equal(qf_wear_engine_at(w, r.max_speed_angle, &pt), QF_OK);
+    assert_close(r.max_wear_position, pt.position, 2e-3, 0);
+    qf_wear_destroy(w);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_kinematics),
         cmocka_unit_test(test_per_pass_law),
         cmocka_unit_test(test_pressure_table),
+        cmocka_unit_test(test_two_stroke_and_eq1),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
