@@ -10,7 +10,7 @@
  * liner's mean wear rate in nm/h and writes the wear profile along the stroke as CSV and as
  * an SVG plot. Any parameter of the wear table can be set as name=value (e.g.
  * layer_depth=40e-9 ring_width=1.2e-3 rpm=2000). Uses only the public API; builds in-tree
- * (meson) and out of tree:
+ * (meson) and out of tree (checked by tests/abi/install_test.sh):
  *
  *     cc engine_wear.c $(pkg-config --cflags --libs libquasifluid) -lm -o engine-wear
  */
@@ -20,7 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <quasifluid.h> /* pkg-config adds <prefix>/include/quasifluid */
+#include <quasifluid/quasifluid.h>
 
 #define PI 3.14159265358979323846
 #define NM_PER_H (1e9 * 3600.0) /* m/s -> nm/h */

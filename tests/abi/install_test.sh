@@ -107,13 +107,14 @@ fi
 
 # The C examples build out of tree exactly like a user's program.
 shopt -s nullglob
-examples=("$srcdir"/examples/c/*.c)
+examples=("$srcdir"/examples/c/*.c "$srcdir"/examples/engine-wear/*.c)
 if [ ${#examples[@]} -eq 0 ]; then
     skip "examples/c/*.c build against the installed library" "no examples yet"
 fi
 for example in "${examples[@]}"; do
     name=$(basename "$example" .c)
-    check "examples/c/$name.c builds with pkg-config against the installed library" \
+    dir=$(basename "$(dirname "$example")")
+    check "examples/$dir/$name.c builds with pkg-config against the installed library" \
         "$cc" "${strict[@]}" "$example" -o "$tmp/$name" "${flags[@]}" -lm
 done
 finish
