@@ -148,6 +148,7 @@ typedef struct qf_drive {
     double velocity;     /**< sliding velocity of the top (before any ramp), m/s */
     double shear_stress; /**< applied shear stress in stress-driven mode (before ramp), Pa */
     double pressure;     /**< normal pressure, Pa */
+    double layer_depth;  /**< depth of the sliding layer (surface transport D_s = h v/2), m */
 } qf_drive;
 
 /**

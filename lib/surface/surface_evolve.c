@@ -1,0 +1,258 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The stochastic transport model (physics.md §4.1, a reconstruction [P]) stepped by the host:
+ * dz/dt = -D (-Laplacian)^(order/2) z + xi. Every Fourier mode is an independent
+ * Ornstein-Uhlenbeck process with rate lambda = D |q|^order (the continuum symbol, so the
+ * ensemble matches the closed form exactly); a step applies its exact transition
+ *   zhat <- exp(-lambda dt) zhat + sqrt(Gamma (1 - exp(-2 lambda dt)) / (2 lambda cell)) what,
+ * with what the transform of unit real white noise (<|what|^2> = cell A, Hermitian by
+ * construction). There is no stability limit on dt. The q = 0 mode (mean height) is a random
+ * walk with variance Gamma A dt per step: the net normal transfer between the bodies.
+ */
+#include <gsl/gsl_randist.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/message.h"
+#include "surface_internal.h"
+
+static double qf_surface_d_of(const qf_surface *s)
+{
+    if (s->cfg.transport == QF_SURFACE_TRANSPORT_LAYER)
+        return 0.5 * s->drive.layer_depth * fabs(s->drive.velocity);
+    return s->cfg.transport_coefficient;
+}
+
+qf_status qf_surface_transport_coefficient(const qf_surface *s, double *d)
+{
+    if (s == NULL || d == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    *d = qf_surface_d_of(s);
+    return QF_OK;
+}
+
+qf_status qf_surface_set_drive(qf_surface *s, qf_drive_fn fn, void *user)
+{
+    if (s == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (s->busy)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
+                              "qf_surface_set_drive: the surface is busy");
+    s->drive_fn = fn;
+    s->drive_user = user;
+    return QF_OK;
+}
+
+qf_status qf_surface_set_observer(qf_surface *s, qf_observe_fn fn, void *user,
+                                  uint64_t every_n_steps)
+{
+    if (s == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (s->busy)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
+                              "qf_surface_set_observer: the surface is busy");
+    if (every_n_steps == 0)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_RANGE,
+                              "qf_surface_set_observer: every_n_steps = 0: must be >= 1");
+    s->observe_fn = fn;
+    s->observe_user = user;
+    s->observe_every = every_n_steps;
+    return QF_OK;
+}
+
+static void fill(const qf_surface *s, qf_observation *o)
+{
+    o->struct_size = sizeof *o;
+    o->step = s->step;
+    o->time = s->time;
+    o->sliding_velocity = s->drive.velocity;
+    o->normal_stress = NAN;
+    o->shear_stress = NAN;
+    o->friction_coefficient = NAN;
+    o->layer_depth = s->drive.layer_depth;
+    o->wear_velocity = NAN;
+    o->worn_depth = NAN;
+    o->kinetic_energy = NAN;
+    o->potential_energy = NAN;
+    o->input_work = NAN;
+    o->dissipated_energy = NAN;
+}
+
+qf_status qf_surface_observe(const qf_surface *s, qf_observation *obs)
+{
+    if (s == NULL || obs == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = obs->struct_size;
+    if (size < sizeof(size_t) || size > sizeof(qf_observation))
+        return QF_ERR_ABI_MISMATCH;
+    qf_observation full;
+    fill(s, &full);
+    full.struct_size = size;
+    memcpy(obs, &full, size);
+    return QF_OK;
+}
+
+/* Per-mode decay and gain for (dt, D); recomputed only when either changes. */
+static qf_status coefficients(qf_surface *s, double dt, double d)
+{
+    size_t modes = qf_surface_mode_count(&s->fft);
+    if (s->decay == NULL) {
+        s->decay = malloc(modes * sizeof *s->decay);
+        s->gain = malloc(modes * sizeof *s->gain);
+        if (s->decay == NULL || s->gain == NULL) {
+            free(s->decay);
+            free(s->gain);
+            s->decay = s->gain = NULL;
+            return QF_ERR_OUT_OF_MEMORY;
+        }
+    }
+    if (dt == s->dt_cached && d == s->d_cached)
+        return QF_OK;
+    double gamma = s->cfg.noise_strength, cell = s->fft.dx * s->fft.dy;
+    int order = (int)s->cfg.smoothing_order;
+    for (size_t m = 0; m < modes; m++) {
+        double q = qf_surface_mode_q(&s->fft, m, NULL), q2 = q * q;
+        double lambda = d * (order == 2 ? q2 : q2 * q2);
+        double x = lambda * dt;
+        /* (1 - exp(-2x)) / (2 lambda) = dt (1 - exp(-2x)) / (2x), -> dt as x -> 0 */
+        double var = x > 1e-12 ? -expm1(-2.0 * x) / (2.0 * lambda) : dt * (1.0 - x);
+        s->decay[m] = exp(-x);
+        s->gain[m] = sqrt(gamma * var / cell);
+    }
+    s->dt_cached = dt;
+    s->d_cached = d;
+    return QF_OK;
+}
+
+static qf_status apply_drive(qf_surface *s)
+{
+    qf_drive d = s->drive;
+    d.struct_size = sizeof d;
+    d.step = s->step;
+    d.time = s->time;
+    int r = s->drive_fn(&d, s->drive_user);
+    if (r > 0)
+        return QF_STOPPED;
+    if (r < 0)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_ABORTED,
+                              "drive callback returned %d before step %llu", r,
+                              (unsigned long long)s->step);
+    if (s->cfg.transport == QF_SURFACE_TRANSPORT_LAYER) {
+        double dd = 0.5 * d.layer_depth * fabs(d.velocity);
+        if (!isfinite(d.velocity) || !isfinite(d.layer_depth) || d.layer_depth < 0 ||
+            !isfinite(dd))
+            return qf_message_set(s->last_error, sizeof s->last_error,
+                                  QF_ERR_INVALID_ARGUMENT,
+                                  "drive callback set velocity = %g m/s, layer_depth = %g m "
+                                  "before step %llu: both must be finite, layer_depth >= 0 "
+                                  "(D = h |v|/2 finite)",
+                                  d.velocity, d.layer_depth, (unsigned long long)s->step);
+    }
+    s->drive.velocity = d.velocity;
+    s->drive.layer_depth = d.layer_depth;
+    s->drive.shear_stress = d.shear_stress;
+    s->drive.pressure = d.pressure;
+    return QF_OK;
+}
+
+static qf_status step_once(qf_surface *s, double h)
+{
+    if (s->drive_fn) {
+        qf_status status = apply_drive(s);
+        if (status != QF_OK)
+            return status;
+    }
+    if (coefficients(s, h, qf_surface_d_of(s)) != QF_OK)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_MEMORY,
+                              "out of memory for the evolution coefficients");
+    qf_surface_sync_spec(s);
+    /* The heights buffer is the white-noise buffer during the step: they are stale anyway. */
+    double *noise = s->z;
+    for (size_t i = 0; i < s->fft.n; i++)
+        noise[i] = gsl_ran_gaussian_ziggurat(s->rng, 1.0);
+    qf_surface_fft_forward(&s->fft, noise, s->work);
+    s->z_valid = 0;
+    size_t modes = qf_surface_mode_count(&s->fft);
+    for (size_t m = 0; m < modes; m++) {
+        double *re, *im, *wre, *wim;
+        qf_surface_mode_ptr(&s->fft, s->spec, m, &re, &im);
+        qf_surface_mode_ptr(&s->fft, s->work, m, &wre, &wim);
+        *re = s->decay[m] * *re + s->gain[m] * *wre;
+        if (im)
+            *im = s->decay[m] * *im + s->gain[m] * *wim;
+    }
+    s->time += h;
+    s->step++;
+    if (s->observe_fn && s->step % s->observe_every == 0) {
+        qf_observation obs;
+        fill(s, &obs);
+        int r = s->observe_fn(&obs, s->observe_user);
+        if (r > 0)
+            return QF_STOPPED;
+        if (r < 0)
+            return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_ABORTED,
+                                  "observe callback returned %d after step %llu", r,
+                                  (unsigned long long)s->step);
+    }
+    return QF_OK;
+}
+
+static qf_status run_steps(qf_surface *s, uint64_t count, double t_end)
+{
+    s->last_error[0] = '\0';
+    s->busy = 1;
+    qf_status status = QF_OK;
+    double dt = s->cfg.dt;
+    if (isnan(t_end)) {
+        for (uint64_t i = 0; i < count && status == QF_OK; i++)
+            status = step_once(s, dt);
+    } else {
+        while (status == QF_OK && s->time < t_end) {
+            double left = t_end - s->time;
+            double h = left <= dt * (1.0 + 1e-9) ? left : dt;
+            status = step_once(s, h);
+            if (h == left && status == QF_OK)
+                s->time = t_end;
+        }
+    }
+    s->busy = 0;
+    return status;
+}
+
+qf_status qf_surface_step(qf_surface *s, uint64_t n)
+{
+    if (s == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (s->busy)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
+                              "qf_surface_step: the surface is busy (called from a callback)");
+    return run_steps(s, n, NAN);
+}
+
+qf_status qf_surface_advance(qf_surface *s, double duration)
+{
+    if (s == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (s->busy)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
+                              "qf_surface_advance: the surface is busy (called from a "
+                              "callback)");
+    if (!isfinite(duration) || duration < 0)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_RANGE,
+                              "qf_surface_advance: duration = %g s: must be finite and >= 0",
+                              duration);
+    return run_steps(s, 0, s->time + duration);
+}
+
+qf_status qf_surface_run(qf_surface *s)
+{
+    if (s == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (s->busy)
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
+                              "qf_surface_run: the surface is busy (called from a callback)");
+    if (s->time >= s->cfg.duration)
+        return QF_OK;
+    return run_steps(s, 0, s->cfg.duration);
+}

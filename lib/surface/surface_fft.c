@@ -1,0 +1,182 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * FFTs of periodic grids with GSL's mixed-radix routines, in the physics.md §4.2 convention
+ * zhat = dx sum z exp(-i q x). Sizes are validated before GSL is called (its default error
+ * handler aborts): even sides >= 4 whose prime factors are 2, 3, 5, 7 (GSL's fast radices;
+ * larger factors fall back to an O(n^2) generic pass, so they are refused).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "core/message.h"
+#include "surface_internal.h"
+
+qf_status qf_surface_check_side(const char *what, size_t n, size_t max, char *msg,
+                                size_t msg_size)
+{
+    if (n < 4 || n > max)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "%s = %zu is out of range: must be >= 4 and <= %zu", what, n, max);
+    if (n % 2 != 0)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "%s = %zu is not usable for the FFT: must be even (the Nyquist "
+                              "mode must exist)",
+                              what, n);
+    size_t r = n;
+    static const size_t primes[] = {2, 3, 5, 7};
+    for (size_t i = 0; i < 4; i++)
+        while (r % primes[i] == 0)
+            r /= primes[i];
+    if (r != 1)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "%s = %zu is not usable for the FFT: has the prime factor(s) %zu; "
+                              "use a size whose prime factors are 2, 3, 5 and 7 (e.g. 2^k)",
+                              what, n, r);
+    return QF_OK;
+}
+
+qf_status qf_surface_fft_init(surface_fft *f, int dim, size_t nx, size_t ny, double lx,
+                              double ly)
+{
+    memset(f, 0, sizeof *f);
+    f->dim = dim;
+    f->nx = nx;
+    f->ny = dim == 2 ? ny : 1;
+    f->n = f->nx * f->ny;
+    f->lx = lx;
+    f->ly = dim == 2 ? ly : 1.0;
+    f->dx = lx / (double)nx;
+    f->dy = dim == 2 ? ly / (double)ny : 1.0;
+    int ok;
+    if (dim == 1) {
+        f->rw = gsl_fft_real_wavetable_alloc(nx);
+        f->hw = gsl_fft_halfcomplex_wavetable_alloc(nx);
+        f->rws = gsl_fft_real_workspace_alloc(nx);
+        ok = f->rw && f->hw && f->rws;
+    } else {
+        f->cwx = gsl_fft_complex_wavetable_alloc(nx);
+        f->cwy = gsl_fft_complex_wavetable_alloc(ny);
+        f->cws = gsl_fft_complex_workspace_alloc(nx > ny ? nx : ny);
+        ok = f->cwx && f->cwy && f->cws;
+    }
+    if (!ok) {
+        qf_surface_fft_free(f);
+        return QF_ERR_OUT_OF_MEMORY;
+    }
+    return QF_OK;
+}
+
+void qf_surface_fft_free(surface_fft *f)
+{
+    if (f->rw)
+        gsl_fft_real_wavetable_free(f->rw);
+    if (f->hw)
+        gsl_fft_halfcomplex_wavetable_free(f->hw);
+    if (f->rws)
+        gsl_fft_real_workspace_free(f->rws);
+    if (f->cwx)
+        gsl_fft_complex_wavetable_free(f->cwx);
+    if (f->cwy)
+        gsl_fft_complex_wavetable_free(f->cwy);
+    if (f->cws)
+        gsl_fft_complex_workspace_free(f->cws);
+    f->rw = NULL;
+    f->hw = NULL;
+    f->rws = NULL;
+    f->cwx = f->cwy = NULL;
+    f->cws = NULL;
+}
+
+size_t qf_surface_spec_len(const surface_fft *f) { return f->dim == 1 ? f->n : 2 * f->n; }
+
+size_t qf_surface_mode_count(const surface_fft *f) { return f->dim == 1 ? f->n / 2 + 1 : f->n; }
+
+/* 2-D transform in place: every row, then every column (row-major, interleaved complex). */
+static void fft2(const surface_fft *f, double *data, int inverse)
+{
+    for (size_t iy = 0; iy < f->ny; iy++) {
+        gsl_complex_packed_array row = data + 2 * iy * f->nx;
+        if (inverse)
+            gsl_fft_complex_inverse(row, 1, f->nx, f->cwx, f->cws);
+        else
+            gsl_fft_complex_forward(row, 1, f->nx, f->cwx, f->cws);
+    }
+    for (size_t ix = 0; ix < f->nx; ix++) {
+        gsl_complex_packed_array col = data + 2 * ix;
+        if (inverse)
+            gsl_fft_complex_inverse(col, f->nx, f->ny, f->cwy, f->cws);
+        else
+            gsl_fft_complex_forward(col, f->nx, f->ny, f->cwy, f->cws);
+    }
+}
+
+void qf_surface_fft_forward(const surface_fft *f, const double *z, double *spec)
+{
+    if (f->dim == 1) {
+        memcpy(spec, z, f->n * sizeof *z);
+        gsl_fft_real_transform(spec, 1, f->n, f->rw, f->rws);
+        for (size_t i = 0; i < f->n; i++)
+            spec[i] *= f->dx;
+        return;
+    }
+    for (size_t i = 0; i < f->n; i++) {
+        spec[2 * i] = z[i];
+        spec[2 * i + 1] = 0.0;
+    }
+    fft2(f, spec, 0);
+    double area = f->dx * f->dy;
+    for (size_t i = 0; i < 2 * f->n; i++)
+        spec[i] *= area;
+}
+
+void qf_surface_fft_inverse(const surface_fft *f, const double *spec, double *z, double *work)
+{
+    if (f->dim == 1) {
+        memcpy(work, spec, f->n * sizeof *spec);
+        gsl_fft_halfcomplex_inverse(work, 1, f->n, f->hw, f->rws); /* includes 1/N */
+        for (size_t i = 0; i < f->n; i++)
+            z[i] = work[i] / f->dx;
+        return;
+    }
+    memcpy(work, spec, 2 * f->n * sizeof *spec);
+    fft2(f, work, 1); /* includes 1/(nx ny) */
+    double inv_area = 1.0 / (f->dx * f->dy);
+    for (size_t i = 0; i < f->n; i++)
+        z[i] = work[2 * i] * inv_area;
+}
+
+double qf_surface_mode_q(const surface_fft *f, size_t m, double *weight)
+{
+    if (f->dim == 1) {
+        if (weight)
+            *weight = (m == 0 || m == f->n / 2) ? 1.0 : 2.0;
+        return 2.0 * QF_PI * (double)m / f->lx;
+    }
+    size_t ix = m % f->nx, iy = m / f->nx;
+    double kx = ix <= f->nx / 2 ? (double)ix : (double)ix - (double)f->nx;
+    double ky = iy <= f->ny / 2 ? (double)iy : (double)iy - (double)f->ny;
+    if (weight)
+        *weight = 1.0;
+    double qx = 2.0 * QF_PI * kx / f->lx, qy = 2.0 * QF_PI * ky / f->ly;
+    return sqrt(qx * qx + qy * qy);
+}
+
+void qf_surface_mode_ptr(const surface_fft *f, double *spec, size_t m, double **re,
+                         double **im)
+{
+    if (f->dim == 2) {
+        *re = spec + 2 * m;
+        *im = spec + 2 * m + 1;
+        return;
+    }
+    if (m == 0) {
+        *re = spec;
+        *im = NULL;
+    } else if (m == f->n / 2) {
+        *re = spec + f->n - 1;
+        *im = NULL;
+    } else {
+        *re = spec + 2 * m - 1;
+        *im = spec + 2 * m;
+    }
+}
