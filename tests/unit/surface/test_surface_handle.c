@@ -249,7 +249,9 @@ static void test_bad_use(void **state)
     assert_status(qf_surface_run(s), QF_OK, qf_surface_last_error(s)); /* duration 1 s */
     assert_status(qf_surface_observe(s, &o), QF_OK, "observe");
     assert_close(o.time, 1.0, 0, 1e-12);
-    assert_status(qf_surface_create(NULL, &s, NULL, 0), QF_ERR_NULL_ARGUMENT, "NULL cfg");
+    qf_surface *other = s;
+    assert_status(qf_surface_create(NULL, &other, NULL, 0), QF_ERR_NULL_ARGUMENT, "NULL cfg");
+    assert_null(other);
     qf_surface_destroy(NULL);
     qf_surface_destroy(s);
 }
