@@ -76,7 +76,7 @@ qf_status qf_surface_create(const qf_surface_config *cfg, qf_surface **out, char
     size_t n = (size_t)full.points;
     int dim = (int)full.dimension;
     int ok = qf_surface_fft_init(&s->fft, dim, n, dim == 2 ? n : 1, full.length,
-                                 full.length) == QF_OK;
+                                 full.length, 1) == QF_OK;
     if (ok) {
         size_t len = qf_surface_spec_len(&s->fft);
         s->z = malloc(s->fft.n * sizeof *s->z);

@@ -177,7 +177,7 @@ static qf_status prepare(const double *z, size_t nx, size_t ny, double lx, doubl
                               "surface analysis: out of memory for %zu points", n);
     for (size_t i = 0; i < n; i++)
         (*copy)[i] = z[i] - mean;
-    if (qf_surface_fft_init(f, dim, nx, ny, lx, ly) != QF_OK) {
+    if (qf_surface_fft_init(f, dim, nx, ny, lx, ly, 0) != QF_OK) {
         free(*copy);
         *copy = NULL;
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,

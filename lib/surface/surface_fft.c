@@ -36,7 +36,7 @@ qf_status qf_surface_check_side(const char *what, size_t n, size_t max, char *ms
 }
 
 qf_status qf_surface_fft_init(surface_fft *f, int dim, size_t nx, size_t ny, double lx,
-                              double ly)
+                              double ly, int with_inverse)
 {
     memset(f, 0, sizeof *f);
     f->dim = dim;
@@ -50,9 +50,9 @@ qf_status qf_surface_fft_init(surface_fft *f, int dim, size_t nx, size_t ny, dou
     int ok;
     if (dim == 1) {
         f->rw = gsl_fft_real_wavetable_alloc(nx);
-        f->hw = gsl_fft_halfcomplex_wavetable_alloc(nx);
+        f->hw = with_inverse ? gsl_fft_halfcomplex_wavetable_alloc(nx) : NULL;
         f->rws = gsl_fft_real_workspace_alloc(nx);
-        ok = f->rw && f->hw && f->rws;
+        ok = f->rw && (f->hw || !with_inverse) && f->rws;
     } else {
         f->cwx = gsl_fft_complex_wavetable_alloc(nx);
         f->cwy = gsl_fft_complex_wavetable_alloc(ny);

@@ -33,9 +33,10 @@ typedef struct surface_fft {
 /* Checks that an FFT side length is usable: even, >= 4, prime factors <= 7, <= max. */
 qf_status qf_surface_check_side(const char *what, size_t n, size_t max, char *msg,
                                 size_t msg_size);
-/* Allocates a plan (sizes already checked). Returns QF_ERR_OUT_OF_MEMORY on failure. */
+/* Allocates a plan (sizes already checked); `with_inverse` 0 skips the 1-D inverse's table
+ * (analysis only). Returns QF_ERR_OUT_OF_MEMORY on failure. */
 qf_status qf_surface_fft_init(surface_fft *f, int dim, size_t nx, size_t ny, double lx,
-                              double ly);
+                              double ly, int with_inverse);
 void qf_surface_fft_free(surface_fft *f);
 /* Doubles of spectrum storage: n (1-D halfcomplex) or 2n (2-D complex). */
 size_t qf_surface_spec_len(const surface_fft *f);
