@@ -239,14 +239,15 @@ typedef struct qf_surface_fit {
     double prefactor;          /**< C at q = 1/m on the fitted line (units of C) */
     double rolloff_wavevector; /**< q where the line meets the plateau below the band, 1/m */
     double rolloff_error;      /**< its standard error, 1/m (NaN if no plateau) */
-    double short_cutoff_wavevector; /**< first q above the band where C < 1e-3 x line, 1/m */
+    double short_cutoff_wavevector; /**< first q above which C stays < 1e-3 x line, 1/m */
 } qf_surface_fit;
 
 /**
  * Least-squares fit (gsl_fit_linear in log-log) of C = prefactor q^slope to the points with
  * q_min <= q <= q_max and C > 0 (at least 3). The roll-off is where the fitted line meets the
  * mean log C of the points below q_min (at least 2 of them, else NaN); the short cut-off is
- * the first q above q_max where C falls below 1e-3 of the line (NaN if none).
+ * the first q above q_max beyond which C stays below 1e-3 of the line (NaN if none; the
+ * points must be in increasing q, as the PSD functions give them).
  */
 QF_API qf_status qf_surface_fit_psd(const double *q, const double *c, size_t count,
                                     double q_min, double q_max, int dimension,

@@ -346,15 +346,21 @@ qf_status qf_surface_fit_psd(const double *q, const double *c, size_t count, dou
         r.rolloff_wavevector = pow(10.0, f);
         r.rolloff_error = r.rolloff_wavevector * log(10.0) * sqrt(fmax(vf, 0.0));
     }
+    /* The short cut-off: the first point above q_max beyond which C stays below 1e-3 of the
+     * line (single noisy modes below the threshold do not count). */
     r.short_cutoff_wavevector = NAN;
+    double last_above = q_max;
     for (size_t i = 0; i < count; i++) {
         if (!(q[i] > q_max) || !isfinite(q[i]) || isnan(c[i]))
             continue;
         double line = pow(10.0, c0 + c1 * log10(q[i]));
-        if (c[i] < 1e-3 * line &&
+        if (!(c[i] < 1e-3 * line))
+            last_above = fmax(last_above, q[i]);
+    }
+    for (size_t i = 0; i < count; i++)
+        if (q[i] > last_above && isfinite(q[i]) &&
             (isnan(r.short_cutoff_wavevector) || q[i] < r.short_cutoff_wavevector))
             r.short_cutoff_wavevector = q[i];
-    }
     free(x);
     size_t size = fit->struct_size;
     r.struct_size = size;

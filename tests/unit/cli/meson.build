@@ -10,3 +10,10 @@ if is_variable('quasifluid_exe') and python3_prog.found()
       meson.project_source_root() / 'docs' / 'chain.md'],
     suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+if is_variable('quasifluid_exe') and python3_prog.found() and fs.exists(
+    meson.project_source_root() / 'tools' / 'quasifluid' / 'cmd_surface.c')
+  test('cli_surface', python3_prog,
+    args: [files('test_cli_surface.py'), quasifluid_exe,
+      meson.project_source_root() / 'docs' / 'cli.md'],
+    suite: ['unit', 'cli', 'surface'], protocol: 'tap', env: test_env, timeout: 60)
+endif

@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs `quasifluid surface` as a user or a toolchain would and checks its contract.
+
+Usage: test_cli_surface.py QUASIFLUID DOCS_CLI_MD   (output: TAP)
+
+The --json keys and their types are read from the `surface-keys` block of docs/cli.md. The
+measured Hurst exponent is checked against the requested one within 5 of its reported errors
+(and 0.05, the T6 bound), on a surface large enough for the error to be small.
+"""
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+QF, CLI_MD = (os.path.abspath(p) for p in sys.argv[1:3])
+results = []
+
+
+def case(fn):
+    results.append(fn)
+    return fn
+
+
+def run(*args, cwd=None):
+    return subprocess.run([QF, "surface", *args], capture_output=True, text=True, cwd=cwd,
+                          timeout=30)
+
+
+def surface_keys():
+    text = open(CLI_MD, encoding="utf-8").read()
+    m = re.search(r"<!-- surface-keys -->(.*?)<!-- /surface-keys -->", text, re.S)
+    assert m, "docs/cli.md has no surface-keys block"
+    keys = re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+    assert len(keys) >= 10, keys
+    return keys
+
+
+def check_type(key, kind, value):
+    if kind == "integer":
+        assert isinstance(value, int) and not isinstance(value, bool) and value >= 0, (key, value)
+    elif kind == "number":
+        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
+        assert math.isfinite(value), (key, value)
+    elif kind == "nullable":
+        assert value is None or isinstance(value, (int, float)), (key, value)
+    else:
+        raise AssertionError(f"docs/cli.md: unknown type {kind} for {key}")
+
+
+@case
+def json_contract_and_measured_hurst():
+    for hurst, amplitude in [(0.8, "gaussian"), (0.4, "exact")]:
+        r = run("--json", "points=65536", f"hurst={hurst}", "rolloff_wavelength=1e-7",
+                f"amplitude_distribution={amplitude}")
+        assert r.returncode == 0, r.stderr
+        out = json.loads(r.stdout)
+        for key, kind in surface_keys():
+            assert key in out, key
+            check_type(key, kind, out[key])
+        err = out["hurst_exponent_error"]
+        assert 0 < err < 0.01, err
+        assert abs(out["hurst_exponent"] - hurst) <= min(0.05, 5 * err + 1e-9), out
+        assert abs(out["psd_slope"] + 1 + 2 * hurst) <= 0.05, out
+        assert out["rms_slope"] > 0 and out["rms_height"] > 0
+        if amplitude == "exact":  # every realisation has the target h_rms
+            assert abs(out["rms_height"] / out["target_rms_height"] - 1) < 1e-9, out
+
+
+@case
+def json_follows_parameters():
+    a = json.loads(run("--json", "seed=3").stdout)
+    b = json.loads(run("--json", "seed=3").stdout)
+    c = json.loads(run("--json", "seed=4").stdout)
+    assert a == b, "same seed, different output"
+    assert a["rms_height"] != c["rms_height"]
+    m = json.loads(run("--json", "dimension=2", "points=128").stdout)
+    assert m["dimension"] == 2 and m["points"] == 128
+    assert abs(m["hurst_exponent"] - 0.8) < 0.2, m
+
+
+@case
+def bad_values_exit_2_with_library_message():
+    for arg, words in [("hurst=-1", ["'hurst'", "-1"]), ("points=1023", ["'points'", "1023"]),
+                       ("rms_height=nan", ["'rms_height'"]), ("window=foo", ["'window'"]),
+                       ("no_such=1", ["no_such"]), ("steps=-3", ["steps"]),
+                       ("fit_min=1e9", ["fit"])]:
+        r = run(arg, "--no-files", "fit_max=1e8" if arg.startswith("fit_min") else "-q")
+        assert r.returncode == 2, (arg, r.returncode, r.stderr)
+        assert r.stderr.startswith("quasifluid surface: "), r.stderr
+        for w in words:
+            assert w in r.stderr, (arg, w, r.stderr)
+
+
+@case
+def files_csv_svg_heights():
+    with tempfile.TemporaryDirectory() as d:
+        r = run("points=2048", "rolloff_wavelength=2e-7", cwd=d)
+        assert r.returncode == 0, r.stderr
+        assert sorted(os.listdir(d)) == ["surface.txt", "surface_psd.csv", "surface_psd.svg"]
+        for word in ["rms height", "rms slope", "Hurst exponent"]:
+            assert word in r.stdout, word
+        with open(os.path.join(d, "surface_psd.csv"), newline="") as f:
+            rows = list(csv.reader(f))
+        assert rows[0] == ["q", "psd", "modes", "model"], rows[0]
+        assert len(rows) == 1 + 1024
+        q = [float(row[0]) for row in rows[1:]]
+        assert all(b > a for a, b in zip(q, q[1:]))
+        assert abs(q[0] - 2 * math.pi / 1e-6) < 1e-6 * q[0]
+        model = [float(row[3]) for row in rows[1:]]
+        assert all(m > 0 for m in model)
+        lines = [l for l in open(os.path.join(d, "surface.txt")) if not l.startswith("#")]
+        assert len(lines) == 2048 and len(lines[0].split()) == 2
+        root = ET.parse(os.path.join(d, "surface_psd.svg")).getroot()
+        ns = "{http://www.w3.org/2000/svg}"
+        assert root.tag == ns + "svg"
+        assert len(root.findall(ns + "circle")) == 1024  # one marker per mode
+        texts = " ".join(t.text or "" for t in root.iter(ns + "text"))
+        assert "model" in texts and "wave vector" in texts
+    with tempfile.TemporaryDirectory() as d:
+        assert run("--no-files", cwd=d).returncode == 0
+        assert run("--json", cwd=d).returncode == 0
+        assert os.listdir(d) == [], os.listdir(d)
+
+
+@case
+def evolution_from_flat():
+    r = run("--json", "initial=flat", "steps=1", "dt=1e-3", "points=4096")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["time"] == 1e-3 and out["steps"] == 1
+    assert abs(out["psd_slope"] + 2) < 0.2, out  # Edwards-Wilkinson: C ~ q^-2 above 3 q_1
+
+
+@case
+def help_lists_the_table():
+    r = run("--help")
+    assert r.returncode == 0
+    for name in ["dimension", "points", "length", "hurst", "rms_height", "rolloff_wavelength",
+                 "short_cutoff_wavelength", "seed", "steps", "fit_min"]:
+        assert name in r.stdout, name
+
+
+def main():
+    print(f"1..{len(results)}")
+    failed = 0
+    for i, fn in enumerate(results, 1):
+        try:
+            fn()
+            print(f"ok {i} - {fn.__name__}")
+        except Exception as e:
+            failed += 1
+            print(f"not ok {i} - {fn.__name__}")
+            for line in repr(e).splitlines():
+                print(f"# {line}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
