@@ -33,6 +33,23 @@ qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, size_t bi
                                    double *c, double *modes, size_t capacity, size_t *count)
 {
     size_t mcount = qf_surface_mode_count(f);
+    if (bins == 0 && f->dim == 1) { /* per mode: no accumulator (and no allocation) */
+        *count = f->n / 2;
+        if (q == NULL)
+            return QF_OK;
+        if (capacity < *count)
+            return QF_ERR_BUFFER_TOO_SMALL;
+        for (size_t m = 1; m <= f->n / 2; m++) {
+            double *re, *im;
+            qf_surface_mode_ptr(f, spec, m, &re, &im);
+            q[m - 1] = qf_surface_mode_q(f, m, NULL);
+            if (c)
+                c[m - 1] = (*re * *re + (im ? *im * *im : 0.0)) / f->lx;
+            if (modes)
+                modes[m - 1] = 1.0;
+        }
+        return QF_OK;
+    }
     double area = f->lx * f->ly, qmax = q_limit(f) * (1.0 + 1e-9), dq = q_step(f);
     double dq_ring = 2.0 * QF_PI / (f->dim == 1 ? f->lx : (f->lx < f->ly ? f->lx : f->ly));
     size_t nb;

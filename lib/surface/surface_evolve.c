@@ -113,12 +113,17 @@ static qf_status coefficients(qf_surface *s, double dt, double d)
     int order = (int)s->cfg.smoothing_order;
     for (size_t m = 0; m < modes; m++) {
         double q = qf_surface_mode_q(&s->fft, m, NULL), q2 = q * q;
-        double lambda = d * (order == 2 ? q2 : q2 * q2);
+        /* q = 0: lambda = 0 exactly (d * 0 would be NaN for an infinite d) */
+        double lambda = q2 > 0 ? d * (order == 2 ? q2 : q2 * q2) : 0.0;
         double x = lambda * dt;
         /* (1 - exp(-2x)) / (2 lambda) = dt (1 - exp(-2x)) / (2x), -> dt as x -> 0 */
         double var = x > 1e-12 ? -expm1(-2.0 * x) / (2.0 * lambda) : dt * (1.0 - x);
         s->decay[m] = exp(-x);
         s->gain[m] = sqrt(gamma * var / cell);
+        if (!isfinite(s->gain[m]) || !isfinite(s->decay[m])) {
+            s->dt_cached = s->d_cached = NAN;
+            return QF_ERR_UNSTABLE;
+        }
     }
     s->dt_cached = dt;
     s->d_cached = d;
@@ -163,7 +168,18 @@ static qf_status step_once(qf_surface *s, double h)
         if (status != QF_OK)
             return status;
     }
-    if (coefficients(s, h, qf_surface_d_of(s)) != QF_OK)
+    double d = qf_surface_d_of(s);
+    if (!isfinite(d))
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_INVALID_ARGUMENT,
+                              "transport coefficient D = %g before step %llu: must be finite",
+                              d, (unsigned long long)s->step);
+    qf_status status = coefficients(s, h, d);
+    if (status == QF_ERR_UNSTABLE)
+        return qf_message_set(s->last_error, sizeof s->last_error, status,
+                              "noise_strength = %g with dt = %g s gives a non-finite noise "
+                              "amplitude before step %llu; nothing was changed",
+                              s->cfg.noise_strength, h, (unsigned long long)s->step);
+    if (status != QF_OK)
         return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_MEMORY,
                               "out of memory for the evolution coefficients");
     qf_surface_sync_spec(s);

@@ -156,6 +156,12 @@ qf_status qf_surface_resolve(const qf_surface_config *cfg, qf_surface_config *fu
                               "surface parameter 'transport' = layer needs smoothing_order = 2 "
                               "(D = h v/2 is a diffusivity, m^2/s); smoothing_order = %lld",
                               (long long)full->smoothing_order);
+    if (full->transport == QF_SURFACE_TRANSPORT_LAYER &&
+        !isfinite(0.5 * full->layer_depth * fabs(full->velocity)))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "surface parameters 'layer_depth' = %g m, 'velocity' = %g m/s "
+                              "give D = h |v|/2 that is not finite",
+                              full->layer_depth, full->velocity);
     double dx = full->length / (double)n;
     if (!(dx > 0) || !isfinite(dx))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
