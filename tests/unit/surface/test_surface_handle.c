@@ -213,6 +213,48 @@ static int abort_drive(qf_drive *d, void *user)
     return -3;
 }
 
+static int huge_drive(qf_drive *d, void *user)
+{
+    (void)user;
+    d->velocity = 1e300;
+    d->layer_depth = 1e300; /* D = h v / 2 overflows */
+    return 0;
+}
+
+/* Non-finite D from the drive, or a noise amplitude that overflows: refused, state kept. */
+static void test_overflow_refused(void **state)
+{
+    (void)state;
+    qf_surface *s = make("transport", "layer");
+    uint64_t before, after;
+    qf_surface_state_hash(s, &before);
+    qf_surface_set_drive(s, huge_drive, NULL);
+    assert_status(qf_surface_step(s, 1), QF_ERR_INVALID_ARGUMENT, "D = inf");
+    assert_non_null(strstr(qf_surface_last_error(s), "velocity"));
+    qf_surface_state_hash(s, &after);
+    assert_true(before == after);
+    qf_surface_destroy(s);
+    qf_surface_config cfg;
+    qf_surface_config_init(&cfg);
+    qf_surface_config_set(&cfg, "points", 64);
+    qf_surface_config_set(&cfg, "noise_strength", 1e300);
+    qf_surface_config_set(&cfg, "dt", 1e300);
+    qf_surface_config_set(&cfg, "transport_coefficient", 0);
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_surface_create(&cfg, &s, msg, sizeof msg), QF_OK, msg);
+    qf_surface_state_hash(s, &before);
+    assert_status(qf_surface_step(s, 1), QF_ERR_UNSTABLE, "noise overflow");
+    assert_non_null(strstr(qf_surface_last_error(s), "noise_strength"));
+    qf_surface_state_hash(s, &after);
+    assert_true(before == after);
+    qf_surface_destroy(s);
+    qf_surface_config_init(&cfg);
+    qf_surface_config_set_string(&cfg, "transport", "layer");
+    qf_surface_config_set(&cfg, "layer_depth", 1e300);
+    qf_surface_config_set(&cfg, "velocity", 1e300);
+    assert_status(qf_surface_config_validate(&cfg), QF_ERR_OUT_OF_RANGE, "D = inf in config");
+}
+
 static void test_bad_use(void **state)
 {
     (void)state;
@@ -286,6 +328,7 @@ int main(void)
         cmocka_unit_test(test_reproducible), cmocka_unit_test(test_analysis_of_a_sine),
         cmocka_unit_test(test_fit_bad_input), cmocka_unit_test(test_callbacks),
         cmocka_unit_test(test_bad_use),       cmocka_unit_test(test_map),
+        cmocka_unit_test(test_overflow_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
