@@ -223,7 +223,9 @@ qf_status qf_surface_analyse_psd(const double *z, size_t nx, size_t ny, double l
     qf_status status = prepare(z, nx, ny, lx, ly, &f, &buf, msg, msg_size);
     if (status != QF_OK)
         return status;
-    double *spec = malloc(qf_surface_spec_len(&f) * sizeof *spec);
+    /* 1-D: the halfcomplex spectrum fits in the second half of the copy */
+    double *own = f.dim == 2 ? malloc(qf_surface_spec_len(&f) * sizeof *own) : NULL;
+    double *spec = f.dim == 2 ? own : buf + f.n;
     if (spec == NULL) {
         status = qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
                                 "qf_surface_analyse_psd: out of memory");
@@ -239,7 +241,7 @@ qf_status qf_surface_analyse_psd(const double *z, size_t nx, size_t ny, double l
         else if (status == QF_ERR_OUT_OF_MEMORY)
             qf_message_set(msg, msg_size, status, "qf_surface_analyse_psd: out of memory");
     }
-    free(spec);
+    free(own);
     free(buf);
     qf_surface_fft_free(&f);
     return status;
