@@ -56,8 +56,9 @@ qf_status qf_surface_fft_init(surface_fft *f, int dim, size_t nx, size_t ny, dou
     } else {
         f->cwx = gsl_fft_complex_wavetable_alloc(nx);
         f->cwy = gsl_fft_complex_wavetable_alloc(ny);
-        f->cws = gsl_fft_complex_workspace_alloc(nx > ny ? nx : ny);
-        ok = f->cwx && f->cwy && f->cws;
+        f->cwsx = gsl_fft_complex_workspace_alloc(nx);
+        f->cwsy = gsl_fft_complex_workspace_alloc(ny);
+        ok = f->cwx && f->cwy && f->cwsx && f->cwsy;
     }
     if (!ok) {
         qf_surface_fft_free(f);
@@ -78,35 +79,68 @@ void qf_surface_fft_free(surface_fft *f)
         gsl_fft_complex_wavetable_free(f->cwx);
     if (f->cwy)
         gsl_fft_complex_wavetable_free(f->cwy);
-    if (f->cws)
-        gsl_fft_complex_workspace_free(f->cws);
+    if (f->cwsx)
+        gsl_fft_complex_workspace_free(f->cwsx);
+    if (f->cwsy)
+        gsl_fft_complex_workspace_free(f->cwsy);
     f->rw = NULL;
     f->hw = NULL;
     f->rws = NULL;
     f->cwx = f->cwy = NULL;
-    f->cws = NULL;
+    f->cwsx = f->cwsy = NULL;
 }
 
 size_t qf_surface_spec_len(const surface_fft *f) { return f->dim == 1 ? f->n : 2 * f->n; }
 
 size_t qf_surface_mode_count(const surface_fft *f) { return f->dim == 1 ? f->n / 2 + 1 : f->n; }
 
-/* 2-D transform in place: every row, then every column (row-major, interleaved complex). */
+/* In-place transpose of an n x n interleaved complex matrix, in cache-sized tiles. */
+static void transpose_square(double *data, size_t n)
+{
+    enum { TILE = 32 };
+    for (size_t ib = 0; ib < n; ib += TILE)
+        for (size_t jb = ib; jb < n; jb += TILE)
+            for (size_t i = ib; i < ib + TILE && i < n; i++)
+                for (size_t j = (jb == ib ? i + 1 : jb); j < jb + TILE && j < n; j++) {
+                    double *a = data + 2 * (i * n + j), *b = data + 2 * (j * n + i);
+                    double re = a[0], im = a[1];
+                    a[0] = b[0];
+                    a[1] = b[1];
+                    b[0] = re;
+                    b[1] = im;
+                }
+}
+
+static void fft_rows(double *data, size_t rows, size_t len, const gsl_fft_complex_wavetable *w,
+                     gsl_fft_complex_workspace *ws, int inverse)
+{
+    for (size_t r = 0; r < rows; r++) {
+        gsl_complex_packed_array row = data + 2 * r * len;
+        if (inverse)
+            gsl_fft_complex_inverse(row, 1, len, w, ws);
+        else
+            gsl_fft_complex_forward(row, 1, len, w, ws);
+    }
+}
+
+/* 2-D transform in place: every row, then every column (row-major, interleaved complex).
+ * Square grids transpose so that the column pass runs on contiguous rows too (a strided
+ * column pass misses the cache and the TLB on every element for large maps). */
 static void fft2(const surface_fft *f, double *data, int inverse)
 {
-    for (size_t iy = 0; iy < f->ny; iy++) {
-        gsl_complex_packed_array row = data + 2 * iy * f->nx;
-        if (inverse)
-            gsl_fft_complex_inverse(row, 1, f->nx, f->cwx, f->cws);
-        else
-            gsl_fft_complex_forward(row, 1, f->nx, f->cwx, f->cws);
+    fft_rows(data, f->ny, f->nx, f->cwx, f->cwsx, inverse);
+    if (f->nx == f->ny) {
+        transpose_square(data, f->nx);
+        fft_rows(data, f->nx, f->ny, f->cwy, f->cwsy, inverse);
+        transpose_square(data, f->nx);
+        return;
     }
     for (size_t ix = 0; ix < f->nx; ix++) {
         gsl_complex_packed_array col = data + 2 * ix;
         if (inverse)
-            gsl_fft_complex_inverse(col, f->nx, f->ny, f->cwy, f->cws);
+            gsl_fft_complex_inverse(col, f->nx, f->ny, f->cwy, f->cwsy);
         else
-            gsl_fft_complex_forward(col, f->nx, f->ny, f->cwy, f->cws);
+            gsl_fft_complex_forward(col, f->nx, f->ny, f->cwy, f->cwsy);
     }
 }
 

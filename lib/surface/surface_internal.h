@@ -27,7 +27,7 @@ typedef struct surface_fft {
     gsl_fft_halfcomplex_wavetable *hw;
     gsl_fft_real_workspace *rws;
     gsl_fft_complex_wavetable *cwx, *cwy;
-    gsl_fft_complex_workspace *cws;
+    gsl_fft_complex_workspace *cwsx, *cwsy; /* GSL wants a workspace of the exact length */
 } surface_fft;
 
 /* Checks that an FFT side length is usable: even, >= 4, prime factors <= 7, <= max. */

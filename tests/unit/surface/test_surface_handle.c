@@ -118,6 +118,32 @@ static void test_analysis_of_a_sine(void **state)
                   QF_ERR_OUT_OF_RANGE, msg);
 }
 
+/* A product of sines on square and non-square maps (the transposed and the strided column
+ * pass): z = a sin(kx x) sin(ky y) has h_rms = a/2, rms |grad z| = (a/2) sqrt(kx^2 + ky^2). */
+static void test_map_analysis(void **state)
+{
+    (void)state;
+    const size_t shapes[3][2] = {{16, 16}, {32, 8}, {8, 24}};
+    for (int s = 0; s < 3; s++) {
+        size_t nx = shapes[s][0], ny = shapes[s][1];
+        double lx = 1e-6 * (double)nx, ly = 1e-6 * (double)ny, a = 2e-9;
+        double kx = 2 * 3.14159265358979323846 * 3 / lx, ky = 2 * 3.14159265358979323846 * 2 / ly;
+        double *z = malloc(nx * ny * sizeof *z);
+        for (size_t iy = 0; iy < ny; iy++)
+            for (size_t ix = 0; ix < nx; ix++)
+                z[iy * nx + ix] =
+                    a * sin(kx * lx * (double)ix / (double)nx) * sin(ky * ly * (double)iy / (double)ny);
+        qf_surface_stats st = {.struct_size = sizeof st};
+        char msg[QF_ERROR_MESSAGE_SIZE];
+        assert_status(qf_surface_analyse_stats(z, nx, ny, lx, ly, &st, msg, sizeof msg), QF_OK,
+                      msg);
+        assert_close(st.rms_height, a / 2, 0, 1e-12);
+        assert_close(st.rms_slope, a / 2 * sqrt(kx * kx + ky * ky), 0, 1e-12);
+        assert_close(st.rms_curvature, 0.5 * a / 2 * (kx * kx + ky * ky), 0, 1e-12);
+        free(z);
+    }
+}
+
 static void test_fit_bad_input(void **state)
 {
     (void)state;
@@ -328,7 +354,7 @@ int main(void)
         cmocka_unit_test(test_reproducible), cmocka_unit_test(test_analysis_of_a_sine),
         cmocka_unit_test(test_fit_bad_input), cmocka_unit_test(test_callbacks),
         cmocka_unit_test(test_bad_use),       cmocka_unit_test(test_map),
-        cmocka_unit_test(test_overflow_refused),
+        cmocka_unit_test(test_overflow_refused), cmocka_unit_test(test_map_analysis),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
