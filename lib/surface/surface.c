@@ -72,6 +72,7 @@ qf_status qf_surface_create(const qf_surface_config *cfg, qf_surface **out, char
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
                               "out of memory for a surface");
     s->cfg = full;
+    s->cfg.last_error[0] = '\0';
     qf_surface_model_from(&s->cfg, &s->model, NULL, 0);
     size_t n = (size_t)full.points;
     int dim = (int)full.dimension;
@@ -117,6 +118,9 @@ qf_status qf_surface_get_config(const qf_surface *s, qf_surface_config *cfg)
         return QF_ERR_ABI_MISMATCH;
     memcpy(cfg, &s->cfg, size);
     cfg->struct_size = size;
+    char *msg = qf_params_error_buffer(&qf_surface_param_table, cfg);
+    if (msg)
+        msg[0] = '\0'; /* a fresh config: no stale message */
     return QF_OK;
 }
 

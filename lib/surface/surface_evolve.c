@@ -143,6 +143,11 @@ static qf_status apply_drive(qf_surface *s)
         return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_ABORTED,
                               "drive callback returned %d before step %llu", r,
                               (unsigned long long)s->step);
+    if (!isfinite(d.velocity))
+        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_INVALID_ARGUMENT,
+                              "drive callback set velocity = %g m/s before step %llu: must be "
+                              "finite",
+                              d.velocity, (unsigned long long)s->step);
     if (s->cfg.transport == QF_SURFACE_TRANSPORT_LAYER) {
         double dd = 0.5 * d.layer_depth * fabs(d.velocity);
         if (!isfinite(d.velocity) || !isfinite(d.layer_depth) || d.layer_depth < 0 ||

@@ -43,8 +43,8 @@ static const qf_param_def surface_params[] = {
         "logarithmic bins of the handle's PSD; 0 = every mode (1-D) or ring (2-D)"),
     ROW(initial, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "generated|flat",
         "initial surface: a realisation of the PSD model, or flat (for the evolution)"),
-    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 9007199254740992.0, NULL,
-        "seed of the handle's random number generator (mt19937)"),
+    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
+        "seed of the handle's mt19937 generator, 1 to 2^32-1 (all distinct streams)"),
     ROW(smoothing_order, "1", QF_PARAM_INTEGER, QF_GE_LE, 2, 2, 4, NULL,
         "order of the smoothing operator: 2 (lateral diffusion) or 4 (surface diffusion)"),
     ROW(transport, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "fixed|layer",
@@ -163,6 +163,14 @@ qf_status qf_surface_resolve(const qf_surface_config *cfg, qf_surface_config *fu
                               "give D = h |v|/2 that is not finite",
                               full->layer_depth, full->velocity);
     double dx = full->length / (double)n;
+    /* The largest noise amplitude of a step is sqrt(Gamma dt / cell) (the q = 0 mode). */
+    double cell = full->dimension == 2 ? dx * dx : dx;
+    if (!isfinite(sqrt(full->noise_strength * full->dt / cell)))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "surface parameters 'noise_strength' = %g, 'dt' = %g s: the noise "
+                              "amplitude sqrt(Gamma dt / cell) of a step is not finite "
+                              "(cell = %g)",
+                              full->noise_strength, full->dt, cell);
     if (!(dx > 0) || !isfinite(dx))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "surface parameters 'length' = %g m, 'points' = %lld give a "

@@ -27,6 +27,20 @@ static qf_surface *make(const char *key, const char *value)
 static void test_reproducible(void **state)
 {
     (void)state;
+    {
+        qf_surface_config bad;
+        qf_surface_config_init(&bad);
+        qf_surface_config_set(&bad, "seed", 5);
+        qf_surface *h = NULL;
+        assert_status(qf_surface_create(&bad, &h, NULL, 0), QF_OK, "create");
+        qf_surface_config_set(&bad, "seed", 0); /* refused: leaves a message in `bad` */
+        qf_surface_config eff = {.struct_size = sizeof eff};
+        strcpy(eff.last_error, "stale");
+        qf_surface_get_config(h, &eff);
+        assert_string_equal(eff.last_error, "");
+        assert_close((double)eff.seed, 5, 0, 0);
+        qf_surface_destroy(h);
+    }
     qf_surface *a = make(NULL, NULL), *b = make(NULL, NULL), *c = make("seed", "2");
     uint64_t ha, hb, hc;
     qf_surface_state_hash(a, &ha);
@@ -265,15 +279,8 @@ static void test_overflow_refused(void **state)
     qf_surface_config_set(&cfg, "points", 64);
     qf_surface_config_set(&cfg, "noise_strength", 1e300);
     qf_surface_config_set(&cfg, "dt", 1e300);
-    qf_surface_config_set(&cfg, "transport_coefficient", 0);
-    char msg[QF_ERROR_MESSAGE_SIZE];
-    assert_status(qf_surface_create(&cfg, &s, msg, sizeof msg), QF_OK, msg);
-    qf_surface_state_hash(s, &before);
-    assert_status(qf_surface_step(s, 1), QF_ERR_UNSTABLE, "noise overflow");
-    assert_non_null(strstr(qf_surface_last_error(s), "noise_strength"));
-    qf_surface_state_hash(s, &after);
-    assert_true(before == after);
-    qf_surface_destroy(s);
+    assert_status(qf_surface_config_validate(&cfg), QF_ERR_OUT_OF_RANGE, "noise overflow");
+    assert_non_null(strstr(qf_surface_config_last_error(&cfg), "noise_strength"));
     qf_surface_config_init(&cfg);
     qf_surface_config_set_string(&cfg, "transport", "layer");
     qf_surface_config_set(&cfg, "layer_depth", 1e300);
