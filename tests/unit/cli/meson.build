@@ -14,7 +14,8 @@ if is_variable('quasifluid_exe') and python3_prog.found() and fs.exists(
     meson.project_source_root() / 'tools' / 'quasifluid' / 'cmd_surface.c')
   test('cli_surface', python3_prog,
     args: [files('test_cli_surface.py'), quasifluid_exe,
-      meson.project_source_root() / 'docs' / 'cli.md'],
+      meson.project_source_root() / 'docs' / 'cli.md',
+      meson.project_source_root() / 'docs' / 'surface.md'],
     suite: ['unit', 'cli', 'surface'], protocol: 'tap', env: test_env, timeout: 60)
 endif
 

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Runs `quasifluid surface` as a user or a toolchain would and checks its contract.
 
-Usage: test_cli_surface.py QUASIFLUID DOCS_CLI_MD   (output: TAP)
+Usage: test_cli_surface.py QUASIFLUID DOCS_CLI_MD DOCS_SURFACE_MD   (output: TAP)
 
 The --json keys and their types are read from the `surface-keys` block of docs/cli.md. The
 measured Hurst exponent is checked against the requested one within 5 of its reported errors
@@ -18,7 +18,7 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-QF, CLI_MD = (os.path.abspath(p) for p in sys.argv[1:3])
+QF, CLI_MD, SURFACE_MD = (os.path.abspath(p) for p in sys.argv[1:4])
 results = []
 
 
@@ -144,6 +144,17 @@ def help_lists_the_table():
     for name in ["dimension", "points", "length", "hurst", "rms_height", "rolloff_wavelength",
                  "short_cutoff_wavelength", "seed", "steps", "fit_min"]:
         assert name in r.stdout, name
+
+
+@case
+def docs_table_is_current():
+    r = run("--help-markdown")
+    assert r.returncode == 0
+    text = open(SURFACE_MD, encoding="utf-8").read()
+    m = re.search(r"<!-- surface-help-markdown -->\n(.*?)<!-- /surface-help-markdown -->", text,
+                  re.S)
+    assert m, "docs/surface.md lacks the surface-help-markdown block"
+    assert m.group(1) == r.stdout, "docs/surface.md's table is stale: paste --help-markdown"
 
 
 def main():
