@@ -42,7 +42,7 @@ static void test_every_parameter_bad_values(void **state)
         qf_surface_param_info(i, &info);
         qf_surface_config cfg, before;
         qf_surface_config_init(&cfg);
-        double bad[8];
+        double bad[10];
         int nb = 0;
         if (!(info.flags & QF_PARAM_NAN_IS_AUTO))
             bad[nb++] = NAN;
@@ -52,8 +52,12 @@ static void test_every_parameter_bad_values(void **state)
             bad[nb++] = -1;
             bad[nb++] = info.upper + 1; /* one past the last choice */
             bad[nb++] = 0.5;
-        } else if (isfinite(info.lower))
-            bad[nb++] = (info.flags & QF_PARAM_LOWER_INCLUSIVE) ? info.lower - 1 : info.lower;
+        } else if (isfinite(info.lower)) {
+            /* the bound itself when exclusive (zero for the positive ones), and below it */
+            if (!(info.flags & QF_PARAM_LOWER_INCLUSIVE))
+                bad[nb++] = info.lower;
+            bad[nb++] = info.lower - fmax(1, fabs(info.lower));
+        }
         if (info.kind != QF_PARAM_CHOICE && isfinite(info.upper))
             bad[nb++] = (info.flags & QF_PARAM_UPPER_INCLUSIVE)
                             ? info.upper + fmax(1, info.upper) /* 2^53 + 1 is 2^53 */
@@ -64,6 +68,12 @@ static void test_every_parameter_bad_values(void **state)
             memcpy(&before, &cfg, sizeof cfg);
             qf_status st = qf_surface_config_set(&cfg, info.name, bad[j]);
             assert_status(st, QF_ERR_OUT_OF_RANGE, info.name);
+            assert_memory_equal(&before, &cfg, offsetof(qf_surface_config, last_error));
+            /* and from text, as the command line sets it */
+            char text[64];
+            snprintf(text, sizeof text, "%.17g", bad[j]);
+            st = qf_surface_config_set_string(&cfg, info.name, text);
+            assert_true(st == QF_ERR_OUT_OF_RANGE || st == QF_ERR_WRONG_TYPE);
             assert_non_null(strstr(qf_surface_config_last_error(&cfg), info.name));
             assert_memory_equal(&before, &cfg, offsetof(qf_surface_config, last_error));
         }
