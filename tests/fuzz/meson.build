@@ -1,11 +1,14 @@
 # Fuzz entries: each is run by `meson test` as a seeded replay driver; with a compiler that
 # supports -fsanitize=fuzzer a libFuzzer target is built too (run it by hand).
-fuzz_entries = ['fuzz_surface_text']
-foreach f : fuzz_entries
+# Each entry lists the library sources it exercises: the libFuzzer build compiles them with
+# coverage instrumentation (the static library itself is not instrumented).
+fuzz_entries = {'fuzz_surface_text': ['../../lib/surface/surface_io.c']}
+foreach f, sources : fuzz_entries
   test(f, executable(f, f + '.c', dependencies: test_deps, include_directories: test_include),
     suite: ['fuzz'], protocol: 'tap', env: test_env)
   if cc.get_id() == 'clang' and cc.has_argument('-fsanitize=fuzzer')
-    executable(f + '_libfuzzer', f + '.c', dependencies: test_deps,
-      c_args: ['-DQF_LIBFUZZER', '-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'])
+    executable(f + '_libfuzzer', f + '.c', sources, dependencies: test_deps,
+      c_args: ['-DQF_LIBFUZZER', '-fsanitize=fuzzer,address,undefined'],
+      link_args: ['-fsanitize=fuzzer,address,undefined'])
   endif
 endforeach
