@@ -12,4 +12,5 @@ public_headers = files(
   'qf_common.h',
   'qf_chain.h',
   'qf_surface.h',
+  'qf_wear.h',
 )
