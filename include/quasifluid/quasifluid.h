@@ -8,6 +8,7 @@
 
 #include "qf_common.h"
 #include "qf_chain.h"
+#include "qf_surface.h"
 #include "qf_wear.h"
 
 #endif /* QUASIFLUID_QUASIFLUID_H */
