@@ -58,6 +58,7 @@ double qf_chain_accelerations_from(const qf_chain *c, double t, double x0_now, c
     const chain_coeffs *co = &c->co;
     size_t n = co->n;
     double f0 = co->f0, k = co->k, alpha = co->alpha;
+    double *s = c->s; /* scratch owned by the handle: one force call at a time */
     /* The top sheet: prescribed at time t in the velocity drive, else from the state. The
      * prescribed motion starts from x0_now, the top position at the current time st.time. */
     double x0 = x[0], v0 = v[0];
@@ -66,31 +67,38 @@ double qf_chain_accelerations_from(const qf_chain *c, double t, double x0_now, c
         x0 = x0_now + vel * (qf_chain_ramp_integral(co, t) - qf_chain_ramp_integral(co, c->st.time));
         v0 = vel * qf_chain_ramp(co, t);
     }
-    double above = co->velocity_drive ? 0.0 : qf_chain_applied_stress(c, t);
-    double tau_top = above;
-    double diss = 0.0;
-    for (size_t i = 0; i <= n; i++) {
-        double xi = i == 0 ? x0 : x[i], vi = i == 0 ? v0 : v[i];
-        double s, d;
-        if (i < n) {
-            double dv = vi - v[i + 1];
-            s = f0 * sin(k * (xi - x[i + 1]));
-            d = alpha * dv;
-            diss += alpha * dv * dv;
-        } else {
-            s = co->bottom_spring ? f0 * k * xi : interaction(co, xi);
-            d = co->alpha1 * vi;
-            diss += co->alpha1 * vi * vi;
-        }
-        double f = s + d;
-        if (i == 0 && co->velocity_drive)
-            tau_top = f;
-        if (i >= co->first)
-            acc[i] = (above - f) * co->inv_m;
-        above = f;
+    /* conservative interface forces: the top one by hand (x0 may be prescribed), the rest
+     * through the vectorised kernel, the base last */
+    if (n > 0) {
+        s[0] = f0 * sin(k * (x0 - x[1]));
+        if (n > 1)
+            qf_chain_interface_sines(s + 1, x + 1, n - 1, f0, k);
     }
-    if (co->velocity_drive)
+    s[n] = co->bottom_spring ? f0 * k * (n == 0 ? x0 : x[n]) : interaction(co, n == 0 ? x0 : x[n]);
+    double vn = n == 0 ? v0 : v[n];
+    double diss = co->alpha1 * vn * vn;
+    double above = co->velocity_drive ? 0.0 : qf_chain_applied_stress(c, t);
+    double f_top = n > 0 ? s[0] + alpha * (v0 - v[1]) : s[0] + co->alpha1 * v0;
+    double tau_top = co->velocity_drive ? f_top : above;
+    if (!co->velocity_drive)
+        acc[0] = (above - f_top) * co->inv_m;
+    else
         acc[0] = 0.0;
+    if (n > 0) {
+        double dv0 = v0 - v[1];
+        diss += alpha * dv0 * dv0;
+    }
+    /* interior sheets 1..n-1: f_{i-1} - f_i with f_i = s_i + alpha (v_i - v_{i+1}) */
+    double f_prev = f_top;
+    for (size_t i = 1; i < n; i++) {
+        double dv = v[i] - v[i + 1];
+        double f = s[i] + alpha * dv;
+        diss += alpha * dv * dv;
+        acc[i] = (f_prev - f) * co->inv_m;
+        f_prev = f;
+    }
+    if (n > 0)
+        acc[n] = (f_prev - (s[n] + co->alpha1 * v[n])) * co->inv_m;
     *p_in = tau_top * v0;
     *p_diss = diss;
     return tau_top;

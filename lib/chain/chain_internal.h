@@ -104,6 +104,8 @@ double qf_chain_potential(const qf_chain *c, const double *x);
 double qf_chain_kinetic(const qf_chain *c, const double *v);
 
 /* chain_verlet.c */
+/* s_i = f0 sin k(x_i - x_{i+1}) for i < count, with the vector sine (libm beyond its range). */
+void qf_chain_interface_sines(double *s, const double *x, size_t count, double f0, double k);
 void qf_chain_verlet_prepare(qf_chain *c);
 void qf_chain_verlet_step(qf_chain *c, double h);
 

@@ -69,6 +69,12 @@ static void interface_forces_libm(double *s, const double *x, size_t count, doub
         s[i] = f0 * sin(k * (x[i] - x[i + 1]));
 }
 
+void qf_chain_interface_sines(double *s, const double *x, size_t count, double f0, double k)
+{
+    if (interface_forces(s, x, count, f0, k))
+        interface_forces_libm(s, x, count, f0, k);
+}
+
 /* c_n = (s_{n-1} - s_n)/m for sheets lo..hi-1 (interior: both neighbours are sheets). */
 QF_MULTIVERSIONED
 static void conservative_accel(double *restrict c, const double *restrict s, size_t lo,
