@@ -1,0 +1,33 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""quasifluid: Python bindings (ctypes, no compiled extension) of libquasifluid.
+
+    import quasifluid
+    with quasifluid.Chain(layers=60, damping=0.1, integrator="rk4") as chain:
+        chain.advance(100.0)
+        print(chain.observe().layer_depth)
+
+The library is found as described in :mod:`quasifluid._loader` (``QUASIFLUID_LIBRARY``
+first). Errors raise subclasses of :class:`quasifluid.Error` (see :mod:`quasifluid.errors`).
+"""
+from ._version import EXPECTED_ABI, __version__
+from ._lib import api as _api
+from ._api import text as _text
+from . import errors
+from .errors import ClosedError, Error, Status
+from ._params import Config, Parameter
+from ._structs import ChainStats, Observation
+from ._callbacks import Drive
+from .chain import Chain, SlidingInterfaces
+
+#: Path (or name) the library was loaded from.
+LIBRARY_PATH = _api.path
+#: Run-time version of the loaded library, "MAJOR.MINOR.PATCH".
+LIBRARY_VERSION = _text(_api.qf_version_string())
+#: ABI version of the loaded library.
+LIBRARY_ABI = _api.qf_abi_version()
+
+__all__ = [
+    "Chain", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
+    "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
+    "LIBRARY_ABI", "EXPECTED_ABI", "__version__",
+]

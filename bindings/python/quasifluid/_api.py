@@ -1,0 +1,139 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The one table of every exported function: name -> (restype, argtypes).
+
+Nothing in the package calls the library except through :class:`Api`, which raises
+AttributeError for a name that is not in :data:`FUNCTIONS`, so an undeclared call cannot
+slip through with ctypes' default ``int`` conventions. The tests compare the table with the
+version script (lib/libquasifluid.map) and with the dynamic symbols of the loaded library.
+
+Models follow one pattern (qf_<model>_config_*, qf_<model>_param_*, a handle with
+create/destroy/last_error ...), so a model is declared by listing its families in
+:data:`MODELS` and adding its own functions to the table; adding a handle is one entry here,
+its struct mirrors in _structs.py and a small class built on _handle.Handle.
+"""
+import ctypes
+from ctypes import POINTER, c_char_p, c_double, c_int, c_size_t, c_uint64, c_void_p
+
+from . import _structs as s
+
+status = s.c_status
+_DOUBLE_P = POINTER(c_double)
+_SIZE_P = POINTER(c_size_t)
+_U64_P = POINTER(c_uint64)
+
+_CORE = {
+    "qf_status_string": (c_char_p, [status]),
+    "qf_status_name": (c_char_p, [status]),
+    "qf_version_string": (c_char_p, []),
+    "qf_version_number": (c_int, []),
+    "qf_abi_version": (c_int, []),
+    "qf_observation_size": (c_size_t, []),
+    "qf_drive_size": (c_size_t, []),
+    "qf_param_info_size": (c_size_t, []),
+}
+
+
+def config_family(model):
+    """The parameter-table functions every model has (config buffers are void *)."""
+    p = "qf_%s_" % model
+    return {
+        p + "config_init_sized": (status, [c_void_p, c_size_t]),
+        p + "config_size": (c_size_t, []),
+        p + "param_count": (c_size_t, []),
+        p + "param_info": (status, [c_size_t, POINTER(s.ParamInfo)]),
+        p + "param_find": (status, [c_char_p, _SIZE_P]),
+        p + "config_set": (status, [c_void_p, c_char_p, c_double]),
+        p + "config_get": (status, [c_void_p, c_char_p, _DOUBLE_P]),
+        p + "config_set_string": (status, [c_void_p, c_char_p, c_char_p]),
+        p + "config_get_string": (status, [c_void_p, c_char_p, c_char_p, c_size_t]),
+        p + "config_validate": (status, [c_void_p]),
+        p + "config_last_error": (c_char_p, [c_void_p]),
+    }
+
+
+def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash=True):
+    """The handle functions of the common pattern; a model leaves out what it lacks."""
+    p = "qf_%s_" % model
+    rows = {
+        p + "create": (status, [c_void_p, POINTER(c_void_p), c_char_p, c_size_t]),
+        p + "destroy": (None, [c_void_p]),
+        p + "last_error": (c_char_p, [c_void_p]),
+        p + "get_config": (status, [c_void_p, c_void_p]),
+    }
+    if callbacks:
+        rows[p + "set_drive"] = (status, [c_void_p, s.DRIVE_FN, c_void_p])
+        rows[p + "set_observer"] = (status, [c_void_p, s.OBSERVE_FN, c_void_p, c_uint64])
+    if stepping:
+        rows[p + "step"] = (status, [c_void_p, c_uint64])
+        rows[p + "advance"] = (status, [c_void_p, c_double])
+        rows[p + "run"] = (status, [c_void_p])
+    if observe:
+        rows[p + "observe"] = (status, [c_void_p, POINTER(s.ObservationStruct)])
+    if state_hash:
+        rows[p + "state_hash"] = (status, [c_void_p, _U64_P])
+    return rows
+
+
+#: The models with a parameter table and a handle, in the order of the docs.
+MODELS = ("chain",)
+
+_CHAIN = {
+    "qf_chain_stable_dt": (status, [c_void_p, _DOUBLE_P]),
+    "qf_chain_copy_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t, _SIZE_P]),
+    "qf_chain_sliding_interfaces": (status, [c_void_p, _U64_P, _U64_P]),
+    "qf_chain_stats_get": (status, [c_void_p, POINTER(s.ChainStatsStruct)]),
+    "qf_chain_stats_size": (c_size_t, []),
+}
+
+#: name -> (restype, argtypes) for every function the package may call.
+FUNCTIONS = {}
+FUNCTIONS.update(_CORE)
+FUNCTIONS.update(config_family("chain"))
+FUNCTIONS.update(handle_family("chain"))
+FUNCTIONS.update(_CHAIN)
+
+
+class Api:
+    """The loaded library, seen only through the declarations of :data:`FUNCTIONS`."""
+
+    def __init__(self, cdll, path, table=None):
+        self._cdll = cdll
+        self._table = FUNCTIONS if table is None else table
+        #: the path (or name) the library was opened from
+        self.path = path
+
+    def __getattr__(self, name):
+        try:
+            restype, argtypes = self._table[name]
+        except KeyError:
+            raise AttributeError("%s is not declared in quasifluid._api.FUNCTIONS: declare its "
+                                 "restype and argtypes there before calling it" % name) from None
+        fn = getattr(self._cdll, name)
+        fn.restype = restype
+        fn.argtypes = argtypes
+        self.__dict__[name] = fn
+        return fn
+
+    def model(self, model, verb):
+        """The function qf_<model>_<verb>."""
+        return getattr(self, "qf_%s_%s" % (model, verb))
+
+    def declared(self):
+        """The names of the table."""
+        return frozenset(self._table)
+
+    def bind_all(self):
+        """Binds every declared function now (AttributeError names one the library lacks)."""
+        for name in self._table:
+            getattr(self, name)
+
+
+def text(value):
+    """A C string returned by the library as str ('' for NULL)."""
+    return value.decode("utf-8", "replace") if value else ""
+
+
+#: A size_t for size-query calls.
+size_t = c_size_t
+#: Address of a ctypes object, for out-parameters.
+byref = ctypes.byref
