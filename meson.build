@@ -23,6 +23,9 @@ subdir('include/quasifluid')
 
 
 subdir('lib')
+if get_option('python') and fs.exists('bindings/python/meson.build')
+  subdir('bindings/python')
+endif
 
 if get_option('tools')
   subdir('tools')

@@ -10,7 +10,7 @@ The library is found as described in :mod:`quasifluid._loader` (``QUASIFLUID_LIB
 first). Errors raise subclasses of :class:`quasifluid.Error` (see :mod:`quasifluid.errors`).
 """
 from ._version import EXPECTED_ABI, __version__
-from ._lib import api as _api
+from ._lib import api as _library
 from ._api import text as _text
 from . import errors
 from .errors import ClosedError, Error, Status
@@ -20,11 +20,11 @@ from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 
 #: Path (or name) the library was loaded from.
-LIBRARY_PATH = _api.path
+LIBRARY_PATH = _library.path
 #: Run-time version of the loaded library, "MAJOR.MINOR.PATCH".
-LIBRARY_VERSION = _text(_api.qf_version_string())
+LIBRARY_VERSION = _text(_library.qf_version_string())
 #: ABI version of the loaded library.
-LIBRARY_ABI = _api.qf_abi_version()
+LIBRARY_ABI = _library.qf_abi_version()
 
 __all__ = [
     "Chain", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",

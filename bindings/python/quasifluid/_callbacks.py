@@ -14,11 +14,20 @@ and the stepping call raises KeyboardInterrupt once C has returned. Raising from
 handler itself would be unsafe: Python runs it at the next bytecode boundary, which may be
 the entry of a thunk, outside its try block, where ctypes would print and drop the
 exception. A handle with no callback registered gets a read-only sentinel observer every
-:data:`INTERRUPT_CHECK_EVERY` steps during long calls so that even a bare ``run()`` stops.
+:data:`INTERRUPT_CHECK_EVERY` steps during long calls (advance, run, step(n) with n above
+that) so that even a bare ``run()`` stops; a short call without callbacks runs no Python
+code inside C, so Python's own handler raises KeyboardInterrupt right after it returns and
+nothing is installed.
 A host that installed its own SIGINT handler keeps it untouched.
 """
+import numbers
 import signal
 import threading
+
+try:  # CPython's C module: the same functions without signal.py's enum conversions (~8 us)
+    from _signal import getsignal as _getsignal, signal as _setsignal
+except ImportError:  # pragma: no cover - other interpreters
+    from signal import getsignal as _getsignal, signal as _setsignal
 
 from . import _structs as s
 
@@ -42,15 +51,15 @@ def install_sigint():
     if threading.current_thread() is not threading.main_thread():
         return None
     try:
-        previous = signal.getsignal(signal.SIGINT)
+        previous = _getsignal(signal.SIGINT)
     except (ValueError, OSError):
         return None
     if previous is not signal.default_int_handler:
         return None
-    signal.signal(signal.SIGINT, _on_sigint)
+    _setsignal(signal.SIGINT, _on_sigint)
 
     def restore():
-        signal.signal(signal.SIGINT, previous)
+        _setsignal(signal.SIGINT, previous)
 
     return restore
 
@@ -97,6 +106,8 @@ def _drive_property(row):
         return getattr(self._live(), name)
 
     def setter(self, value):
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise TypeError("drive.%s = %r: must be a number in %s" % (name, value, unit))
         setattr(self._live(), name, float(value))
 
     writable = name in s.DRIVE_WRITABLE

@@ -194,10 +194,10 @@ class Handle:
         fn = self._fn(verb)
         if self._depth:  # called from one of our callbacks: the library answers QF_ERR_BUSY
             return self._check(fn(handle, *args))
-        restore = _callbacks.install_sigint()
+        sentinel = long and not self._callbacks
+        restore = _callbacks.install_sigint() if (long or self._callbacks) else None
         if restore is not None:
             _callbacks.interrupt.flag = False
-        sentinel = long and not self._callbacks
         self._pending = None
         self._depth = 1
         try:

@@ -1,0 +1,58 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The bindings give the very bits of the C API: the state hash after the same config and
+steps equals the one printed by tests/python/hash_ref.c (C only, no Python involved)."""
+import os
+import subprocess
+
+import pytest
+
+import quasifluid
+
+HASH_REF = os.environ.get("QF_HASH_REF")
+pytestmark = pytest.mark.skipif(not HASH_REF or not os.path.exists(HASH_REF),
+                                reason="QF_HASH_REF (built by meson) is not available")
+
+CASES = [
+    # long enough that the interrupt sentinel observer is installed (> 1024 steps)
+    ("steps", 5000, dict(initial_noise=0.2, seed=7)),
+    ("steps", 800, dict(layers=20, integrator="rk4", initial_noise=0.05, seed=11)),
+    ("advance", 37.3, dict(layers=10, integrator="rkf45", ramp_time=10.0, initial_noise=0.1)),
+    ("advance", 20.0, dict(layers=6, drive="stress", shear_stress=0.4, bottom_interface="sinusoid",
+                           integrator="rk8pd", initial_noise=0.01, seed=3)),
+    ("run", None, dict(layers=5, integrator="msbdf", duration=15.0, damping=2.0, seed=5,
+                       initial_noise=0.1)),
+]
+
+
+def reference(mode, amount, params):
+    args = [HASH_REF, "--" + mode] + ([repr(amount)] if amount is not None else [])
+    args += ["%s=%s" % kv for kv in params.items()]
+    done = subprocess.run(args, capture_output=True, text=True, timeout=60, check=True)
+    value, step = done.stdout.split()
+    return int(value), int(step)
+
+
+def python(mode, amount, params, observe=False, drive=False):
+    with quasifluid.Chain(**params) as c:
+        if observe:
+            c.set_observer(lambda obs: None, 7)  # read-only: must not change a bit
+        if drive:
+            c.set_drive(lambda d: None)  # leaves the boundary conditions as they are
+        method = {"steps": c.step, "advance": c.advance, "run": c.run}[mode]
+        method(*([amount] if amount is not None else []))
+        return c.state_hash(), c.observe().step
+
+
+@pytest.mark.parametrize("mode,amount,params", CASES, ids=[c[2].get("integrator", "verlet")
+                                                           for c in CASES])
+def test_same_hash_as_the_c_api(mode, amount, params):
+    expected = reference(mode, amount, params)
+    assert expected[1] > 0
+    assert python(mode, amount, params) == expected
+    assert python(mode, amount, params, observe=True, drive=True) == expected
+
+
+def test_the_reference_distinguishes_seeds():
+    a = reference("steps", 100, dict(initial_noise=0.2, seed=1))
+    b = reference("steps", 100, dict(initial_noise=0.2, seed=2))
+    assert a[0] != b[0] and a[1] == b[1] == 100

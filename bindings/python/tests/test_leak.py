@@ -1,0 +1,68 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""No handle leaks: create and destroy many chains under a memory bound.
+
+The issue asks for a million. One create/close round trip costs ~25-35 us here (mostly the
+library's own create: arrays, mt19937 seeding), so 1e6 takes ~30 s, beyond the suite's
+budget; the test does QF_LEAK_ITERATIONS (default 1e5, ~3 s) and a million can be run with
+QF_LEAK_ITERATIONS=1000000.
+
+The bound: a chain of 60 layers allocates at least 7 arrays of 61 doubles, the mt19937
+state (~5 kB) and the handle struct, > 8 kB. 16 MB of resident growth over 1e5 iterations
+allows 168 bytes per iteration: a leaked handle (or even its Python config buffer of ~500
+bytes) would exceed it by far, while allocator noise stays well below.
+"""
+import gc
+import os
+import resource
+import time
+
+import quasifluid
+
+ITERATIONS = int(os.environ.get("QF_LEAK_ITERATIONS", "100000"))
+BOUND = 16 * 2 ** 20
+
+
+def resident_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * resource.getpagesize()
+
+
+def measure(body, iterations):
+    for _ in range(2000):  # warm up allocator pools and caches
+        body()
+    gc.collect()
+    before = resident_bytes()
+    start = time.perf_counter()
+    for _ in range(iterations):
+        body()
+    elapsed = time.perf_counter() - start
+    gc.collect()
+    return resident_bytes() - before, elapsed
+
+
+def test_create_close_many_times():
+    cfg = quasifluid.Chain.default_config()
+
+    def body():
+        quasifluid.Chain(cfg).close()
+
+    growth, elapsed = measure(body, ITERATIONS)
+    print("%d create/close: %.2f s (%.1f us each), resident growth %d kB"
+          % (ITERATIONS, elapsed, 1e6 * elapsed / ITERATIONS, growth // 1024))
+    assert growth < BOUND * ITERATIONS / 100000
+
+
+def test_keyword_construction_callbacks_and_garbage_collection():
+    """The full path: kwargs, callbacks registered, a step, and no close(): dropped."""
+    iterations = max(1, ITERATIONS // 5)
+
+    def body():
+        c = quasifluid.Chain(layers=60, damping=0.2, integrator="verlet")
+        c.set_drive(lambda d: None)
+        c.set_observer(lambda obs: None)
+        c.step(1)
+
+    growth, elapsed = measure(body, iterations)
+    print("%d create/step/drop: %.2f s, resident growth %d kB"
+          % (iterations, elapsed, growth // 1024))
+    assert growth < BOUND * iterations / 100000 + 2 ** 20

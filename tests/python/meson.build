@@ -1,0 +1,36 @@
+# The Python suite: pytest over bindings/python/tests against the freshly built shared
+# library (QUASIFLUID_LIBRARY) and the package in the source tree (PYTHONPATH). Debian's
+# /usr/bin/python3 with python3-pytest; without pytest the tests exit 77 (skipped).
+py3_test = find_program('/usr/bin/python3', required: false)
+if not py3_test.found() or not get_option('python')
+  subdir_done()
+endif
+
+hash_ref = executable('hash_ref', 'hash_ref.c', dependencies: quasifluid_dep)
+python_tests_dir = meson.project_source_root() / 'bindings' / 'python' / 'tests'
+python_env = environment()
+python_env.set('QUASIFLUID_LIBRARY', libquasifluid_shared.full_path())
+python_env.set('PYTHONPATH', meson.project_source_root() / 'bindings' / 'python')
+python_env.set('PYTHONDONTWRITEBYTECODE', '1')
+python_env.set('QF_HASH_REF', hash_ref.full_path())
+python_env.set('QF_SOURCE_ROOT', meson.project_source_root())
+
+foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chain',
+             'test_callbacks', 'test_interrupt', 'test_arrays', 'test_hash', 'test_leak']
+  test(t, py3_test,
+    args: [files('run_pytest.py'), python_tests_dir / t + '.py'],
+    env: python_env, suite: 'python', depends: [libquasifluid_shared, hash_ref],
+    timeout: 60)
+endforeach
+
+# The same package installed by `meson install --destdir` into a scratch tree, imported
+# from there against the installed library.
+if is_variable('python_install_dir')
+  test('installed', py3_test,
+    args: [files('installed.py'), meson.project_build_root(), python_install_dir,
+           get_option('prefix') / get_option('libdir'), python_tests_dir],
+    env: {'PYTHONDONTWRITEBYTECODE': '1', 'QF_HASH_REF': hash_ref.full_path(),
+          'QF_SOURCE_ROOT': meson.project_source_root()},
+    suite: 'python', depends: [libquasifluid_shared, hash_ref], timeout: 120,
+    is_parallel: false)
+endif
