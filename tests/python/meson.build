@@ -34,3 +34,10 @@ if is_variable('python_install_dir')
     suite: 'python', depends: [libquasifluid_shared, hash_ref], timeout: 120,
     is_parallel: false)
 endif
+
+# `pip install bindings/python` (offline, system setuptools) into a scratch target.
+test('pip-install', py3_test,
+  args: [files('pip_install.py'), meson.project_source_root() / 'bindings' / 'python',
+         libquasifluid_shared.full_path()],
+  env: {'PYTHONDONTWRITEBYTECODE': '1'},
+  suite: 'python', depends: [libquasifluid_shared], timeout: 120)

@@ -109,3 +109,9 @@ def test_signatures_agree_with_the_public_headers(root):
                 expected = SCALARS.get(base, _structs.c_status if base.startswith("qf_") else
                                        None)
                 assert argtype is expected, (name, decl, argtype)
+
+
+def test_meson_installs_every_module(root):
+    listed = set(re.findall(r"'quasifluid/(\w+\.py)'",
+                            (root / "bindings" / "python" / "meson.build").read_text()))
+    assert listed == {p.name for p in PACKAGE.glob("*.py")}
