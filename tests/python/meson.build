@@ -41,3 +41,13 @@ test('pip-install', py3_test,
          libquasifluid_shared.full_path()],
   env: {'PYTHONDONTWRITEBYTECODE': '1'},
   suite: 'python', depends: [libquasifluid_shared], timeout: 120)
+
+# The examples keep working: each runs its --quick form against the built library.
+python_examples = {
+  'example-chain-depth': 'chain_depth_vs_velocity.py',
+}
+foreach name, script : python_examples
+  test(name, py3_test,
+    args: [meson.project_source_root() / 'examples' / 'python' / script, '--quick'],
+    env: python_env, suite: 'python', depends: [libquasifluid_shared], timeout: 60)
+endforeach
