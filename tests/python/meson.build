@@ -8,12 +8,23 @@ endif
 
 hash_ref = executable('hash_ref', 'hash_ref.c', dependencies: quasifluid_dep)
 python_tests_dir = meson.project_source_root() / 'bindings' / 'python' / 'tests'
-python_env = environment()
-python_env.set('QUASIFLUID_LIBRARY', libquasifluid_shared.full_path())
-python_env.set('PYTHONPATH', meson.project_source_root() / 'bindings' / 'python')
-python_env.set('PYTHONDONTWRITEBYTECODE', '1')
-python_env.set('QF_HASH_REF', hash_ref.full_path())
-python_env.set('QF_SOURCE_ROOT', meson.project_source_root())
+# A sanitized library cannot be dlopen()ed by an uninstrumented python3 unless the ASan
+# runtime is preloaded. Python's own allocations at exit are not ours to report
+# (detect_leaks=0: the leak test measures the resident size instead), and a small
+# quarantine keeps that measure meaningful while use-after-free is still caught.
+sanitizer_env = {}
+if get_option('b_sanitize').contains('address')
+  libasan = run_command(cc.cmd_array() + ['-print-file-name=libasan.so'], check: true).stdout().strip()
+  sanitizer_env = {'LD_PRELOAD': libasan, 'ASAN_OPTIONS': 'detect_leaks=0:quarantine_size_mb=4',
+                   'QF_LEAK_ITERATIONS': '20000'}
+endif
+python_env = environment(sanitizer_env + {
+  'QUASIFLUID_LIBRARY': libquasifluid_shared.full_path(),
+  'PYTHONPATH': meson.project_source_root() / 'bindings' / 'python',
+  'PYTHONDONTWRITEBYTECODE': '1',
+  'QF_HASH_REF': hash_ref.full_path(),
+  'QF_SOURCE_ROOT': meson.project_source_root(),
+})
 
 foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chain',
              'test_callbacks', 'test_interrupt', 'test_arrays', 'test_hash', 'test_leak']
@@ -29,7 +40,7 @@ if is_variable('python_install_dir')
   test('installed', py3_test,
     args: [files('installed.py'), meson.project_build_root(), python_install_dir,
            get_option('prefix') / get_option('libdir'), python_tests_dir],
-    env: {'PYTHONDONTWRITEBYTECODE': '1', 'QF_HASH_REF': hash_ref.full_path(),
+    env: sanitizer_env + {'PYTHONDONTWRITEBYTECODE': '1', 'QF_HASH_REF': hash_ref.full_path(),
           'QF_SOURCE_ROOT': meson.project_source_root()},
     suite: 'python', depends: [libquasifluid_shared, hash_ref], timeout: 120,
     is_parallel: false)
@@ -39,7 +50,7 @@ endif
 test('pip-install', py3_test,
   args: [files('pip_install.py'), meson.project_source_root() / 'bindings' / 'python',
          libquasifluid_shared.full_path()],
-  env: {'PYTHONDONTWRITEBYTECODE': '1'},
+  env: sanitizer_env + {'PYTHONDONTWRITEBYTECODE': '1'},
   suite: 'python', depends: [libquasifluid_shared], timeout: 120)
 
 # The examples keep working: each runs its --quick form against the built library.
