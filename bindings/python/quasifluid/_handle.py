@@ -3,9 +3,10 @@
 
 A model class sets ``MODEL = "<model>"`` (the C prefix) and inherits construction from
 keyword arguments of the model's parameter table, ``close()`` and the context manager,
-the last error message, the effective config, callbacks, stepping and the pull
-observation. It adds only its own functions (see chain.py); what a model's C API lacks is
-switched off with the class flags below.
+the last error message, the effective config, callbacks and the pull observation
+(:class:`Handle`); a model with the common step/advance/run/state_hash functions derives
+from :class:`SteppingHandle`. It adds only its own functions (see chain.py); a model whose
+stepping differs (the wear estimator's step takes a dt) builds it on ``_stepping``.
 """
 import collections.abc
 import ctypes
@@ -24,9 +25,6 @@ class Handle:
     """Base class of the handle objects (not instantiated directly)."""
 
     MODEL = None
-    #: which of the common functions the model has (mirrors _api.handle_family)
-    HAS_STEPPING = True
-    HAS_CALLBACKS = True
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -122,12 +120,6 @@ class Handle:
         self._call("observe", ctypes.byref(struct))
         return s.record_from(s.Observation, struct)
 
-    def state_hash(self):
-        """64-bit hash of the dynamic state (equal for equal seeds and builds)."""
-        value = ctypes.c_uint64()
-        self._call("state_hash", ctypes.byref(value))
-        return value.value
-
     # -- callbacks ---------------------------------------------------------------------------
     def set_drive(self, fn):
         """Registers ``fn(drive)``, called before every step (None removes it).
@@ -169,26 +161,7 @@ class Handle:
         else:
             self._callbacks[kind] = (fn, thunk)
 
-    # -- stepping ----------------------------------------------------------------------------
-    def step(self, n=1):
-        """Takes ``n`` steps; returns Status.OK, or Status.STOPPED if a callback stopped."""
-        if isinstance(n, bool) or not isinstance(n, numbers.Integral):
-            raise errors.error_for(-5, "step: n = %r: must be an int >= 0" % (n,))
-        if n < 0 or n >= 2 ** 64:
-            raise errors.error_for(-4, "step: n = %d: must be >= 0 and < 2^64" % n)
-        return self._stepping("step", int(n), long=n > _callbacks.INTERRUPT_CHECK_EVERY)
-
-    def advance(self, duration):
-        """Integrates over ``duration`` seconds; returns Status.OK or Status.STOPPED."""
-        if isinstance(duration, bool) or not isinstance(duration, numbers.Real):
-            raise errors.error_for(-5, "advance: duration = %r: must be a number of seconds"
-                                   % (duration,))
-        return self._stepping("advance", float(duration))
-
-    def run(self):
-        """Integrates up to the configured ``duration``; returns Status.OK or STOPPED."""
-        return self._stepping("run")
-
+    # -- stepping (the C call that may run callbacks) -----------------------------------------
     def _stepping(self, verb, *args, long=True):
         handle = self._handle()
         fn = self._fn(verb)
@@ -229,3 +202,45 @@ class Handle:
             return "<quasifluid.%s (closed)>" % type(self).__name__
         obs = self.observe()
         return "<quasifluid.%s step=%d time=%g s>" % (type(self).__name__, obs.step, obs.time)
+
+
+def check_count(what, n):
+    """n as an int in [0, 2^64) or the WrongType/OutOfRange error naming ``what``."""
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral):
+        raise errors.error_for(-5, "%s = %r: must be an int >= 0" % (what, n))
+    if n < 0 or n >= 2 ** 64:
+        raise errors.error_for(-4, "%s = %d: must be >= 0 and < 2^64" % (what, n))
+    return int(n)
+
+
+def check_real(what, value):
+    """value as a float or the WrongTypeError naming ``what`` (bounds are the library's)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise errors.error_for(-5, "%s = %r: must be a number" % (what, value))
+    return float(value)
+
+
+class SteppingHandle(Handle):
+    """A handle with the host-driven time of the common pattern: qf_<model>_step(h, n),
+    _advance(h, duration), _run(h) and _state_hash (see _api.handle_family)."""
+
+    MODEL = None
+
+    def step(self, n=1):
+        """Takes ``n`` steps; returns Status.OK, or Status.STOPPED if a callback stopped."""
+        n = check_count("step: n", n)
+        return self._stepping("step", n, long=n > _callbacks.INTERRUPT_CHECK_EVERY)
+
+    def advance(self, duration):
+        """Integrates over ``duration`` seconds; returns Status.OK or Status.STOPPED."""
+        return self._stepping("advance", check_real("advance: duration (s)", duration))
+
+    def run(self):
+        """Integrates up to the configured ``duration``; returns Status.OK or STOPPED."""
+        return self._stepping("run")
+
+    def state_hash(self):
+        """64-bit hash of the dynamic state (equal for equal seeds and builds)."""
+        value = ctypes.c_uint64()
+        self._call("state_hash", ctypes.byref(value))
+        return value.value

@@ -7,14 +7,14 @@ from . import _arrays
 from . import _params
 from . import _structs as s
 from . import errors
-from ._handle import Handle
+from ._handle import SteppingHandle
 from ._lib import api
 
 #: (total, top_contiguous): sliding interfaces over the averaging window
 SlidingInterfaces = collections.namedtuple("SlidingInterfaces", "total top_contiguous")
 
 
-class Chain(Handle):
+class Chain(SteppingHandle):
     """A sheet chain: ``Chain(layers=60, damping=0.1, integrator='rk4')``.
 
     Sheets 0 (top) ... N = ``layers`` above a rigid base; all quantities per unit area, SI.
