@@ -92,12 +92,14 @@ def test_unknown_name_gets_the_library_message():
 
 
 def test_integers_beyond_double_precision_are_not_rounded():
-    with pytest.raises(errors.OutOfRangeError) as info:
-        quasifluid.Chain(seed=2 ** 53 + 1)
-    assert "'seed'" in info.value.message
-    with pytest.raises(errors.OutOfRangeError):
-        quasifluid.Chain(seed=10 ** 400)
-    assert quasifluid.Chain.default_config(seed=2 ** 53)["seed"] == 2 ** 53
+    # refused before C (a double would round 2^53 + 1 to 2^53), whatever the bounds are
+    for value in (2 ** 53 + 1, 10 ** 400):
+        with pytest.raises(errors.OutOfRangeError) as info:
+            quasifluid.Chain(seed=value)
+        assert "'seed'" in info.value.message
+        assert "not exactly representable" in info.value.message
+    top = next(r for r in ROWS if r.name == "seed").upper
+    assert quasifluid.Chain.default_config(seed=int(top))["seed"] == int(top)
 
 
 @pytest.mark.parametrize("row", [r for r in ROWS if r.kind == "choice"], ids=lambda r: r.name)
