@@ -19,6 +19,9 @@ from ._structs import ChainStats, Observation
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 
+#: model name (the C prefix) -> its handle class
+MODELS = {cls.MODEL: cls for cls in (Chain,)}
+
 #: Path (or name) the library was loaded from.
 LIBRARY_PATH = _library.path
 #: Run-time version of the loaded library, "MAJOR.MINOR.PATCH".
@@ -29,5 +32,5 @@ LIBRARY_ABI = _library.qf_abi_version()
 __all__ = [
     "Chain", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
-    "LIBRARY_ABI", "EXPECTED_ABI", "__version__",
+    "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

@@ -124,3 +124,20 @@ def test_state_hash_is_a_deterministic_function_of_the_seed():
 def test_repr_shows_the_state(chain):
     chain.step(3)
     assert "step=3" in repr(chain)
+
+
+@pytest.mark.parametrize("model", quasifluid.MODELS.values(), ids=list(quasifluid.MODELS))
+def test_every_model_s_common_shape(model):
+    """What every handle class inherits, with the model's defaults."""
+    with model() as handle:
+        cfg = handle.config()
+        assert list(cfg) == [r.name for r in model.parameters()]
+        obs = handle.observe()
+        assert isinstance(obs, quasifluid.Observation) and obs.step == 0
+        assert handle.last_error() == ""
+        handle.set_observer(lambda o: None, 3)
+        handle.set_observer(None)
+        handle.set_drive(lambda d: None)
+        handle.set_drive(None)
+    with pytest.raises(errors.ClosedError):
+        handle.observe()

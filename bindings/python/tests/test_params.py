@@ -10,24 +10,33 @@ from quasifluid import errors
 
 ROWS = quasifluid.Chain.parameters()
 NAMES = [row.name for row in ROWS]
+#: (handle class, row) for every parameter of every model
+ALL_ROWS = [(cls, row) for cls in quasifluid.MODELS.values() for row in cls.parameters()]
+ALL_IDS = ["%s.%s" % (cls.MODEL, row.name) for cls, row in ALL_ROWS]
 
 
-def test_the_table_is_the_library_s():
+def test_every_model_of_the_library_has_a_class():
+    from quasifluid import _api
+    assert set(quasifluid.MODELS) == set(_api.MODELS)
+
+
+@pytest.mark.parametrize("model", quasifluid.MODELS.values(), ids=list(quasifluid.MODELS))
+def test_the_table_is_the_library_s(model):
     from quasifluid._lib import api
-    assert len(ROWS) == api.qf_chain_param_count() > 0
-    for row in ROWS:
+    rows = model.parameters()
+    assert len(rows) == api.model(model.MODEL, "param_count")() > 0
+    for row in rows:
         assert row.name and row.doc and row.kind in ("real", "integer", "choice")
         if row.kind == "choice":
             assert row.choices and row.default in row.choices
         elif not (row.nan_is_auto and math.isnan(row.default)):
             assert row.lower <= row.default <= row.upper, row
-    assert "damping" in NAMES and "integrator" in NAMES
-    assert "damping" in quasifluid.Chain.__doc__  # help() lists the table
+    assert all(row.name in model.__doc__ for row in rows)  # help() lists the table
 
 
-@pytest.mark.parametrize("row", ROWS, ids=NAMES)
-def test_defaults_read_back(row):
-    value = quasifluid.Chain.default_config()[row.name]
+@pytest.mark.parametrize("cls,row", ALL_ROWS, ids=ALL_IDS)
+def test_defaults_read_back(cls, row):
+    value = cls.default_config()[row.name]
     if isinstance(row.default, float) and math.isnan(row.default):
         assert math.isnan(value)
     else:
@@ -59,13 +68,13 @@ def bad_values(row):
     return bad
 
 
-CASES = [(row, value, cls) for row in ROWS for value, cls in bad_values(row)]
+CASES = [(model, row, value, cls) for model, row in ALL_ROWS for value, cls in bad_values(row)]
 
 
-@pytest.mark.parametrize("row,value,cls", CASES,
-                         ids=["%s=%r" % (r.name, v) for r, v, _ in CASES])
-def test_bad_value_raises_with_the_parameter_named(row, value, cls):
-    cfg = quasifluid.Chain.default_config()
+@pytest.mark.parametrize("model,row,value,cls", CASES,
+                         ids=["%s.%s=%r" % (m.MODEL, r.name, v) for m, r, v, _ in CASES])
+def test_bad_value_raises_with_the_parameter_named(model, row, value, cls):
+    cfg = model.default_config()
     before = cfg.as_dict()
     with pytest.raises(cls) as info:
         cfg[row.name] = value
@@ -77,14 +86,15 @@ def test_bad_value_raises_with_the_parameter_named(row, value, cls):
     for k in before:  # the config is unchanged by the failed call (NaN == NaN here)
         assert after[k] == before[k] or (after[k] != after[k] and before[k] != before[k])
     with pytest.raises(cls):
-        quasifluid.Chain(**{row.name: value})
+        model(**{row.name: value})
 
 
-def test_unknown_name_gets_the_library_message():
+@pytest.mark.parametrize("model", quasifluid.MODELS.values(), ids=list(quasifluid.MODELS))
+def test_unknown_name_gets_the_library_message(model):
     with pytest.raises(errors.UnknownParameterError) as info:
-        quasifluid.Chain(dampin=0.1)
-    assert "unknown chain parameter 'dampin'" in info.value.message
-    cfg = quasifluid.Chain.default_config()
+        model(dampin=0.1)
+    assert "unknown %s parameter 'dampin'" % model.MODEL in info.value.message
+    cfg = model.default_config()
     with pytest.raises(errors.UnknownParameterError):
         cfg.get("dampin")
     with pytest.raises(errors.UnknownParameterError):
@@ -102,9 +112,10 @@ def test_integers_beyond_double_precision_are_not_rounded():
     assert quasifluid.Chain.default_config(seed=int(top))["seed"] == int(top)
 
 
-@pytest.mark.parametrize("row", [r for r in ROWS if r.kind == "choice"], ids=lambda r: r.name)
-def test_every_choice_by_name_and_by_index(row):
-    cfg = quasifluid.Chain.default_config()
+@pytest.mark.parametrize("model,row", [(m, r) for m, r in ALL_ROWS if r.kind == "choice"],
+                         ids=[i for i, (m, r) in zip(ALL_IDS, ALL_ROWS) if r.kind == "choice"])
+def test_every_choice_by_name_and_by_index(model, row):
+    cfg = model.default_config()
     for index, name in enumerate(row.choices):
         cfg[row.name] = name
         assert cfg[row.name] == name
