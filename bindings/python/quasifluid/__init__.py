@@ -15,12 +15,14 @@ from ._api import text as _text
 from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
-from ._structs import ChainStats, Observation
+from ._structs import (ChainStats, EnginePoint, EngineResult, Observation, WearEstimate,
+                       WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
+from .wear import MeanSquareDisplacement, WearEstimator, WearProfile
 
 #: model name (the C prefix) -> its handle class
-MODELS = {cls.MODEL: cls for cls in (Chain,)}
+MODELS = {cls.MODEL: cls for cls in (Chain, WearEstimator)}
 
 #: Path (or name) the library was loaded from.
 LIBRARY_PATH = _library.path
@@ -32,5 +34,7 @@ LIBRARY_ABI = _library.qf_abi_version()
 __all__ = [
     "Chain", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
+    "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
+    "MeanSquareDisplacement", "WearProfile",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

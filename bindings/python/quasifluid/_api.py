@@ -75,7 +75,7 @@ def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash
 
 
 #: The models with a parameter table and a handle, in the order of the docs.
-MODELS = ("chain",)
+MODELS = ("chain", "wear")
 
 _CHAIN = {
     "qf_chain_stable_dt": (status, [c_void_p, _DOUBLE_P]),
@@ -85,12 +85,37 @@ _CHAIN = {
     "qf_chain_stats_size": (c_size_t, []),
 }
 
+_WEAR = {
+    "qf_wear_estimate_size": (c_size_t, []),
+    "qf_wear_estimate_get": (status, [c_void_p, POINTER(s.WearEstimateStruct)]),
+    "qf_wear_evaluate": (status, [c_void_p, c_double, c_double, c_double,
+                                  POINTER(s.WearEstimateStruct)]),
+    "qf_wear_update": (status, [c_void_p, POINTER(s.ObservationStruct), c_double]),
+    "qf_wear_update_inputs": (status, [c_void_p, c_double, c_double, c_double, c_double]),
+    "qf_wear_step": (status, [c_void_p, c_uint64, c_double]),
+    "qf_wear_reset": (status, [c_void_p]),
+    "qf_wear_mc_result_size": (c_size_t, []),
+    "qf_wear_monte_carlo": (status, [c_void_p, POINTER(s.WearMCResultStruct)]),
+    "qf_wear_mc_result_get": (status, [c_void_p, POINTER(s.WearMCResultStruct)]),
+    "qf_wear_mc_exit_times": (status, [c_void_p, _DOUBLE_P, c_size_t, _SIZE_P]),
+    "qf_wear_mc_msd": (status, [c_void_p, c_uint64, c_uint64, _DOUBLE_P, _DOUBLE_P]),
+    "qf_wear_set_pressure_table": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P, c_size_t]),
+    "qf_wear_engine_point_size": (c_size_t, []),
+    "qf_wear_engine_at": (status, [c_void_p, c_double, POINTER(s.EnginePointStruct)]),
+    "qf_wear_engine_result_size": (c_size_t, []),
+    "qf_wear_engine": (status, [c_void_p, POINTER(s.EngineResultStruct)]),
+    "qf_wear_engine_profile": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P, c_size_t, _SIZE_P]),
+}
+
 #: name -> (restype, argtypes) for every function the package may call.
 FUNCTIONS = {}
 FUNCTIONS.update(_CORE)
 FUNCTIONS.update(config_family("chain"))
 FUNCTIONS.update(handle_family("chain"))
 FUNCTIONS.update(_CHAIN)
+FUNCTIONS.update(config_family("wear"))
+FUNCTIONS.update(handle_family("wear", stepping=False))  # its step takes a dt: in _WEAR
+FUNCTIONS.update(_WEAR)
 
 
 class Api:

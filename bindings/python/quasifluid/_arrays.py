@@ -44,3 +44,42 @@ def fill_doubles(count, fill, use_numpy=None, as_bool=False):
     buffer = (ctypes.c_double * count)()
     fill(buffer, count)
     return [v != 0.0 for v in buffer] if as_bool else list(buffer)
+
+
+def fill_many(count, how_many, fill, use_numpy=None):
+    """Calls ``fill(pointers, capacity)`` on ``how_many`` buffers of ``count`` doubles."""
+    np = numpy_module(use_numpy)
+    if np is not None:
+        arrays = [np.empty(count, dtype=np.float64) for _ in range(how_many)]
+        fill([a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in arrays], count)
+        return arrays
+    buffers = [(ctypes.c_double * count)() for _ in range(how_many)]
+    fill(buffers, count)
+    return [list(b) for b in buffers]
+
+
+def doubles_in(values, what="values"):
+    """Host data as (pointer to contiguous doubles, count, keep-alive object, shape).
+
+    Accepts a numpy array (any shape, converted to contiguous float64 without a copy when it
+    already is one) or a sequence of numbers, or a sequence of equal-length sequences (a
+    map, row-major). ``shape`` is (rows, columns) with rows = 1 for a flat sequence.
+    """
+    np = numpy_module(None) if type(values).__module__.startswith("numpy") else None
+    if np is not None:
+        array = np.ascontiguousarray(values, dtype=np.float64)
+        shape = array.shape if array.ndim == 2 else (1, array.size)
+        return (array.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), array.size, array,
+                shape)
+    rows = list(values)
+    if rows and not isinstance(rows[0], (int, float)) and hasattr(rows[0], "__len__"):
+        width = len(rows[0])
+        if any(len(r) != width for r in rows):
+            raise ValueError("%s: rows of unequal length" % what)
+        flat = [float(v) for r in rows for v in r]
+        shape = (len(rows), width)
+    else:
+        flat = [float(v) for v in rows]
+        shape = (1, len(flat))
+    buffer = (ctypes.c_double * len(flat))(*flat)
+    return buffer, len(flat), buffer, shape

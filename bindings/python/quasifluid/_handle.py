@@ -34,7 +34,7 @@ class Handle:
         cls.__doc__ = (cls.__doc__ or "") + "\n\nKeyword arguments (the library's table):\n\n" + \
             "\n".join("- " + row.describe() for row in rows) + "\n"
 
-    def __init__(self, config=None, **params):
+    def __init__(self, config=None, /, **params):
         self._h = None
         self._callbacks = {}
         self._depth = 0

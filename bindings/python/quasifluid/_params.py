@@ -118,7 +118,7 @@ class Config:
 
     __slots__ = ("model", "_buffer")
 
-    def __init__(self, model, base=None, **params):
+    def __init__(self, model, base=None, /, **params):
         self.model = model
         size = api.model(model, "config_size")()
         self._buffer = ctypes.create_string_buffer(size)

@@ -11,7 +11,7 @@ Config structs are *not* mirrored: Python treats them as opaque buffers of
 """
 import ctypes
 import dataclasses
-from ctypes import c_char_p, c_double, c_int, c_size_t, c_uint64, c_void_p
+from ctypes import c_char_p, c_double, c_int, c_int64, c_size_t, c_uint64, c_void_p
 
 #: qf_status is a C enum: an int at the ABI.
 c_status = c_int
@@ -28,7 +28,7 @@ def _structure(name, rows, doc):
 
 def _record(name, rows, doc):
     """A frozen dataclass with one field per row (struct_size left out)."""
-    py_types = {c_uint64: int, c_double: float, c_int: int, c_size_t: int}
+    py_types = {c_uint64: int, c_int64: int, c_double: float, c_int: int, c_size_t: int}
     cls = dataclasses.make_dataclass(
         name, [(r[0], py_types[r[1]]) for r in rows], frozen=True)
     lines = [doc, "", "Fields (SI units; NaN where the model cannot know a value):", ""]
@@ -107,6 +107,100 @@ CHAIN_STATS_ROWS = [
 ChainStatsStruct = _structure("ChainStatsStruct", CHAIN_STATS_ROWS, "qf_chain_stats")
 ChainStats = _record("ChainStats", CHAIN_STATS_ROWS, "Work counters of a chain's integrator.")
 
+# -- qf_wear (qf_wear.h) -------------------------------------------------------------------
+WEAR_ESTIMATE_ROWS = [
+    ("velocity", c_double, "m/s", "v used (magnitude)"),
+    ("pressure", c_double, "Pa", "P used"),
+    ("yield_stress", c_double, "Pa", "sigma_y"),
+    ("zone_length", c_double, "m", "L"),
+    ("layer_depth", c_double, "m", "h used (given, eq. 1 or observed)"),
+    ("contact_fraction", c_double, "1", "c: P/sigma_y or the host's value"),
+    ("step_time", c_double, "s", "h/v: time of one detach/re-weld jump of length h"),
+    ("diffusion_coefficient", c_double, "m^2/s", "D = h v / 2"),
+    ("escape_time", c_double, "s", "L^2/(h v) (+Inf at v = 0)"),
+    ("prefactor", c_double, "1", "1 (analytic) or the Monte Carlo prefactor"),
+    ("paper_wear_velocity", c_double, "m/s", "v c (h/L)^2"),
+    ("wear_velocity", c_double, "m/s", "prefactor * paper_wear_velocity"),
+    ("hardness", c_double, "Pa", "H"),
+    ("archard_equivalent_k", c_double, "1", "K with K P v / H = paper_wear_velocity"),
+    ("archard_coefficient", c_double, "1", "K used for the Archard rate"),
+    ("archard_wear_velocity", c_double, "m/s", "K P v / H"),
+    ("sensitivity_velocity", c_double, "1", "d ln v_wear / d ln v"),
+    ("sensitivity_pressure", c_double, "1", "d ln v_wear / d ln P"),
+    ("sensitivity_yield_stress", c_double, "1", "d ln v_wear / d ln sigma_y"),
+    ("sensitivity_zone_length", c_double, "1", "d ln v_wear / d ln L"),
+    ("sensitivity_layer_depth", c_double, "1", "d ln v_wear / d ln h"),
+    ("sensitivity_viscosity", c_double, "1", "d ln v_wear / d ln eta"),
+    ("sensitivity_ultimate_strength", c_double, "1", "d ln v_wear / d ln sigma_0"),
+    ("sensitivity_contact_fraction", c_double, "1", "d ln v_wear / d ln c for a host c"),
+]
+WearEstimateStruct = _structure("WearEstimateStruct", WEAR_ESTIMATE_ROWS, "qf_wear_estimate")
+WearEstimate = _record("WearEstimate", WEAR_ESTIMATE_ROWS,
+                       "The closed-form wear estimate with every term (qf_wear_estimate).")
+
+WEAR_MC_ROWS = [
+    ("particles", c_uint64, "1", "walkers simulated"),
+    ("cells", c_uint64, "1", "M = round(L/h): lattice cells across the zone"),
+    ("dimension", c_int64, "1", "1 or 2"),
+    ("total_steps", c_uint64, "1", "jumps simulated (particle-steps)"),
+    ("zone_length", c_double, "m", "M h: the zone actually simulated"),
+    ("contact_fraction", c_double, "1", "probability that a jump time is in real contact"),
+    ("mean_exit_jumps", c_double, "1", "mean number of jumps until a particle leaves"),
+    ("mean_contact_exit_time", c_double, "s", "mean exit time counting only jumps"),
+    ("contact_exit_time_std", c_double, "s", "sample standard deviation of that time"),
+    ("mean_exit_time", c_double, "s", "mean exit time including out-of-contact waits"),
+    ("exit_time_std", c_double, "s", "its sample standard deviation"),
+    ("exit_time_stderr", c_double, "s", "standard error of mean_exit_time"),
+    ("wear_velocity", c_double, "m/s", "h / mean_exit_time: layer renewal rate"),
+    ("wear_velocity_stderr", c_double, "m/s", "its standard error (delta method)"),
+    ("paper_wear_velocity", c_double, "m/s", "v c (h/L)^2 for the same inputs"),
+    ("prefactor", c_double, "1", "wear_velocity / paper_wear_velocity"),
+    ("prefactor_stderr", c_double, "1", "its standard error"),
+]
+WearMCResultStruct = _structure("WearMCResultStruct", WEAR_MC_ROWS, "qf_wear_mc_result")
+WearMCResult = _record("WearMCResult", WEAR_MC_ROWS,
+                       "The Monte Carlo of the transport (qf_wear_mc_result).")
+
+ENGINE_POINT_ROWS = [
+    ("crank_angle", c_double, "rad", "A (0 = firing TDC)"),
+    ("position", c_double, "m", "distance of the ring from its TDC position"),
+    ("velocity", c_double, "m/s", "piston velocity dx/dt"),
+    ("gas_pressure", c_double, "Pa", "gas pressure behind the ring"),
+    ("pressure", c_double, "Pa", "ring-liner pressure ring_pressure + gas_pressure"),
+    ("contact_fraction", c_double, "1", "P/sigma_y (or the host's value)"),
+    ("boundary_fraction", c_double, "1", "solid-contact share at this speed"),
+    ("layer_depth", c_double, "m", "h at this speed"),
+    ("ring_wear_velocity", c_double, "m/s", "thickness loss rate of the ring face"),
+]
+EnginePointStruct = _structure("EnginePointStruct", ENGINE_POINT_ROWS, "qf_wear_engine_point")
+EnginePoint = _record("EnginePoint", ENGINE_POINT_ROWS,
+                      "The ring-liner contact at one crank angle (qf_wear_engine_point).")
+
+ENGINE_RESULT_ROWS = [
+    ("crank_radius", c_double, "m", "r = S/2"),
+    ("rod_ratio", c_double, "1", "lambda = r/l"),
+    ("revolutions_per_second", c_double, "1/s", "n"),
+    ("mean_piston_speed", c_double, "m/s", "c_m = 2 S n"),
+    ("max_piston_speed", c_double, "m/s", "max |v| over the cycle"),
+    ("max_speed_angle", c_double, "rad", "crank angle of that maximum in (0, pi)"),
+    ("mean_pressure", c_double, "Pa", "time average of the ring-liner pressure"),
+    ("mean_ring_wear_velocity", c_double, "m/s", "time average of the ring-face wear rate"),
+    ("mid_stroke_wear_per_pass", c_double, "m", "liner loss per pass at mid stroke"),
+    ("mean_liner_wear_velocity", c_double, "m/s", "liner wear rate over the swept band"),
+    ("mean_liner_wear_nm_per_hour", c_double, "nm/h", "the same in nm/h"),
+    ("max_liner_wear_velocity", c_double, "m/s", "maximum of the profile"),
+    ("max_wear_position", c_double, "m", "where that maximum lies (0 = ring at TDC)"),
+    ("reversal_wear_velocity_tdc", c_double, "m/s", "profile maximum within b of TDC"),
+    ("reversal_wear_velocity_bdc", c_double, "m/s", "profile maximum within b of BDC"),
+    ("mid_stroke_wear_velocity", c_double, "m/s", "profile at mid stroke S/2"),
+    ("profile_points", c_uint64, "1", "points of the profile"),
+]
+EngineResultStruct = _structure("EngineResultStruct", ENGINE_RESULT_ROWS,
+                                "qf_wear_engine_result")
+EngineResult = _record("EngineResult", ENGINE_RESULT_ROWS,
+                       "The engine duty-cycle integral (qf_wear_engine_result).")
+
+
 # -- callback types (int fn(T *, void *user)) ----------------------------------------------
 DRIVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(DriveStruct), c_void_p)
 OBSERVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(ObservationStruct), c_void_p)
@@ -118,6 +212,10 @@ STRUCT_MIRRORS = {
     "qf_observation_size": ObservationStruct,
     "qf_drive_size": DriveStruct,
     "qf_chain_stats_size": ChainStatsStruct,
+    "qf_wear_estimate_size": WearEstimateStruct,
+    "qf_wear_mc_result_size": WearMCResultStruct,
+    "qf_wear_engine_point_size": EnginePointStruct,
+    "qf_wear_engine_result_size": EngineResultStruct,
 }
 #: Typed NULL function pointers (a CFUNCTYPE argument does not accept None).
 NULL_DRIVE_FN = DRIVE_FN()

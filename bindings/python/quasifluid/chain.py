@@ -33,7 +33,7 @@ class Chain(SteppingHandle):
     }
 
     @classmethod
-    def stable_dt(cls, config=None, **params):
+    def stable_dt(cls, config=None, /, **params):
         """Largest stable fixed step of the configured integrator, s (inf when adaptive)."""
         cfg = _params.Config(cls.MODEL, config, **params)
         value = ctypes.c_double()

@@ -63,7 +63,7 @@ def test_package_calls_only_declared_functions_through_the_table():
 
 def test_every_model_has_its_families():
     for model in _api.MODELS:
-        for family in (_api.config_family(model), _api.handle_family(model)):
+        for family in (_api.config_family(model), _api.handle_family(model, stepping=False)):
             assert set(family) <= set(_api.FUNCTIONS), model
 
 

@@ -154,7 +154,7 @@ def test_config_objects_and_dicts():
     assert info.value.message == base.last_error()
     assert "Config('chain'" in repr(base)
     with pytest.raises(TypeError):
-        quasifluid.Chain(config=42)
+        quasifluid.Chain(42)
 
 
 def test_parameter_rows_describe_themselves():
