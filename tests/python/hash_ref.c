@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Reference for the Python tests: runs a chain through the C API alone and prints its state
+ * Reference for the Python tests: runs a model through the C API alone and prints its state
  * hash, so that the bindings can be shown to give the very same bits for the same config.
  *
- *   hash_ref (--steps N | --advance SECONDS | --run) [name=value ...]
+ *   hash_ref chain (--steps N | --advance SECONDS | --run) [name=value ...]
+ *   hash_ref wear --steps N --dt SECONDS [name=value ...]
  *
  * Prints the decimal 64-bit state hash and the step count on one line; on error prints the
  * library's message to stderr and exits 1 (2 for usage errors).
@@ -16,30 +17,18 @@
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: hash_ref (--steps N | --advance SECONDS | --run) [name=value ...]\n");
+    fprintf(stderr, "usage: hash_ref chain (--steps N | --advance SECONDS | --run) "
+                    "[name=value ...]\n"
+                    "       hash_ref wear --steps N --dt SECONDS [name=value ...]\n");
     return 2;
 }
 
-int main(int argc, char **argv)
+/* The generic part of both models: a set_string function applied to name=value words. */
+typedef qf_status (*set_string_fn)(void *cfg, const char *name, const char *value);
+
+static int apply(int argc, char **argv, int first, void *cfg, set_string_fn set,
+                 const char *(*last_error)(const void *))
 {
-    if (argc < 2)
-        return usage();
-    qf_chain_config cfg;
-    qf_chain_config_init(&cfg);
-    int first = 2;
-    const char *mode = argv[1];
-    double amount = 0;
-    if (strcmp(mode, "--steps") == 0 || strcmp(mode, "--advance") == 0) {
-        if (argc < 3)
-            return usage();
-        char *end = NULL;
-        amount = strtod(argv[2], &end);
-        if (end == argv[2] || *end != '\0' || amount < 0)
-            return usage();
-        first = 3;
-    } else if (strcmp(mode, "--run") != 0) {
-        return usage();
-    }
     for (int i = first; i < argc; i++) {
         char name[128];
         const char *eq = strchr(argv[i], '=');
@@ -47,11 +36,61 @@ int main(int argc, char **argv)
             return usage();
         memcpy(name, argv[i], (size_t)(eq - argv[i]));
         name[eq - argv[i]] = '\0';
-        if (qf_chain_config_set_string(&cfg, name, eq + 1) != QF_OK) {
-            fprintf(stderr, "%s\n", qf_chain_config_last_error(&cfg));
+        if (set(cfg, name, eq + 1) != QF_OK) {
+            fprintf(stderr, "%s\n", last_error(cfg));
             return 1;
         }
     }
+    return 0;
+}
+
+static qf_status chain_set(void *cfg, const char *name, const char *value)
+{
+    return qf_chain_config_set_string(cfg, name, value);
+}
+static const char *chain_error(const void *cfg) { return qf_chain_config_last_error(cfg); }
+static qf_status wear_set(void *cfg, const char *name, const char *value)
+{
+    return qf_wear_config_set_string(cfg, name, value);
+}
+static const char *wear_error(const void *cfg) { return qf_wear_config_last_error(cfg); }
+
+static int number(const char *text, double *value)
+{
+    char *end = NULL;
+    *value = strtod(text, &end);
+    return end != text && *end == '\0' && *value >= 0;
+}
+
+static int report(qf_status status, uint64_t hash, uint64_t step, const char *message)
+{
+    if (status != QF_OK) {
+        fprintf(stderr, "%s: %s\n", qf_status_name(status), message);
+        return 1;
+    }
+    printf("%llu %llu\n", (unsigned long long)hash, (unsigned long long)step);
+    return 0;
+}
+
+static int run_chain(int argc, char **argv)
+{
+    if (argc < 3)
+        return usage();
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    const char *mode = argv[2];
+    int first = 3;
+    double amount = 0;
+    if (strcmp(mode, "--steps") == 0 || strcmp(mode, "--advance") == 0) {
+        if (argc < 4 || !number(argv[3], &amount))
+            return usage();
+        first = 4;
+    } else if (strcmp(mode, "--run") != 0) {
+        return usage();
+    }
+    int bad = apply(argc, argv, first, &cfg, chain_set, chain_error);
+    if (bad)
+        return bad;
     char message[QF_ERROR_MESSAGE_SIZE];
     qf_chain *chain = NULL;
     if (qf_chain_create(&cfg, &chain, message, sizeof message) != QF_OK) {
@@ -71,12 +110,45 @@ int main(int argc, char **argv)
         status = qf_chain_state_hash(chain, &hash);
     if (status == QF_OK)
         status = qf_chain_observe(chain, &obs);
-    if (status != QF_OK) {
-        fprintf(stderr, "%s: %s\n", qf_status_name(status), qf_chain_last_error(chain));
-        qf_chain_destroy(chain);
+    int code = report(status, hash, obs.step, qf_chain_last_error(chain));
+    qf_chain_destroy(chain);
+    return code;
+}
+
+static int run_wear(int argc, char **argv)
+{
+    double steps, dt;
+    if (argc < 6 || strcmp(argv[2], "--steps") != 0 || !number(argv[3], &steps) ||
+        strcmp(argv[4], "--dt") != 0 || !number(argv[5], &dt))
+        return usage();
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    int bad = apply(argc, argv, 6, &cfg, wear_set, wear_error);
+    if (bad)
+        return bad;
+    char message[QF_ERROR_MESSAGE_SIZE];
+    qf_wear *wear = NULL;
+    if (qf_wear_create(&cfg, &wear, message, sizeof message) != QF_OK) {
+        fprintf(stderr, "%s\n", message);
         return 1;
     }
-    printf("%llu %llu\n", (unsigned long long)hash, (unsigned long long)obs.step);
-    qf_chain_destroy(chain);
-    return 0;
+    qf_status status = qf_wear_step(wear, (uint64_t)steps, dt);
+    uint64_t hash = 0;
+    qf_observation obs = {.struct_size = sizeof obs};
+    if (status == QF_OK)
+        status = qf_wear_state_hash(wear, &hash);
+    if (status == QF_OK)
+        status = qf_wear_observe(wear, &obs);
+    int code = report(status, hash, obs.step, qf_wear_last_error(wear));
+    qf_wear_destroy(wear);
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc >= 2 && strcmp(argv[1], "chain") == 0)
+        return run_chain(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "wear") == 0)
+        return run_wear(argc, argv);
+    return usage();
 }

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The bindings give the very bits of the C API: the state hash after the same config and
-steps equals the one printed by tests/python/hash_ref.c (C only, no Python involved)."""
+steps equals the one printed by tests/python/hash_ref.c (C only, no Python involved), for
+every model with a state hash."""
 import os
 import subprocess
 
@@ -24,8 +25,8 @@ CASES = [
 ]
 
 
-def reference(mode, amount, params):
-    args = [HASH_REF, "--" + mode] + ([repr(amount)] if amount is not None else [])
+def reference(mode, amount, params, model="chain"):
+    args = [HASH_REF, model, "--" + mode] + ([repr(amount)] if amount is not None else [])
     args += ["%s=%s" % kv for kv in params.items()]
     done = subprocess.run(args, capture_output=True, text=True, timeout=60, check=True)
     value, step = done.stdout.split()
@@ -50,6 +51,27 @@ def test_same_hash_as_the_c_api(mode, amount, params):
     assert expected[1] > 0
     assert python(mode, amount, params) == expected
     assert python(mode, amount, params, observe=True, drive=True) == expected
+
+
+WEAR_CASES = [
+    (50, 0.25, dict()),
+    (3000, 1e-3, dict(velocity=3.0, pressure=2e6, layer_depth_source="eq1")),
+]
+
+
+@pytest.mark.parametrize("n,dt,params", WEAR_CASES)
+def test_wear_same_hash_as_the_c_api(n, dt, params):
+    args = [HASH_REF, "wear", "--steps", str(n), "--dt", repr(dt)]
+    args += ["%s=%s" % kv for kv in params.items()]
+    done = subprocess.run(args, capture_output=True, text=True, timeout=60, check=True)
+    expected = tuple(int(v) for v in done.stdout.split())
+    for callbacks in (False, True):
+        with quasifluid.WearEstimator(**params) as w:
+            if callbacks:
+                w.set_observer(lambda obs: None, 3)
+                w.set_drive(lambda d: None)
+            w.step(n, dt)
+            assert (w.state_hash(), w.observe().step) == expected
 
 
 def test_the_reference_distinguishes_seeds():
