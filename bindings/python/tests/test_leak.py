@@ -16,6 +16,8 @@ import os
 import resource
 import time
 
+import pytest
+
 import quasifluid
 
 ITERATIONS = int(os.environ.get("QF_LEAK_ITERATIONS", "100000"))
@@ -50,6 +52,23 @@ def test_create_close_many_times():
     print("%d create/close: %.2f s (%.1f us each), resident growth %d kB"
           % (ITERATIONS, elapsed, 1e6 * elapsed / ITERATIONS, growth // 1024))
     assert growth < BOUND * ITERATIONS / 100000
+
+
+@pytest.mark.parametrize("model", [m for m in quasifluid.MODELS.values()
+                                   if m is not quasifluid.Chain], ids=lambda m: m.MODEL)
+def test_other_models_create_close(model):
+    """Every other handle, a tenth of the chain's count: each allocates at least its config
+    copy and its generator state (kilobytes), far above the same 168 bytes per iteration."""
+    iterations = max(1, ITERATIONS // 10)
+    cfg = model.default_config()
+
+    def body():
+        model(cfg).close()
+
+    growth, elapsed = measure(body, iterations)
+    print("%s: %d create/close: %.2f s, resident growth %d kB"
+          % (model.MODEL, iterations, elapsed, growth // 1024))
+    assert growth < BOUND * iterations / 100000
 
 
 def test_keyword_construction_callbacks_and_garbage_collection():
