@@ -11,5 +11,6 @@ public_headers = files(
   'quasifluid.h',
   'qf_common.h',
   'qf_chain.h',
+  'qf_surface.h',
   'qf_wear.h',
 )
