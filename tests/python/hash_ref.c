@@ -5,6 +5,7 @@
  *
  *   hash_ref chain (--steps N | --advance SECONDS | --run) [name=value ...]
  *   hash_ref wear --steps N --dt SECONDS [name=value ...]
+ *   hash_ref surface (--steps N | --advance SECONDS | --run) [name=value ...]
  *
  * Prints the decimal 64-bit state hash and the step count on one line; on error prints the
  * library's message to stderr and exits 1 (2 for usage errors).
@@ -19,7 +20,9 @@ static int usage(void)
 {
     fprintf(stderr, "usage: hash_ref chain (--steps N | --advance SECONDS | --run) "
                     "[name=value ...]\n"
-                    "       hash_ref wear --steps N --dt SECONDS [name=value ...]\n");
+                    "       hash_ref wear --steps N --dt SECONDS [name=value ...]\n"
+                    "       hash_ref surface (--steps N | --advance SECONDS | --run) "
+                    "[name=value ...]\n");
     return 2;
 }
 
@@ -54,6 +57,12 @@ static qf_status wear_set(void *cfg, const char *name, const char *value)
     return qf_wear_config_set_string(cfg, name, value);
 }
 static const char *wear_error(const void *cfg) { return qf_wear_config_last_error(cfg); }
+
+static qf_status surface_set(void *cfg, const char *name, const char *value)
+{
+    return qf_surface_config_set_string(cfg, name, value);
+}
+static const char *surface_error(const void *cfg) { return qf_surface_config_last_error(cfg); }
 
 static int number(const char *text, double *value)
 {
@@ -144,11 +153,60 @@ static int run_wear(int argc, char **argv)
     return code;
 }
 
+/* --steps N, --advance T or --run at argv[2]; sets *first to the first name=value word. */
+static int stepping_mode(int argc, char **argv, double *amount, int *first)
+{
+    if (argc < 3)
+        return -1;
+    *first = 3;
+    if (strcmp(argv[2], "--steps") == 0 || strcmp(argv[2], "--advance") == 0) {
+        if (argc < 4 || !number(argv[3], amount))
+            return -1;
+        *first = 4;
+        return argv[2][2] == 's' ? 0 : 1;
+    }
+    return strcmp(argv[2], "--run") == 0 ? 2 : -1;
+}
+
+static int run_surface(int argc, char **argv)
+{
+    double amount = 0;
+    int first;
+    int mode = stepping_mode(argc, argv, &amount, &first);
+    if (mode < 0)
+        return usage();
+    qf_surface_config cfg;
+    qf_surface_config_init(&cfg);
+    int bad = apply(argc, argv, first, &cfg, surface_set, surface_error);
+    if (bad)
+        return bad;
+    char message[QF_ERROR_MESSAGE_SIZE];
+    qf_surface *surface = NULL;
+    if (qf_surface_create(&cfg, &surface, message, sizeof message) != QF_OK) {
+        fprintf(stderr, "%s\n", message);
+        return 1;
+    }
+    qf_status status = mode == 0   ? qf_surface_step(surface, (uint64_t)amount)
+                       : mode == 1 ? qf_surface_advance(surface, amount)
+                                   : qf_surface_run(surface);
+    uint64_t hash = 0;
+    qf_observation obs = {.struct_size = sizeof obs};
+    if (status == QF_OK)
+        status = qf_surface_state_hash(surface, &hash);
+    if (status == QF_OK)
+        status = qf_surface_observe(surface, &obs);
+    int code = report(status, hash, obs.step, qf_surface_last_error(surface));
+    qf_surface_destroy(surface);
+    return code;
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 2 && strcmp(argv[1], "chain") == 0)
         return run_chain(argc, argv);
     if (argc >= 2 && strcmp(argv[1], "wear") == 0)
         return run_wear(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "surface") == 0)
+        return run_surface(argc, argv);
     return usage();
 }

@@ -37,7 +37,7 @@ with tempfile.TemporaryDirectory(prefix="qf-installed-") as dest:
                     "    print('installed quasifluid', quasifluid.__version__, c.state_hash())\n"
                     % (site, library)], env=env, check=True, cwd=dest)
     tests = [os.path.join(tests_dir, t + ".py") for t in
-             ("test_errors", "test_params", "test_chain", "test_callbacks", "test_hash", "test_wear",
+             ("test_errors", "test_params", "test_chain", "test_callbacks", "test_hash", "test_wear", "test_surface",
               "test_api")]
     code = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__),
                                                          "run_pytest.py")] + tests,

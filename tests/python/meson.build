@@ -28,7 +28,7 @@ python_env = environment(sanitizer_env + {
 
 foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chain',
              'test_callbacks', 'test_interrupt', 'test_arrays', 'test_hash', 'test_leak',
-             'test_wear']
+             'test_wear', 'test_surface']
   test(t, py3_test,
     args: [files('run_pytest.py'), python_tests_dir / t + '.py'],
     env: python_env, suite: 'python', depends: [libquasifluid_shared, hash_ref],
@@ -58,6 +58,7 @@ test('pip-install', py3_test,
 python_examples = {
   'example-chain-depth': 'chain_depth_vs_velocity.py',
   'example-wear-from-chain': 'wear_from_chain.py',
+  'example-surface-psd': 'surface_psd.py',
 }
 foreach name, script : python_examples
   test(name, py3_test,

@@ -15,14 +15,15 @@ from ._api import text as _text
 from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
-from ._structs import (ChainStats, EnginePoint, EngineResult, Observation, WearEstimate,
-                       WearMCResult)
+from ._structs import (ChainStats, EnginePoint, EngineResult, Observation, SurfaceFit,
+                       SurfaceStats, WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 from .wear import MeanSquareDisplacement, WearEstimator, WearProfile
+from .surface import PSD, Surface, SurfaceData
 
 #: model name (the C prefix) -> its handle class
-MODELS = {cls.MODEL: cls for cls in (Chain, WearEstimator)}
+MODELS = {cls.MODEL: cls for cls in (Chain, WearEstimator, Surface)}
 
 #: Path (or name) the library was loaded from.
 LIBRARY_PATH = _library.path
@@ -35,6 +36,7 @@ __all__ = [
     "Chain", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
     "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
-    "MeanSquareDisplacement", "WearProfile",
+    "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",
+    "SurfaceData", "PSD",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

@@ -75,7 +75,7 @@ def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash
 
 
 #: The models with a parameter table and a handle, in the order of the docs.
-MODELS = ("chain", "wear")
+MODELS = ("chain", "wear", "surface")
 
 _CHAIN = {
     "qf_chain_stable_dt": (status, [c_void_p, _DOUBLE_P]),
@@ -107,6 +107,32 @@ _WEAR = {
     "qf_wear_engine_profile": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P, c_size_t, _SIZE_P]),
 }
 
+_SURFACE = {
+    "qf_surface_model_psd": (status, [c_void_p, _DOUBLE_P, c_size_t, _DOUBLE_P]),
+    "qf_surface_generate": (status, [c_void_p]),
+    "qf_surface_reset": (status, [c_void_p]),
+    "qf_surface_shape": (status, [c_void_p, _SIZE_P, _SIZE_P]),
+    "qf_surface_copy_heights": (status, [c_void_p, _DOUBLE_P, c_size_t, _SIZE_P]),
+    "qf_surface_set_heights": (status, [c_void_p, _DOUBLE_P, c_size_t]),
+    "qf_surface_copy_psd": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P, _DOUBLE_P, c_size_t,
+                                     _SIZE_P]),
+    "qf_surface_stats_get": (status, [c_void_p, POINTER(s.SurfaceStatsStruct)]),
+    "qf_surface_transport_coefficient": (status, [c_void_p, _DOUBLE_P]),
+    "qf_surface_analyse_psd": (status, [_DOUBLE_P, c_size_t, c_size_t, c_double, c_double,
+                                        c_int, c_size_t, _DOUBLE_P, _DOUBLE_P, _DOUBLE_P,
+                                        c_size_t, _SIZE_P, c_char_p, c_size_t]),
+    "qf_surface_analyse_stats": (status, [_DOUBLE_P, c_size_t, c_size_t, c_double, c_double,
+                                          POINTER(s.SurfaceStatsStruct), c_char_p, c_size_t]),
+    "qf_surface_fit_psd": (status, [_DOUBLE_P, _DOUBLE_P, c_size_t, c_double, c_double, c_int,
+                                    POINTER(s.SurfaceFitStruct), c_char_p, c_size_t]),
+    "qf_surface_parse_text": (status, [c_char_p, c_size_t, c_int, POINTER(s.SurfaceDataStruct),
+                                       c_char_p, c_size_t]),
+    "qf_surface_read_file": (status, [c_char_p, c_int, POINTER(s.SurfaceDataStruct), c_char_p,
+                                      c_size_t]),
+    "qf_surface_data_free": (None, [POINTER(s.SurfaceDataStruct)]),
+    "qf_surface_write_file": (status, [c_void_p, c_char_p]),
+}
+
 #: name -> (restype, argtypes) for every function the package may call.
 FUNCTIONS = {}
 FUNCTIONS.update(_CORE)
@@ -116,6 +142,9 @@ FUNCTIONS.update(_CHAIN)
 FUNCTIONS.update(config_family("wear"))
 FUNCTIONS.update(handle_family("wear", stepping=False))  # its step takes a dt: in _WEAR
 FUNCTIONS.update(_WEAR)
+FUNCTIONS.update(config_family("surface"))
+FUNCTIONS.update(handle_family("surface"))
+FUNCTIONS.update(_SURFACE)
 
 
 class Api:

@@ -90,8 +90,9 @@ DRIVE_ROWS = [
     ("velocity", c_double, "m/s", "sliding velocity of the top (before any ramp)"),
     ("shear_stress", c_double, "Pa", "applied shear stress in stress-driven mode"),
     ("pressure", c_double, "Pa", "normal pressure"),
+    ("layer_depth", c_double, "m", "depth of the sliding layer (surface transport h v/2)"),
 ]
-DRIVE_WRITABLE = ("velocity", "shear_stress", "pressure")
+DRIVE_WRITABLE = ("velocity", "shear_stress", "pressure", "layer_depth")
 DriveStruct = _structure("DriveStruct", DRIVE_ROWS, "qf_drive")
 
 # -- qf_chain_stats ------------------------------------------------------------------------
@@ -200,6 +201,47 @@ EngineResultStruct = _structure("EngineResultStruct", ENGINE_RESULT_ROWS,
 EngineResult = _record("EngineResult", ENGINE_RESULT_ROWS,
                        "The engine duty-cycle integral (qf_wear_engine_result).")
 
+
+# -- qf_surface (qf_surface.h) -------------------------------------------------------------
+SURFACE_STATS_ROWS = [
+    ("mean_height", c_double, "m", "mean height"),
+    ("rms_height", c_double, "m", "h_rms"),
+    ("rms_slope", c_double, "1", "rms of dz/dx (1-D) or |grad z| (2-D)"),
+    ("rms_curvature", c_double, "1/m", "rms of d2z/dx2 (1-D) or of the mean curvature"),
+]
+SurfaceStatsStruct = _structure("SurfaceStatsStruct", SURFACE_STATS_ROWS, "qf_surface_stats")
+SurfaceStats = _record("SurfaceStats", SURFACE_STATS_ROWS,
+                       "Statistics of a surface (spectral derivatives, mean removed).")
+
+SURFACE_FIT_ROWS = [
+    ("points", c_size_t, "1", "PSD points used in the band"),
+    ("slope", c_double, "1", "d log C / d log q"),
+    ("slope_error", c_double, "1", "standard error of the slope"),
+    ("hurst", c_double, "1", "H = (-slope - dimension) / 2"),
+    ("hurst_error", c_double, "1", "slope_error / 2"),
+    ("prefactor", c_double, "units of C", "C at q = 1/m on the fitted line"),
+    ("rolloff_wavevector", c_double, "1/m", "where the line meets the plateau below the band"),
+    ("rolloff_error", c_double, "1/m", "its standard error (NaN if no plateau)"),
+    ("short_cutoff_wavevector", c_double, "1/m", "first q above which C stays < 1e-3 x line"),
+]
+SurfaceFitStruct = _structure("SurfaceFitStruct", SURFACE_FIT_ROWS, "qf_surface_fit")
+SurfaceFit = _record("SurfaceFit", SURFACE_FIT_ROWS,
+                     "Least-squares power-law fit of a PSD (qf_surface_fit).")
+
+
+class SurfaceDataStruct(ctypes.Structure):
+    """qf_surface_data: heights read from text (owned by the library until data_free)."""
+    _fields_ = [
+        ("struct_size", c_size_t),
+        ("nx", c_size_t),
+        ("ny", c_size_t),
+        ("length_x", c_double),
+        ("length_y", c_double),
+        ("heights", ctypes.POINTER(c_double)),
+    ]
+
+# qf_surface.h has no qf_surface_stats_size() etc.: these mirrors cannot be checked at load;
+# the library checks struct_size on every call instead.
 
 # -- callback types (int fn(T *, void *user)) ----------------------------------------------
 DRIVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(DriveStruct), c_void_p)

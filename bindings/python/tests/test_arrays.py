@@ -71,7 +71,7 @@ def test_numpy_is_imported_lazily():
         "assert 'numpy' not in sys.modules, 'imported by the list path'\n"
         "print(type(c.positions()).__name__)\n")
     try:
-        import numpy  # noqa: F401
+        import numpy  # noqa: F401 (is numpy importable here?)
         assert out.strip() == "ndarray"
     except ImportError:
         assert out.strip() == "list"

@@ -74,6 +74,28 @@ def test_wear_same_hash_as_the_c_api(n, dt, params):
             assert (w.state_hash(), w.observe().step) == expected
 
 
+SURFACE_CASES = [
+    ("steps", 40, dict(dimension=1, points=256, seed=9)),
+    ("advance", 0.0125, dict(dimension=2, points=32, transport="layer", seed=2)),
+    ("run", None, dict(dimension=1, points=128, smoothing_order=4, transport_coefficient=1e-26,
+                       duration=0.05, initial="flat")),
+]
+
+
+@pytest.mark.parametrize("mode,amount,params", SURFACE_CASES, ids=[c[0] for c in SURFACE_CASES])
+def test_surface_same_hash_as_the_c_api(mode, amount, params):
+    expected = reference(mode, amount, params, model="surface")
+    assert expected[1] > 0
+    for callbacks in (False, True):
+        with quasifluid.Surface(**params) as s:
+            if callbacks:
+                s.set_observer(lambda obs: None, 3)
+                s.set_drive(lambda d: None)
+            method = {"steps": s.step, "advance": s.advance, "run": s.run}[mode]
+            method(*([amount] if amount is not None else []))
+            assert (s.state_hash(), s.observe().step) == expected
+
+
 def test_the_reference_distinguishes_seeds():
     a = reference("steps", 100, dict(initial_noise=0.2, seed=1))
     b = reference("steps", 100, dict(initial_noise=0.2, seed=2))
