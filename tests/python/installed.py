@@ -5,15 +5,14 @@ the installed library (exit 77 = skip when pytest is missing).
 
     installed.py BUILD_ROOT PYTHON_INSTALL_DIR LIBDIR TESTS_DIR
 """
+import importlib.util
 import os
 import subprocess
 import sys
 import tempfile
 
 build_root, py_dir, libdir, tests_dir = sys.argv[1:5]
-try:
-    import pytest  # noqa: F401
-except ImportError:
+if importlib.util.find_spec("pytest") is None:
     print("pytest is not installed for %s: skipping" % sys.executable)
     sys.exit(77)
 

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Arrays as numpy arrays where numpy is importable, as lists otherwise; numpy lazily."""
+import importlib.util
 import os
 import subprocess
 import sys
@@ -70,11 +71,8 @@ def test_numpy_is_imported_lazily():
         "c.step(2); c.observe(); c.config(); c.positions(numpy=False)\n"
         "assert 'numpy' not in sys.modules, 'imported by the list path'\n"
         "print(type(c.positions()).__name__)\n")
-    try:
-        import numpy  # noqa: F401 (is numpy importable here?)
-        assert out.strip() == "ndarray"
-    except ImportError:
-        assert out.strip() == "list"
+    expected = "ndarray" if importlib.util.find_spec("numpy") else "list"
+    assert out.strip() == expected
 
 
 def test_works_without_numpy_installed():
