@@ -35,6 +35,12 @@ foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chai
     timeout: 60)
 endforeach
 
+# The guard itself: a selection that collects nothing must fail, not pass.
+test('pytest-empty-selection-fails', py3_test,
+  args: [files('run_pytest.py'), '-k', 'no_test_is_called_like_this',
+         python_tests_dir / 'test_errors.py'],
+  env: python_env, suite: 'python', depends: [libquasifluid_shared], should_fail: true)
+
 # The same package installed by `meson install --destdir` into a scratch tree, imported
 # from there against the installed library.
 if is_variable('python_install_dir')
