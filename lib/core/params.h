@@ -73,4 +73,49 @@ const char *qf_params_last_error(const qf_param_table *t, const void *cfg);
 /** Reads the field of row `d` as a double. */
 double qf_params_read(const qf_param_def *d, const void *cfg);
 
+/*
+ * Defines a model's public config functions as thin wrappers over its table `table`:
+ * config_init_sized, config_size, param_count, param_info, param_find, config_set/get,
+ * config_set_string/get_string and config_last_error. config_validate stays with the model,
+ * which knows its combinations.
+ */
+#define QF_DEFINE_CONFIG_FUNCTIONS(model, table)                                               \
+    qf_status qf_##model##_config_init_sized(qf_##model##_config *cfg, size_t size)           \
+    {                                                                                          \
+        return qf_params_init(&(table), cfg, size);                                            \
+    }                                                                                          \
+    size_t qf_##model##_config_size(void) { return sizeof(qf_##model##_config); }             \
+    size_t qf_##model##_param_count(void) { return (table).count; }                            \
+    qf_status qf_##model##_param_info(size_t index, qf_param_info *info)                      \
+    {                                                                                          \
+        return qf_params_info(&(table), index, info);                                          \
+    }                                                                                          \
+    qf_status qf_##model##_param_find(const char *name, size_t *index)                        \
+    {                                                                                          \
+        return qf_params_find(&(table), name, index);                                          \
+    }                                                                                          \
+    qf_status qf_##model##_config_set(qf_##model##_config *cfg, const char *name, double value) \
+    {                                                                                          \
+        return qf_params_set(&(table), cfg, name, value);                                      \
+    }                                                                                          \
+    qf_status qf_##model##_config_get(const qf_##model##_config *cfg, const char *name,       \
+                                      double *value)                                           \
+    {                                                                                          \
+        return qf_params_get(&(table), cfg, name, value);                                      \
+    }                                                                                          \
+    qf_status qf_##model##_config_set_string(qf_##model##_config *cfg, const char *name,      \
+                                             const char *value)                                \
+    {                                                                                          \
+        return qf_params_set_string(&(table), cfg, name, value);                               \
+    }                                                                                          \
+    qf_status qf_##model##_config_get_string(const qf_##model##_config *cfg, const char *name, \
+                                             char *buffer, size_t size)                        \
+    {                                                                                          \
+        return qf_params_get_string(&(table), cfg, name, buffer, size);                        \
+    }                                                                                          \
+    const char *qf_##model##_config_last_error(const qf_##model##_config *cfg)                \
+    {                                                                                          \
+        return cfg ? qf_params_last_error(&(table), cfg) : "";                                 \
+    }
+
 #endif
