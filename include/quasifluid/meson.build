@@ -11,4 +11,5 @@ public_headers = files(
   'quasifluid.h',
   'qf_common.h',
   'qf_chain.h',
+  'qf_mca.h',
 )

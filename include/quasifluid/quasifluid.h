@@ -8,5 +8,6 @@
 
 #include "qf_common.h"
 #include "qf_chain.h"
+#include "qf_mca.h"
 
 #endif /* QUASIFLUID_QUASIFLUID_H */

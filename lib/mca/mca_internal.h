@@ -1,0 +1,119 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The MCA domain's private state, shared by the files of lib/mca/. */
+#ifndef QF_MCA_INTERNAL_H
+#define QF_MCA_INTERNAL_H
+
+#include <gsl/gsl_rng.h>
+
+#include "core/params.h"
+#include "quasifluid/qf_mca.h"
+
+extern const qf_param_table qf_mca_param_table;
+
+/* Safety factor of the automatic step on the stability limit. */
+#define QF_MCA_DT_SAFETY 0.5
+/* Bonds per automaton in a perfect hexagonal packing. */
+#define QF_MCA_MAX_BONDS 6
+
+/* Kinds of automata for the integrator. */
+enum { MCA_FREE = 0, MCA_TOP = 1, MCA_FIXED = 2 };
+
+/* A pair: linked (bond) or unlinked contact candidate. Geometry of the last evaluation. */
+typedef struct mca_pair {
+    int32_t i, j;
+    double r0;       /* reference distance */
+    double ut;       /* accumulated relative tangential displacement at the contact, m */
+    double sn, tau;  /* normal and shear stress, Pa */
+    double eps;      /* central strain (r - r0)/r0 */
+    double nx, ny;   /* unit normal i -> j */
+    double r;        /* current distance */
+    int32_t active;  /* contacts: 1 when touching at the last evaluation */
+} mca_pair;
+
+typedef struct mca_coeffs {
+    double G, lambda, eta, d, tz, S, m, J, lx, ly, rc;
+    int periodic_y, viscous, rotation, friction;
+} mca_coeffs;
+
+/* Dynamic scalars; everything a rollback restores besides the arrays. */
+typedef struct mca_scalars {
+    double time;
+    uint64_t step;
+    double top_x, top_y, top_vy; /* rigid top: x offset, y offset, y velocity */
+    double top_fx, top_fy;       /* pair forces on the top row from the bodies, N */
+    double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
+} mca_scalars;
+
+struct qf_mca {
+    qf_mca_config cfg; /* resolved */
+    mca_coeffs co;
+    mca_scalars sc;
+    size_t n;
+    double *x, *y, *vx, *vy, *th, *om, *fx, *fy, *tq;
+    double *x0, *y0;       /* initial positions (top row reference) */
+    double *xref, *yref;   /* positions at the last neighbour rebuild */
+    double *esum;          /* per automaton: sum of pair strains; */
+    double *theta;         /* in-plane volumetric strain */
+    int32_t *ncount;       /* contacting pairs */
+    int32_t *bond_of;      /* n x QF_MCA_MAX_BONDS partners, -1 padded */
+    unsigned char *kind;
+    int32_t *body, *row;
+    mca_pair *bonds;
+    size_t nbonds;
+    mca_pair *contacts;
+    size_t ncontacts, contacts_cap, active_contacts;
+    int32_t *cell_head, *cell_next; /* cell lists */
+    size_t cells_cap;
+    size_t ntop;           /* automata in the top row */
+    double top_mass;
+    double *backup;        /* dynamic arrays at the start of a call */
+    mca_pair *backup_bonds, *backup_contacts;
+    size_t backup_ncontacts;
+    mca_scalars backup_sc;
+    qf_drive drive;
+    qf_drive_fn drive_fn;
+    void *drive_user;
+    qf_observe_fn observe_fn;
+    void *observe_user;
+    uint64_t observe_every;
+    int busy;
+    double dt, stable_dt;
+    gsl_rng *rng;
+    qf_mca_stats stats;
+    char last_error[QF_ERROR_MESSAGE_SIZE];
+};
+
+/* mca_resolve.c */
+qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg,
+                         size_t msg_size);
+void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co);
+double qf_mca_viscous_dt(const qf_mca_config *cfg);
+/* Elastic limit 2/omega_max from the stiffness of a small periodic lattice; NaN on failure. */
+double qf_mca_elastic_dt(const qf_mca_config *cfg);
+
+/* mca_lattice.c: allocation, packing, bonds. */
+qf_status qf_mca_build(qf_mca *m);
+void qf_mca_free_arrays(qf_mca *m);
+
+/* mca_neighbours.c */
+qf_status qf_mca_rebuild_contacts(qf_mca *m);
+/* 1 when some automaton moved more than skin/2 since the last rebuild. */
+int qf_mca_needs_rebuild(const qf_mca *m);
+double qf_mca_min_image(double d, double l);
+
+/* mca_forces.c: forces and torques at the current positions; pair tangential displacements
+ * are first advanced by v_t * h with the current (half-step) velocities. */
+void qf_mca_forces(qf_mca *m, double h);
+/* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
+void qf_mca_pair_stresses(qf_mca *m);
+/* Homogenised (Love-Weber) stress sxx, syy, sxy of every automaton into s[3n]. */
+void qf_mca_all_stresses(const qf_mca *m, double *s);
+double qf_mca_elastic_energy(const qf_mca *m);
+double qf_mca_kinetic_energy(const qf_mca *m);
+double qf_mca_ramp(const qf_mca *m, double t);
+double qf_mca_ramp_integral(const qf_mca *m, double t);
+
+/* mca_observe.c */
+void qf_mca_fill_observation(const qf_mca *m, qf_observation *o);
+
+#endif

@@ -1,0 +1,154 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The hexagonal packing of physics.md §1.2 and §1.9: rows parallel to x at pitch d*sqrt(3)/2,
+ * odd rows shifted by d/2; automaton k = row*columns + column. Friction boundary: row 0 is the
+ * fixed base, the last row the rigid top, rows 1 .. rows/2-1 the lower body and the rest the
+ * upper body; all nearest neighbours are linked except across the lower/upper interface
+ * (those pairs are unlinked contacts) and between two rigid automata (no dynamics).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mca_internal.h"
+
+void qf_mca_free_arrays(qf_mca *m)
+{
+    double *d[] = {m->x,    m->y,    m->vx,   m->vy,   m->th,    m->om,    m->fx,
+                   m->fy,   m->tq,   m->x0,   m->y0,   m->xref,  m->yref,  m->esum,
+                   m->theta, m->backup};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+        free(d[i]);
+    free(m->ncount);
+    free(m->bond_of);
+    free(m->kind);
+    free(m->body);
+    free(m->row);
+    free(m->bonds);
+    free(m->contacts);
+    free(m->backup_bonds);
+    free(m->backup_contacts);
+    free(m->cell_head);
+    free(m->cell_next);
+}
+
+static double *dalloc(size_t n, int *ok)
+{
+    double *p = calloc(n ? n : 1, sizeof *p);
+    *ok = *ok && p != NULL;
+    return p;
+}
+
+static int linkable(const qf_mca *m, size_t i, size_t j)
+{
+    if (m->kind[i] != MCA_FREE && m->kind[j] != MCA_FREE)
+        return 0;
+    int bi = m->body[i], bj = m->body[j];
+    return !((bi == QF_MCA_BODY_LOWER && bj == QF_MCA_BODY_UPPER) ||
+             (bi == QF_MCA_BODY_UPPER && bj == QF_MCA_BODY_LOWER));
+}
+
+static void add_bond(qf_mca *m, size_t i, size_t j)
+{
+    mca_pair *p = &m->bonds[m->nbonds];
+    memset(p, 0, sizeof *p);
+    p->i = (int32_t)i;
+    p->j = (int32_t)j;
+    p->r0 = m->co.d;
+    p->r = m->co.d;
+    for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
+        if (m->bond_of[i * QF_MCA_MAX_BONDS + k] < 0) {
+            m->bond_of[i * QF_MCA_MAX_BONDS + k] = (int32_t)j;
+            break;
+        }
+    }
+    for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
+        if (m->bond_of[j * QF_MCA_MAX_BONDS + k] < 0) {
+            m->bond_of[j * QF_MCA_MAX_BONDS + k] = (int32_t)i;
+            break;
+        }
+    }
+    m->nbonds++;
+}
+
+qf_status qf_mca_build(qf_mca *m)
+{
+    size_t nc = (size_t)m->cfg.columns, nr = (size_t)m->cfg.rows, n = nc * nr;
+    m->n = n;
+    int ok = 1;
+    m->x = dalloc(n, &ok);
+    m->y = dalloc(n, &ok);
+    m->vx = dalloc(n, &ok);
+    m->vy = dalloc(n, &ok);
+    m->th = dalloc(n, &ok);
+    m->om = dalloc(n, &ok);
+    m->fx = dalloc(n, &ok);
+    m->fy = dalloc(n, &ok);
+    m->tq = dalloc(n, &ok);
+    m->x0 = dalloc(n, &ok);
+    m->y0 = dalloc(n, &ok);
+    m->xref = dalloc(n, &ok);
+    m->yref = dalloc(n, &ok);
+    m->esum = dalloc(n, &ok);
+    m->theta = dalloc(n, &ok);
+    m->backup = dalloc(9 * n, &ok);
+    m->ncount = calloc(n, sizeof *m->ncount);
+    m->bond_of = malloc(n * QF_MCA_MAX_BONDS * sizeof *m->bond_of);
+    m->kind = calloc(n, 1);
+    m->body = calloc(n, sizeof *m->body);
+    m->row = calloc(n, sizeof *m->row);
+    m->bonds = malloc(3 * n * sizeof *m->bonds);
+    m->backup_bonds = malloc(3 * n * sizeof *m->backup_bonds);
+    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !m->bonds ||
+        !m->backup_bonds)
+        return QF_ERR_OUT_OF_MEMORY;
+    for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
+        m->bond_of[k] = -1;
+    double d = m->co.d, pitch = d * sqrt(3.0) / 2.0;
+    size_t half = nr / 2;
+    for (size_t r = 0; r < nr; r++) {
+        for (size_t c = 0; c < nc; c++) {
+            size_t k = r * nc + c;
+            m->x[k] = m->x0[k] = ((double)c + 0.5 * (double)(r % 2)) * d;
+            m->y[k] = m->y0[k] = (double)r * pitch;
+            m->row[k] = (int32_t)r;
+            if (m->co.periodic_y) {
+                m->body[k] = QF_MCA_BODY_UPPER;
+            } else if (r == 0) {
+                m->body[k] = QF_MCA_BODY_BASE;
+                m->kind[k] = MCA_FIXED;
+            } else if (r == nr - 1) {
+                m->body[k] = QF_MCA_BODY_TOP;
+                m->kind[k] = MCA_TOP;
+            } else {
+                m->body[k] = r < half ? QF_MCA_BODY_LOWER : QF_MCA_BODY_UPPER;
+            }
+        }
+    }
+    m->nbonds = 0;
+    for (size_t r = 0; r < nr; r++) {
+        for (size_t c = 0; c < nc; c++) {
+            size_t i = r * nc + c;
+            /* Neighbours ahead of i: same row c+1; the row above at the two columns that
+             * straddle x_i (c-1, c for even rows; c, c+1 for odd rows). Each pair once. */
+            size_t nb[3];
+            size_t cnt = 0;
+            nb[cnt++] = r * nc + (c + 1) % nc;
+            if (r + 1 < nr || m->co.periodic_y) {
+                size_t ru = (r + 1) % nr;
+                size_t ca = r % 2 == 0 ? (c + nc - 1) % nc : c;
+                size_t cb = r % 2 == 0 ? c : (c + 1) % nc;
+                nb[cnt++] = ru * nc + ca;
+                nb[cnt++] = ru * nc + cb;
+            }
+            for (size_t q = 0; q < cnt; q++)
+                if (linkable(m, i, nb[q]))
+                    add_bond(m, i, nb[q]);
+        }
+    }
+    m->sc.lx = m->co.lx;
+    m->sc.ly = m->co.ly;
+    m->ntop = m->co.friction ? nc : 0;
+    m->top_mass = m->cfg.top_mass_factor * (double)nc * m->co.m;
+    return qf_mca_rebuild_contacts(m);
+}

@@ -1,0 +1,165 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Candidate unlinked contacts in O(N): cell lists of side >= r0 + skin over the (wrapped)
+ * domain, minimum image in the periodic directions. A pair is a candidate when it is within
+ * r0 + skin, not linked and not both rigid; the list stays valid until some automaton has
+ * moved by more than skin/2 (then no pair can have closed the gap unseen).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mca_internal.h"
+
+double qf_mca_min_image(double d, double l) { return d - l * nearbyint(d / l); }
+
+static int linked(const qf_mca *m, size_t i, size_t j)
+{
+    const int32_t *b = m->bond_of + i * QF_MCA_MAX_BONDS;
+    for (int k = 0; k < QF_MCA_MAX_BONDS; k++)
+        if (b[k] == (int32_t)j)
+            return 1;
+    return 0;
+}
+
+static int push_contact(qf_mca *m, size_t i, size_t j)
+{
+    if (m->ncontacts == m->contacts_cap) {
+        size_t cap = m->contacts_cap ? 2 * m->contacts_cap : 64;
+        mca_pair *p = realloc(m->contacts, cap * sizeof *p);
+        mca_pair *b = realloc(m->backup_contacts, cap * sizeof *b);
+        if (p)
+            m->contacts = p;
+        if (b)
+            m->backup_contacts = b;
+        if (!p || !b)
+            return 0;
+        m->contacts_cap = cap;
+    }
+    mca_pair *p = &m->contacts[m->ncontacts++];
+    memset(p, 0, sizeof *p);
+    p->i = (int32_t)i;
+    p->j = (int32_t)j;
+    p->r0 = m->co.d;
+    return 1;
+}
+
+static double wrap(double v, double l) { return v - l * floor(v / l); }
+
+qf_status qf_mca_rebuild_contacts(qf_mca *m)
+{
+    const mca_coeffs *co = &m->co;
+    double lx = m->sc.lx, ly = m->sc.ly, rc = co->rc;
+    double ymin = 0, ymax = ly;
+    if (!co->periodic_y) {
+        ymin = HUGE_VAL;
+        ymax = -HUGE_VAL;
+        for (size_t i = 0; i < m->n; i++) {
+            ymin = fmin(ymin, m->y[i]);
+            ymax = fmax(ymax, m->y[i]);
+        }
+    }
+    /* Fewer than 3 cells across a periodic direction would make the stencil see one cell
+     * twice; one cell then covers the whole period. */
+    size_t ncx = (size_t)floor(lx / rc);
+    if (ncx < 3)
+        ncx = 1;
+    size_t ncy;
+    if (co->periodic_y) {
+        ncy = (size_t)floor(ly / rc);
+        if (ncy < 3)
+            ncy = 1;
+    } else {
+        ncy = (size_t)floor((ymax - ymin) / rc) + 1;
+    }
+    double wx = lx / (double)ncx, wy = co->periodic_y ? ly / (double)ncy : rc;
+    size_t ncell = ncx * ncy;
+    if (ncell > m->cells_cap) {
+        int32_t *h = realloc(m->cell_head, ncell * sizeof *h);
+        if (!h)
+            return QF_ERR_OUT_OF_MEMORY;
+        m->cell_head = h;
+        m->cells_cap = ncell;
+    }
+    if (!m->cell_next) {
+        m->cell_next = malloc(m->n * sizeof *m->cell_next);
+        if (!m->cell_next)
+            return QF_ERR_OUT_OF_MEMORY;
+    }
+    for (size_t c = 0; c < ncell; c++)
+        m->cell_head[c] = -1;
+    /* Insert in decreasing index so that each cell lists its automata in increasing order
+     * (a deterministic pair order, independent of history). */
+    for (size_t k = m->n; k-- > 0;) {
+        size_t cx = (size_t)(wrap(m->x[k], lx) / wx);
+        if (cx >= ncx)
+            cx = ncx - 1;
+        double yy = co->periodic_y ? wrap(m->y[k], ly) : m->y[k] - ymin;
+        size_t cy = (size_t)(yy / wy);
+        if (cy >= ncy)
+            cy = ncy - 1;
+        size_t c = cy * ncx + cx;
+        m->cell_next[k] = m->cell_head[c];
+        m->cell_head[c] = (int32_t)k;
+    }
+    m->ncontacts = 0;
+    double rc2 = rc * rc;
+    for (size_t cy = 0; cy < ncy; cy++) {
+        for (size_t cx = 0; cx < ncx; cx++) {
+            /* Distinct stencil cells around (cx, cy). */
+            size_t st[9], ns = 0;
+            for (int oy = -1; oy <= 1; oy++) {
+                long yy = (long)cy + oy;
+                if (co->periodic_y)
+                    yy = (yy + (long)ncy) % (long)ncy;
+                else if (yy < 0 || yy >= (long)ncy)
+                    continue;
+                for (int ox = -1; ox <= 1; ox++) {
+                    long xx = ((long)cx + ox + (long)ncx) % (long)ncx;
+                    size_t c = (size_t)yy * ncx + (size_t)xx;
+                    int seen = 0;
+                    for (size_t q = 0; q < ns; q++)
+                        seen |= st[q] == c;
+                    if (!seen)
+                        st[ns++] = c;
+                }
+            }
+            for (int32_t i = m->cell_head[cy * ncx + cx]; i >= 0; i = m->cell_next[i]) {
+                for (size_t q = 0; q < ns; q++) {
+                    for (int32_t j = m->cell_head[st[q]]; j >= 0; j = m->cell_next[j]) {
+                        if (j <= i)
+                            continue;
+                        if (m->kind[i] != MCA_FREE && m->kind[j] != MCA_FREE)
+                            continue;
+                        double dx = qf_mca_min_image(m->x[j] - m->x[i], lx);
+                        double dy = m->y[j] - m->y[i];
+                        if (co->periodic_y)
+                            dy = qf_mca_min_image(dy, ly);
+                        if (dx * dx + dy * dy > rc2 || linked(m, (size_t)i, (size_t)j))
+                            continue;
+                        if (!push_contact(m, (size_t)i, (size_t)j))
+                            return QF_ERR_OUT_OF_MEMORY;
+                    }
+                }
+            }
+        }
+    }
+    memcpy(m->xref, m->x, m->n * sizeof *m->x);
+    memcpy(m->yref, m->y, m->n * sizeof *m->y);
+    m->stats.neighbour_rebuilds++;
+    m->stats.candidate_pairs = m->ncontacts;
+    return QF_OK;
+}
+
+int qf_mca_needs_rebuild(const qf_mca *m)
+{
+    double lim2 = 0.25 * m->cfg.skin * m->cfg.skin;
+    if (m->cfg.skin == 0)
+        lim2 = 0.25 * 0.01 * m->co.d * m->co.d;
+    for (size_t i = 0; i < m->n; i++) {
+        double dx = m->x[i] - m->xref[i], dy = m->y[i] - m->yref[i];
+        if (dx * dx + dy * dy > lim2)
+            return 1;
+    }
+    return 0;
+}

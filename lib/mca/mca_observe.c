@@ -1,0 +1,206 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* What an MCA domain reports: the observation, copy-out arrays, energies, stats and the state
+ * hash. All read-only: callable from inside callbacks. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/hash.h"
+#include "mca_internal.h"
+
+void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
+{
+    double area = m->sc.lx * m->co.tz;
+    o->struct_size = sizeof *o;
+    o->step = m->sc.step;
+    o->time = m->sc.time;
+    if (m->co.friction) {
+        /* The drive holds the top against the pull of the bodies: shear = -F_x / area. */
+        double shear = -m->sc.top_fx / area;
+        o->sliding_velocity = m->drive.velocity * qf_mca_ramp(m, m->sc.time);
+        o->normal_stress = m->drive.pressure;
+        o->shear_stress = shear;
+        o->friction_coefficient = shear / m->drive.pressure;
+    } else {
+        o->sliding_velocity = NAN;
+        o->normal_stress = NAN;
+        o->shear_stress = NAN;
+        o->friction_coefficient = NAN;
+    }
+    o->layer_depth = NAN; /* defined in part 2 */
+    o->wear_velocity = NAN;
+    o->worn_depth = NAN;
+    o->kinetic_energy = qf_mca_kinetic_energy(m) / area;
+    o->potential_energy = qf_mca_elastic_energy(m) / area;
+    o->input_work = NAN;        /* ledgers: part 2 */
+    o->dissipated_energy = NAN;
+}
+
+qf_status qf_mca_observe(const qf_mca *m, qf_observation *obs)
+{
+    if (m == NULL || obs == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = obs->struct_size;
+    if (size < sizeof(size_t) || size > sizeof(qf_observation))
+        return QF_ERR_ABI_MISMATCH;
+    qf_observation full;
+    qf_mca_fill_observation(m, &full);
+    full.struct_size = size;
+    memcpy(obs, &full, size);
+    return QF_OK;
+}
+
+static size_t array_length(const qf_mca *m, int which)
+{
+    switch (which) {
+    case QF_MCA_POSITIONS:
+    case QF_MCA_VELOCITIES:
+        return 2 * m->n;
+    case QF_MCA_STRESS:
+        return 3 * m->n;
+    case QF_MCA_PAIRS:
+        return 5 * m->nbonds;
+    default:
+        return m->n;
+    }
+}
+
+qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t capacity,
+                            size_t *count)
+{
+    if (m == NULL || count == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    if (which < QF_MCA_POSITIONS || which > QF_MCA_PAIRS)
+        return QF_ERR_INVALID_ARGUMENT;
+    size_t len = array_length(m, which);
+    *count = len;
+    if (buffer == NULL)
+        return QF_OK;
+    if (capacity < len)
+        return QF_ERR_BUFFER_TOO_SMALL;
+    switch (which) {
+    case QF_MCA_POSITIONS:
+        for (size_t i = 0; i < m->n; i++) {
+            buffer[2 * i] = m->x[i];
+            buffer[2 * i + 1] = m->y[i];
+        }
+        break;
+    case QF_MCA_VELOCITIES:
+        for (size_t i = 0; i < m->n; i++) {
+            buffer[2 * i] = m->vx[i];
+            buffer[2 * i + 1] = m->vy[i];
+        }
+        break;
+    case QF_MCA_ANGLES:
+        memcpy(buffer, m->th, m->n * sizeof *buffer);
+        break;
+    case QF_MCA_OMEGAS:
+        memcpy(buffer, m->om, m->n * sizeof *buffer);
+        break;
+    case QF_MCA_STRESS:
+        qf_mca_all_stresses(m, buffer);
+        break;
+    case QF_MCA_BODY_IDS:
+        for (size_t i = 0; i < m->n; i++)
+            buffer[i] = m->body[i];
+        break;
+    case QF_MCA_ORIGIN_ROWS:
+        for (size_t i = 0; i < m->n; i++)
+            buffer[i] = m->row[i];
+        break;
+    default:
+        for (size_t b = 0; b < m->nbonds; b++) {
+            const mca_pair *p = &m->bonds[b];
+            double *o = buffer + 5 * b;
+            o[0] = p->i;
+            o[1] = p->j;
+            o[2] = p->sn;
+            o[3] = p->tau;
+            o[4] = p->ut;
+        }
+        break;
+    }
+    return QF_OK;
+}
+
+qf_status qf_mca_mean_stress(const qf_mca *m, double stress[3])
+{
+    if (m == NULL || stress == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    double *s = malloc(3 * m->n * sizeof *s);
+    if (s == NULL)
+        return QF_ERR_OUT_OF_MEMORY;
+    qf_mca_all_stresses(m, s);
+    double acc[3] = {0, 0, 0};
+    size_t count = 0;
+    for (size_t i = 0; i < m->n; i++) {
+        if (m->kind[i] != MCA_FREE)
+            continue;
+        for (int k = 0; k < 3; k++)
+            acc[k] += s[3 * i + (size_t)k];
+        count++;
+    }
+    free(s);
+    for (int k = 0; k < 3; k++)
+        stress[k] = count ? acc[k] / (double)count : NAN;
+    return QF_OK;
+}
+
+qf_status qf_mca_energy_get(const qf_mca *m, qf_mca_energy *e)
+{
+    if (m == NULL || e == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = e->struct_size;
+    if (size < sizeof(size_t) || size > sizeof(qf_mca_energy))
+        return QF_ERR_ABI_MISMATCH;
+    qf_mca_energy full;
+    full.struct_size = size;
+    full.kinetic = qf_mca_kinetic_energy(m);
+    full.elastic = qf_mca_elastic_energy(m);
+    double px = 0, py = 0;
+    for (size_t i = 0; i < m->n; i++) {
+        if (m->kind[i] != MCA_FREE)
+            continue;
+        px += m->co.m * m->vx[i];
+        py += m->co.m * m->vy[i];
+    }
+    full.momentum_x = px;
+    full.momentum_y = py;
+    memcpy(e, &full, size);
+    return QF_OK;
+}
+
+size_t qf_mca_stats_size(void) { return sizeof(qf_mca_stats); }
+
+qf_status qf_mca_stats_get(const qf_mca *m, qf_mca_stats *stats)
+{
+    if (m == NULL || stats == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    size_t size = stats->struct_size;
+    if (size < sizeof(size_t) || size > sizeof(qf_mca_stats))
+        return QF_ERR_ABI_MISMATCH;
+    qf_mca_stats full = m->stats;
+    full.struct_size = size;
+    memcpy(stats, &full, size);
+    return QF_OK;
+}
+
+qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
+{
+    if (m == NULL || hash == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    uint64_t h = QF_HASH_INIT;
+    size_t n = m->n;
+    h = qf_hash_bytes(h, &m->sc.time, sizeof m->sc.time);
+    h = qf_hash_bytes(h, &m->sc.step, sizeof m->sc.step);
+    h = qf_hash_bytes(h, &m->sc.top_x, sizeof m->sc.top_x);
+    h = qf_hash_bytes(h, &m->sc.top_y, sizeof m->sc.top_y);
+    h = qf_hash_bytes(h, &m->sc.top_vy, sizeof m->sc.top_vy);
+    const double *a[] = {m->x, m->y, m->vx, m->vy, m->th, m->om};
+    for (size_t k = 0; k < 6; k++)
+        h = qf_hash_bytes(h, a[k], n * sizeof(double));
+    for (size_t b = 0; b < m->nbonds; b++)
+        h = qf_hash_bytes(h, &m->bonds[b].ut, sizeof m->bonds[b].ut);
+    *hash = h;
+    return QF_OK;
+}

@@ -1,0 +1,155 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The MCA parameter table: names, SI units, defaults, bounds and docs. Defaults are the
+ * paper's Table 1 steel and its Fig. 2 case (sigma_0 = 552 MPa, P = 382.5 MPa, V0 = 5 m/s,
+ * d = 2.5 nm); the names of the material rows are shared with the wear estimator.
+ */
+#include <math.h>
+#include <stddef.h>
+
+#include "core/message.h"
+#include "core/params.h"
+#include "mca_internal.h"
+
+#define ROW(name_, unit_, kind_, flags_, def_, lo_, hi_, choices_, doc_)                        \
+    {                                                                                           \
+        #name_, unit_, doc_, kind_, flags_, def_, lo_, hi_, choices_,                           \
+            offsetof(qf_mca_config, name_)                                                      \
+    }
+
+static const qf_param_def mca_params[] = {
+    ROW(youngs_modulus, "Pa", QF_PARAM_REAL, QF_GT, 206e9, 0, QF_INF, NULL,
+        "Young's modulus E of the automata's material"),
+    ROW(poisson_ratio, "1", QF_PARAM_REAL, QF_GT, 0.3, -1, 0.5, NULL,
+        "Poisson's ratio nu (3-D; the 2-D domain is in plane strain)"),
+    ROW(density, "kg/m^3", QF_PARAM_REAL, QF_GT, 7800, 0, QF_INF, NULL, "mass density rho"),
+    ROW(elastic_limit, "Pa", QF_PARAM_REAL, QF_GT, 306e6, 0, QF_INF, NULL,
+        "elastic limit sigma_y1 (plasticity, part 2)"),
+    ROW(yield_stress, "Pa", QF_PARAM_REAL, QF_GT, 480e6, 0, QF_INF, NULL,
+        "yield stress sigma_y2 (plasticity, part 2)"),
+    ROW(yield_strain, "1", QF_PARAM_REAL, QF_GT, 0.015, 0, 1, NULL,
+        "strain eps_y2 at the yield stress (plasticity, part 2)"),
+    ROW(ultimate_strength, "Pa", QF_PARAM_REAL, QF_GT, 552e6, 0, QF_INF, NULL,
+        "ultimate strength sigma_0 (fracture, part 2)"),
+    ROW(breaking_strain, "1", QF_PARAM_REAL, QF_GT, 0.04, 0, 1, NULL,
+        "breaking strain eps_c (fracture, part 2)"),
+    ROW(viscosity, "Pa*s", QF_PARAM_REAL, QF_GE, 0.41, 0, QF_INF, NULL,
+        "effective viscosity eta of the viscous force between unlinked contacting automata"),
+    ROW(diameter, "m", QF_PARAM_REAL, QF_GT, 2.5e-9, 0, QF_INF, NULL,
+        "diameter d of the (monodisperse) automata"),
+    ROW(columns, "1", QF_PARAM_INTEGER, QF_GE_LE, 40, 3, 1e7, NULL,
+        "automata per row (periodic in x: at least 3)"),
+    ROW(rows, "1", QF_PARAM_INTEGER, QF_GE_LE, 40, 4, 1e7, NULL,
+        "rows of automata (periodic boundary: even)"),
+    ROW(thickness, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+        "out-of-plane thickness t_z; auto = diameter"),
+    ROW(velocity, "m/s", QF_PARAM_REAL, QF_GT, 5, -QF_INF, QF_INF, NULL,
+        "sliding velocity V0 of the rigid top row (friction boundary), |V0| <= 0.1 c_s"),
+    ROW(ramp_time, "s", QF_PARAM_REAL, QF_GE, 1e-9, 0, QF_INF, NULL,
+        "time over which the top velocity rises linearly from 0 (0 = abrupt start)"),
+    ROW(pressure, "Pa", QF_PARAM_REAL, QF_GT, 382.5e6, 0, QF_INF, NULL,
+        "normal pressure P on the top row: constant force P*L_x*t_z"),
+    ROW(dt, "s", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+        "time step; auto = 0.5 x min(elastic, viscous) stability limit"),
+    ROW(boundary, "", QF_PARAM_CHOICE, QF_GE, 0, 0, 1, "friction|periodic",
+        "friction: fixed bottom row, driven rigid top row, periodic x; periodic: x and y"),
+    ROW(viscous_forces, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 1, NULL,
+        "1: viscous forces between unlinked contacting automata; 0: none (no cost)"),
+    ROW(rotation, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 1, NULL,
+        "1: rotational degrees of freedom and torques; 0: automata do not rotate"),
+    ROW(pair_switching, "1", QF_PARAM_INTEGER, QF_GE_LE, 0, 0, 1, NULL,
+        "1: linked/unlinked switching (fracture, welding: part 2, not yet available)"),
+    ROW(top_mass_factor, "1", QF_PARAM_REAL, QF_GT, 10, 0, QF_INF, NULL,
+        "mass of the rigid top row in y as a multiple of one row's mass"),
+    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 9007199254740992.0, NULL,
+        "seed of the handle's random number generator (mt19937)"),
+    ROW(skin, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+        "Verlet skin of the contact lists (< d/2); auto = 0.1 d"),
+    ROW(velocity_noise, "m/s", QF_PARAM_REAL, QF_GE, 0, 0, QF_INF, NULL,
+        "amplitude of uniform random initial velocities of the free automata"),
+};
+
+const qf_param_table qf_mca_param_table = {
+    "mca",
+    mca_params,
+    sizeof mca_params / sizeof mca_params[0],
+    sizeof(qf_mca_config),
+    sizeof(qf_mca_config), /* the first release's struct: nothing older exists */
+    offsetof(qf_mca_config, last_error),
+};
+
+qf_status qf_mca_config_init_sized(qf_mca_config *cfg, size_t size)
+{
+    return qf_params_init(&qf_mca_param_table, cfg, size);
+}
+
+size_t qf_mca_config_size(void) { return sizeof(qf_mca_config); }
+
+size_t qf_mca_param_count(void) { return qf_mca_param_table.count; }
+
+qf_status qf_mca_param_info(size_t index, qf_param_info *info)
+{
+    return qf_params_info(&qf_mca_param_table, index, info);
+}
+
+qf_status qf_mca_param_find(const char *name, size_t *index)
+{
+    return qf_params_find(&qf_mca_param_table, name, index);
+}
+
+qf_status qf_mca_config_set(qf_mca_config *cfg, const char *name, double value)
+{
+    return qf_params_set(&qf_mca_param_table, cfg, name, value);
+}
+
+qf_status qf_mca_config_get(const qf_mca_config *cfg, const char *name, double *value)
+{
+    return qf_params_get(&qf_mca_param_table, cfg, name, value);
+}
+
+qf_status qf_mca_config_set_string(qf_mca_config *cfg, const char *name, const char *value)
+{
+    return qf_params_set_string(&qf_mca_param_table, cfg, name, value);
+}
+
+qf_status qf_mca_config_get_string(const qf_mca_config *cfg, const char *name, char *buffer,
+                                   size_t size)
+{
+    return qf_params_get_string(&qf_mca_param_table, cfg, name, buffer, size);
+}
+
+const char *qf_mca_config_last_error(const qf_mca_config *cfg)
+{
+    return cfg ? qf_params_last_error(&qf_mca_param_table, cfg) : "";
+}
+
+qf_status qf_mca_config_validate(qf_mca_config *cfg)
+{
+    if (cfg == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_mca_config full;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    qf_status status = qf_mca_resolve(cfg, &full, msg, sizeof msg);
+    if (status != QF_OK)
+        qf_message_copy(qf_params_error_buffer(&qf_mca_param_table, cfg),
+                        QF_ERROR_MESSAGE_SIZE, msg);
+    return status;
+}
+
+qf_status qf_mca_config_set_strength_grade(qf_mca_config *cfg, double sigma_y2)
+{
+    if (cfg == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    char *buffer = qf_params_error_buffer(&qf_mca_param_table, cfg);
+    if (buffer == NULL)
+        return QF_ERR_ABI_MISMATCH;
+    if (!isfinite(sigma_y2) || !(sigma_y2 > 0))
+        return qf_message_set(buffer, QF_ERROR_MESSAGE_SIZE, QF_ERR_OUT_OF_RANGE,
+                              "mca strength grade sigma_y2 = %g Pa: must be finite and > 0 "
+                              "(Table 1 grades: 80e6, 160e6, ..., 480e6 Pa)",
+                              sigma_y2);
+    cfg->yield_stress = sigma_y2;
+    cfg->elastic_limit = 0.6375 * sigma_y2;
+    cfg->ultimate_strength = 1.15 * sigma_y2;
+    return QF_OK;
+}

@@ -1,0 +1,231 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Whole-config validation, automatic values and the stability limits of velocity Verlet
+ * (physics.md §8.2). The elastic limit is 2/omega_max with omega_max the largest
+ * eigenfrequency of the linearised many-body pair law on a 6 x 6 periodic hexagonal block
+ * (wave vectors at the M and K points of the Brillouin zone are on it), its stiffness built
+ * column by column from the library's own force routine. The viscous limit is
+ * 0.25 rho d^2/eta = 2/c_max, c_max = 12 eta S/(r0 m) the Gershgorin bound of the damping rate
+ * of an automaton with six unlinked contacts.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_matrix.h>
+
+#include "core/message.h"
+#include "mca_internal.h"
+
+void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co)
+{
+    double E = cfg->youngs_modulus, nu = cfg->poisson_ratio;
+    co->G = E / (2.0 * (1.0 + nu));
+    co->lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+    co->eta = cfg->viscosity;
+    co->d = cfg->diameter;
+    co->tz = isnan(cfg->thickness) ? cfg->diameter : cfg->thickness;
+    co->S = co->tz * co->d / sqrt(3.0);
+    co->m = cfg->density * (sqrt(3.0) / 2.0) * co->d * co->d * co->tz;
+    co->J = co->m * co->d * co->d / 8.0;
+    co->lx = (double)cfg->columns * co->d;
+    co->ly = (double)cfg->rows * co->d * sqrt(3.0) / 2.0;
+    double skin = isnan(cfg->skin) ? 0.1 * co->d : cfg->skin;
+    co->rc = co->d + skin;
+    co->periodic_y = cfg->boundary == QF_MCA_BOUNDARY_PERIODIC;
+    co->friction = cfg->boundary == QF_MCA_BOUNDARY_FRICTION;
+    co->viscous = cfg->viscous_forces != 0 && cfg->viscosity > 0;
+    co->rotation = cfg->rotation != 0;
+}
+
+double qf_mca_viscous_dt(const qf_mca_config *cfg)
+{
+    if (cfg->viscous_forces == 0 || !(cfg->viscosity > 0))
+        return HUGE_VAL;
+    return 0.25 * cfg->density * cfg->diameter * cfg->diameter / cfg->viscosity;
+}
+
+/* Column k of the stiffness: forces after a displacement delta of one degree of freedom
+ * (the tangential displacements follow through the same v_t*h increment as in a step). */
+static void stiffness_column(qf_mca *m, size_t k, double delta, size_t dof, double *col)
+{
+    size_t n = m->n, a = k / dof, c = k % dof;
+    memcpy(m->x, m->x0, n * sizeof *m->x);
+    memcpy(m->y, m->y0, n * sizeof *m->y);
+    memset(m->th, 0, n * sizeof *m->th);
+    memset(m->vx, 0, n * sizeof *m->vx);
+    memset(m->vy, 0, n * sizeof *m->vy);
+    memset(m->om, 0, n * sizeof *m->om);
+    for (size_t b = 0; b < m->nbonds; b++)
+        m->bonds[b].ut = 0.0;
+    if (c == 0) {
+        m->x[a] += delta;
+        m->vx[a] = delta;
+    } else if (c == 1) {
+        m->y[a] += delta;
+        m->vy[a] = delta;
+    } else {
+        m->th[a] += delta;
+        m->om[a] = delta;
+    }
+    qf_mca_forces(m, 1.0);
+    for (size_t i = 0; i < n; i++) {
+        col[i * dof] = -m->fx[i] / delta;
+        col[i * dof + 1] = -m->fy[i] / delta;
+        if (dof == 3)
+            col[i * dof + 2] = -m->tq[i] / delta;
+    }
+}
+
+double qf_mca_elastic_dt(const qf_mca_config *cfg)
+{
+    qf_mca *m = calloc(1, sizeof *m);
+    if (m == NULL)
+        return NAN;
+    m->cfg = *cfg;
+    m->cfg.columns = 6;
+    m->cfg.rows = 6;
+    m->cfg.boundary = QF_MCA_BOUNDARY_PERIODIC;
+    m->cfg.viscous_forces = 0;
+    m->cfg.velocity_noise = 0;
+    qf_mca_coeffs_from(&m->cfg, &m->co);
+    double result = NAN;
+    gsl_matrix *k = NULL;
+    gsl_vector *eval = NULL;
+    gsl_eigen_symm_workspace *w = NULL;
+    double *col = NULL;
+    if (qf_mca_build(m) != QF_OK)
+        goto done;
+    size_t dof = m->co.rotation ? 3 : 2, dim = m->n * dof;
+    k = gsl_matrix_alloc(dim, dim);
+    eval = gsl_vector_alloc(dim);
+    w = gsl_eigen_symm_alloc(dim);
+    col = malloc(dim * sizeof *col);
+    if (!k || !eval || !w || !col)
+        goto done;
+    double delta = 1e-7 * m->co.d;
+    for (size_t c = 0; c < dim; c++) {
+        double scale = (c % dof == 2) ? delta / m->co.d : delta;
+        stiffness_column(m, c, scale, dof, col);
+        double mc = (c % dof == 2) ? m->co.J : m->co.m;
+        for (size_t r = 0; r < dim; r++) {
+            double mr = (r % dof == 2) ? m->co.J : m->co.m;
+            gsl_matrix_set(k, r, c, col[r] / sqrt(mr * mc));
+        }
+    }
+    /* Symmetrise away the O(delta) round-off of the finite differences. */
+    for (size_t r = 0; r < dim; r++)
+        for (size_t c = r + 1; c < dim; c++) {
+            double v = 0.5 * (gsl_matrix_get(k, r, c) + gsl_matrix_get(k, c, r));
+            gsl_matrix_set(k, r, c, v);
+            gsl_matrix_set(k, c, r, v);
+        }
+    gsl_eigen_symm(k, eval, w);
+    double wmax2 = gsl_vector_max(eval);
+    if (wmax2 > 0 && isfinite(wmax2))
+        result = 2.0 / sqrt(wmax2);
+done:
+    free(col);
+    if (w)
+        gsl_eigen_symm_free(w);
+    if (eval)
+        gsl_vector_free(eval);
+    if (k)
+        gsl_matrix_free(k);
+    qf_mca_free_arrays(m);
+    free(m);
+    return result;
+}
+
+qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg,
+                         size_t msg_size)
+{
+    qf_status status = qf_params_load(&qf_mca_param_table, cfg, full, msg, msg_size);
+    if (status == QF_OK)
+        status = qf_params_check_all(&qf_mca_param_table, full, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    if (full->pair_switching)
+        return qf_message_set(msg, msg_size, QF_ERR_NOT_SUPPORTED,
+                              "mca parameter 'pair_switching' = 1: pair switching (fracture, "
+                              "welding) is not implemented yet (part 2); use 0");
+    if (!(full->elastic_limit < full->yield_stress &&
+          full->yield_stress < full->ultimate_strength))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameters 'elastic_limit' = %g Pa, 'yield_stress' = %g Pa, "
+                              "'ultimate_strength' = %g Pa: must increase strictly in this order",
+                              full->elastic_limit, full->yield_stress, full->ultimate_strength);
+    if (!(full->yield_strain < full->breaking_strain))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameter 'yield_strain' = %g must be < 'breaking_strain' = %g",
+                              full->yield_strain, full->breaking_strain);
+    if (full->columns * full->rows > INT32_MAX / 2)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameters 'columns' x 'rows' = %lld automata: must be <= %d",
+                              (long long)(full->columns * full->rows), INT32_MAX / 2);
+    if (full->boundary == QF_MCA_BOUNDARY_PERIODIC && full->rows % 2 != 0)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameter 'rows' = %lld: the periodic boundary needs an even "
+                              "number of rows (hexagonal packing repeats every 2 rows)",
+                              (long long)full->rows);
+    if (isnan(full->thickness))
+        full->thickness = full->diameter;
+    if (isnan(full->skin))
+        full->skin = 0.1 * full->diameter;
+    if (!(full->skin < 0.5 * full->diameter))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameter 'skin' = %g m: must be < diameter/2 = %g m",
+                              full->skin, 0.5 * full->diameter);
+    mca_coeffs co;
+    qf_mca_coeffs_from(full, &co);
+    double cs = sqrt(co.G / full->density);
+    if (!isfinite(cs) || !isfinite(co.m) || !(co.m > 0) || !isfinite(co.lambda))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameters give non-finite constants (G = %g Pa, lambda = %g "
+                              "Pa, automaton mass %g kg): check the magnitudes",
+                              co.G, co.lambda, co.m);
+    if (fabs(full->velocity) > 0.1 * cs)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameter 'velocity' = %g m/s: |velocity| must be <= 0.1 c_s "
+                              "= %g m/s (sliding far below the shear-wave speed)",
+                              full->velocity, 0.1 * cs);
+    double elastic = qf_mca_elastic_dt(full);
+    if (!(elastic > 0) || !isfinite(elastic))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                              "mca: the elastic stability limit could not be computed (out of "
+                              "memory or a non-positive stiffness)");
+    double viscous = qf_mca_viscous_dt(full);
+    double limit = fmin(elastic, viscous);
+    if (isnan(full->dt)) {
+        full->dt = QF_MCA_DT_SAFETY * limit;
+    } else if (full->dt > limit) {
+        return qf_message_set(msg, msg_size, QF_ERR_STEP_TOO_LARGE,
+                              "mca parameter 'dt' = %.6g s exceeds the stability limit %.6g s "
+                              "(%s limit; elastic 2/omega_max = %.6g s, viscous 0.25 rho d^2/eta "
+                              "= %.6g s); use dt <= %.6g s",
+                              full->dt, limit, viscous < elastic ? "viscous" : "elastic",
+                              elastic, viscous, limit);
+    }
+    return QF_OK;
+}
+
+qf_status qf_mca_stable_dt(const qf_mca_config *cfg, double *elastic, double *viscous)
+{
+    if (cfg == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_mca_config full;
+    qf_status status = qf_params_load(&qf_mca_param_table, cfg, &full, NULL, 0);
+    if (status == QF_OK)
+        status = qf_params_check_all(&qf_mca_param_table, &full, NULL, 0);
+    if (status != QF_OK)
+        return status;
+    if (elastic) {
+        *elastic = qf_mca_elastic_dt(&full);
+        if (isnan(*elastic))
+            return QF_ERR_OUT_OF_MEMORY;
+    }
+    if (viscous)
+        *viscous = qf_mca_viscous_dt(&full);
+    return QF_OK;
+}

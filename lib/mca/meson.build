@@ -1,0 +1,9 @@
+lib_sources += files(
+  'mca_params.c',
+  'mca_resolve.c',
+  'mca_lattice.c',
+  'mca_neighbours.c',
+  'mca_forces.c',
+  'mca.c',
+  'mca_observe.c',
+)

@@ -1,0 +1,186 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The MCA parameter table: defaults, set/get by name, and bad input for every parameter
+ * (NaN, +-Inf, negative, zero, out of range): a clear message naming the parameter, and
+ * nothing changed. Combinations (orders of the strengths, periodic rows, step limit). */
+#include <math.h>
+#include <string.h>
+
+#include "qf_test.h"
+#include "quasifluid/quasifluid.h"
+
+static void test_defaults_and_table(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    assert_status(qf_mca_config_init(&c), QF_OK, "init");
+    assert_close(c.youngs_modulus, 206e9, 0, 0);
+    assert_close(c.poisson_ratio, 0.3, 0, 0);
+    assert_close(c.density, 7800, 0, 0);
+    assert_close(c.viscosity, 0.41, 0, 0);
+    assert_close(c.diameter, 2.5e-9, 0, 0);
+    assert_close(c.top_mass_factor, 10, 0, 0);
+    assert_true(isnan(c.thickness) && isnan(c.dt) && isnan(c.skin));
+    assert_int_equal(c.boundary, QF_MCA_BOUNDARY_FRICTION);
+    assert_int_equal(c.viscous_forces, 1);
+    assert_int_equal(c.rotation, 1);
+    assert_int_equal(c.pair_switching, 0);
+    assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+    const char *names[] = {"youngs_modulus", "poisson_ratio", "density", "elastic_limit",
+                           "yield_stress", "yield_strain", "ultimate_strength",
+                           "breaking_strain", "viscosity", "diameter", "columns", "rows",
+                           "thickness", "velocity", "ramp_time", "pressure", "dt", "boundary",
+                           "viscous_forces", "rotation", "pair_switching", "top_mass_factor",
+                           "seed", "skin"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        size_t index;
+        assert_status(qf_mca_param_find(names[k], &index), QF_OK, names[k]);
+        qf_param_info info = {.struct_size = sizeof info};
+        assert_status(qf_mca_param_info(index, &info), QF_OK, names[k]);
+        assert_string_equal(info.name, names[k]);
+        assert_true(strlen(info.doc) > 10);
+    }
+    assert_status(qf_mca_config_set_string(&c, "boundary", "periodic"), QF_OK, "periodic");
+    assert_int_equal(c.boundary, QF_MCA_BOUNDARY_PERIODIC);
+    char text[32];
+    assert_status(qf_mca_config_get_string(&c, "boundary", text, sizeof text), QF_OK, "get");
+    assert_string_equal(text, "periodic");
+    double v;
+    assert_status(qf_mca_config_set(&c, "columns", 12), QF_OK, "columns");
+    assert_status(qf_mca_config_get(&c, "columns", &v), QF_OK, "get columns");
+    assert_close(v, 12, 0, 0);
+}
+
+static void test_strength_grades(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    for (int g = 1; g <= 6; g++) {
+        double s = 80e6 * g;
+        assert_status(qf_mca_config_set_strength_grade(&c, s), QF_OK, "grade");
+        assert_close(c.yield_stress, s, 0, 1e-15);
+        assert_close(c.elastic_limit, 0.6375 * s, 0, 1e-15);
+        assert_close(c.ultimate_strength, 1.15 * s, 0, 1e-15);
+        assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+    }
+    /* Table 1's ends: 51 / 80 / 92 MPa and 306 / 480 / 552 MPa. */
+    qf_mca_config_set_strength_grade(&c, 80e6);
+    assert_close(c.elastic_limit, 51e6, 0, 1e-12);
+    assert_close(c.ultimate_strength, 92e6, 0, 1e-12);
+    qf_mca_config before = c;
+    assert_status(qf_mca_config_set_strength_grade(&c, NAN), QF_ERR_OUT_OF_RANGE, "nan grade");
+    assert_status(qf_mca_config_set_strength_grade(&c, -1), QF_ERR_OUT_OF_RANGE, "neg grade");
+    assert_non_null(strstr(qf_mca_config_last_error(&c), "sigma_y2"));
+    assert_true(c.yield_stress == before.yield_stress && c.elastic_limit == before.elastic_limit);
+}
+
+/* Every parameter refuses the values its bounds exclude, names itself, and changes nothing. */
+static void test_bad_input_every_parameter(void **state)
+{
+    (void)state;
+    size_t count = qf_mca_param_count();
+    assert_true(count >= 24);
+    for (size_t k = 0; k < count; k++) {
+        qf_param_info info = {.struct_size = sizeof info};
+        assert_status(qf_mca_param_info(k, &info), QF_OK, "info");
+        double bad[16];
+        size_t nb = 0;
+        if (!(info.flags & QF_PARAM_NAN_IS_AUTO))
+            bad[nb++] = NAN;
+        bad[nb++] = HUGE_VAL;
+        bad[nb++] = -HUGE_VAL;
+        if (isfinite(info.lower)) {
+            bad[nb++] = info.lower - 1.0 - fabs(info.lower);
+            if (!(info.flags & QF_PARAM_LOWER_INCLUSIVE))
+                bad[nb++] = info.lower; /* zero for the positive quantities */
+        }
+        if (isfinite(info.upper)) {
+            bad[nb++] = info.upper + 1.0 + fabs(info.upper);
+            /* (a choice's upper bound is its last index, which is valid) */
+            if (!(info.flags & QF_PARAM_UPPER_INCLUSIVE) && info.kind != QF_PARAM_CHOICE)
+                bad[nb++] = info.upper;
+        }
+        if (info.kind != QF_PARAM_REAL)
+            bad[nb++] = (isfinite(info.lower) ? info.lower : 0) + 0.5;
+        for (size_t b = 0; b < nb; b++) {
+            qf_mca_config c, before;
+            qf_mca_config_init(&c);
+            before = c;
+            qf_status s = qf_mca_config_set(&c, info.name, bad[b]);
+            if (s != QF_ERR_OUT_OF_RANGE) {
+                print_error("%s = %g accepted (status %d)\n", info.name, bad[b], s);
+                fail();
+            }
+            assert_non_null(strstr(qf_mca_config_last_error(&c), info.name));
+            assert_memory_equal(&c, &before, offsetof(qf_mca_config, last_error));
+        }
+    }
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set(&c, "no_such_name", 1), QF_ERR_UNKNOWN_PARAMETER, "unknown");
+    assert_status(qf_mca_config_set_string(&c, "boundary", "wobbly"), QF_ERR_OUT_OF_RANGE,
+                  "bad choice");
+}
+
+static void expect_invalid(qf_mca_config *c, qf_status expected, const char *needle)
+{
+    assert_status(qf_mca_config_validate(c), expected, qf_mca_config_last_error(c));
+    if (!strstr(qf_mca_config_last_error(c), needle)) {
+        print_error("message '%s' does not mention '%s'\n", qf_mca_config_last_error(c), needle);
+        fail();
+    }
+    qf_mca *m = (qf_mca *)1;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(c, &m, msg, sizeof msg), expected, msg);
+    assert_null(m);
+    assert_non_null(strstr(msg, needle));
+}
+
+static void test_combinations(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.yield_stress = c.ultimate_strength * 2;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "ultimate_strength");
+    qf_mca_config_init(&c);
+    c.yield_strain = 0.05;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "breaking_strain");
+    qf_mca_config_init(&c);
+    qf_mca_config_set_string(&c, "boundary", "periodic");
+    c.rows = 7;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "even");
+    qf_mca_config_init(&c);
+    c.pair_switching = 1;
+    expect_invalid(&c, QF_ERR_NOT_SUPPORTED, "pair_switching");
+    qf_mca_config_init(&c);
+    c.skin = 0.6 * c.diameter;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "skin");
+    qf_mca_config_init(&c);
+    c.velocity = 500; /* > 0.1 c_s = 319 m/s */
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "velocity");
+    /* The step: beyond the limit refused with the limit named; at the limit accepted. */
+    qf_mca_config_init(&c);
+    double elastic, viscous;
+    assert_status(qf_mca_stable_dt(&c, &elastic, &viscous), QF_OK, "stable_dt");
+    assert_close(viscous, 0.25 * 7800 * 2.5e-9 * 2.5e-9 / 0.41, 0, 1e-12); /* 2.97e-14 s */
+    assert_true(viscous < elastic); /* 2.5 nm: the viscosity sets the step (physics §8.2) */
+    c.dt = 1.01 * viscous;
+    expect_invalid(&c, QF_ERR_STEP_TOO_LARGE, "viscous");
+    c.dt = viscous;
+    assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+    c.viscous_forces = 0;
+    c.dt = 1.01 * elastic;
+    expect_invalid(&c, QF_ERR_STEP_TOO_LARGE, "elastic");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_defaults_and_table),
+        cmocka_unit_test(test_strength_grades),
+        cmocka_unit_test(test_bad_input_every_parameter),
+        cmocka_unit_test(test_combinations),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
