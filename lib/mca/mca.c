@@ -118,7 +118,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->drive.shear_stress = NAN;
     if (m->co.friction)
         place_top(m, m->drive.velocity * qf_mca_ramp(m, 0.0));
-    qf_mca_forces(m, 0.0);
+    qf_mca_forces(m);
     sum_top_forces(m);
     m->dt = m->cfg.dt;
     double elastic = qf_mca_elastic_dt(&m->cfg);
@@ -210,20 +210,33 @@ static qf_status apply_drive(qf_mca *m)
     return QF_OK;
 }
 
-/* Finite-state and lost-automaton sweep; returns the offending automaton or -1. */
-static long check_state(const qf_mca *m, int *lost)
+/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
+ * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
+ * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
+ * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough. */
+static long check_state(const qf_mca *m, double h, int *lost, const char **why)
 {
     double ylo = -2.0 * m->co.d, yhi = m->co.ly + m->sc.top_y + 2.0 * m->co.d;
+    double vmax = 0.5 * m->co.d / h, wmax = 1.0 / h;
+    *lost = 0;
     for (size_t i = 0; i < m->n; i++) {
         double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->th[i] + m->om[i];
         if (!isfinite(s)) {
-            *lost = 0;
+            *why = "non-finite state";
+            return (long)i;
+        }
+        if (!(fabs(m->vx[i]) <= vmax && fabs(m->vy[i]) <= vmax && fabs(m->om[i]) <= wmax)) {
+            *why = "an automaton moving more than d/2 or turning more than 1 rad per step";
             return (long)i;
         }
         if (m->co.friction && (m->y[i] < ylo || m->y[i] > yhi)) {
             *lost = 1;
             return (long)i;
         }
+    }
+    if (!(m->worst_strain <= QF_MCA_BLOWUP_STRAIN)) {
+        *why = "a linked pair strained beyond 0.5";
+        return m->worst_pair_i >= 0 ? (long)m->worst_pair_i : 0;
     }
     return -1;
 }
@@ -266,7 +279,7 @@ static qf_status step_once(qf_mca *m, double h)
             return fail(m, status, "out of memory for the contact list in step %llu",
                         (unsigned long long)m->sc.step);
     }
-    qf_mca_forces(m, h);
+    qf_mca_forces(m);
     for (size_t i = 0; i < m->n; i++) {
         if (m->kind[i] != MCA_FREE)
             continue;
@@ -281,7 +294,8 @@ static qf_status step_once(qf_mca *m, double h)
         place_top(m, m->drive.velocity * qf_mca_ramp(m, t1));
     }
     int lost = 0;
-    long bad = check_state(m, &lost);
+    const char *why = "";
+    long bad = check_state(m, h, &lost, &why);
     if (bad >= 0) {
         if (lost)
             return fail(m, QF_ERR_LOST,
@@ -290,10 +304,10 @@ static qf_status step_once(qf_mca *m, double h)
                         "is restored",
                         bad, m->row[bad], (unsigned long long)m->sc.step, t0, m->y[bad]);
         return fail(m, QF_ERR_UNSTABLE,
-                    "mca state became non-finite in step %llu (t = %.6g s) at automaton %ld "
-                    "(row %d), dt = %.6g s (stable limit %.6g s); the state of the start of the "
-                    "call is restored",
-                    (unsigned long long)m->sc.step, t0, bad, m->row[bad], h, m->stable_dt);
+                    "mca step %llu (t = %.6g s) blew up at automaton %ld (row %d): %s; dt = "
+                    "%.6g s (stable limit %.6g s); the state of the start of the call is "
+                    "restored",
+                    (unsigned long long)m->sc.step, t0, bad, m->row[bad], why, h, m->stable_dt);
     }
     m->sc.time = t1;
     m->sc.step++;
@@ -345,7 +359,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     m->sc = m->backup_sc;
     m->drive = *drive;
     qf_mca_rebuild_contacts(m);
-    qf_mca_forces(m, 0.0);
+    qf_mca_forces(m);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
     m->stats.steps = m->sc.step;
@@ -414,13 +428,7 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
                     "qf_mca_apply_strain: exx = %g, eyy = %g: each must be finite with "
                     "magnitude <= 0.1",
                     exx, eyy);
-    /* Relative displacement of a pair under the affine map: (exx dx, eyy dy); its tangential
-     * part t.(eps r) is what v_t would have accumulated. */
-    for (size_t b = 0; b < m->nbonds; b++) {
-        mca_pair *p = &m->bonds[b];
-        double dx = p->r * p->nx, dy = p->r * p->ny;
-        p->ut += -exx * dx * p->ny + eyy * dy * p->nx;
-    }
+    /* The pairs' rotations (hence u_t) follow from the new positions in qf_mca_forces. */
     for (size_t i = 0; i < m->n; i++) {
         m->x[i] *= 1.0 + exx;
         m->y[i] *= 1.0 + eyy;
@@ -430,6 +438,6 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
     status = qf_mca_rebuild_contacts(m);
     if (status != QF_OK)
         return fail(m, status, "qf_mca_apply_strain: out of memory for the contact list");
-    qf_mca_forces(m, 0.0);
+    qf_mca_forces(m);
     return QF_OK;
 }

@@ -4,9 +4,12 @@
  * factor deviates from §1.3, see docs/mca.md):
  *   eps_ij  = (r - r0)/r0,  theta_i = (2/N_i) sum_j eps_ij over linked and touching pairs,
  *   sigma_n = 2G eps_ij + lambda (theta_i + theta_j)/2,
- *   tau     = 2G u_t / r0,  du_t = v_t h,  v_t = (V_j - V_i).t - (q_ij w_i + q_ji w_j),
- * which is the gradient of W = S r0 [G sum eps^2 + sum_i lambda N_i theta_i^2 / 8]
- *                             + sum G S u_t^2 / r0,
+ *   tau     = 2G u_t / r0,  u_t = r0 [phi_ij - (theta_i + theta_j - theta_0)/2],
+ * phi_ij the rotation of the bond since linking: du_t/dt = (r0/r) v_t with
+ * v_t = (V_j - V_i).t - (r/2)(w_i + w_j). The tangential force is S tau r0/r, the torques
+ * (r0/2) S tau, so that the law is the exact gradient of
+ *   W = S r0 [G sum eps^2 + sum_i lambda N_i theta_i^2 / 8] + sum G S u_t^2 / r0
+ * (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not, docs/mca.md),
  * and whose Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly (check M1).
  * Unlinked pairs in contact: the same normal stress, clipped to compression, and with
  * viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point velocities.
@@ -30,23 +33,17 @@ static void geometry(const qf_mca *m, mca_pair *p)
     p->eps = (r - p->r0) / p->r0;
 }
 
-/* Relative tangential velocity of the contact points. */
-static double tangential_velocity(const qf_mca *m, const mca_pair *p)
+void qf_mca_forces(qf_mca *m)
 {
-    size_t i = (size_t)p->i, j = (size_t)p->j;
-    double vt = -(m->vx[j] - m->vx[i]) * p->ny + (m->vy[j] - m->vy[i]) * p->nx;
-    if (m->co.rotation)
-        vt -= 0.5 * p->r * (m->om[i] + m->om[j]); /* q_ij = q_ji = r/2 (monodisperse) */
-    return vt;
-}
-
-void qf_mca_forces(qf_mca *m, double h)
-{
+    int rot = m->co.rotation;
     for (size_t b = 0; b < m->nbonds; b++) {
         mca_pair *p = &m->bonds[b];
+        double ox = p->nx, oy = p->ny;
         geometry(m, p);
-        if (h != 0.0)
-            p->ut += tangential_velocity(m, p) * h;
+        /* The bond's rotation since the last evaluation, summed: a continuous angle. */
+        p->phi += atan2(ox * p->ny - oy * p->nx, ox * p->nx + oy * p->ny);
+        double spin = rot ? m->th[p->i] + m->th[p->j] - p->th0 : 0.0;
+        p->ut = p->r0 * (p->phi - 0.5 * spin);
     }
     for (size_t c = 0; c < m->ncontacts; c++) {
         mca_pair *p = &m->contacts[c];
@@ -100,15 +97,25 @@ void qf_mca_pair_stresses(qf_mca *m)
     for (size_t i = 0; i < n; i++)
         m->theta[i] = m->ncount[i] ? 2.0 * m->esum[i] / (double)m->ncount[i] : 0.0;
     double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
+    double worst = 0.0;
+    int32_t worst_i = -1;
     for (size_t b = 0; b < m->nbonds; b++) {
         mca_pair *p = &m->bonds[b];
+        if (!(fabs(p->eps) <= worst)) { /* NaN counts as worst */
+            worst = fabs(p->eps);
+            worst_i = p->i;
+        }
         p->sn = G2 * p->eps + hl * (m->theta[p->i] + m->theta[p->j]);
         p->tau = G2 * p->ut / p->r0;
-        /* F on i = S (sigma_n n + tau t), t = (-n_y, n_x); torque q tau S on both ends. */
-        double fx = S * (p->sn * p->nx - p->tau * p->ny);
-        double fy = S * (p->sn * p->ny + p->tau * p->nx);
-        apply(m, p, fx, fy, 0.5 * p->r * p->tau * S);
+        /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
+         * both ends. */
+        double ft = p->tau * p->r0 / p->r;
+        double fx = S * (p->sn * p->nx - ft * p->ny);
+        double fy = S * (p->sn * p->ny + ft * p->nx);
+        apply(m, p, fx, fy, 0.5 * p->r0 * p->tau * S);
     }
+    m->worst_strain = worst;
+    m->worst_pair_i = worst_i;
     for (size_t c = 0; c < m->ncontacts; c++) {
         mca_pair *p = &m->contacts[c];
         if (!p->active) {
@@ -141,12 +148,13 @@ void qf_mca_pair_stresses(qf_mca *m)
 
 static void add_stress(double *s, const mca_pair *p, double scale)
 {
-    double q = 0.5 * p->r, nx = p->nx, ny = p->ny, tx = -ny, ty = nx;
-    double a = scale * q;
-    /* q S [sigma_n n n + tau (n t + t n)/2] */
-    s[0] += a * (p->sn * nx * nx + p->tau * nx * tx);
-    s[1] += a * (p->sn * ny * ny + p->tau * ny * ty);
-    s[2] += a * (p->sn * nx * ny + 0.5 * p->tau * (nx * ty + tx * ny));
+    /* Love-Weber: branch (r/2) n times the pair force S (sigma_n n + tau (r0/r) t), i.e.
+     * S [(r/2) sigma_n n n + (r0/2) tau (n t + t n)/2]. */
+    double nx = p->nx, ny = p->ny, tx = -ny, ty = nx;
+    double a = scale * 0.5 * p->r, b = scale * 0.5 * p->r0;
+    s[0] += a * p->sn * nx * nx + b * p->tau * nx * tx;
+    s[1] += a * p->sn * ny * ny + b * p->tau * ny * ty;
+    s[2] += a * p->sn * nx * ny + b * 0.5 * p->tau * (nx * ty + tx * ny);
 }
 
 void qf_mca_all_stresses(const qf_mca *m, double *s)

@@ -12,6 +12,9 @@ extern const qf_param_table qf_mca_param_table;
 
 /* Safety factor of the automatic step on the stability limit. */
 #define QF_MCA_DT_SAFETY 0.5
+/* A linked pair stretched or squeezed beyond this strain means the step blew up (part 1
+ * has no fracture; physical strains stay below the breaking strain 0.04). */
+#define QF_MCA_BLOWUP_STRAIN 0.5
 /* Bonds per automaton in a perfect hexagonal packing. */
 #define QF_MCA_MAX_BONDS 6
 
@@ -22,7 +25,9 @@ enum { MCA_FREE = 0, MCA_TOP = 1, MCA_FIXED = 2 };
 typedef struct mca_pair {
     int32_t i, j;
     double r0;       /* reference distance */
-    double ut;       /* accumulated relative tangential displacement at the contact, m */
+    double ut;       /* relative tangential displacement at the contact, m */
+    double phi;      /* bond rotation since linking, rad (accumulated continuously) */
+    double th0;      /* theta_i + theta_j at linking, rad */
     double sn, tau;  /* normal and shear stress, Pa */
     double eps;      /* central strain (r - r0)/r0 */
     double nx, ny;   /* unit normal i -> j */
@@ -78,6 +83,8 @@ struct qf_mca {
     uint64_t observe_every;
     int busy;
     double dt, stable_dt;
+    double worst_strain;  /* largest |eps| of a linked pair at the last evaluation */
+    int32_t worst_pair_i; /* an automaton of that pair */
     gsl_rng *rng;
     qf_mca_stats stats;
     char last_error[QF_ERROR_MESSAGE_SIZE];
@@ -101,9 +108,9 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m);
 int qf_mca_needs_rebuild(const qf_mca *m);
 double qf_mca_min_image(double d, double l);
 
-/* mca_forces.c: forces and torques at the current positions; pair tangential displacements
- * are first advanced by v_t * h with the current (half-step) velocities. */
-void qf_mca_forces(qf_mca *m, double h);
+/* mca_forces.c: pair kinematics (advancing each bond's rotation from its last normal) and
+ * forces and torques at the current positions and angles. */
+void qf_mca_forces(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);
 /* Homogenised (Love-Weber) stress sxx, syy, sxy of every automaton into s[3n]. */

@@ -56,6 +56,13 @@ static void add_bond(qf_mca *m, size_t i, size_t j)
     p->j = (int32_t)j;
     p->r0 = m->co.d;
     p->r = m->co.d;
+    /* The reference normal of the packing: the first evaluation measures phi from it. */
+    double dx = qf_mca_min_image(m->x[j] - m->x[i], m->sc.lx), dy = m->y[j] - m->y[i];
+    if (m->co.periodic_y)
+        dy = qf_mca_min_image(dy, m->sc.ly);
+    double r = sqrt(dx * dx + dy * dy);
+    p->nx = dx / r;
+    p->ny = dy / r;
     for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
         if (m->bond_of[i * QF_MCA_MAX_BONDS + k] < 0) {
             m->bond_of[i * QF_MCA_MAX_BONDS + k] = (int32_t)j;
@@ -125,6 +132,8 @@ qf_status qf_mca_build(qf_mca *m)
             }
         }
     }
+    m->sc.lx = m->co.lx;
+    m->sc.ly = m->co.ly;
     m->nbonds = 0;
     for (size_t r = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {

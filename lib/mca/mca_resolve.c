@@ -47,8 +47,9 @@ double qf_mca_viscous_dt(const qf_mca_config *cfg)
 }
 
 /* Column k of the stiffness: forces after a displacement delta of one degree of freedom
- * (the tangential displacements follow through the same v_t*h increment as in a step). */
-static void stiffness_column(qf_mca *m, size_t k, double delta, size_t dof, double *col)
+ * (the pair rotations are measured from the reference packing, as after creation). */
+static void stiffness_column(qf_mca *m, const mca_pair *ref, size_t k, double delta,
+                             size_t dof, double *col)
 {
     size_t n = m->n, a = k / dof, c = k % dof;
     memcpy(m->x, m->x0, n * sizeof *m->x);
@@ -57,8 +58,7 @@ static void stiffness_column(qf_mca *m, size_t k, double delta, size_t dof, doub
     memset(m->vx, 0, n * sizeof *m->vx);
     memset(m->vy, 0, n * sizeof *m->vy);
     memset(m->om, 0, n * sizeof *m->om);
-    for (size_t b = 0; b < m->nbonds; b++)
-        m->bonds[b].ut = 0.0;
+    memcpy(m->bonds, ref, m->nbonds * sizeof *ref);
     if (c == 0) {
         m->x[a] += delta;
         m->vx[a] = delta;
@@ -69,7 +69,7 @@ static void stiffness_column(qf_mca *m, size_t k, double delta, size_t dof, doub
         m->th[a] += delta;
         m->om[a] = delta;
     }
-    qf_mca_forces(m, 1.0);
+    qf_mca_forces(m);
     for (size_t i = 0; i < n; i++) {
         col[i * dof] = -m->fx[i] / delta;
         col[i * dof + 1] = -m->fy[i] / delta;
@@ -95,8 +95,13 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     gsl_vector *eval = NULL;
     gsl_eigen_symm_workspace *w = NULL;
     double *col = NULL;
+    mca_pair *ref = NULL;
     if (qf_mca_build(m) != QF_OK)
         goto done;
+    ref = malloc(m->nbonds * sizeof *ref);
+    if (!ref)
+        goto done;
+    memcpy(ref, m->bonds, m->nbonds * sizeof *ref);
     size_t dof = m->co.rotation ? 3 : 2, dim = m->n * dof;
     k = gsl_matrix_alloc(dim, dim);
     eval = gsl_vector_alloc(dim);
@@ -107,7 +112,7 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     double delta = 1e-7 * m->co.d;
     for (size_t c = 0; c < dim; c++) {
         double scale = (c % dof == 2) ? delta / m->co.d : delta;
-        stiffness_column(m, c, scale, dof, col);
+        stiffness_column(m, ref, c, scale, dof, col);
         double mc = (c % dof == 2) ? m->co.J : m->co.m;
         for (size_t r = 0; r < dim; r++) {
             double mr = (r % dof == 2) ? m->co.J : m->co.m;
@@ -126,6 +131,7 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     if (wmax2 > 0 && isfinite(wmax2))
         result = 2.0 / sqrt(wmax2);
 done:
+    free(ref);
     free(col);
     if (w)
         gsl_eigen_symm_free(w);

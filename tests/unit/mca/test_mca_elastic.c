@@ -6,7 +6,8 @@
  *    sigma = 2G eps + lambda tr(eps) I to round-off, for any symmetric eps;
  * M2 plane-strain uniaxial modulus E/(1-nu^2) = 226.37 GPa and apparent Poisson ratio
  *    nu/(1-nu) = 0.42857 of a periodic block under a finite affine strain;
- * M4 rigid translation and rotation of a linked cluster: no pair forces, torques or shear.
+ * M4 rigid translation and rotation (finite angle) of a linked cluster: no pair forces,
+ *    torques or shear displacement.
  */
 #include <math.h>
 #include <string.h>
@@ -139,13 +140,11 @@ static void rigid_motion(qf_mca *m, double phi, double w, double vx, double vy, 
         double px = c * rx - s * ry, py = s * rx + c * ry;
         m->x[i] = cx + px;
         m->y[i] = cy + py;
-        m->th[i] = phi;
+        m->th[i] = spin ? phi : 0.0;
         m->vx[i] = vx - w * py;
         m->vy[i] = vy + w * px;
         m->om[i] = spin ? w : 0.0;
     }
-    for (size_t b = 0; b < m->nbonds; b++)
-        m->bonds[b].ut = 0;
 }
 
 static void test_m4_rigid_motions(void **state)
@@ -159,7 +158,7 @@ static void test_m4_rigid_motions(void **state)
     double cases[][4] = {{0, 0, 3, -2}, {0.3, w, 0, 0}, {-1.1, -w, 5, 7}};
     for (int k = 0; k < 3; k++) {
         rigid_motion(m, cases[k][0], cases[k][1], cases[k][2], cases[k][3], 1);
-        qf_mca_forces(m, h);
+        qf_mca_forces(m);
         double ff = fmax(max_abs(m->fx, m->n), max_abs(m->fy, m->n)), ft = max_abs(m->tq, m->n);
         double ut = 0;
         for (size_t b = 0; b < m->nbonds; b++)
@@ -169,16 +168,20 @@ static void test_m4_rigid_motions(void **state)
                       k, ff / f0, ft / (f0 * d), ut / d);
         assert_true(ff < 1e-9 * f0);
         assert_true(ft < 1e-9 * f0 * d);
-        assert_true(ut < 1e-12 * w * d * h + 1e-25);
+        assert_true(ut < 1e-14 * d);
+        /* undo: back to the reference packing, whose bond normals the next case starts from */
+        rigid_motion(m, 0, 0, 0, 0, 1);
+        qf_mca_forces(m);
     }
-    /* Control: the same orbital motion without the spins is not rigid, and the pair law must
-     * see it (the q*omega terms of v_t are what cancel the orbit). */
+    /* Control: the same orbit without the automata turning with it is not rigid, and the pair
+     * law must see it (the spin terms are what cancel the orbit): u_t = r0 phi. */
     rigid_motion(m, 0.3, w, 0, 0, 0);
-    qf_mca_forces(m, h);
+    qf_mca_forces(m);
     double ut = 0;
     for (size_t b = 0; b < m->nbonds; b++)
         ut = fmax(ut, fabs(m->bonds[b].ut));
-    assert_true(ut > 0.5 * w * d * h);
+    assert_close(ut, 0.3 * d, 0, 1e-9);
+    (void)h;
     qf_mca_destroy(m);
 }
 
