@@ -173,7 +173,10 @@ typedef enum qf_mca_array {
     QF_MCA_STRESS = 4,     /**< homogenised sxx, syy, sxy per automaton, Pa; 3 each */
     QF_MCA_BODY_IDS = 5,   /**< ::qf_mca_body per automaton */
     QF_MCA_ORIGIN_ROWS = 6, /**< initial row index per automaton */
-    QF_MCA_PAIRS = 7       /**< per linked pair: i, j, sigma_n (Pa), tau (Pa), u_t (m); 5 each */
+    QF_MCA_PAIRS = 7,      /**< per linked pair: i, j, sigma_n (Pa), tau (Pa), u_t (m); 5 each */
+    /** x-averaged vx in bins one row high (bin b: current y within half a row pitch of
+     *  b*pitch, periodic y wrapped), m/s; `rows` values, NaN for an empty bin */
+    QF_MCA_VELOCITY_PROFILE = 8
 } qf_mca_array;
 
 /**

@@ -50,6 +50,31 @@ qf_status qf_mca_observe(const qf_mca *m, qf_observation *obs)
     return QF_OK;
 }
 
+/* Mean vx per row-high bin of the current y (the buffer holds the sums, then the means). */
+static void velocity_profile(const qf_mca *m, double *out, size_t bins)
+{
+    double pitch = m->co.d * sqrt(3.0) / 2.0;
+    memset(out, 0, bins * sizeof *out);
+    size_t *count = calloc(bins, sizeof *count);
+    if (count == NULL) {
+        for (size_t b = 0; b < bins; b++)
+            out[b] = NAN;
+        return;
+    }
+    for (size_t i = 0; i < m->n; i++) {
+        double y = m->co.periodic_y ? m->y[i] - m->sc.ly * floor(m->y[i] / m->sc.ly) : m->y[i];
+        double f = floor(y / (pitch * m->sc.ly / m->co.ly) + 0.5);
+        long b = (long)fmin(fmax(f, 0.0), (double)(bins - 1));
+        if (m->co.periodic_y && (size_t)b == bins - 1 && f >= (double)bins)
+            b = 0;
+        out[b] += m->vx[i];
+        count[b]++;
+    }
+    for (size_t b = 0; b < bins; b++)
+        out[b] = count[b] ? out[b] / (double)count[b] : NAN;
+    free(count);
+}
+
 static size_t array_length(const qf_mca *m, int which)
 {
     switch (which) {
@@ -60,6 +85,8 @@ static size_t array_length(const qf_mca *m, int which)
         return 3 * m->n;
     case QF_MCA_PAIRS:
         return 5 * m->nbonds;
+    case QF_MCA_VELOCITY_PROFILE:
+        return (size_t)m->cfg.rows;
     default:
         return m->n;
     }
@@ -70,7 +97,7 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
 {
     if (m == NULL || count == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (which < QF_MCA_POSITIONS || which > QF_MCA_PAIRS)
+    if (which < QF_MCA_POSITIONS || which > QF_MCA_VELOCITY_PROFILE)
         return QF_ERR_INVALID_ARGUMENT;
     size_t len = array_length(m, which);
     *count = len;
@@ -107,6 +134,9 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
     case QF_MCA_ORIGIN_ROWS:
         for (size_t i = 0; i < m->n; i++)
             buffer[i] = m->row[i];
+        break;
+    case QF_MCA_VELOCITY_PROFILE:
+        velocity_profile(m, buffer, len);
         break;
     default:
         for (size_t b = 0; b < m->nbonds; b++) {

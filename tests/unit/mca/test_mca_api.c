@@ -108,6 +108,13 @@ static void test_callbacks(void **state)
     assert_true(isfinite(o.friction_coefficient) && isfinite(o.kinetic_energy));
     /* The ramp (1 ns) scales the drive velocity. */
     assert_close(o.sliding_velocity, 2.0 * o.time / 1e-9, 0, 1e-12);
+    double prof[6];
+    size_t np;
+    assert_status(qf_mca_copy_array(m, QF_MCA_VELOCITY_PROFILE, NULL, 0, &np), QF_OK, "size");
+    assert_int_equal(np, 6);
+    assert_status(qf_mca_copy_array(m, QF_MCA_VELOCITY_PROFILE, prof, 6, &np), QF_OK, "profile");
+    assert_close(prof[0], 0, 0, 0);                    /* fixed base */
+    assert_close(prof[5], o.sliding_velocity, 0, 1e-12); /* rigid top at the drive speed */
     assert_status(qf_mca_advance(m, -1), QF_ERR_OUT_OF_RANGE, "negative duration");
     assert_status(qf_mca_apply_strain(m, 1e-4, 0), QF_ERR_NOT_SUPPORTED, "friction strain");
     qf_mca_destroy(m);

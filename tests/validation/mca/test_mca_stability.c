@@ -141,6 +141,36 @@ static void test_friction_viscous_limited(void **state)
     qf_mca_destroy(m);
 }
 
+/* The paper's range: d = 2.5 and 10 nm, V0 = 1 and 10 m/s, Fig. 2 pressure, automatic step;
+ * a start-up over 2000 steps stays finite with the top sliding at V0. */
+static void test_paper_range(void **state)
+{
+    (void)state;
+    double ds[] = {2.5e-9, 10e-9}, vs[] = {1.0, 10.0};
+    for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++) {
+            qf_mca_config c;
+            qf_mca_config_init(&c);
+            c.columns = 8;
+            c.rows = 8;
+            c.diameter = ds[a];
+            c.velocity = vs[b];
+            c.ramp_time = 0;
+            qf_mca *m = NULL;
+            char msg[QF_ERROR_MESSAGE_SIZE];
+            assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+            assert_status(qf_mca_step(m, 2000), QF_OK, qf_mca_last_error(m));
+            observables_finite(m);
+            qf_observation o = {.struct_size = sizeof o};
+            qf_mca_observe(m, &o);
+            print_message("# d = %g m, V0 = %g m/s: dt = %.3g s, t = %.3g s, mu = %.4g\n", ds[a],
+                          vs[b], m->dt, o.time, o.friction_coefficient);
+            assert_true(isfinite(o.friction_coefficient));
+            assert_close(o.sliding_velocity, vs[b], 0, 0);
+            qf_mca_destroy(m);
+        }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -148,6 +178,7 @@ int main(void)
         cmocka_unit_test(test_limit_without_rotation),
         cmocka_unit_test(test_lost_automaton),
         cmocka_unit_test(test_friction_viscous_limited),
+        cmocka_unit_test(test_paper_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
