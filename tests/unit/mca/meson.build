@@ -2,3 +2,10 @@ foreach t : ['test_mca_params', 'test_mca_elastic', 'test_mca_api']
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env)
 endforeach
+
+# The `quasifluid mca` subcommand, run as a user would.
+mca_python = find_program('/usr/bin/python3', 'python3', required: false)
+if is_variable('quasifluid_exe') and mca_python.found()
+  test('cli_mca', mca_python, args: [files('test_cli_mca.py'), quasifluid_exe],
+    suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
+endif
