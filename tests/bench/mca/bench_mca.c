@@ -1,0 +1,104 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Benchmark of the MCA domain (meson test -C build --benchmark --suite mca -v), one core:
+ *  1. automaton-steps per second of the friction set-up (rotation and viscosity on) at
+ *     N = 2 500, 10 000, 40 000, 160 000 and the fitted exponent of the cost per step in N
+ *     (O(N) expected: 1.0 +- 0.1), with the memory per automaton (heap of the handle over N);
+ *  2. what each feature costs at N = 10 000: rotation and viscous forces on/off, friction and
+ *     periodic boundaries.
+ * Prints a table; exits non-zero only if the library fails. (The LAMMPS side-by-side of
+ * issue 5 is not written yet.)
+ */
+#include <math.h>
+#include <stdio.h>
+#include <time.h>
+
+#include "mca/mca_internal.h"
+#include "quasifluid/quasifluid.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Bytes the handle holds (its arrays; the exact allocation sizes of lib/mca). */
+static double handle_bytes(const qf_mca *m)
+{
+    double n = (double)m->n;
+    return sizeof *m + n * (16 * 8 + 9 * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 2 * 4 + 4) +
+           6.0 * n * sizeof(mca_pair) + 2.0 * (double)m->contacts_cap * sizeof(mca_pair) +
+           (double)m->cells_cap * 4;
+}
+
+static int run(const char *boundary, int side, int rotation, int viscous, double *rate,
+               double *bytes)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    qf_mca_config_set_string(&c, "boundary", boundary);
+    c.columns = side;
+    c.rows = side;
+    c.rotation = rotation;
+    c.viscous_forces = viscous;
+    c.velocity_noise = 1.0;
+    c.ramp_time = 0;
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    if (qf_mca_create(&c, &m, msg, sizeof msg) != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", msg);
+        return 1;
+    }
+    double n = (double)side * side;
+    uint64_t steps = (uint64_t)fmax(20, 4e6 / n);
+    qf_mca_step(m, steps / 10);
+    double t0 = now();
+    qf_status s = qf_mca_step(m, steps);
+    double el = now() - t0;
+    if (s != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(m));
+        qf_mca_destroy(m);
+        return 1;
+    }
+    *rate = n * (double)steps / el;
+    *bytes = handle_bytes(m) / n;
+    qf_mca_destroy(m);
+    return 0;
+}
+
+int main(void)
+{
+    int sides[] = {50, 100, 200, 400};
+    double lx[4], ly[4], rate, bytes;
+    printf("friction set-up, rotation and viscosity on:\n");
+    for (int k = 0; k < 4; k++) {
+        if (run("friction", sides[k], 1, 1, &rate, &bytes))
+            return 1;
+        double n = (double)sides[k] * sides[k];
+        printf("  N = %6.0f: %.3g automaton-steps/s, %.3g s per step, %.0f bytes/automaton\n", n,
+               rate, n / rate, bytes);
+        lx[k] = log(n);
+        ly[k] = log(n / rate);
+    }
+    double mx = 0, my = 0, sxx = 0, sxy = 0;
+    for (int k = 0; k < 4; k++) {
+        mx += lx[k] / 4;
+        my += ly[k] / 4;
+    }
+    for (int k = 0; k < 4; k++) {
+        sxx += (lx[k] - mx) * (lx[k] - mx);
+        sxy += (lx[k] - mx) * (ly[k] - my);
+    }
+    printf("  cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n", sxy / sxx);
+    printf("feature cost at N = 10000 (automaton-steps/s):\n");
+    const char *b[] = {"friction", "periodic"};
+    for (int bi = 0; bi < 2; bi++)
+        for (int rot = 1; rot >= 0; rot--)
+            for (int vis = 1; vis >= 0; vis--) {
+                if (run(b[bi], 100, rot, vis, &rate, &bytes))
+                    return 1;
+                printf("  %-8s rotation %d viscous %d: %.3g\n", b[bi], rot, vis, rate);
+            }
+    return 0;
+}
