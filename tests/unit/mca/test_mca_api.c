@@ -64,6 +64,27 @@ static void test_packing(void **state)
     assert_status(qf_mca_copy_array(m, QF_MCA_PAIRS, NULL, 0, &np), QF_OK, "pairs");
     assert_int_equal(np, 5 * 48);
     assert_status(qf_mca_copy_array(m, 99, NULL, 0, &np), QF_ERR_INVALID_ARGUMENT, "which");
+    /* Bad strains leave the block as it was; a good one gives every automaton the same
+     * homogenised stress (a homogeneous state), equal to the block mean. */
+    uint64_t h0, h1;
+    qf_mca_state_hash(m, &h0);
+    assert_status(qf_mca_apply_strain(m, NAN, 0), QF_ERR_OUT_OF_RANGE, "nan strain");
+    assert_status(qf_mca_apply_strain(m, 0, 0.5), QF_ERR_OUT_OF_RANGE, "large strain");
+    assert_non_null(strstr(qf_mca_last_error(m), "eyy"));
+    qf_mca_state_hash(m, &h1);
+    assert_true(h0 == h1);
+    assert_status(qf_mca_apply_strain(m, 1e-4, -2e-4), QF_OK, qf_mca_last_error(m));
+    double stress[3 * 16], mean[3];
+    assert_status(qf_mca_copy_array(m, QF_MCA_STRESS, stress, 48, &np), QF_OK, "stress");
+    assert_status(qf_mca_mean_stress(m, mean), QF_OK, "mean");
+    for (size_t i = 0; i < 16; i++)
+        for (int k = 0; k < 3; k++)
+            assert_close(stress[3 * i + (size_t)k], mean[k], 1e-9 * fabs(mean[0]), 1e-9);
+    /* Hooke's law to O(strain) (finite-strain geometry): 2G eps + lambda tr(eps). */
+    double G = 206e9 / 2.6, lam = 206e9 * 0.3 / (1.3 * 0.4), tr = -1e-4;
+    assert_close(mean[0], 2 * G * 1e-4 + lam * tr, 0, 2e-3);
+    assert_close(mean[1], 2 * G * -2e-4 + lam * tr, 0, 2e-3);
+    assert_close(mean[2], 0, 1e-9 * fabs(mean[1]), 0);
     qf_mca_destroy(m);
 }
 
