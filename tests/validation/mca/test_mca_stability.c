@@ -139,6 +139,13 @@ static void test_friction_viscous_limited(void **state)
                   viscous, o.time, o.friction_coefficient, o.sliding_velocity);
     assert_true(isfinite(o.friction_coefficient));
     qf_mca_destroy(m);
+    /* The viscous limit is a Gershgorin bound: the measured threshold of this set-up is
+     * 1.4-1.5x (2.5 nm) and 1.2-1.3x (1 nm); at 2x it must be reported. */
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    m->dt = 2.0 * viscous;
+    assert_status(qf_mca_step(m, 20000), QF_ERR_UNSTABLE, "2 x viscous limit");
+    observables_finite(m);
+    qf_mca_destroy(m);
 }
 
 /* The paper's range: d = 2.5 and 10 nm, V0 = 1 and 10 m/s, Fig. 2 pressure, automatic step;
