@@ -33,6 +33,19 @@ static void geometry(const qf_mca *m, mca_pair *p)
     p->eps = (r - p->r0) / p->r0;
 }
 
+/* Angle from the old to the new normal. Per step a bond turns by far less than 1e-3 rad,
+ * where atan(x) = x (1 - x^2/3 + x^4/5) is exact to below half an ulp (next term x^7/7):
+ * the series is several times cheaper than atan2. */
+static double turn_angle(double ox, double oy, double nx, double ny)
+{
+    double cross = ox * ny - oy * nx, dot = ox * nx + oy * ny;
+    if (dot > 0 && fabs(cross) < 1e-3 * dot) {
+        double x = cross / dot, x2 = x * x;
+        return x * (1.0 - x2 * (1.0 / 3.0 - x2 * 0.2));
+    }
+    return atan2(cross, dot);
+}
+
 void qf_mca_forces(qf_mca *m)
 {
     int rot = m->co.rotation;
@@ -41,7 +54,7 @@ void qf_mca_forces(qf_mca *m)
         double ox = p->nx, oy = p->ny;
         geometry(m, p);
         /* The bond's rotation since the last evaluation, summed: a continuous angle. */
-        p->phi += atan2(ox * p->ny - oy * p->nx, ox * p->nx + oy * p->ny);
+        p->phi += turn_angle(ox, oy, p->nx, p->ny);
         double spin = rot ? m->th[p->i] + m->th[p->j] - p->th0 : 0.0;
         p->ut = p->r0 * (p->phi - 0.5 * spin);
     }
