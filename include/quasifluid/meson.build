@@ -12,5 +12,6 @@ public_headers = files(
   'qf_common.h',
   'qf_chain.h',
   'qf_mca.h',
+  'qf_surface.h',
   'qf_wear.h',
 )
