@@ -11,6 +11,7 @@ public_headers = files(
   'quasifluid.h',
   'qf_common.h',
   'qf_chain.h',
+  'qf_mca.h',
   'qf_surface.h',
   'qf_wear.h',
 )
