@@ -78,50 +78,7 @@ const qf_param_table qf_mca_param_table = {
     offsetof(qf_mca_config, last_error),
 };
 
-qf_status qf_mca_config_init_sized(qf_mca_config *cfg, size_t size)
-{
-    return qf_params_init(&qf_mca_param_table, cfg, size);
-}
-
-size_t qf_mca_config_size(void) { return sizeof(qf_mca_config); }
-
-size_t qf_mca_param_count(void) { return qf_mca_param_table.count; }
-
-qf_status qf_mca_param_info(size_t index, qf_param_info *info)
-{
-    return qf_params_info(&qf_mca_param_table, index, info);
-}
-
-qf_status qf_mca_param_find(const char *name, size_t *index)
-{
-    return qf_params_find(&qf_mca_param_table, name, index);
-}
-
-qf_status qf_mca_config_set(qf_mca_config *cfg, const char *name, double value)
-{
-    return qf_params_set(&qf_mca_param_table, cfg, name, value);
-}
-
-qf_status qf_mca_config_get(const qf_mca_config *cfg, const char *name, double *value)
-{
-    return qf_params_get(&qf_mca_param_table, cfg, name, value);
-}
-
-qf_status qf_mca_config_set_string(qf_mca_config *cfg, const char *name, const char *value)
-{
-    return qf_params_set_string(&qf_mca_param_table, cfg, name, value);
-}
-
-qf_status qf_mca_config_get_string(const qf_mca_config *cfg, const char *name, char *buffer,
-                                   size_t size)
-{
-    return qf_params_get_string(&qf_mca_param_table, cfg, name, buffer, size);
-}
-
-const char *qf_mca_config_last_error(const qf_mca_config *cfg)
-{
-    return cfg ? qf_params_last_error(&qf_mca_param_table, cfg) : "";
-}
+QF_DEFINE_CONFIG_FUNCTIONS(mca, qf_mca_param_table)
 
 qf_status qf_mca_config_validate(qf_mca_config *cfg)
 {
