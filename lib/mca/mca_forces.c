@@ -19,13 +19,21 @@
 
 #include "mca_internal.h"
 
-/* Geometry of pair p at the current positions. */
-static void geometry(const qf_mca *m, mca_pair *p)
+/* Minimum image without the division and the rounding call in the common case: for
+ * |d| < l/4, d/l rounds to (signed) zero and d - l*nearbyint(d/l) is d itself, so the result
+ * has the same bits as qf_mca_min_image (which handles the rest). */
+static inline double min_image(double d, double l)
 {
-    double dx = qf_mca_min_image(m->x[p->j] - m->x[p->i], m->sc.lx);
+    return fabs(d) < 0.25 * l ? d : qf_mca_min_image(d, l);
+}
+
+/* Geometry of pair p at the current positions. */
+static inline void geometry(const qf_mca *m, mca_pair *p)
+{
+    double dx = min_image(m->x[p->j] - m->x[p->i], m->sc.lx);
     double dy = m->y[p->j] - m->y[p->i];
     if (m->co.periodic_y)
-        dy = qf_mca_min_image(dy, m->sc.ly);
+        dy = min_image(dy, m->sc.ly);
     double r = sqrt(dx * dx + dy * dy);
     p->r = r;
     p->nx = dx / r;
@@ -36,7 +44,7 @@ static void geometry(const qf_mca *m, mca_pair *p)
 /* Angle from the old to the new normal. Per step a bond turns by far less than 1e-3 rad,
  * where atan(x) = x (1 - x^2/3 + x^4/5) is exact to below half an ulp (next term x^7/7):
  * the series is several times cheaper than atan2. */
-static double turn_angle(double ox, double oy, double nx, double ny)
+static inline double turn_angle(double ox, double oy, double nx, double ny)
 {
     double cross = ox * ny - oy * nx, dot = ox * nx + oy * ny;
     if (dot > 0 && fabs(cross) < 1e-3 * dot) {
@@ -46,9 +54,29 @@ static double turn_angle(double ox, double oy, double nx, double ny)
     return atan2(cross, dot);
 }
 
+static void clear_sums(qf_mca *m)
+{
+    memset(m->esum, 0, m->n * sizeof *m->esum);
+    memset(m->ncount, 0, m->n * sizeof *m->ncount);
+}
+
+static inline void add_strain(qf_mca *m, const mca_pair *p)
+{
+    m->esum[p->i] += p->eps;
+    m->esum[p->j] += p->eps;
+    m->ncount[p->i]++;
+    m->ncount[p->j]++;
+}
+
+static void finish_stresses(qf_mca *m);
+
+/* One pass over the pairs for the kinematics and the strain sums (the sums get the same
+ * terms in the same order as in qf_mca_pair_stresses: bonds, then active contacts), then
+ * the stresses and forces. */
 void qf_mca_forces(qf_mca *m)
 {
     int rot = m->co.rotation;
+    clear_sums(m);
     for (size_t b = 0; b < m->nbonds; b++) {
         mca_pair *p = &m->bonds[b];
         double ox = p->nx, oy = p->ny;
@@ -57,16 +85,23 @@ void qf_mca_forces(qf_mca *m)
         p->phi += turn_angle(ox, oy, p->nx, p->ny);
         double spin = rot ? m->th[p->i] + m->th[p->j] - p->th0 : 0.0;
         p->ut = p->r0 * (p->phi - 0.5 * spin);
+        add_strain(m, p);
     }
+    size_t active = 0;
     for (size_t c = 0; c < m->ncontacts; c++) {
         mca_pair *p = &m->contacts[c];
         geometry(m, p);
         p->active = p->r < p->r0;
+        if (p->active) {
+            active++;
+            add_strain(m, p);
+        }
     }
-    qf_mca_pair_stresses(m);
+    m->active_contacts = active;
+    finish_stresses(m);
 }
 
-static void apply(qf_mca *m, const mca_pair *p, double fx, double fy, double torque)
+static inline void apply(qf_mca *m, const mca_pair *p, double fx, double fy, double torque)
 {
     size_t i = (size_t)p->i, j = (size_t)p->j;
     m->fx[i] += fx;
@@ -81,32 +116,28 @@ static void apply(qf_mca *m, const mca_pair *p, double fx, double fy, double tor
 
 void qf_mca_pair_stresses(qf_mca *m)
 {
+    clear_sums(m);
+    for (size_t b = 0; b < m->nbonds; b++)
+        add_strain(m, &m->bonds[b]);
+    size_t active = 0;
+    for (size_t c = 0; c < m->ncontacts; c++) {
+        if (m->contacts[c].active) {
+            active++;
+            add_strain(m, &m->contacts[c]);
+        }
+    }
+    m->active_contacts = active;
+    finish_stresses(m);
+}
+
+/* theta from the strain sums, then pair stresses, forces and torques. */
+static void finish_stresses(qf_mca *m)
+{
     const mca_coeffs *co = &m->co;
     size_t n = m->n;
     memset(m->fx, 0, n * sizeof *m->fx);
     memset(m->fy, 0, n * sizeof *m->fy);
     memset(m->tq, 0, n * sizeof *m->tq);
-    memset(m->esum, 0, n * sizeof *m->esum);
-    memset(m->ncount, 0, n * sizeof *m->ncount);
-    for (size_t b = 0; b < m->nbonds; b++) {
-        const mca_pair *p = &m->bonds[b];
-        m->esum[p->i] += p->eps;
-        m->esum[p->j] += p->eps;
-        m->ncount[p->i]++;
-        m->ncount[p->j]++;
-    }
-    size_t active = 0;
-    for (size_t c = 0; c < m->ncontacts; c++) {
-        const mca_pair *p = &m->contacts[c];
-        if (!p->active)
-            continue;
-        active++;
-        m->esum[p->i] += p->eps;
-        m->esum[p->j] += p->eps;
-        m->ncount[p->i]++;
-        m->ncount[p->j]++;
-    }
-    m->active_contacts = active;
     for (size_t i = 0; i < n; i++)
         m->theta[i] = m->ncount[i] ? 2.0 * m->esum[i] / (double)m->ncount[i] : 0.0;
     double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
