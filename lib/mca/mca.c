@@ -339,7 +339,7 @@ static void save(qf_mca *m, qf_drive *drive)
     dynamic_arrays(m, a);
     for (size_t k = 0; k < 9; k++)
         memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
-    memcpy(m->backup_bonds, m->bonds, m->nbonds * sizeof *m->bonds);
+    memcpy(m->bond.backup, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
     if (m->ncontacts)
         memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
     m->backup_ncontacts = m->ncontacts;
@@ -353,7 +353,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     dynamic_arrays(m, a);
     for (size_t k = 0; k < 9; k++)
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    memcpy(m->bonds, m->backup_bonds, m->nbonds * sizeof *m->bonds);
+    memcpy(m->bond.state, m->bond.backup, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
     /* The candidate list is rebuilt from the restored positions: it only lists pairs, and
      * a pair beyond contact contributes nothing. */
     m->sc = m->backup_sc;

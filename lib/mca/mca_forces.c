@@ -14,20 +14,41 @@
  * Unlinked pairs in contact: the same normal stress, clipped to compression, and with
  * viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point velocities.
  */
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "mca_internal.h"
 
-/* Minimum image without the division and the rounding call in the common case: for
- * |d| < l/4, d/l rounds to (signed) zero and d - l*nearbyint(d/l) is d itself, so the result
- * has the same bits as qf_mca_min_image (which handles the rest). */
+#if defined(QF_HAVE_TARGET_CLONES)
+#define QF_MULTIVERSIONED __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", \
+                                                       "default")))
+#else
+#define QF_MULTIVERSIONED
+#endif
+
+/* Minimum image without the division and the rounding in the common case: for |d| < l/4,
+ * d/l rounds to (signed) zero and d - l*nearbyint(d/l) is d itself (d is never -0: it is a
+ * difference of positions), so the result has the same bits as qf_mca_min_image. */
 static inline double min_image(double d, double l)
 {
-    return fabs(d) < 0.25 * l ? d : qf_mca_min_image(d, l);
+    double w = d - l * nearbyint(d / l); /* computed anyway: a select, no branch */
+    return fabs(d) < 0.25 * l ? d : w;
 }
 
-/* Geometry of pair p at the current positions. */
+/* v where ok is 1, +0 where it is 0: a bit mask, which GCC vectorises where a conditional
+ * expression over a possibly trapping value (-ftrapping-math) stays a branch. */
+static inline double keep_if(double v, int ok)
+{
+    uint64_t u;
+    memcpy(&u, &v, sizeof u);
+    u &= (uint64_t)0 - (uint64_t)ok;
+    memcpy(&v, &u, sizeof v);
+    return v;
+}
+
+/* Geometry of contact p at the current positions. */
 static inline void geometry(const qf_mca *m, mca_pair *p)
 {
     double dx = min_image(m->x[p->j] - m->x[p->i], m->sc.lx);
@@ -41,23 +62,141 @@ static inline void geometry(const qf_mca *m, mca_pair *p)
     p->eps = (r - p->r0) / p->r0;
 }
 
-/* Angle from the old to the new normal. Per step a bond turns by far less than 1e-3 rad,
- * where atan(x) = x (1 - x^2/3 + x^4/5) is exact to below half an ulp (next term x^7/7):
- * the series is several times cheaper than atan2. */
-static inline double turn_angle(double ox, double oy, double nx, double ny)
+/* Linked pairs per block of the kinematics pass: the old normals of a block are kept (in
+ * L1) for the rare pairs that need atan2. */
+#define BOND_BLOCK 256
+
+/*
+ * Kinematics of linked pairs [0, count) of the block starting at the given arrays: geometry,
+ * eps, the rotation phi advanced from the old normal and u_t. A bond turns by far less than
+ * 1e-3 rad per step, where atan(x) = x (1 - x^2/3 + x^4/5) is exact to below half an ulp
+ * (next term x^7/7) and several times cheaper than atan2; pairs outside that range keep phi
+ * and are counted; ox, oy hold the old normals (saved by the caller for bond_turn_fixup).
+ * The minimum image is taken in y too, with ly = DBL_MAX when y is not periodic: then
+ * nearbyint(dy/ly) = 0 and dy is unchanged for every finite dy. Branch-free for
+ * the vectoriser (gathers of the positions; sqrt and division are correctly rounded in
+ * every clone, ISO C mode forbids contraction, so all clones give the same bits).
+ */
+QF_MULTIVERSIONED
+static size_t bond_kinematics(size_t count, const int32_t *restrict bi,
+                              const int32_t *restrict bj, const double *restrict x,
+                              const double *restrict y, const double *restrict th,
+                              const double *restrict r0, const double *restrict th0,
+                              double *restrict phi, double *restrict ut, double *restrict nx,
+                              double *restrict ny, double *restrict rr, double *restrict eps,
+                              const double *restrict ox, const double *restrict oy, double lx,
+                              double ly, int rot)
 {
-    double cross = ox * ny - oy * nx, dot = ox * nx + oy * ny;
-    if (dot > 0 && fabs(cross) < 1e-3 * dot) {
-        double x = cross / dot, x2 = x * x;
-        return x * (1.0 - x2 * (1.0 / 3.0 - x2 * 0.2));
+    size_t slow = 0;
+    for (size_t b = 0; b < count; b++) {
+        size_t i = (size_t)bi[b], j = (size_t)bj[b];
+        double dx = x[j] - x[i], dy = y[j] - y[i];
+        dx = dx - lx * nearbyint(dx / lx);
+        dy = dy - ly * nearbyint(dy / ly);
+        double r = sqrt(dx * dx + dy * dy);
+        double n_x = dx / r, n_y = dy / r;
+        double o_x = ox[b], o_y = oy[b];
+        double cross = o_x * n_y - o_y * n_x, dot = o_x * n_x + o_y * n_y;
+        int ok = (dot > 0) & (fabs(cross) < 1e-3 * dot);
+        double t = cross / dot, t2 = t * t;
+        double turn = t * (1.0 - t2 * (1.0 / 3.0 - t2 * 0.2));
+        double p = phi[b] + keep_if(turn, ok); /* phi is never -0: + 0 keeps its bits */
+        slow += (size_t)!ok;
+        phi[b] = p;
+        double spin = keep_if(th[i] + th[j] - th0[b], rot);
+        ut[b] = r0[b] * (p - 0.5 * spin);
+        rr[b] = r;
+        nx[b] = n_x;
+        ny[b] = n_y;
+        eps[b] = (r - r0[b]) / r0[b];
     }
-    return atan2(cross, dot);
+    return slow;
 }
 
-static void clear_sums(qf_mca *m)
+/* The pairs of a block that turned too far for the series: phi advanced with atan2. */
+static void bond_turn_fixup(qf_mca *m, size_t b0, size_t count, const double *ox,
+                            const double *oy)
 {
-    memset(m->esum, 0, m->n * sizeof *m->esum);
-    memset(m->ncount, 0, m->n * sizeof *m->ncount);
+    mca_bonds *bd = &m->bond;
+    for (size_t k = 0; k < count; k++) {
+        size_t b = b0 + k;
+        double cross = ox[k] * bd->ny[b] - oy[k] * bd->nx[b];
+        double dot = ox[k] * bd->nx[b] + oy[k] * bd->ny[b];
+        if (dot > 0 && fabs(cross) < 1e-3 * dot)
+            continue;
+        bd->phi[b] += atan2(cross, dot);
+        size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
+        double spin = m->co.rotation ? m->th[i] + m->th[j] - bd->th0[b] : 0.0;
+        bd->ut[b] = bd->r0[b] * (bd->phi[b] - 0.5 * spin);
+    }
+}
+
+/* Stresses of the linked pairs and their forces on the i end and torques (both ends). */
+QF_MULTIVERSIONED
+static void bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                        const double *restrict theta, const double *restrict r0,
+                        const double *restrict eps, const double *restrict ut,
+                        const double *restrict rr, const double *restrict nx,
+                        const double *restrict ny, double *restrict sn, double *restrict tau,
+                        double *restrict fx, double *restrict fy, double *restrict tq,
+                        double G2, double hl, double S)
+{
+    for (size_t b = 0; b < count; b++) {
+        size_t i = (size_t)bi[b], j = (size_t)bj[b];
+        double s_n = G2 * eps[b] + hl * (theta[i] + theta[j]);
+        double t = G2 * ut[b] / r0[b];
+        sn[b] = s_n;
+        tau[b] = t;
+        /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
+         * both ends. */
+        double ft = t * r0[b] / rr[b];
+        fx[b] = S * (s_n * nx[b] - ft * ny[b]);
+        fy[b] = S * (s_n * ny[b] + ft * nx[b]);
+        tq[b] = 0.5 * r0[b] * t * S;
+    }
+}
+
+/* Per automaton: the sum of the strains of its linked pairs, in pair order. */
+QF_MULTIVERSIONED
+static void bond_strain_sums(size_t n, const int32_t *restrict start, const int32_t *restrict inc,
+                             const double *restrict eps, double *restrict esum,
+                             int32_t *restrict ncount)
+{
+    for (size_t k = 0; k < n; k++) {
+        double acc = 0.0;
+        for (int32_t s = start[k]; s < start[k + 1]; s++)
+            acc += eps[inc[s] >> 1];
+        esum[k] = acc;
+        ncount[k] = start[k + 1] - start[k];
+    }
+}
+
+/* Per automaton: the forces and torques of its linked pairs, added in pair order (the same
+ * terms in the same order as the scatter fx[i] += f, fx[j] -= f over the pairs). */
+static void bond_gather_forces(qf_mca *m)
+{
+    const mca_bonds *bd = &m->bond;
+    const int32_t *start = bd->inc_start, *inc = bd->inc;
+    const double *bfx = bd->fx, *bfy = bd->fy, *btq = bd->tq;
+    double *fx = m->fx, *fy = m->fy, *tq = m->tq;
+    int rot = m->co.rotation;
+    for (size_t k = 0; k < m->n; k++) {
+        double ax = 0.0, ay = 0.0, at = 0.0;
+        for (int32_t s = start[k]; s < start[k + 1]; s++) {
+            int32_t b = inc[s] >> 1;
+            if (inc[s] & 1) {
+                ax -= bfx[b];
+                ay -= bfy[b];
+            } else {
+                ax += bfx[b];
+                ay += bfy[b];
+            }
+            at += btq[b];
+        }
+        fx[k] = ax;
+        fy[k] = ay;
+        tq[k] = rot ? at : 0.0;
+    }
 }
 
 static inline void add_strain(qf_mca *m, const mca_pair *p)
@@ -70,34 +209,44 @@ static inline void add_strain(qf_mca *m, const mca_pair *p)
 
 static void finish_stresses(qf_mca *m);
 
-/* One pass over the pairs for the kinematics and the strain sums (the sums get the same
- * terms in the same order as in qf_mca_pair_stresses: bonds, then active contacts), then
- * the stresses and forces. */
+/* The strain sums of the automata: linked pairs, then active contacts (the order of the
+ * original scatter over bonds then contacts). */
+static void strain_sums(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    bond_strain_sums(m->n, bd->inc_start, bd->inc, bd->eps, m->esum, m->ncount);
+    size_t active = 0;
+    for (size_t c = 0; c < m->ncontacts; c++) {
+        if (m->contacts[c].active) {
+            active++;
+            add_strain(m, &m->contacts[c]);
+        }
+    }
+    m->active_contacts = active;
+}
+
 void qf_mca_forces(qf_mca *m)
 {
-    int rot = m->co.rotation;
-    clear_sums(m);
-    for (size_t b = 0; b < m->nbonds; b++) {
-        mca_pair *p = &m->bonds[b];
-        double ox = p->nx, oy = p->ny;
-        geometry(m, p);
-        /* The bond's rotation since the last evaluation, summed: a continuous angle. */
-        p->phi += turn_angle(ox, oy, p->nx, p->ny);
-        double spin = rot ? m->th[p->i] + m->th[p->j] - p->th0 : 0.0;
-        p->ut = p->r0 * (p->phi - 0.5 * spin);
-        add_strain(m, p);
+    mca_bonds *bd = &m->bond;
+    double ox[BOND_BLOCK], oy[BOND_BLOCK];
+    for (size_t b0 = 0; b0 < m->nbonds; b0 += BOND_BLOCK) {
+        size_t cnt = m->nbonds - b0 < BOND_BLOCK ? m->nbonds - b0 : BOND_BLOCK;
+        memcpy(ox, bd->nx + b0, cnt * sizeof *ox);
+        memcpy(oy, bd->ny + b0, cnt * sizeof *oy);
+        size_t slow = bond_kinematics(cnt, bd->i + b0, bd->j + b0, m->x, m->y, m->th,
+                                      bd->r0 + b0, bd->th0 + b0, bd->phi + b0, bd->ut + b0,
+                                      bd->nx + b0, bd->ny + b0, bd->r + b0, bd->eps + b0, ox,
+                                      oy, m->sc.lx, m->co.periodic_y ? m->sc.ly : DBL_MAX,
+                                      m->co.rotation != 0);
+        if (slow)
+            bond_turn_fixup(m, b0, cnt, ox, oy);
     }
-    size_t active = 0;
     for (size_t c = 0; c < m->ncontacts; c++) {
         mca_pair *p = &m->contacts[c];
         geometry(m, p);
         p->active = p->r < p->r0;
-        if (p->active) {
-            active++;
-            add_strain(m, p);
-        }
     }
-    m->active_contacts = active;
+    strain_sums(m);
     finish_stresses(m);
 }
 
@@ -116,17 +265,7 @@ static inline void apply(qf_mca *m, const mca_pair *p, double fx, double fy, dou
 
 void qf_mca_pair_stresses(qf_mca *m)
 {
-    clear_sums(m);
-    for (size_t b = 0; b < m->nbonds; b++)
-        add_strain(m, &m->bonds[b]);
-    size_t active = 0;
-    for (size_t c = 0; c < m->ncontacts; c++) {
-        if (m->contacts[c].active) {
-            active++;
-            add_strain(m, &m->contacts[c]);
-        }
-    }
-    m->active_contacts = active;
+    strain_sums(m);
     finish_stresses(m);
 }
 
@@ -134,32 +273,24 @@ void qf_mca_pair_stresses(qf_mca *m)
 static void finish_stresses(qf_mca *m)
 {
     const mca_coeffs *co = &m->co;
+    mca_bonds *bd = &m->bond;
     size_t n = m->n;
-    memset(m->fx, 0, n * sizeof *m->fx);
-    memset(m->fy, 0, n * sizeof *m->fy);
-    memset(m->tq, 0, n * sizeof *m->tq);
     for (size_t i = 0; i < n; i++)
         m->theta[i] = m->ncount[i] ? 2.0 * m->esum[i] / (double)m->ncount[i] : 0.0;
     double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
     double worst = 0.0;
     int32_t worst_i = -1;
     for (size_t b = 0; b < m->nbonds; b++) {
-        mca_pair *p = &m->bonds[b];
-        if (!(fabs(p->eps) <= worst)) { /* NaN counts as worst */
-            worst = fabs(p->eps);
-            worst_i = p->i;
+        if (!(fabs(bd->eps[b]) <= worst)) { /* NaN counts as worst */
+            worst = fabs(bd->eps[b]);
+            worst_i = bd->i[b];
         }
-        p->sn = G2 * p->eps + hl * (m->theta[p->i] + m->theta[p->j]);
-        p->tau = G2 * p->ut / p->r0;
-        /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
-         * both ends. */
-        double ft = p->tau * p->r0 / p->r;
-        double fx = S * (p->sn * p->nx - ft * p->ny);
-        double fy = S * (p->sn * p->ny + ft * p->nx);
-        apply(m, p, fx, fy, 0.5 * p->r0 * p->tau * S);
     }
     m->worst_strain = worst;
     m->worst_pair_i = worst_i;
+    bond_forces(m->nbonds, bd->i, bd->j, m->theta, bd->r0, bd->eps, bd->ut, bd->r, bd->nx,
+                bd->ny, bd->sn, bd->tau, bd->fx, bd->fy, bd->tq, G2, hl, S);
+    bond_gather_forces(m);
     for (size_t c = 0; c < m->ncontacts; c++) {
         mca_pair *p = &m->contacts[c];
         if (!p->active) {
@@ -190,15 +321,26 @@ static void finish_stresses(qf_mca *m)
     }
 }
 
-static void add_stress(double *s, const mca_pair *p, double scale)
+static void add_stress_of(double *s, double nx, double ny, double r, double r0, double sn,
+                          double tau, double scale)
 {
     /* Love-Weber: branch (r/2) n times the pair force S (sigma_n n + tau (r0/r) t), i.e.
      * S [(r/2) sigma_n n n + (r0/2) tau (n t + t n)/2]. */
-    double nx = p->nx, ny = p->ny, tx = -ny, ty = nx;
-    double a = scale * 0.5 * p->r, b = scale * 0.5 * p->r0;
-    s[0] += a * p->sn * nx * nx + b * p->tau * nx * tx;
-    s[1] += a * p->sn * ny * ny + b * p->tau * ny * ty;
-    s[2] += a * p->sn * nx * ny + b * 0.5 * p->tau * (nx * ty + tx * ny);
+    double tx = -ny, ty = nx;
+    double a = scale * 0.5 * r, b = scale * 0.5 * r0;
+    s[0] += a * sn * nx * nx + b * tau * nx * tx;
+    s[1] += a * sn * ny * ny + b * tau * ny * ty;
+    s[2] += a * sn * nx * ny + b * 0.5 * tau * (nx * ty + tx * ny);
+}
+
+static void add_stress(double *s, const mca_pair *p, double scale)
+{
+    add_stress_of(s, p->nx, p->ny, p->r, p->r0, p->sn, p->tau, scale);
+}
+
+static void add_bond_stress(double *s, const mca_bonds *bd, size_t b, double scale)
+{
+    add_stress_of(s, bd->nx[b], bd->ny[b], bd->r[b], bd->r0[b], bd->sn[b], bd->tau[b], scale);
 }
 
 void qf_mca_all_stresses(const qf_mca *m, double *s)
@@ -207,8 +349,8 @@ void qf_mca_all_stresses(const qf_mca *m, double *s)
     memset(s, 0, 3 * m->n * sizeof *s);
     /* The contribution is the same at both ends (n -> -n, t -> -t). */
     for (size_t b = 0; b < m->nbonds; b++) {
-        add_stress(s + 3 * (size_t)m->bonds[b].i, &m->bonds[b], scale);
-        add_stress(s + 3 * (size_t)m->bonds[b].j, &m->bonds[b], scale);
+        add_bond_stress(s + 3 * (size_t)m->bond.i[b], &m->bond, b, scale);
+        add_bond_stress(s + 3 * (size_t)m->bond.j[b], &m->bond, b, scale);
     }
     for (size_t c = 0; c < m->ncontacts; c++) {
         if (!m->contacts[c].active)
@@ -222,10 +364,10 @@ double qf_mca_elastic_energy(const qf_mca *m)
 {
     const mca_coeffs *co = &m->co;
     double sr0 = co->S * co->d, w = 0.0;
-    for (size_t b = 0; b < m->nbonds; b++) {
-        const mca_pair *p = &m->bonds[b];
-        w += sr0 * co->G * p->eps * p->eps + co->G * co->S * p->ut * p->ut / p->r0;
-    }
+    const mca_bonds *bd = &m->bond;
+    for (size_t b = 0; b < m->nbonds; b++)
+        w += sr0 * co->G * bd->eps[b] * bd->eps[b] +
+             co->G * co->S * bd->ut[b] * bd->ut[b] / bd->r0[b];
     for (size_t c = 0; c < m->ncontacts; c++)
         if (m->contacts[c].active)
             w += sr0 * co->G * m->contacts[c].eps * m->contacts[c].eps;

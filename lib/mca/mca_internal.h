@@ -35,6 +35,28 @@ typedef struct mca_pair {
     int32_t active;  /* contacts: 1 when touching at the last evaluation */
 } mca_pair;
 
+/* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
+ * (saved and restored as a whole). */
+#define MCA_BOND_FIELDS 8
+
+/* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
+ * vectorises them. Part 1 never switches a pair, so the list, its order and the incidence
+ * lists are fixed once qf_mca_build (or qf_mca_index_bonds after an edit) has run. Fields as
+ * in mca_pair. */
+typedef struct mca_bonds {
+    int32_t *i, *j;
+    double *r0, *th0;
+    double *phi, *ut, *nx, *ny, *r, *eps, *sn, *tau; /* views into state */
+    double *state, *backup;   /* MCA_BOND_FIELDS x cap */
+    double *fx, *fy, *tq;     /* scratch: force of the pair on i, torque on both ends */
+    /* Per automaton k, its pairs in increasing pair index: inc[inc_start[k] ..
+     * inc_start[k+1]) holds 2b + 1 where k is the pair's j end, 2b where it is the i end.
+     * Summing forces along them adds the same terms in the same order as a scatter over
+     * the pairs in index order would. */
+    int32_t *inc, *inc_start;
+    size_t cap;
+} mca_bonds;
+
 typedef struct mca_coeffs {
     double G, lambda, eta, d, tz, S, m, J, lx, ly, rc;
     int periodic_y, viscous, rotation, friction;
@@ -63,7 +85,7 @@ struct qf_mca {
     int32_t *bond_of;      /* n x QF_MCA_MAX_BONDS partners, -1 padded */
     unsigned char *kind;
     int32_t *body, *row;
-    mca_pair *bonds;
+    mca_bonds bond;
     size_t nbonds;
     mca_pair *contacts;
     size_t ncontacts, contacts_cap, active_contacts;
@@ -72,7 +94,7 @@ struct qf_mca {
     size_t ntop;           /* automata in the top row */
     double top_mass;
     double *backup;        /* dynamic arrays at the start of a call */
-    mca_pair *backup_bonds, *backup_contacts;
+    mca_pair *backup_contacts;
     size_t backup_ncontacts;
     mca_scalars backup_sc;
     qf_drive drive;
@@ -101,6 +123,10 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg);
 /* mca_lattice.c: allocation, packing, bonds. */
 qf_status qf_mca_build(qf_mca *m);
 void qf_mca_free_arrays(qf_mca *m);
+/* (Re)builds the incidence lists of the linked pairs after the pair list changed. */
+qf_status qf_mca_index_bonds(qf_mca *m);
+/* Copies linked pair from into slot to (all fields; for editing the list). */
+void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from);
 
 /* mca_neighbours.c */
 qf_status qf_mca_rebuild_contacts(qf_mca *m);

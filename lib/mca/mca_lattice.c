@@ -24,9 +24,18 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->kind);
     free(m->body);
     free(m->row);
-    free(m->bonds);
+    free(m->bond.i);
+    free(m->bond.j);
+    free(m->bond.r0);
+    free(m->bond.th0);
+    free(m->bond.state);
+    free(m->bond.backup);
+    free(m->bond.fx);
+    free(m->bond.fy);
+    free(m->bond.tq);
+    free(m->bond.inc);
+    free(m->bond.inc_start);
     free(m->contacts);
-    free(m->backup_bonds);
     free(m->backup_contacts);
     free(m->cell_head);
     free(m->cell_next);
@@ -50,19 +59,21 @@ static int linkable(const qf_mca *m, size_t i, size_t j)
 
 static void add_bond(qf_mca *m, size_t i, size_t j)
 {
-    mca_pair *p = &m->bonds[m->nbonds];
-    memset(p, 0, sizeof *p);
-    p->i = (int32_t)i;
-    p->j = (int32_t)j;
-    p->r0 = m->co.d;
-    p->r = m->co.d;
+    mca_bonds *bd = &m->bond;
+    size_t b = m->nbonds;
+    bd->i[b] = (int32_t)i;
+    bd->j[b] = (int32_t)j;
+    bd->r0[b] = m->co.d;
+    bd->r[b] = m->co.d;
+    bd->th0[b] = 0.0;
+    bd->phi[b] = bd->ut[b] = bd->eps[b] = bd->sn[b] = bd->tau[b] = 0.0;
     /* The reference normal of the packing: the first evaluation measures phi from it. */
     double dx = qf_mca_min_image(m->x[j] - m->x[i], m->sc.lx), dy = m->y[j] - m->y[i];
     if (m->co.periodic_y)
         dy = qf_mca_min_image(dy, m->sc.ly);
     double r = sqrt(dx * dx + dy * dy);
-    p->nx = dx / r;
-    p->ny = dy / r;
+    bd->nx[b] = dx / r;
+    bd->ny[b] = dy / r;
     for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
         if (m->bond_of[i * QF_MCA_MAX_BONDS + k] < 0) {
             m->bond_of[i * QF_MCA_MAX_BONDS + k] = (int32_t)j;
@@ -104,11 +115,24 @@ qf_status qf_mca_build(qf_mca *m)
     m->kind = calloc(n, 1);
     m->body = calloc(n, sizeof *m->body);
     m->row = calloc(n, sizeof *m->row);
-    m->bonds = malloc(3 * n * sizeof *m->bonds);
-    m->backup_bonds = malloc(3 * n * sizeof *m->backup_bonds);
-    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !m->bonds ||
-        !m->backup_bonds)
+    mca_bonds *bd = &m->bond;
+    size_t cap = n ? 3 * n : 1;
+    bd->cap = cap;
+    bd->i = malloc(cap * sizeof *bd->i);
+    bd->j = malloc(cap * sizeof *bd->j);
+    bd->r0 = dalloc(cap, &ok);
+    bd->th0 = dalloc(cap, &ok);
+    bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
+    bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
+    bd->fx = dalloc(cap, &ok);
+    bd->fy = dalloc(cap, &ok);
+    bd->tq = dalloc(cap, &ok);
+    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j)
         return QF_ERR_OUT_OF_MEMORY;
+    double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny,
+                                      &bd->r,   &bd->eps, &bd->sn, &bd->tau};
+    for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
+        *view[f] = bd->state + f * cap;
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         m->bond_of[k] = -1;
     double d = m->co.d, pitch = d * sqrt(3.0) / 2.0;
@@ -159,5 +183,44 @@ qf_status qf_mca_build(qf_mca *m)
     m->sc.ly = m->co.ly;
     m->ntop = m->co.friction ? nc : 0;
     m->top_mass = m->cfg.top_mass_factor * (double)nc * m->co.m;
-    return qf_mca_rebuild_contacts(m);
+    qf_status status = qf_mca_index_bonds(m);
+    return status != QF_OK ? status : qf_mca_rebuild_contacts(m);
+}
+
+qf_status qf_mca_index_bonds(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    size_t n = m->n;
+    free(bd->inc);
+    free(bd->inc_start);
+    bd->inc = malloc((2 * m->nbonds + 1) * sizeof *bd->inc);
+    bd->inc_start = calloc(n + 1, sizeof *bd->inc_start);
+    if (!bd->inc || !bd->inc_start)
+        return QF_ERR_OUT_OF_MEMORY;
+    for (size_t b = 0; b < m->nbonds; b++) {
+        bd->inc_start[bd->i[b] + 1]++;
+        bd->inc_start[bd->j[b] + 1]++;
+    }
+    for (size_t k = 0; k < n; k++)
+        bd->inc_start[k + 1] += bd->inc_start[k];
+    /* Filling in increasing pair index keeps each automaton's list in that order. */
+    int32_t *pos = m->ncount; /* scratch: rebuilt by every force evaluation */
+    for (size_t k = 0; k < n; k++)
+        pos[k] = bd->inc_start[k];
+    for (size_t b = 0; b < m->nbonds; b++) {
+        bd->inc[pos[bd->i[b]]++] = (int32_t)(2 * b);
+        bd->inc[pos[bd->j[b]]++] = (int32_t)(2 * b + 1);
+    }
+    return QF_OK;
+}
+
+void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
+{
+    mca_bonds *bd = &m->bond;
+    bd->i[to] = bd->i[from];
+    bd->j[to] = bd->j[from];
+    bd->r0[to] = bd->r0[from];
+    bd->th0[to] = bd->th0[from];
+    for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
+        bd->state[f * bd->cap + to] = bd->state[f * bd->cap + from];
 }

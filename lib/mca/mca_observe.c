@@ -140,13 +140,12 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
         break;
     default:
         for (size_t b = 0; b < m->nbonds; b++) {
-            const mca_pair *p = &m->bonds[b];
             double *o = buffer + 5 * b;
-            o[0] = p->i;
-            o[1] = p->j;
-            o[2] = p->sn;
-            o[3] = p->tau;
-            o[4] = p->ut;
+            o[0] = m->bond.i[b];
+            o[1] = m->bond.j[b];
+            o[2] = m->bond.sn[b];
+            o[3] = m->bond.tau[b];
+            o[4] = m->bond.ut[b];
         }
         break;
     }
@@ -229,8 +228,7 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
     const double *a[] = {m->x, m->y, m->vx, m->vy, m->th, m->om};
     for (size_t k = 0; k < 6; k++)
         h = qf_hash_bytes(h, a[k], n * sizeof(double));
-    for (size_t b = 0; b < m->nbonds; b++)
-        h = qf_hash_bytes(h, &m->bonds[b].ut, sizeof m->bonds[b].ut);
+    h = qf_hash_bytes(h, m->bond.ut, m->nbonds * sizeof *m->bond.ut);
     *hash = h;
     return QF_OK;
 }

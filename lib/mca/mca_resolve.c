@@ -48,7 +48,7 @@ double qf_mca_viscous_dt(const qf_mca_config *cfg)
 
 /* Column k of the stiffness: forces after a displacement delta of one degree of freedom
  * (the pair rotations are measured from the reference packing, as after creation). */
-static void stiffness_column(qf_mca *m, const mca_pair *ref, size_t k, double delta,
+static void stiffness_column(qf_mca *m, const double *ref, size_t k, double delta,
                              size_t dof, double *col)
 {
     size_t n = m->n, a = k / dof, c = k % dof;
@@ -58,7 +58,7 @@ static void stiffness_column(qf_mca *m, const mca_pair *ref, size_t k, double de
     memset(m->vx, 0, n * sizeof *m->vx);
     memset(m->vy, 0, n * sizeof *m->vy);
     memset(m->om, 0, n * sizeof *m->om);
-    memcpy(m->bonds, ref, m->nbonds * sizeof *ref);
+    memcpy(m->bond.state, ref, MCA_BOND_FIELDS * m->bond.cap * sizeof *ref);
     if (c == 0) {
         m->x[a] += delta;
         m->vx[a] = delta;
@@ -95,13 +95,13 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     gsl_vector *eval = NULL;
     gsl_eigen_symm_workspace *w = NULL;
     double *col = NULL;
-    mca_pair *ref = NULL;
+    double *ref = NULL;
     if (qf_mca_build(m) != QF_OK)
         goto done;
-    ref = malloc(m->nbonds * sizeof *ref);
+    ref = malloc(MCA_BOND_FIELDS * m->bond.cap * sizeof *ref);
     if (!ref)
         goto done;
-    memcpy(ref, m->bonds, m->nbonds * sizeof *ref);
+    memcpy(ref, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof *ref);
     size_t dof = m->co.rotation ? 3 : 2, dim = m->n * dof;
     k = gsl_matrix_alloc(dim, dim);
     eval = gsl_vector_alloc(dim);

@@ -32,13 +32,13 @@ static qf_mca *periodic_block(int columns, int rows)
 static void m1_case(qf_mca *m, double exx, double eyy, double exy)
 {
     /* Linearised kinematics of the homogeneous strain: eps_ij = n.eps.n, u_t = r0 t.eps.n. */
+    mca_bonds *bd = &m->bond;
     for (size_t b = 0; b < m->nbonds; b++) {
-        mca_pair *p = &m->bonds[b];
-        double nx = p->nx, ny = p->ny, tx = -ny, ty = nx;
+        double nx = bd->nx[b], ny = bd->ny[b], tx = -ny, ty = nx;
         double en_x = exx * nx + exy * ny, en_y = exy * nx + eyy * ny;
-        p->eps = nx * en_x + ny * en_y;
-        p->ut = p->r0 * (tx * en_x + ty * en_y);
-        p->r = p->r0;
+        bd->eps[b] = nx * en_x + ny * en_y;
+        bd->ut[b] = bd->r0[b] * (tx * en_x + ty * en_y);
+        bd->r[b] = bd->r0[b];
     }
     qf_mca_pair_stresses(m);
     double s[3 * 64];
@@ -116,9 +116,10 @@ static qf_mca *cluster(void)
      * free linked body; drop the interface contacts. */
     size_t keep = 0;
     for (size_t b = 0; b < m->nbonds; b++)
-        if (fabs(m->x[m->bonds[b].j] - m->x[m->bonds[b].i]) < 1.5 * m->co.d)
-            m->bonds[keep++] = m->bonds[b];
+        if (fabs(m->x[m->bond.j[b]] - m->x[m->bond.i[b]]) < 1.5 * m->co.d)
+            qf_mca_bond_copy(m, keep++, b);
     m->nbonds = keep;
+    assert_status(qf_mca_index_bonds(m), QF_OK, "index bonds");
     m->ncontacts = 0;
     m->sc.lx = 1e6;
     return m;
@@ -162,7 +163,7 @@ static void test_m4_rigid_motions(void **state)
         double ff = fmax(max_abs(m->fx, m->n), max_abs(m->fy, m->n)), ft = max_abs(m->tq, m->n);
         double ut = 0;
         for (size_t b = 0; b < m->nbonds; b++)
-            ut = fmax(ut, fabs(m->bonds[b].ut));
+            ut = fmax(ut, fabs(m->bond.ut[b]));
         print_message("# M4 case %d: max |F| / f0 = %.3g, max |M| / (f0 d) = %.3g, "
                       "max |u_t| / d = %.3g\n",
                       k, ff / f0, ft / (f0 * d), ut / d);
@@ -179,7 +180,7 @@ static void test_m4_rigid_motions(void **state)
     qf_mca_forces(m);
     double ut = 0;
     for (size_t b = 0; b < m->nbonds; b++)
-        ut = fmax(ut, fabs(m->bonds[b].ut));
+        ut = fmax(ut, fabs(m->bond.ut[b]));
     assert_close(ut, 0.3 * d, 0, 1e-9);
     (void)h;
     qf_mca_destroy(m);
