@@ -156,46 +156,45 @@ static void bond_forces(size_t count, const int32_t *restrict bi, const int32_t 
     }
 }
 
-/* Per automaton: the sum of the strains of its linked pairs, in pair order. */
+/* Per automaton: the sum of the strains of its linked pairs, in pair order (the padding
+ * slots add +0), and their number. */
 QF_MULTIVERSIONED
-static void bond_strain_sums(size_t n, const int32_t *restrict start, const int32_t *restrict inc,
+static void bond_strain_sums(size_t n, const int32_t *restrict inc, const int32_t *restrict nl,
                              const double *restrict eps, double *restrict esum,
                              int32_t *restrict ncount)
 {
     for (size_t k = 0; k < n; k++) {
+        const int32_t *s = inc + QF_MCA_MAX_BONDS * k;
         double acc = 0.0;
-        for (int32_t s = start[k]; s < start[k + 1]; s++)
-            acc += eps[inc[s] >> 1];
+        for (int q = 0; q < QF_MCA_MAX_BONDS; q++)
+            acc += eps[s[q] >> 1];
         esum[k] = acc;
-        ncount[k] = start[k + 1] - start[k];
+        ncount[k] = nl[k];
     }
 }
 
 /* Per automaton: the forces and torques of its linked pairs, added in pair order (the same
- * terms in the same order as the scatter fx[i] += f, fx[j] -= f over the pairs). */
-static void bond_gather_forces(qf_mca *m)
+ * terms in the same order as the scatter fx[i] += f, fx[j] -= f over the pairs: x - f and
+ * x + (-1 f) are the same number). */
+QF_MULTIVERSIONED
+static void bond_gather_forces(size_t n, const int32_t *restrict inc, const double *restrict bfx,
+                               const double *restrict bfy, const double *restrict btq,
+                               double *restrict fx, double *restrict fy, double *restrict tq,
+                               int rot)
 {
-    const mca_bonds *bd = &m->bond;
-    const int32_t *start = bd->inc_start, *inc = bd->inc;
-    const double *bfx = bd->fx, *bfy = bd->fy, *btq = bd->tq;
-    double *fx = m->fx, *fy = m->fy, *tq = m->tq;
-    int rot = m->co.rotation;
-    for (size_t k = 0; k < m->n; k++) {
+    for (size_t k = 0; k < n; k++) {
+        const int32_t *s = inc + QF_MCA_MAX_BONDS * k;
         double ax = 0.0, ay = 0.0, at = 0.0;
-        for (int32_t s = start[k]; s < start[k + 1]; s++) {
-            int32_t b = inc[s] >> 1;
-            if (inc[s] & 1) {
-                ax -= bfx[b];
-                ay -= bfy[b];
-            } else {
-                ax += bfx[b];
-                ay += bfy[b];
-            }
+        for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
+            int32_t b = s[q] >> 1;
+            double sg = 1.0 - 2.0 * (double)(s[q] & 1);
+            ax += sg * bfx[b];
+            ay += sg * bfy[b];
             at += btq[b];
         }
         fx[k] = ax;
         fy[k] = ay;
-        tq[k] = rot ? at : 0.0;
+        tq[k] = keep_if(at, rot);
     }
 }
 
@@ -209,12 +208,21 @@ static inline void add_strain(qf_mca *m, const mca_pair *p)
 
 static void finish_stresses(qf_mca *m);
 
+/* theta_i = (2/N_i) sum eps, 0 without pairs. */
+QF_MULTIVERSIONED
+static void volumetric_strains(size_t n, const double *restrict esum,
+                               const int32_t *restrict ncount, double *restrict theta)
+{
+    for (size_t i = 0; i < n; i++)
+        theta[i] = keep_if(2.0 * esum[i] / (double)ncount[i], ncount[i] != 0);
+}
+
 /* The strain sums of the automata: linked pairs, then active contacts (the order of the
  * original scatter over bonds then contacts). */
 static void strain_sums(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
-    bond_strain_sums(m->n, bd->inc_start, bd->inc, bd->eps, m->esum, m->ncount);
+    bond_strain_sums(m->n, bd->inc, bd->nlinks, bd->eps, m->esum, m->ncount);
     size_t active = 0;
     for (size_t c = 0; c < m->ncontacts; c++) {
         if (m->contacts[c].active) {
@@ -275,8 +283,7 @@ static void finish_stresses(qf_mca *m)
     const mca_coeffs *co = &m->co;
     mca_bonds *bd = &m->bond;
     size_t n = m->n;
-    for (size_t i = 0; i < n; i++)
-        m->theta[i] = m->ncount[i] ? 2.0 * m->esum[i] / (double)m->ncount[i] : 0.0;
+    volumetric_strains(n, m->esum, m->ncount, m->theta);
     double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
     double worst = 0.0;
     int32_t worst_i = -1;
@@ -290,7 +297,8 @@ static void finish_stresses(qf_mca *m)
     m->worst_pair_i = worst_i;
     bond_forces(m->nbonds, bd->i, bd->j, m->theta, bd->r0, bd->eps, bd->ut, bd->r, bd->nx,
                 bd->ny, bd->sn, bd->tau, bd->fx, bd->fy, bd->tq, G2, hl, S);
-    bond_gather_forces(m);
+    bond_gather_forces(m->n, bd->inc, bd->fx, bd->fy, bd->tq, m->fx, m->fy, m->tq,
+                       m->co.rotation != 0);
     for (size_t c = 0; c < m->ncontacts; c++) {
         mca_pair *p = &m->contacts[c];
         if (!p->active) {

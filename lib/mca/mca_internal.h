@@ -49,12 +49,14 @@ typedef struct mca_bonds {
     double *phi, *ut, *nx, *ny, *r, *eps, *sn, *tau; /* views into state */
     double *state, *backup;   /* MCA_BOND_FIELDS x cap */
     double *fx, *fy, *tq;     /* scratch: force of the pair on i, torque on both ends */
-    /* Per automaton k, its pairs in increasing pair index: inc[inc_start[k] ..
-     * inc_start[k+1]) holds 2b + 1 where k is the pair's j end, 2b where it is the i end.
-     * Summing forces along them adds the same terms in the same order as a scatter over
-     * the pairs in index order would. */
-    int32_t *inc, *inc_start;
-    size_t cap;
+    /* Per automaton k, its pairs in increasing pair index in QF_MCA_MAX_BONDS slots:
+     * inc[6k + s] holds 2b + 1 where k is the pair's j end, 2b where it is the i end; unused
+     * slots point at the padding pair nbonds, whose eps and forces are +0. Summing forces
+     * along them adds the same terms in the same order as a scatter over the pairs in index
+     * order would (adding +0 to a sum that is never -0 changes no bit). nlinks[k] is the
+     * number of used slots. */
+    int32_t *inc, *nlinks;
+    size_t cap; /* >= nbonds + 1 (the padding pair) */
 } mca_bonds;
 
 typedef struct mca_coeffs {

@@ -34,7 +34,7 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.fy);
     free(m->bond.tq);
     free(m->bond.inc);
-    free(m->bond.inc_start);
+    free(m->bond.nlinks);
     free(m->contacts);
     free(m->backup_contacts);
     free(m->cell_head);
@@ -116,7 +116,7 @@ qf_status qf_mca_build(qf_mca *m)
     m->body = calloc(n, sizeof *m->body);
     m->row = calloc(n, sizeof *m->row);
     mca_bonds *bd = &m->bond;
-    size_t cap = n ? 3 * n : 1;
+    size_t cap = 3 * n + 1; /* 3 pairs per automaton at most, and the padding pair */
     bd->cap = cap;
     bd->i = malloc(cap * sizeof *bd->i);
     bd->j = malloc(cap * sizeof *bd->j);
@@ -190,27 +190,25 @@ qf_status qf_mca_build(qf_mca *m)
 qf_status qf_mca_index_bonds(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
-    size_t n = m->n;
+    size_t n = m->n, pad = m->nbonds;
     free(bd->inc);
-    free(bd->inc_start);
-    bd->inc = malloc((2 * m->nbonds + 1) * sizeof *bd->inc);
-    bd->inc_start = calloc(n + 1, sizeof *bd->inc_start);
-    if (!bd->inc || !bd->inc_start)
+    free(bd->nlinks);
+    bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
+    bd->nlinks = calloc(n ? n : 1, sizeof *bd->nlinks);
+    if (!bd->inc || !bd->nlinks)
         return QF_ERR_OUT_OF_MEMORY;
+    for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
+        bd->inc[k] = (int32_t)(2 * pad);
+    /* Filling in increasing pair index keeps each automaton's slots in that order. */
     for (size_t b = 0; b < m->nbonds; b++) {
-        bd->inc_start[bd->i[b] + 1]++;
-        bd->inc_start[bd->j[b] + 1]++;
+        size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
+        if (bd->nlinks[i] >= QF_MCA_MAX_BONDS || bd->nlinks[j] >= QF_MCA_MAX_BONDS)
+            return QF_ERR_INVALID_ARGUMENT; /* not a hexagonal packing */
+        bd->inc[i * QF_MCA_MAX_BONDS + (size_t)bd->nlinks[i]++] = (int32_t)(2 * b);
+        bd->inc[j * QF_MCA_MAX_BONDS + (size_t)bd->nlinks[j]++] = (int32_t)(2 * b + 1);
     }
-    for (size_t k = 0; k < n; k++)
-        bd->inc_start[k + 1] += bd->inc_start[k];
-    /* Filling in increasing pair index keeps each automaton's list in that order. */
-    int32_t *pos = m->ncount; /* scratch: rebuilt by every force evaluation */
-    for (size_t k = 0; k < n; k++)
-        pos[k] = bd->inc_start[k];
-    for (size_t b = 0; b < m->nbonds; b++) {
-        bd->inc[pos[bd->i[b]]++] = (int32_t)(2 * b);
-        bd->inc[pos[bd->j[b]]++] = (int32_t)(2 * b + 1);
-    }
+    /* The padding pair: contributes +0 strain, force and torque. */
+    bd->eps[pad] = bd->fx[pad] = bd->fy[pad] = bd->tq[pad] = 0.0;
     return QF_OK;
 }
 
