@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The MCA handle: creation, velocity-Verlet stepping with drive and observe callbacks, the
  * lock against mutation from callbacks, blow-up and lost-automaton detection with rollback. */
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -214,12 +215,32 @@ static qf_status apply_drive(qf_mca *m)
  * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
  * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
  * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough. */
+/* 1 when some automaton fails a test of check_state: branch-free, for the vectoriser
+ * (isfinite(s) is |s| <= DBL_MAX); check_state then finds which and why. */
+QF_MCA_MULTIVERSIONED
+static int state_suspect(size_t n, const double *restrict x, const double *restrict y,
+                         const double *restrict vx, const double *restrict vy,
+                         const double *restrict th, const double *restrict om, double vmax,
+                         double wmax, double ylo, double yhi, int friction)
+{
+    int bad = 0;
+    for (size_t i = 0; i < n; i++) {
+        double s = x[i] + y[i] + vx[i] + vy[i] + th[i] + om[i];
+        bad |= !(fabs(s) <= DBL_MAX);
+        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(om[i]) <= wmax);
+        bad |= friction & ((y[i] < ylo) | (y[i] > yhi));
+    }
+    return bad;
+}
+
 static long check_state(const qf_mca *m, double h, int *lost, const char **why)
 {
     double ylo = -2.0 * m->co.d, yhi = m->co.ly + m->sc.top_y + 2.0 * m->co.d;
     double vmax = 0.5 * m->co.d / h, wmax = 1.0 / h;
     *lost = 0;
-    for (size_t i = 0; i < m->n; i++) {
+    int suspect = state_suspect(m->n, m->x, m->y, m->vx, m->vy, m->th, m->om, vmax, wmax, ylo,
+                                yhi, m->co.friction != 0);
+    for (size_t i = 0; suspect && i < m->n; i++) {
         double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->th[i] + m->om[i];
         if (!isfinite(s)) {
             *why = "non-finite state";
@@ -241,6 +262,24 @@ static long check_state(const qf_mca *m, double h, int *lost, const char **why)
     return -1;
 }
 
+/* The half kick and drift of the free automata [lo, hi) (velocity Verlet). */
+QF_MCA_MULTIVERSIONED
+static void kick_drift(size_t lo, size_t hi, double *restrict x, double *restrict v,
+                       const double *restrict f, double hm, double h)
+{
+    for (size_t i = lo; i < hi; i++) {
+        v[i] += hm * f[i];
+        x[i] += h * v[i];
+    }
+}
+
+QF_MCA_MULTIVERSIONED
+static void kick(size_t lo, size_t hi, double *restrict v, const double *restrict f, double hm)
+{
+    for (size_t i = lo; i < hi; i++)
+        v[i] += hm * f[i];
+}
+
 static qf_status step_once(qf_mca *m, double h)
 {
     if (m->drive_fn) {
@@ -252,7 +291,13 @@ static qf_status step_once(qf_mca *m, double h)
     double t0 = m->sc.time, t1 = t0 + h;
     double hm = 0.5 * h / co->m, hj = 0.5 * h / co->J;
     double fn = m->drive.pressure * m->sc.lx * co->tz;
-    for (size_t i = 0; i < m->n; i++) {
+    if (m->free_range) {
+        kick_drift(m->free_lo, m->free_hi, m->x, m->vx, m->fx, hm, h);
+        kick_drift(m->free_lo, m->free_hi, m->y, m->vy, m->fy, hm, h);
+        if (co->rotation)
+            kick_drift(m->free_lo, m->free_hi, m->th, m->om, m->tq, hj, h);
+    }
+    for (size_t i = 0; !m->free_range && i < m->n; i++) {
         if (m->kind[i] != MCA_FREE)
             continue;
         m->vx[i] += hm * m->fx[i];
@@ -280,7 +325,13 @@ static qf_status step_once(qf_mca *m, double h)
                         (unsigned long long)m->sc.step);
     }
     qf_mca_forces(m);
-    for (size_t i = 0; i < m->n; i++) {
+    if (m->free_range) {
+        kick(m->free_lo, m->free_hi, m->vx, m->fx, hm);
+        kick(m->free_lo, m->free_hi, m->vy, m->fy, hm);
+        if (co->rotation)
+            kick(m->free_lo, m->free_hi, m->om, m->tq, hj);
+    }
+    for (size_t i = 0; !m->free_range && i < m->n; i++) {
         if (m->kind[i] != MCA_FREE)
             continue;
         m->vx[i] += hm * m->fx[i];

@@ -21,12 +21,7 @@
 
 #include "mca_internal.h"
 
-#if defined(QF_HAVE_TARGET_CLONES)
-#define QF_MULTIVERSIONED __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", \
-                                                       "default")))
-#else
-#define QF_MULTIVERSIONED
-#endif
+#define QF_MULTIVERSIONED QF_MCA_MULTIVERSIONED
 
 /* Minimum image without the division and the rounding in the common case: for |d| < l/4,
  * d/l rounds to (signed) zero and d - l*nearbyint(d/l) is d itself (d is never -0: it is a

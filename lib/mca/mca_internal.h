@@ -10,6 +10,15 @@
 
 extern const qf_param_table qf_mca_param_table;
 
+/* Hot loops compiled for AVX-512, AVX2 and baseline x86-64, chosen at load time. ISO C mode
+ * (no contraction, no reassociation) gives the same bits in every clone. */
+#if defined(QF_HAVE_TARGET_CLONES)
+#define QF_MCA_MULTIVERSIONED                                                                 \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define QF_MCA_MULTIVERSIONED
+#endif
+
 /* Safety factor of the automatic step on the stability limit. */
 #define QF_MCA_DT_SAFETY 0.5
 /* A linked pair stretched or squeezed beyond this strain means the step blew up (part 1
@@ -94,6 +103,8 @@ struct qf_mca {
     int32_t *cell_head, *cell_next; /* cell lists */
     size_t cells_cap;
     size_t ntop;           /* automata in the top row */
+    size_t free_lo, free_hi; /* the free automata are [free_lo, free_hi) when free_range */
+    int free_range;
     double top_mass;
     double *backup;        /* dynamic arrays at the start of a call */
     mca_pair *backup_contacts;

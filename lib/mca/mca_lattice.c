@@ -183,6 +183,18 @@ qf_status qf_mca_build(qf_mca *m)
     m->sc.ly = m->co.ly;
     m->ntop = m->co.friction ? nc : 0;
     m->top_mass = m->cfg.top_mass_factor * (double)nc * m->co.m;
+    /* The free automata form one index range (all rows but the rigid ones at the ends):
+     * the integrator's loops then run without a test per automaton. */
+    size_t lo = 0, hi = n;
+    while (lo < n && m->kind[lo] != MCA_FREE)
+        lo++;
+    while (hi > lo && m->kind[hi - 1] != MCA_FREE)
+        hi--;
+    m->free_lo = lo;
+    m->free_hi = hi;
+    m->free_range = 1;
+    for (size_t k = lo; k < hi; k++)
+        m->free_range &= m->kind[k] == MCA_FREE;
     qf_status status = qf_mca_index_bonds(m);
     return status != QF_OK ? status : qf_mca_rebuild_contacts(m);
 }

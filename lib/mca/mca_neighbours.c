@@ -151,15 +151,23 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     return QF_OK;
 }
 
+/* Branch-free (vectorised) test of every automaton's displacement since the rebuild. */
+QF_MCA_MULTIVERSIONED
+static int moved_beyond(size_t n, const double *restrict x, const double *restrict y,
+                        const double *restrict xr, const double *restrict yr, double lim2)
+{
+    int any = 0;
+    for (size_t i = 0; i < n; i++) {
+        double dx = x[i] - xr[i], dy = y[i] - yr[i];
+        any |= dx * dx + dy * dy > lim2;
+    }
+    return any;
+}
+
 int qf_mca_needs_rebuild(const qf_mca *m)
 {
     double lim2 = 0.25 * m->cfg.skin * m->cfg.skin;
     if (m->cfg.skin == 0)
         lim2 = 0.25 * 0.01 * m->co.d * m->co.d;
-    for (size_t i = 0; i < m->n; i++) {
-        double dx = m->x[i] - m->xref[i], dy = m->y[i] - m->yref[i];
-        if (dx * dx + dy * dy > lim2)
-            return 1;
-    }
-    return 0;
+    return moved_beyond(m->n, m->x, m->y, m->xref, m->yref, lim2);
 }
