@@ -6,11 +6,16 @@
  *     (O(N) expected: 1.0 +- 0.1), with the memory per automaton (heap of the handle over N);
  *  2. what each feature costs at N = 10 000: rotation and viscous forces on/off, friction and
  *     periodic boundaries.
- * Prints a table; exits non-zero only if the library fails. (The LAMMPS side-by-side of
- * issue 5 is not written yet.)
+ * Prints a table; exits non-zero only if the library fails.
+ *
+ * `bench_mca run COLUMNS ROWS STEPS [name=value ...]` runs one friction set-up (5 nm
+ * automata, 5 m/s, no ramp, unless overridden) for STEPS steps after a short warm-up and prints
+ * `automata=N steps=S wall=T cpu=C` (seconds): the measurement compare_lammps.py uses.
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "mca/mca_internal.h"
@@ -23,13 +28,77 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* Bytes the handle holds (its arrays; the exact allocation sizes of lib/mca). */
+static double cpu_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Bytes the handle holds (its arrays; the exact allocation sizes of lib/mca): per automaton
+ * 15 double arrays and the 9-array backup, ncount, bond_of, kind, body, row, cell_next,
+ * nlinks, the six incidence slots; per linked-pair slot i, j, r0, th0, the state block and its
+ * backup, the three force scratch arrays; the contact list and its backup; the cells. */
 static double handle_bytes(const qf_mca *m)
 {
-    double n = (double)m->n;
-    return sizeof *m + n * (16 * 8 + 9 * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 2 * 4 + 4) +
-           6.0 * n * sizeof(mca_pair) + 2.0 * (double)m->contacts_cap * sizeof(mca_pair) +
-           (double)m->cells_cap * 4;
+    double n = (double)m->n, cap = (double)m->bond.cap;
+    double per_automaton = (15 + 9) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 + 4 +
+                           QF_MCA_MAX_BONDS * 4;
+    double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8 + 3 * 8;
+    return sizeof *m + n * per_automaton + cap * per_pair +
+           2.0 * (double)m->contacts_cap * sizeof(mca_pair) + (double)m->cells_cap * 4;
+}
+
+/* One timed friction run for compare_lammps.py. */
+static int run_one(int argc, char **argv)
+{
+    if (argc < 5) {
+        fprintf(stderr, "usage: bench_mca run COLUMNS ROWS STEPS [name=value ...]\n");
+        return 2;
+    }
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    qf_mca_config_set_string(&c, "boundary", "friction");
+    c.columns = atoll(argv[2]);
+    c.rows = atoll(argv[3]);
+    c.diameter = 5e-9;
+    c.velocity = 5.0;
+    c.ramp_time = 0;
+    uint64_t steps = strtoull(argv[4], NULL, 10);
+    for (int k = 5; k < argc; k++) {
+        char name[64];
+        const char *eq = strchr(argv[k], '=');
+        if (!eq || (size_t)(eq - argv[k]) >= sizeof name) {
+            fprintf(stderr, "bench_mca: bad argument %s\n", argv[k]);
+            return 2;
+        }
+        memcpy(name, argv[k], (size_t)(eq - argv[k]));
+        name[eq - argv[k]] = 0;
+        if (qf_mca_config_set_string(&c, name, eq + 1) != QF_OK) {
+            fprintf(stderr, "bench_mca: %s\n", qf_mca_config_last_error(&c));
+            return 2;
+        }
+    }
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    if (qf_mca_create(&c, &m, msg, sizeof msg) != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", msg);
+        return 1;
+    }
+    qf_status s = qf_mca_step(m, steps / 20 + 1);
+    double w0 = now(), c0 = cpu_now();
+    if (s == QF_OK)
+        s = qf_mca_step(m, steps);
+    double wall = now() - w0, cpu = cpu_now() - c0;
+    if (s != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(m));
+        qf_mca_destroy(m);
+        return 1;
+    }
+    printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f\n", m->n,
+           (unsigned long long)steps, wall, cpu, handle_bytes(m) / (double)m->n);
+    qf_mca_destroy(m);
+    return 0;
 }
 
 static int run(const char *boundary, int side, int rotation, int viscous, double *rate,
@@ -67,8 +136,10 @@ static int run(const char *boundary, int side, int rotation, int viscous, double
     return 0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "run") == 0)
+        return run_one(argc, argv);
     int sides[] = {50, 100, 200, 400};
     double lx[4], ly[4], rate, bytes;
     printf("friction set-up, rotation and viscosity on:\n");

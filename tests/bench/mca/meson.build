@@ -1,5 +1,15 @@
 # meson test -C build --benchmark --suite mca -v
 if get_option('benchmarks')
-  benchmark('bench_mca', executable('bench_mca', 'bench_mca.c', dependencies: test_deps),
-    suite: ['mca'], timeout: 600)
+  bench_mca = executable('bench_mca', 'bench_mca.c', dependencies: test_deps)
+  benchmark('bench_mca', bench_mca, suite: ['mca'], timeout: 600)
+
+  # Side by side with LAMMPS on the peer deck (docs/performance.md); exits 77 (skipped)
+  # without LAMMPS or without ../shared/bench.
+  lammps_python = find_program('/usr/bin/python3', 'python3', required: false)
+  if lammps_python.found()
+    deck = meson.project_source_root() / '..' / 'shared' / 'bench' / 'lammps' / 'in.mca_bonded'
+    benchmark('mca_lammps', lammps_python,
+      args: [files('compare_lammps.py'), '--bench', bench_mca, '--deck', deck],
+      suite: ['bench', 'mca'], timeout: 1800, verbose: true)
+  endif
 endif
