@@ -145,8 +145,11 @@ static void bond_forces(size_t count, const int32_t *restrict bi, const int32_t 
         /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
          * both ends. */
         double ft = t * r0[b] / rr[b];
-        fx[b] = S * (s_n * nx[b] - ft * ny[b]);
-        fy[b] = S * (s_n * ny[b] + ft * nx[b]);
+        double f_x = S * (s_n * nx[b] - ft * ny[b]), f_y = S * (s_n * ny[b] + ft * nx[b]);
+        fx[2 * b] = f_x;
+        fx[2 * b + 1] = -f_x;
+        fy[2 * b] = f_y;
+        fy[2 * b + 1] = -f_y;
         tq[b] = 0.5 * r0[b] * t * S;
     }
 }
@@ -170,7 +173,7 @@ static void bond_strain_sums(size_t n, const int32_t *restrict inc, const int32_
 
 /* Per automaton: the forces and torques of its linked pairs, added in pair order (the same
  * terms in the same order as the scatter fx[i] += f, fx[j] -= f over the pairs: x - f and
- * x + (-1 f) are the same number). */
+ * x + (-f) are the same number; bfx holds f and -f, indexed by the incidence entry). */
 QF_MULTIVERSIONED
 static void bond_gather_forces(size_t n, const int32_t *restrict inc, const double *restrict bfx,
                                const double *restrict bfy, const double *restrict btq,
@@ -181,11 +184,10 @@ static void bond_gather_forces(size_t n, const int32_t *restrict inc, const doub
         const int32_t *s = inc + QF_MCA_MAX_BONDS * k;
         double ax = 0.0, ay = 0.0, at = 0.0;
         for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
-            int32_t b = s[q] >> 1;
-            double sg = 1.0 - 2.0 * (double)(s[q] & 1);
-            ax += sg * bfx[b];
-            ay += sg * bfy[b];
-            at += btq[b];
+            int32_t e = s[q];
+            ax += bfx[e];
+            ay += bfy[e];
+            at += btq[e >> 1];
         }
         fx[k] = ax;
         fy[k] = ay;

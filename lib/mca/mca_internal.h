@@ -57,7 +57,9 @@ typedef struct mca_bonds {
     double *r0, *th0;
     double *phi, *ut, *nx, *ny, *r, *eps, *sn, *tau; /* views into state */
     double *state, *backup;   /* MCA_BOND_FIELDS x cap */
-    double *fx, *fy, *tq;     /* scratch: force of the pair on i, torque on both ends */
+    /* Scratch: fx[2b] the force of pair b on its i end, fx[2b + 1] = -fx[2b] on its j end
+     * (likewise fy; indexed by the incidence entries), tq[b] its torque on both ends. */
+    double *fx, *fy, *tq;
     /* Per automaton k, its pairs in increasing pair index in QF_MCA_MAX_BONDS slots:
      * inc[6k + s] holds 2b + 1 where k is the pair's j end, 2b where it is the i end; unused
      * slots point at the padding pair nbonds, whose eps and forces are +0. Summing forces

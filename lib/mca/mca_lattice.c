@@ -124,8 +124,8 @@ qf_status qf_mca_build(qf_mca *m)
     bd->th0 = dalloc(cap, &ok);
     bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
-    bd->fx = dalloc(cap, &ok);
-    bd->fy = dalloc(cap, &ok);
+    bd->fx = dalloc(2 * cap, &ok);
+    bd->fy = dalloc(2 * cap, &ok);
     bd->tq = dalloc(cap, &ok);
     if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j)
         return QF_ERR_OUT_OF_MEMORY;
@@ -220,7 +220,8 @@ qf_status qf_mca_index_bonds(qf_mca *m)
         bd->inc[j * QF_MCA_MAX_BONDS + (size_t)bd->nlinks[j]++] = (int32_t)(2 * b + 1);
     }
     /* The padding pair: contributes +0 strain, force and torque. */
-    bd->eps[pad] = bd->fx[pad] = bd->fy[pad] = bd->tq[pad] = 0.0;
+    bd->eps[pad] = bd->tq[pad] = 0.0;
+    bd->fx[2 * pad] = bd->fy[2 * pad] = 0.0;
     return QF_OK;
 }
 

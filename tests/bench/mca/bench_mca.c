@@ -44,7 +44,7 @@ static double handle_bytes(const qf_mca *m)
     double n = (double)m->n, cap = (double)m->bond.cap;
     double per_automaton = (15 + 9) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 + 4 +
                            QF_MCA_MAX_BONDS * 4;
-    double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8 + 3 * 8;
+    double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8 + 5 * 8; /* fx, fy: 2 each */
     return sizeof *m + n * per_automaton + cap * per_pair +
            2.0 * (double)m->contacts_cap * sizeof(mca_pair) + (double)m->cells_cap * 4;
 }
