@@ -132,16 +132,13 @@ static void bond_forces(size_t count, const int32_t *restrict bi, const int32_t 
                         const double *restrict theta, const double *restrict r0,
                         const double *restrict eps, const double *restrict ut,
                         const double *restrict rr, const double *restrict nx,
-                        const double *restrict ny, double *restrict sn, double *restrict tau,
-                        double *restrict fx, double *restrict fy, double *restrict tq,
+                        const double *restrict ny, double *restrict fx, double *restrict fy, double *restrict tq,
                         double G2, double hl, double S)
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
         double s_n = G2 * eps[b] + hl * (theta[i] + theta[j]);
         double t = G2 * ut[b] / r0[b];
-        sn[b] = s_n;
-        tau[b] = t;
         /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
          * both ends. */
         double ft = t * r0[b] / rr[b];
@@ -293,7 +290,7 @@ static void finish_stresses(qf_mca *m)
     m->worst_strain = worst;
     m->worst_pair_i = worst_i;
     bond_forces(m->nbonds, bd->i, bd->j, m->theta, bd->r0, bd->eps, bd->ut, bd->r, bd->nx,
-                bd->ny, bd->sn, bd->tau, bd->fx, bd->fy, bd->tq, G2, hl, S);
+                bd->ny, bd->fx, bd->fy, bd->tq, G2, hl, S);
     bond_gather_forces(m->n, bd->inc, bd->fx, bd->fy, bd->tq, m->fx, m->fy, m->tq,
                        m->co.rotation != 0);
     for (size_t c = 0; c < m->ncontacts; c++) {
@@ -343,9 +340,24 @@ static void add_stress(double *s, const mca_pair *p, double scale)
     add_stress_of(s, p->nx, p->ny, p->r, p->r0, p->sn, p->tau, scale);
 }
 
-static void add_bond_stress(double *s, const mca_bonds *bd, size_t b, double scale)
+double qf_mca_bond_sn(const qf_mca *m, size_t b)
 {
-    add_stress_of(s, bd->nx[b], bd->ny[b], bd->r[b], bd->r0[b], bd->sn[b], bd->tau[b], scale);
+    double G2 = 2.0 * m->co.G, hl = 0.5 * m->co.lambda;
+    const mca_bonds *bd = &m->bond;
+    return G2 * bd->eps[b] + hl * (m->theta[bd->i[b]] + m->theta[bd->j[b]]);
+}
+
+double qf_mca_bond_tau(const qf_mca *m, size_t b)
+{
+    double G2 = 2.0 * m->co.G;
+    return G2 * m->bond.ut[b] / m->bond.r0[b];
+}
+
+static void add_bond_stress(double *s, const qf_mca *m, size_t b, double scale)
+{
+    const mca_bonds *bd = &m->bond;
+    add_stress_of(s, bd->nx[b], bd->ny[b], bd->r[b], bd->r0[b], qf_mca_bond_sn(m, b),
+                  qf_mca_bond_tau(m, b), scale);
 }
 
 void qf_mca_all_stresses(const qf_mca *m, double *s)
@@ -354,8 +366,8 @@ void qf_mca_all_stresses(const qf_mca *m, double *s)
     memset(s, 0, 3 * m->n * sizeof *s);
     /* The contribution is the same at both ends (n -> -n, t -> -t). */
     for (size_t b = 0; b < m->nbonds; b++) {
-        add_bond_stress(s + 3 * (size_t)m->bond.i[b], &m->bond, b, scale);
-        add_bond_stress(s + 3 * (size_t)m->bond.j[b], &m->bond, b, scale);
+        add_bond_stress(s + 3 * (size_t)m->bond.i[b], m, b, scale);
+        add_bond_stress(s + 3 * (size_t)m->bond.j[b], m, b, scale);
     }
     for (size_t c = 0; c < m->ncontacts; c++) {
         if (!m->contacts[c].active)

@@ -46,7 +46,7 @@ typedef struct mca_pair {
 
 /* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
  * (saved and restored as a whole). */
-#define MCA_BOND_FIELDS 8
+#define MCA_BOND_FIELDS 6
 
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
  * vectorises them. Part 1 never switches a pair, so the list, its order and the incidence
@@ -55,7 +55,8 @@ typedef struct mca_pair {
 typedef struct mca_bonds {
     int32_t *i, *j;
     double *r0, *th0;
-    double *phi, *ut, *nx, *ny, *r, *eps, *sn, *tau; /* views into state */
+    double *phi, *ut, *nx, *ny, *r, *eps; /* views into state; sigma_n and tau are not
+                                           * stored: qf_mca_bond_sn/_tau recompute them */
     double *state, *backup;   /* MCA_BOND_FIELDS x cap */
     /* Scratch: fx[2b] the force of pair b on its i end, fx[2b + 1] = -fx[2b] on its j end
      * (likewise fy; indexed by the incidence entries), tq[b] its torque on both ends. */
@@ -154,6 +155,10 @@ double qf_mca_min_image(double d, double l);
 void qf_mca_forces(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);
+/* Normal and shear stress of linked pair b at the last evaluation (from its eps, u_t and the
+ * automata's theta: the same expressions, hence the same bits, as in the force loop). */
+double qf_mca_bond_sn(const qf_mca *m, size_t b);
+double qf_mca_bond_tau(const qf_mca *m, size_t b);
 /* Homogenised (Love-Weber) stress sxx, syy, sxy of every automaton into s[3n]. */
 void qf_mca_all_stresses(const qf_mca *m, double *s);
 double qf_mca_elastic_energy(const qf_mca *m);

@@ -66,7 +66,7 @@ static void add_bond(qf_mca *m, size_t i, size_t j)
     bd->r0[b] = m->co.d;
     bd->r[b] = m->co.d;
     bd->th0[b] = 0.0;
-    bd->phi[b] = bd->ut[b] = bd->eps[b] = bd->sn[b] = bd->tau[b] = 0.0;
+    bd->phi[b] = bd->ut[b] = bd->eps[b] = 0.0;
     /* The reference normal of the packing: the first evaluation measures phi from it. */
     double dx = qf_mca_min_image(m->x[j] - m->x[i], m->sc.lx), dy = m->y[j] - m->y[i];
     if (m->co.periodic_y)
@@ -129,8 +129,7 @@ qf_status qf_mca_build(qf_mca *m)
     bd->tq = dalloc(cap, &ok);
     if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j)
         return QF_ERR_OUT_OF_MEMORY;
-    double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny,
-                                      &bd->r,   &bd->eps, &bd->sn, &bd->tau};
+    double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)

@@ -143,8 +143,8 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
             double *o = buffer + 5 * b;
             o[0] = m->bond.i[b];
             o[1] = m->bond.j[b];
-            o[2] = m->bond.sn[b];
-            o[3] = m->bond.tau[b];
+            o[2] = qf_mca_bond_sn(m, b);
+            o[3] = qf_mca_bond_tau(m, b);
             o[4] = m->bond.ut[b];
         }
         break;
