@@ -202,6 +202,16 @@ static inline void add_strain(qf_mca *m, const mca_pair *p)
 
 static void finish_stresses(qf_mca *m);
 
+/* 1 when some |eps| exceeds limit or is NaN. */
+QF_MULTIVERSIONED
+static int strain_beyond(size_t count, const double *restrict eps, double limit)
+{
+    int any = 0;
+    for (size_t b = 0; b < count; b++)
+        any |= !(fabs(eps[b]) <= limit);
+    return any;
+}
+
 /* theta_i = (2/N_i) sum eps, 0 without pairs. */
 QF_MULTIVERSIONED
 static void volumetric_strains(size_t n, const double *restrict esum,
@@ -279,12 +289,17 @@ static void finish_stresses(qf_mca *m)
     size_t n = m->n;
     volumetric_strains(n, m->esum, m->ncount, m->theta);
     double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
+    /* The largest strain and its pair only matter beyond the blow-up strain: a vectorised
+     * screen first, the ordered search (first pair of the largest |eps|, NaN counting as
+     * largest) only then. */
     double worst = 0.0;
     int32_t worst_i = -1;
-    for (size_t b = 0; b < m->nbonds; b++) {
-        if (!(fabs(bd->eps[b]) <= worst)) { /* NaN counts as worst */
-            worst = fabs(bd->eps[b]);
-            worst_i = bd->i[b];
+    if (strain_beyond(m->nbonds, bd->eps, QF_MCA_BLOWUP_STRAIN)) {
+        for (size_t b = 0; b < m->nbonds; b++) {
+            if (!(fabs(bd->eps[b]) <= worst)) { /* NaN counts as worst */
+                worst = fabs(bd->eps[b]);
+                worst_i = bd->i[b];
+            }
         }
     }
     m->worst_strain = worst;

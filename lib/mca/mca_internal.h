@@ -121,8 +121,9 @@ struct qf_mca {
     uint64_t observe_every;
     int busy;
     double dt, stable_dt;
-    double worst_strain;  /* largest |eps| of a linked pair at the last evaluation */
-    int32_t worst_pair_i; /* an automaton of that pair */
+    double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
+                           * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */
+    int32_t worst_pair_i; /* an automaton of that pair (-1 when not searched) */
     gsl_rng *rng;
     qf_mca_stats stats;
     char last_error[QF_ERROR_MESSAGE_SIZE];
