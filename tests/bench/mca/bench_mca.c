@@ -101,8 +101,17 @@ static int run_one(int argc, char **argv)
     return 0;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Automaton-steps per second (wall and CPU, medians of REPEATS timed calls of the same
+ * handle, 2e7 automaton-steps each) of one set-up. */
+#define REPEATS 3
 static int run(const char *boundary, int side, int rotation, int viscous, double *rate,
-               double *bytes)
+               double *bytes, double *cpu_rate)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
@@ -120,17 +129,24 @@ static int run(const char *boundary, int side, int rotation, int viscous, double
         return 1;
     }
     double n = (double)side * side;
-    uint64_t steps = (uint64_t)fmax(20, 4e6 / n);
-    qf_mca_step(m, steps / 10);
-    double t0 = now();
-    qf_status s = qf_mca_step(m, steps);
-    double el = now() - t0;
+    uint64_t steps = (uint64_t)fmax(20, 2e7 / n);
+    qf_status s = qf_mca_step(m, steps / 10);
+    double w[REPEATS], cr[REPEATS];
+    for (int r = 0; r < REPEATS && s == QF_OK; r++) {
+        double t0 = now(), c0 = cpu_now();
+        s = qf_mca_step(m, steps);
+        w[r] = n * (double)steps / (now() - t0);
+        cr[r] = n * (double)steps / (cpu_now() - c0);
+    }
     if (s != QF_OK) {
         fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(m));
         qf_mca_destroy(m);
         return 1;
     }
-    *rate = n * (double)steps / el;
+    qsort(w, REPEATS, sizeof w[0], cmp_double);
+    qsort(cr, REPEATS, sizeof cr[0], cmp_double);
+    *rate = w[REPEATS / 2];
+    *cpu_rate = cr[REPEATS / 2];
     *bytes = handle_bytes(m) / n;
     qf_mca_destroy(m);
     return 0;
@@ -141,16 +157,18 @@ int main(int argc, char **argv)
     if (argc > 1 && strcmp(argv[1], "run") == 0)
         return run_one(argc, argv);
     int sides[] = {50, 100, 200, 400};
-    double lx[4], ly[4], rate, bytes;
-    printf("friction set-up, rotation and viscosity on:\n");
+    double lx[4], ly[4], rate, bytes, cpu;
+    printf("friction set-up, rotation and viscosity on (medians of %d, wall and CPU):\n",
+           REPEATS);
     for (int k = 0; k < 4; k++) {
-        if (run("friction", sides[k], 1, 1, &rate, &bytes))
+        if (run("friction", sides[k], 1, 1, &rate, &bytes, &cpu))
             return 1;
         double n = (double)sides[k] * sides[k];
-        printf("  N = %6.0f: %.3g automaton-steps/s, %.3g s per step, %.0f bytes/automaton\n", n,
-               rate, n / rate, bytes);
+        printf("  N = %6.0f: %.3g automaton-steps/s (CPU %.3g), %.3g s per step, %.0f "
+               "bytes/automaton\n",
+               n, rate, cpu, n / cpu, bytes);
         lx[k] = log(n);
-        ly[k] = log(n / rate);
+        ly[k] = log(n / cpu);
     }
     double mx = 0, my = 0, sxx = 0, sxy = 0;
     for (int k = 0; k < 4; k++) {
@@ -161,15 +179,16 @@ int main(int argc, char **argv)
         sxx += (lx[k] - mx) * (lx[k] - mx);
         sxy += (lx[k] - mx) * (ly[k] - my);
     }
-    printf("  cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n", sxy / sxx);
+    printf("  CPU cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n", sxy / sxx);
     printf("feature cost at N = 10000 (automaton-steps/s):\n");
     const char *b[] = {"friction", "periodic"};
     for (int bi = 0; bi < 2; bi++)
         for (int rot = 1; rot >= 0; rot--)
             for (int vis = 1; vis >= 0; vis--) {
-                if (run(b[bi], 100, rot, vis, &rate, &bytes))
+                if (run(b[bi], 100, rot, vis, &rate, &bytes, &cpu))
                     return 1;
-                printf("  %-8s rotation %d viscous %d: %.3g\n", b[bi], rot, vis, rate);
+                printf("  %-8s rotation %d viscous %d: %.3g (CPU %.3g)\n", b[bi], rot, vis,
+                       rate, cpu);
             }
     return 0;
 }

@@ -69,7 +69,7 @@ def main():
     ap.add_argument("--deck", help="path to shared/bench/lammps/in.mca_bonded")
     ap.add_argument("--lmp", default=None, help="LAMMPS binary (default: lmp or lmp_serial)")
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--sizes", default="100x50:4000,200x100:1000",
+    ap.add_argument("--sizes", default="100x50:4000,200x100:4000",
                     help="LAMMPS nx x ny : steps, comma separated (N = nx (ny+2) 2)")
     ap.add_argument("--pressure", type=float, default=5e9, help="normal load, Pa (deck: 5 GPa)")
     a = ap.parse_args()
