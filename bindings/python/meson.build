@@ -18,6 +18,7 @@ python_package_sources = files(
   'quasifluid/_version.py',
   'quasifluid/chain.py',
   'quasifluid/errors.py',
+  'quasifluid/mca.py',
   'quasifluid/surface.py',
   'quasifluid/wear.py',
 )

@@ -6,6 +6,9 @@
  *   hash_ref chain (--steps N | --advance SECONDS | --run) [name=value ...]
  *   hash_ref wear --steps N --dt SECONDS [name=value ...]
  *   hash_ref surface (--steps N | --advance SECONDS | --run) [name=value ...]
+ *   hash_ref mca (--steps N | --advance SECONDS) [--strain EXX EYY] [name=value ...]
+ *
+ * (mca: the optional strain is applied with qf_mca_apply_strain before the stepping.)
  *
  * Prints the decimal 64-bit state hash and the step count on one line; on error prints the
  * library's message to stderr and exits 1 (2 for usage errors).
@@ -22,6 +25,8 @@ static int usage(void)
                     "[name=value ...]\n"
                     "       hash_ref wear --steps N --dt SECONDS [name=value ...]\n"
                     "       hash_ref surface (--steps N | --advance SECONDS | --run) "
+                    "[name=value ...]\n"
+                    "       hash_ref mca (--steps N | --advance SECONDS) [--strain EXX EYY] "
                     "[name=value ...]\n");
     return 2;
 }
@@ -63,6 +68,12 @@ static qf_status surface_set(void *cfg, const char *name, const char *value)
     return qf_surface_config_set_string(cfg, name, value);
 }
 static const char *surface_error(const void *cfg) { return qf_surface_config_last_error(cfg); }
+
+static qf_status mca_set(void *cfg, const char *name, const char *value)
+{
+    return qf_mca_config_set_string(cfg, name, value);
+}
+static const char *mca_error(const void *cfg) { return qf_mca_config_last_error(cfg); }
 
 static int number(const char *text, double *value)
 {
@@ -200,6 +211,54 @@ static int run_surface(int argc, char **argv)
     return code;
 }
 
+/* A signed decimal (strains may be negative). */
+static int signed_number(const char *text, double *value)
+{
+    char *end = NULL;
+    *value = strtod(text, &end);
+    return end != text && *end == '\0';
+}
+
+static int run_mca(int argc, char **argv)
+{
+    double amount = 0;
+    int first;
+    int mode = stepping_mode(argc, argv, &amount, &first);
+    if (mode < 0 || mode == 2) /* no qf_mca_run: the domain has no configured duration */
+        return usage();
+    int strained = first < argc && strcmp(argv[first], "--strain") == 0;
+    double exx = 0, eyy = 0;
+    if (strained) {
+        if (first + 2 >= argc || !signed_number(argv[first + 1], &exx) ||
+            !signed_number(argv[first + 2], &eyy))
+            return usage();
+        first += 3;
+    }
+    qf_mca_config cfg;
+    qf_mca_config_init(&cfg);
+    int bad = apply(argc, argv, first, &cfg, mca_set, mca_error);
+    if (bad)
+        return bad;
+    char message[QF_ERROR_MESSAGE_SIZE];
+    qf_mca *mca = NULL;
+    if (qf_mca_create(&cfg, &mca, message, sizeof message) != QF_OK) {
+        fprintf(stderr, "%s\n", message);
+        return 1;
+    }
+    qf_status status = strained ? qf_mca_apply_strain(mca, exx, eyy) : QF_OK;
+    if (status == QF_OK)
+        status = mode == 0 ? qf_mca_step(mca, (uint64_t)amount) : qf_mca_advance(mca, amount);
+    uint64_t hash = 0;
+    qf_observation obs = {.struct_size = sizeof obs};
+    if (status == QF_OK)
+        status = qf_mca_state_hash(mca, &hash);
+    if (status == QF_OK)
+        status = qf_mca_observe(mca, &obs);
+    int code = report(status, hash, obs.step, qf_mca_last_error(mca));
+    qf_mca_destroy(mca);
+    return code;
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 2 && strcmp(argv[1], "chain") == 0)
@@ -208,5 +267,7 @@ int main(int argc, char **argv)
         return run_wear(argc, argv);
     if (argc >= 2 && strcmp(argv[1], "surface") == 0)
         return run_surface(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "mca") == 0)
+        return run_mca(argc, argv);
     return usage();
 }

@@ -37,7 +37,7 @@ with tempfile.TemporaryDirectory(prefix="qf-installed-") as dest:
                     % (site, library)], env=env, check=True, cwd=dest)
     tests = [os.path.join(tests_dir, t + ".py") for t in
              ("test_errors", "test_params", "test_chain", "test_callbacks", "test_hash", "test_wear", "test_surface",
-              "test_api")]
+              "test_mca", "test_api")]
     code = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__),
                                                          "run_pytest.py")] + tests,
                           env=env, cwd=dest).returncode

@@ -24,14 +24,15 @@ python_env = environment(sanitizer_env + {
   'PYTHONDONTWRITEBYTECODE': '1',
   'QF_HASH_REF': hash_ref.full_path(),
   'QF_SOURCE_ROOT': meson.project_source_root(),
-})
+} + (is_variable('quasifluid_exe') ? {'QF_CLI': quasifluid_exe.full_path()} : {}))
 
 foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chain',
              'test_callbacks', 'test_interrupt', 'test_arrays', 'test_hash', 'test_leak',
-             'test_wear', 'test_surface']
+             'test_wear', 'test_surface', 'test_mca']
   test(t, py3_test,
     args: [files('run_pytest.py'), python_tests_dir / t + '.py'],
-    env: python_env, suite: 'python', depends: [libquasifluid_shared, hash_ref],
+    env: python_env, suite: 'python',
+    depends: [libquasifluid_shared, hash_ref] + (is_variable('quasifluid_exe') ? [quasifluid_exe] : []),
     timeout: 60)
 endforeach
 
@@ -48,9 +49,10 @@ if is_variable('python_install_dir')
     args: [files('installed.py'), meson.project_build_root(), python_install_dir,
            get_option('prefix') / get_option('libdir'), python_tests_dir],
     env: sanitizer_env + {'PYTHONDONTWRITEBYTECODE': '1', 'QF_HASH_REF': hash_ref.full_path(),
-          'QF_SOURCE_ROOT': meson.project_source_root()},
-    suite: 'python', depends: [libquasifluid_shared, hash_ref], timeout: 120,
-    is_parallel: false)
+          'QF_SOURCE_ROOT': meson.project_source_root()} +
+         (is_variable('quasifluid_exe') ? {'QF_CLI': quasifluid_exe.full_path()} : {}),
+    suite: 'python', timeout: 120, is_parallel: false,
+    depends: [libquasifluid_shared, hash_ref] + (is_variable('quasifluid_exe') ? [quasifluid_exe] : []))
 endif
 
 # `pip install bindings/python` (offline, system setuptools) into a scratch target.
@@ -65,6 +67,7 @@ python_examples = {
   'example-chain-depth': 'chain_depth_vs_velocity.py',
   'example-wear-from-chain': 'wear_from_chain.py',
   'example-surface-psd': 'surface_psd.py',
+  'example-mca-modulus': 'mca_modulus.py',
 }
 foreach name, script : python_examples
   test(name, py3_test,

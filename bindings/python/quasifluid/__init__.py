@@ -15,15 +15,16 @@ from ._api import text as _text
 from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
-from ._structs import (ChainStats, EnginePoint, EngineResult, Observation, SurfaceFit,
-                       SurfaceStats, WearEstimate, WearMCResult)
+from ._structs import (ChainStats, EnginePoint, EngineResult, MCAEnergy, MCAStats,
+                       Observation, SurfaceFit, SurfaceStats, WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 from .wear import MeanSquareDisplacement, WearEstimator, WearProfile
 from .surface import PSD, Surface, SurfaceData
+from .mca import MCADomain, MeanStress, PairStates, StableDt
 
 #: model name (the C prefix) -> its handle class
-MODELS = {cls.MODEL: cls for cls in (Chain, WearEstimator, Surface)}
+MODELS = {cls.MODEL: cls for cls in (Chain, WearEstimator, Surface, MCADomain)}
 
 #: Path (or name) the library was loaded from.
 LIBRARY_PATH = _library.path
@@ -37,6 +38,7 @@ __all__ = [
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
     "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
     "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",
-    "SurfaceData", "PSD",
+    "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCAStats", "MeanStress", "PairStates",
+    "StableDt",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

@@ -51,8 +51,10 @@ def config_family(model):
     }
 
 
-def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash=True):
-    """The handle functions of the common pattern; a model leaves out what it lacks."""
+def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash=True,
+                  run=True):
+    """The handle functions of the common pattern; a model leaves out what it lacks
+    (``run=False``: stepping without a configured duration, as the MCA domain)."""
     p = "qf_%s_" % model
     rows = {
         p + "create": (status, [c_void_p, POINTER(c_void_p), c_char_p, c_size_t]),
@@ -66,7 +68,8 @@ def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash
     if stepping:
         rows[p + "step"] = (status, [c_void_p, c_uint64])
         rows[p + "advance"] = (status, [c_void_p, c_double])
-        rows[p + "run"] = (status, [c_void_p])
+        if run:
+            rows[p + "run"] = (status, [c_void_p])
     if observe:
         rows[p + "observe"] = (status, [c_void_p, POINTER(s.ObservationStruct)])
     if state_hash:
@@ -75,7 +78,7 @@ def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash
 
 
 #: The models with a parameter table and a handle, in the order of the docs.
-MODELS = ("chain", "wear", "surface")
+MODELS = ("chain", "wear", "surface", "mca")
 
 _CHAIN = {
     "qf_chain_stable_dt": (status, [c_void_p, _DOUBLE_P]),
@@ -133,6 +136,17 @@ _SURFACE = {
     "qf_surface_write_file": (status, [c_void_p, c_char_p]),
 }
 
+_MCA = {
+    "qf_mca_config_set_strength_grade": (status, [c_void_p, c_double]),
+    "qf_mca_stable_dt": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P]),
+    "qf_mca_apply_strain": (status, [c_void_p, c_double, c_double]),
+    "qf_mca_copy_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t, _SIZE_P]),
+    "qf_mca_mean_stress": (status, [c_void_p, _DOUBLE_P]),
+    "qf_mca_energy_get": (status, [c_void_p, POINTER(s.MCAEnergyStruct)]),
+    "qf_mca_stats_get": (status, [c_void_p, POINTER(s.MCAStatsStruct)]),
+    "qf_mca_stats_size": (c_size_t, []),
+}
+
 #: name -> (restype, argtypes) for every function the package may call.
 FUNCTIONS = {}
 FUNCTIONS.update(_CORE)
@@ -145,6 +159,9 @@ FUNCTIONS.update(_WEAR)
 FUNCTIONS.update(config_family("surface"))
 FUNCTIONS.update(handle_family("surface"))
 FUNCTIONS.update(_SURFACE)
+FUNCTIONS.update(config_family("mca"))
+FUNCTIONS.update(handle_family("mca", run=False))  # no duration: step(n) and advance(T)
+FUNCTIONS.update(_MCA)
 
 
 class Api:

@@ -243,6 +243,34 @@ class SurfaceDataStruct(ctypes.Structure):
 # qf_surface.h has no qf_surface_stats_size() etc.: these mirrors cannot be checked at load;
 # the library checks struct_size on every call instead.
 
+
+# -- qf_mca (qf_mca.h) ---------------------------------------------------------------------
+MCA_ENERGY_ROWS = [
+    ("kinetic", c_double, "J", "translational + rotational kinetic energy"),
+    ("elastic", c_double, "J", "elastic energy of the pairs"),
+    ("momentum_x", c_double, "kg m/s", "total linear momentum, x"),
+    ("momentum_y", c_double, "kg m/s", "total linear momentum, y"),
+]
+MCAEnergyStruct = _structure("MCAEnergyStruct", MCA_ENERGY_ROWS, "qf_mca_energy")
+MCAEnergy = _record("MCAEnergy", MCA_ENERGY_ROWS,
+                    "Energies and momentum of an MCA domain, absolute (qf_mca_energy).")
+# qf_mca.h has no qf_mca_energy_size(): this mirror cannot be checked at load (the library
+# checks struct_size on each call); qf_mca_stats is checked with qf_mca_stats_size().
+
+MCA_STATS_ROWS = [
+    ("steps", c_uint64, "1", "steps taken"),
+    ("neighbour_rebuilds", c_uint64, "1", "rebuilds of the unlinked-contact candidate lists"),
+    ("automata", c_uint64, "1", "automata in the domain"),
+    ("linked_pairs", c_uint64, "1", "linked pairs"),
+    ("candidate_pairs", c_uint64, "1", "unlinked pairs within cut-off + skin at the last "
+     "rebuild"),
+    ("contacts", c_uint64, "1", "unlinked pairs in contact at the last force evaluation"),
+    ("dt", c_double, "s", "time step"),
+    ("stable_dt", c_double, "s", "stability limit, min(elastic, viscous)"),
+]
+MCAStatsStruct = _structure("MCAStatsStruct", MCA_STATS_ROWS, "qf_mca_stats")
+MCAStats = _record("MCAStats", MCA_STATS_ROWS, "Work counters of an MCA domain (qf_mca_stats).")
+
 # -- callback types (int fn(T *, void *user)) ----------------------------------------------
 DRIVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(DriveStruct), c_void_p)
 OBSERVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(ObservationStruct), c_void_p)
@@ -258,6 +286,7 @@ STRUCT_MIRRORS = {
     "qf_wear_mc_result_size": WearMCResultStruct,
     "qf_wear_engine_point_size": EnginePointStruct,
     "qf_wear_engine_result_size": EngineResultStruct,
+    "qf_mca_stats_size": MCAStatsStruct,
 }
 #: Typed NULL function pointers (a CFUNCTYPE argument does not accept None).
 NULL_DRIVE_FN = DRIVE_FN()

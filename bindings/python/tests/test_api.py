@@ -101,7 +101,8 @@ def test_signatures_agree_with_the_public_headers(root):
         else:
             assert restype is SCALARS[ret], name
         for decl, argtype in zip(params, argtypes):
-            if "*" in decl or "_fn " in decl + " ":
+            # an array parameter (double stress[3]) is a pointer in C
+            if "*" in decl or "[" in decl or "_fn " in decl + " ":
                 assert isinstance(argtype, type) and issubclass(argtype, POINTERISH), \
                     (name, decl, argtype)
             else:

@@ -29,8 +29,8 @@ def resident_bytes():
         return int(f.read().split()[1]) * resource.getpagesize()
 
 
-def measure(body, iterations):
-    for _ in range(2000):  # warm up allocator pools and caches
+def measure(body, iterations, warm_up=2000):
+    for _ in range(warm_up):  # warm up allocator pools and caches
         body()
     gc.collect()
     before = resident_bytes()
@@ -55,7 +55,8 @@ def test_create_close_many_times():
 
 
 @pytest.mark.parametrize("model", [m for m in quasifluid.MODELS.values()
-                                   if m is not quasifluid.Chain], ids=lambda m: m.MODEL)
+                                   if m not in (quasifluid.Chain, quasifluid.MCADomain)],
+                         ids=lambda m: m.MODEL)
 def test_other_models_create_close(model):
     """Every other handle, a tenth of the chain's count: each allocates at least its config
     copy and its generator state (kilobytes), far above the same 168 bytes per iteration."""
@@ -69,6 +70,24 @@ def test_other_models_create_close(model):
     print("%s: %d create/close: %.2f s, resident growth %d kB"
           % (model.MODEL, iterations, elapsed, growth // 1024))
     assert growth < BOUND * iterations / 100000
+
+
+def test_mca_create_close():
+    """The MCA domain costs ~1.5 ms per create (lattice, pair list, cell lists and the
+    stability analysis of its stiffness), so a bounded number: a hundredth of the chain's
+    count (1000 by default). Even this small block (6 x 4 automata, 72 linked pairs) holds
+    its mt19937 state (~5 kB) and a dozen per-automaton and per-pair arrays, so a leaked
+    handle would add > 5 kB per iteration; the bound allows 1 kB per iteration of noise."""
+    iterations = max(50, ITERATIONS // 100)
+    cfg = quasifluid.MCADomain.default_config(columns=6, rows=4, boundary="periodic")
+
+    def body():
+        quasifluid.MCADomain(cfg).close()
+
+    growth, elapsed = measure(body, iterations, warm_up=200)
+    print("mca: %d create/close: %.2f s (%.0f us each), resident growth %d kB"
+          % (iterations, elapsed, 1e6 * elapsed / iterations, growth // 1024))
+    assert growth < 1024 * iterations
 
 
 def test_keyword_construction_callbacks_and_garbage_collection():
