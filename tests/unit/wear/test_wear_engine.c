@@ -64,6 +64,7 @@ static void test_per_pass_law(void **state)
     qf_wear_config_set(&cfg, "gas_pressure_peak", 0);
     qf_wear_config_set(&cfg, "boundary_fraction", 1);
     qf_wear_config_set(&cfg, "film_velocity", 0);
+    qf_wear_config_set(&cfg, "ring_width", 1.5e-3); /* the worked example of physics.md §9.1 */
     const double rpms[] = {1500, 3000, 6000};
     for (int k = 0; k < 3; k++) {
         qf_wear_config_set(&cfg, "rpm", rpms[k]);

@@ -9,9 +9,11 @@
  *   quasi-fluid layer h = 20 nm (also 40 and 70 nm; the measured range is 10-70 nm);
  *   ring tension pressure 0.25 MPa; gas pressure behind the top ring: built-in gaussian,
  *   peak 6 MPa at 15 deg after firing TDC, standard deviation 25 deg;
- *   L = ring face width b = 1.5 mm. The meaning of L: the length of the real friction zone
- *   along the sliding direction, which a particle must cross to leave it. For the ring face
- *   that is its width b; a point of the liner is in the zone only while the ring passes.
+ *   L = b = 0.4 mm, the loaded contact band of a barrel-faced top ring (0.3-0.5 mm; the ring's
+ *   axial height, 1.5 mm, is not in contact across its whole face). The meaning of L: the
+ *   length of the real friction zone along the sliding direction, which a particle must cross
+ *   to leave it. For the ring that is its contact band b; a point of the liner is in the zone
+ *   only while the band passes.
  *   Boundary contact: boundary_fraction = 0.5 of the load in solid contact at speeds well
  *   above film_velocity = 2 m/s, rising to 1 as the film collapses near the reversals.
  *
@@ -19,7 +21,6 @@
  * 0.1-10 nm/h (good serial engines ~0.2 nm/h, older ones several nm/h); it scales as h^2;
  * the profile along the stroke peaks at the reversals: its maximum lies within b of the TDC
  * position, and near BDC it rises above the mid-stroke plateau to a local peak.
- * (At h = 10 nm the same inputs give ~0.03 nm/h, below the range: the model's h^2 law.)
  */
 #include <string.h>
 
@@ -42,7 +43,7 @@ static qf_wear_config engine_inputs(double h)
     qf_wear_config_set(&cfg, "gas_pressure_peak", 6e6);
     qf_wear_config_set(&cfg, "gas_peak_angle", 15 * DEG);
     qf_wear_config_set(&cfg, "gas_peak_width", 25 * DEG);
-    qf_wear_config_set(&cfg, "ring_width", 1.5e-3);
+    qf_wear_config_set(&cfg, "ring_width", 0.4e-3);
     qf_wear_config_set(&cfg, "boundary_fraction", 0.5);
     qf_wear_config_set(&cfg, "film_velocity", 2.0);
     assert_int_equal(qf_wear_config_validate(&cfg), QF_OK);
@@ -52,9 +53,9 @@ static qf_wear_config engine_inputs(double h)
 static void test_liner_wear_rate(void **state)
 {
     (void)state;
-    const double hs[] = {20e-9, 40e-9, 70e-9};
+    const double hs[] = {10e-9, 20e-9, 40e-9, 70e-9};
     double base = 0;
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 4; k++) {
         qf_wear_config cfg = engine_inputs(hs[k]);
         qf_wear *w = NULL;
         char msg[QF_ERROR_MESSAGE_SIZE];
@@ -93,7 +94,7 @@ static void test_profile_peaks_at_reversals(void **state)
     size_t n;
     double y[401], z[401];
     assert_int_equal(qf_wear_engine_profile(w, y, z, 401, &n), QF_OK);
-    const double S = 0.086, b = 1.5e-3;
+    const double S = 0.086, b = 0.4e-3;
     /* global maximum within b of the TDC position */
     assert_true(r.max_wear_position >= -0.5 * b && r.max_wear_position <= b);
     assert_close(r.max_liner_wear_velocity, r.reversal_wear_velocity_tdc, 0, 0);
