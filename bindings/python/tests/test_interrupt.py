@@ -110,3 +110,22 @@ def test_no_handler_is_installed_off_the_main_thread(chain):
     worker.start()
     worker.join(30)
     assert seen == [signal.default_int_handler] * 3
+
+
+def test_sigint_stops_a_long_mca_advance():
+    """The same sentinel for the MCA domain: advance(1 s) would take ~1e14 steps."""
+    every = _callbacks.INTERRUPT_CHECK_EVERY
+    with quasifluid.MCADomain(columns=6, rows=6) as m:
+        timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                m.advance(1.0)
+        finally:
+            timer.cancel()
+        assert time.monotonic() - start < 10.0
+        step = m.observe().step
+        assert step > 0 and step % every == 0
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+        assert m.step(3) is quasifluid.Status.OK and m.observe().step == step + 3
