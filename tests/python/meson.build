@@ -33,7 +33,7 @@ foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chai
     args: [files('run_pytest.py'), python_tests_dir / t + '.py'],
     env: python_env, suite: 'python',
     depends: [libquasifluid_shared, hash_ref] + (is_variable('quasifluid_exe') ? [quasifluid_exe] : []),
-    timeout: 60)
+    timeout: t == 'test_leak' ? 300 : 60)
 endforeach
 
 # The guard itself: a selection that collects nothing must fail, not pass.

@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """No handle leaks: create and destroy many chains under a memory bound.
 
-The issue asks for a million. One create/close round trip costs ~25-35 us here (mostly the
-library's own create: arrays, mt19937 seeding), so 1e6 takes ~30 s, beyond the suite's
-budget; the test does QF_LEAK_ITERATIONS (default 1e5, ~3 s) and a million can be run with
-QF_LEAK_ITERATIONS=1000000.
+The issue asks for a million: the test does QF_LEAK_ITERATIONS chain round trips (default
+1e6, ~11-40 s depending on the machine's load; one create/close costs ~11-35 us, mostly the
+library's own create: arrays, mt19937 seeding), and a tenth / a hundredth of that for the
+other models, whose creates cost more. Sanitizer builds set 2e4.
 
 The bound: a chain of 60 layers allocates at least 7 arrays of 61 doubles, the mt19937
 state (~5 kB) and the handle struct, > 8 kB. 16 MB of resident growth over 1e5 iterations
@@ -20,7 +20,7 @@ import pytest
 
 import quasifluid
 
-ITERATIONS = int(os.environ.get("QF_LEAK_ITERATIONS", "100000"))
+ITERATIONS = int(os.environ.get("QF_LEAK_ITERATIONS", "1000000"))
 BOUND = 16 * 2 ** 20
 
 
