@@ -79,6 +79,8 @@ typedef struct qf_mca_config {
     int64_t seed;              /**< seed of the handle's random number generator */
     double skin;               /**< Verlet skin of the neighbour lists, m; NaN = 0.1 d */
     double velocity_noise;     /**< amplitude of uniform random initial velocities, m/s */
+    double length;             /**< L_x, m; NaN = columns x d; given: sets columns */
+    double height;             /**< L_y, m; NaN = rows x row pitch; given: sets rows */
     char last_error[QF_ERROR_MESSAGE_SIZE]; /**< message of the last failed config call */
 } qf_mca_config;
 

@@ -67,6 +67,10 @@ static const qf_param_def mca_params[] = {
         "Verlet skin of the contact lists (< d/2); auto = 0.1 d"),
     ROW(velocity_noise, "m/s", QF_PARAM_REAL, QF_GE, 0, 0, QF_INF, NULL,
         "amplitude of uniform random initial velocities of the free automata"),
+    ROW(length, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+        "domain length L_x; given, it sets columns = round(L_x/d); auto = columns x d"),
+    ROW(height, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+        "domain height L_y; given, it sets rows = round(L_y/(d sqrt(3)/2)) (even if periodic)"),
 };
 
 const qf_param_table qf_mca_param_table = {

@@ -166,6 +166,31 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameter 'yield_strain' = %g must be < 'breaking_strain' = %g",
                               full->yield_strain, full->breaking_strain);
+    /* A domain given by its lengths: the counts follow (the lengths then hold the realised
+     * values, which differ from the requested ones by less than half an automaton). */
+    double pitch = full->diameter * sqrt(3.0) / 2.0;
+    if (!isnan(full->length)) {
+        double n = floor(full->length / full->diameter + 0.5);
+        if (!(n >= 3 && n <= 1e7))
+            return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                                  "mca parameter 'length' = %.9g m gives %.0f columns of "
+                                  "diameter %.9g m: must give 3 to 1e7",
+                                  full->length, n, full->diameter);
+        full->columns = (int64_t)n;
+    }
+    if (!isnan(full->height)) {
+        int periodic = full->boundary == QF_MCA_BOUNDARY_PERIODIC;
+        double n = periodic ? 2.0 * floor(full->height / (2.0 * pitch) + 0.5)
+                            : floor(full->height / pitch + 0.5);
+        if (!(n >= 4 && n <= 1e7))
+            return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                                  "mca parameter 'height' = %.9g m gives %.0f rows of pitch "
+                                  "%.9g m: must give 4 to 1e7",
+                                  full->height, n, pitch);
+        full->rows = (int64_t)n;
+    }
+    full->length = (double)full->columns * full->diameter;
+    full->height = (double)full->rows * pitch;
     if (full->columns * full->rows > INT32_MAX / 2)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameters 'columns' x 'rows' = %lld automata: must be <= %d",
