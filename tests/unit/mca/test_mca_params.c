@@ -174,6 +174,40 @@ static void test_combinations(void **state)
     expect_invalid(&c, QF_ERR_STEP_TOO_LARGE, "elastic");
 }
 
+/* A domain given by its lengths: the counts follow, rounded to the nearest automaton (and to
+ * an even number of rows when periodic in y); too short a length names the parameter. */
+static void test_domain_by_lengths(void **state)
+{
+    (void)state;
+    const double d = 2.5e-9, pitch = d * sqrt(3.0) / 2.0;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set(&c, "length", 20.4e-9), QF_OK, c.last_error);
+    assert_status(qf_mca_config_set(&c, "height", 9.2 * pitch), QF_OK, c.last_error);
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    qf_mca_config e;
+    e.struct_size = sizeof e;
+    assert_status(qf_mca_get_config(m, &e), QF_OK, "get_config");
+    assert_int_equal(e.columns, 8);            /* 20.4 / 2.5 = 8.16 */
+    assert_int_equal(e.rows, 9);               /* friction: nearest, 9.2 -> 9 */
+    assert_close(e.length, 8 * d, 0, 1e-15);   /* the realised lengths */
+    assert_close(e.height, 9 * pitch, 0, 1e-15);
+    qf_mca_destroy(m);
+
+    qf_mca_config_set_string(&c, "boundary", "periodic");
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    assert_status(qf_mca_get_config(m, &e), QF_OK, "get_config");
+    assert_int_equal(e.rows, 10);              /* periodic: even, 9.2 -> 10 */
+    qf_mca_destroy(m);
+
+    qf_mca_config_set(&c, "length", 5e-9);     /* 2 columns: below the periodic minimum 3 */
+    assert_int_equal(qf_mca_config_validate(&c), QF_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(qf_mca_config_last_error(&c), "'length'"));
+    assert_non_null(strstr(qf_mca_config_last_error(&c), "3 to 1e7"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -181,6 +215,7 @@ int main(void)
         cmocka_unit_test(test_strength_grades),
         cmocka_unit_test(test_bad_input_every_parameter),
         cmocka_unit_test(test_combinations),
+        cmocka_unit_test(test_domain_by_lengths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
