@@ -138,12 +138,7 @@ qf_status qf_chain_get_config(const qf_chain *c, qf_chain_config *cfg)
 {
     if (c == NULL || cfg == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = cfg->struct_size;
-    if (size < qf_chain_param_table.min_size || size > sizeof *cfg)
-        return QF_ERR_ABI_MISMATCH;
-    memcpy(cfg, &c->cfg, size);
-    cfg->struct_size = size;
-    return QF_OK;
+    return qf_params_copy_out(&qf_chain_param_table, &c->cfg, cfg);
 }
 
 static qf_status check_idle(qf_chain *c, const char *what)

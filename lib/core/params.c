@@ -161,6 +161,19 @@ qf_status qf_params_load(const qf_param_table *t, const void *cfg, void *full, c
     return QF_OK;
 }
 
+qf_status qf_params_copy_out(const qf_param_table *t, const void *full, void *cfg)
+{
+    size_t size = struct_size_of(cfg);
+    if (size < t->min_size || size > t->config_size)
+        return QF_ERR_ABI_MISMATCH;
+    memcpy(cfg, full, size);
+    memcpy(cfg, &size, sizeof size);
+    char *msg = qf_params_error_buffer(t, cfg);
+    if (msg)
+        msg[0] = '\0'; /* a fresh config: no stale message */
+    return QF_OK;
+}
+
 qf_status qf_params_info(const qf_param_table *t, size_t index, qf_param_info *info)
 {
     if (info == NULL)

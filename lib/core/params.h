@@ -70,6 +70,12 @@ qf_status qf_params_check_all(const qf_param_table *t, const void *cfg, char *ms
 char *qf_params_error_buffer(const qf_param_table *t, void *cfg);
 const char *qf_params_last_error(const qf_param_table *t, const void *cfg);
 
+/**
+ * Copies a handle's full-size effective config into a caller's (possibly older, smaller) one,
+ * keeping the caller's struct_size and clearing its message buffer.
+ */
+qf_status qf_params_copy_out(const qf_param_table *t, const void *full, void *cfg);
+
 /** Reads the field of row `d` as a double. */
 double qf_params_read(const qf_param_def *d, const void *cfg);
 

@@ -141,12 +141,7 @@ qf_status qf_mca_get_config(const qf_mca *m, qf_mca_config *cfg)
 {
     if (m == NULL || cfg == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = cfg->struct_size;
-    if (size < qf_mca_param_table.min_size || size > sizeof *cfg)
-        return QF_ERR_ABI_MISMATCH;
-    memcpy(cfg, &m->cfg, size);
-    cfg->struct_size = size;
-    return QF_OK;
+    return qf_params_copy_out(&qf_mca_param_table, &m->cfg, cfg);
 }
 
 static qf_status check_idle(qf_mca *m, const char *what)

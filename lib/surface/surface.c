@@ -113,15 +113,7 @@ qf_status qf_surface_get_config(const qf_surface *s, qf_surface_config *cfg)
 {
     if (s == NULL || cfg == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = cfg->struct_size;
-    if (size < qf_surface_param_table.min_size || size > sizeof *cfg)
-        return QF_ERR_ABI_MISMATCH;
-    memcpy(cfg, &s->cfg, size);
-    cfg->struct_size = size;
-    char *msg = qf_params_error_buffer(&qf_surface_param_table, cfg);
-    if (msg)
-        msg[0] = '\0'; /* a fresh config: no stale message */
-    return QF_OK;
+    return qf_params_copy_out(&qf_surface_param_table, &s->cfg, cfg);
 }
 
 static qf_status busy(qf_surface *s, const char *what)

@@ -87,12 +87,7 @@ qf_status qf_wear_get_config(const qf_wear *w, qf_wear_config *cfg)
 {
     if (w == NULL || cfg == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = cfg->struct_size;
-    if (size < qf_wear_param_table.min_size || size > sizeof *cfg)
-        return QF_ERR_ABI_MISMATCH;
-    memcpy(cfg, &w->cfg, size);
-    cfg->struct_size = size;
-    return QF_OK;
+    return qf_params_copy_out(&qf_wear_param_table, &w->cfg, cfg);
 }
 
 static qf_status check_idle(qf_wear *w, const char *what)
