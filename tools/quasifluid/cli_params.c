@@ -58,6 +58,8 @@ static int parse_flag(const cli_spec *spec, int argc, char **argv, int *i, cli_o
         opt->help_markdown = 1;
     else if (strcmp(arg, "--quiet") == 0 || strcmp(arg, "-q") == 0)
         opt->quiet = 1;
+    else if (spec->default_files != NULL && strcmp(arg, "--no-files") == 0)
+        opt->no_files = 1;
     else if (flag_value("--csv", argc, argv, i, &value))
         opt->csv_path = value;
     else if (flag_value("--svg", argc, argv, i, &value) ||
@@ -193,7 +195,11 @@ void cli_print_help(const cli_spec *spec, FILE *out)
                  "  --csv=PATH       write the observations as CSV to PATH\n"
                  "  --svg=PATH       write the plot as SVG to PATH (alias --plot=PATH)\n"
                  "  --quiet, -q      no human-readable summary\n"
-                 "  --help, -h       this text; --help-markdown: the parameters as markdown\n\n");
+                 "  --help, -h       this text; --help-markdown: the parameters as markdown\n");
+    if (spec->default_files != NULL)
+        fprintf(out, "  --no-files       write none of the default files (%s)\n",
+                spec->default_files);
+    fprintf(out, "\n");
     fprintf(out, "parameters of the %s model (name=value; SI units):\n", spec->model->name);
     fprintf(out, "  %-18s %-8s %-10s %-24s %s\n", "name", "unit", "default", "bounds", "doc");
     size_t n = spec->model->param_count();

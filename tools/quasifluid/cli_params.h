@@ -61,6 +61,7 @@ typedef struct cli_options {
     int quiet;             /**< --quiet / -q: no human summary */
     const char *csv_path;  /**< --csv=PATH or NULL */
     const char *svg_path;  /**< --svg=PATH / --plot=PATH or NULL */
+    int no_files;          /**< --no-files: none of the command's default files */
 } cli_options;
 
 /** Describes a subcommand for the help text. */
@@ -70,6 +71,8 @@ typedef struct cli_spec {
     const cli_model *model;  /**< the parameter table */
     cli_extra *extras;       /**< subcommand names, or NULL */
     size_t extra_count;
+    const char *default_files; /**< what the command writes by default (enables --no-files),
+                                    or NULL when it writes nothing unless asked */
 } cli_spec;
 
 /**

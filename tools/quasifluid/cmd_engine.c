@@ -227,36 +227,21 @@ int cmd_engine(int argc, char **argv)
         {"pressure_table", "", "built-in",
          "CSV of crank angle (deg from firing TDC) and gas pressure behind the ring (Pa)", NULL},
     };
-    cli_spec spec = {"engine", synopsis, &engine_model, extras, EXTRA_COUNT};
+    cli_spec spec = {"engine", synopsis, &engine_model, extras, EXTRA_COUNT, "the CSV and the SVG"};
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
-    int no_files = 0;
-    char **args = malloc((size_t)(argc + 1) * sizeof *args);
-    if (args == NULL)
-        return CLI_EXIT_RUNTIME;
-    int nargs = 0;
-    for (int i = 0; i < argc; i++) {
-        if (i > 0 && strcmp(argv[i], "--no-files") == 0)
-            no_files = 1;
-        else
-            args[nargs++] = argv[i];
-        if (i > 0 && strncmp(argv[i], "zone_length=", 12) == 0) {
+    for (int i = 1; i < argc; i++)
+        if (strncmp(argv[i], "zone_length=", 12) == 0) {
             cli_error("engine", "zone_length is not used here: the friction zone of ring and "
                                 "liner is the ring face, set ring_width");
-            free(args);
             return CLI_EXIT_USAGE;
         }
-    }
-    args[nargs] = NULL;
     cli_options opt;
-    int r = cli_parse(&spec, &cfg, nargs, args, &opt);
-    free(args);
+    int r = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (r != 0)
         return r;
     if (opt.help) {
         cli_print_help(&spec, stdout);
-        printf("  %-18s %-8s %-10s %-24s %s\n", "--no-files", "", "", "",
-               "write no CSV or SVG by default");
         return CLI_EXIT_OK;
     }
     if (opt.help_markdown) {
@@ -270,7 +255,7 @@ int cmd_engine(int argc, char **argv)
         return CLI_EXIT_USAGE;
     }
     const char *csv_path = opt.csv_path, *svg_path = opt.svg_path;
-    if (!opt.json && !no_files) {
+    if (!opt.json && !opt.no_files) {
         csv_path = csv_path ? csv_path : DEFAULT_CSV;
         svg_path = svg_path ? svg_path : DEFAULT_SVG;
     }

@@ -102,7 +102,7 @@ int cmd_mca(int argc, char **argv)
         {"strain", "1", "1e-4", "uniaxial strain eps_xx of the quasi-static loading", NULL},
         {"steps", "1", "1000", "Verlet steps of the loaded block (timing, equilibrium)", NULL},
     };
-    cli_spec spec = {"mca", synopsis, &mca_model, extras, EXTRA_COUNT};
+    cli_spec spec = {"mca", synopsis, &mca_model, extras, EXTRA_COUNT, NULL};
     qf_mca_config cfg;
     qf_mca_config_init(&cfg);
     qf_mca_config_set_string(&cfg, "boundary", "periodic");

@@ -238,30 +238,15 @@ int cmd_surface(int argc, char **argv)
         {"heights", "", DEFAULT_HEIGHTS, "path of the heights file (x z lines, or a matrix)",
          NULL},
     };
-    cli_spec spec = {"surface", synopsis, &surface_model, extras, EXTRA_COUNT};
+    cli_spec spec = {"surface", synopsis, &surface_model, extras, EXTRA_COUNT, "heights, CSV and SVG"};
     qf_surface_config cfg;
     qf_surface_config_init(&cfg);
-    int no_files = 0;
-    char **args = malloc((size_t)(argc + 1) * sizeof *args);
-    if (args == NULL)
-        return CLI_EXIT_RUNTIME;
-    int nargs = 0;
-    for (int i = 0; i < argc; i++) {
-        if (i > 0 && strcmp(argv[i], "--no-files") == 0)
-            no_files = 1;
-        else
-            args[nargs++] = argv[i];
-    }
-    args[nargs] = NULL;
     cli_options opt;
-    int rc = cli_parse(&spec, &cfg, nargs, args, &opt);
-    free(args);
+    int rc = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (rc != 0)
         return rc;
     if (opt.help) {
         cli_print_help(&spec, stdout);
-        printf("  %-18s %-8s %-10s %-24s %s\n", "--no-files", "", "", "",
-               "write no heights, CSV or SVG by default");
         return CLI_EXIT_OK;
     }
     if (opt.help_markdown) {
@@ -281,7 +266,7 @@ int cmd_surface(int argc, char **argv)
         return CLI_EXIT_USAGE;
     }
     const char *heights = extras[EXTRA_HEIGHTS].value, *csv = opt.csv_path, *svg = opt.svg_path;
-    if (!opt.json && !no_files) {
+    if (!opt.json && !opt.no_files) {
         heights = heights ? heights : DEFAULT_HEIGHTS;
         csv = csv ? csv : DEFAULT_CSV;
         svg = svg ? svg : DEFAULT_SVG;

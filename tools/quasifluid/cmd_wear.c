@@ -143,7 +143,7 @@ int cmd_wear(int argc, char **argv)
     cli_extra extras[EXTRA_COUNT] = {
         {"duration", "s", "3600", "time over which the worn depth is accumulated", NULL},
     };
-    cli_spec spec = {"wear", synopsis, &wear_model, extras, EXTRA_COUNT};
+    cli_spec spec = {"wear", synopsis, &wear_model, extras, EXTRA_COUNT, NULL};
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
     cli_options opt;
