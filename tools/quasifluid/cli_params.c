@@ -307,3 +307,12 @@ int cli_parse_real(const char *command, const cli_extra *extra, double lower, do
     *value = v;
     return 0;
 }
+
+int cli_handle_help(const cli_spec *spec, const cli_options *opt)
+{
+    if (opt->help)
+        cli_print_help(spec, stdout);
+    else if (opt->help_markdown)
+        cli_print_markdown(spec, stdout);
+    return opt->help || opt->help_markdown;
+}

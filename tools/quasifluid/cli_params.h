@@ -89,6 +89,10 @@ void cli_print_help(const cli_spec *spec, FILE *out);
 /** Prints the parameter table (and extras) as a markdown table. */
 void cli_print_markdown(const cli_spec *spec, FILE *out);
 
+/** Prints --help or --help-markdown to stdout when asked; returns 1 if it did (the command
+ * then exits with CLI_EXIT_OK), 0 otherwise. */
+int cli_handle_help(const cli_spec *spec, const cli_options *opt);
+
 /** Formats a parameter's bounds as "(0, inf)", "[0, 1]", or "spring|sinusoid" for choices. */
 void cli_format_bounds(const qf_param_info *info, char *buffer, size_t size);
 /** Formats a parameter's default as text ("auto" for NaN-is-auto, the choice's name). */

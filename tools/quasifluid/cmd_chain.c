@@ -193,14 +193,8 @@ int cmd_chain(int argc, char **argv)
     int r = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (r != 0)
         return r;
-    if (opt.help) {
-        cli_print_help(&spec, stdout);
+    if (cli_handle_help(&spec, &opt))
         return CLI_EXIT_OK;
-    }
-    if (opt.help_markdown) {
-        cli_print_markdown(&spec, stdout);
-        return CLI_EXIT_OK;
-    }
     uint64_t every = 0; /* 0 = auto */
     if (cli_parse_uint("chain", &extras[EXTRA_OBSERVE_EVERY], 1, UINT64_MAX, &every) != 0)
         return CLI_EXIT_USAGE;

@@ -240,14 +240,8 @@ int cmd_engine(int argc, char **argv)
     int r = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (r != 0)
         return r;
-    if (opt.help) {
-        cli_print_help(&spec, stdout);
+    if (cli_handle_help(&spec, &opt))
         return CLI_EXIT_OK;
-    }
-    if (opt.help_markdown) {
-        cli_print_markdown(&spec, stdout);
-        return CLI_EXIT_OK;
-    }
     /* L = b: the ring face is the friction zone (physics.md §9.1) */
     if (qf_wear_config_set(&cfg, "zone_length", cfg.ring_width) != QF_OK ||
         qf_wear_config_validate(&cfg) != QF_OK) {

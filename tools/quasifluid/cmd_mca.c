@@ -110,14 +110,8 @@ int cmd_mca(int argc, char **argv)
     int r = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (r != 0)
         return r;
-    if (opt.help) {
-        cli_print_help(&spec, stdout);
+    if (cli_handle_help(&spec, &opt))
         return CLI_EXIT_OK;
-    }
-    if (opt.help_markdown) {
-        cli_print_markdown(&spec, stdout);
-        return CLI_EXIT_OK;
-    }
     double strain = 1e-4;
     uint64_t steps = 1000;
     if (cli_parse_real("mca", &extras[EXTRA_STRAIN], 1e-9, 0.01, &strain) != 0 ||

@@ -245,14 +245,8 @@ int cmd_surface(int argc, char **argv)
     int rc = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (rc != 0)
         return rc;
-    if (opt.help) {
-        cli_print_help(&spec, stdout);
+    if (cli_handle_help(&spec, &opt))
         return CLI_EXIT_OK;
-    }
-    if (opt.help_markdown) {
-        cli_print_markdown(&spec, stdout);
-        return CLI_EXIT_OK;
-    }
     result r;
     memset(&r, 0, sizeof r);
     r.fit_min = NAN;

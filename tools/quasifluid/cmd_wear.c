@@ -150,14 +150,8 @@ int cmd_wear(int argc, char **argv)
     int r = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (r != 0)
         return r;
-    if (opt.help) {
-        cli_print_help(&spec, stdout);
+    if (cli_handle_help(&spec, &opt))
         return CLI_EXIT_OK;
-    }
-    if (opt.help_markdown) {
-        cli_print_markdown(&spec, stdout);
-        return CLI_EXIT_OK;
-    }
     double duration = 3600;
     if (cli_parse_real("wear", &extras[EXTRA_DURATION], 0, HUGE_VAL, &duration) != 0)
         return CLI_EXIT_USAGE;
