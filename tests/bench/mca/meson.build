@@ -3,6 +3,15 @@ if get_option('benchmarks')
   bench_mca = executable('bench_mca', 'bench_mca.c', dependencies: test_deps)
   benchmark('bench_mca', bench_mca, suite: ['mca'], timeout: 600)
 
+  # Instructions and simulated memory traffic per automaton-step (cachegrind: repeatable on a
+  # shared machine); exits 77 (skipped) without valgrind.
+  memory_python = find_program('/usr/bin/python3', 'python3', required: false)
+  if memory_python.found()
+    benchmark('mca_memory', memory_python,
+      args: [files('count_memory.py'), '--bench', bench_mca],
+      suite: ['bench', 'mca'], timeout: 900, verbose: true)
+  endif
+
   # Side by side with LAMMPS on the peer deck (docs/performance.md); exits 77 (skipped)
   # without LAMMPS or without ../shared/bench.
   lammps_python = find_program('/usr/bin/python3', 'python3', required: false)
