@@ -6,7 +6,8 @@
  *     (O(N) expected: 1.0 +- 0.1), with the memory per automaton (heap of the handle over N);
  *  2. what each feature costs at N = 10 000: rotation and viscous forces on/off, friction and
  *     periodic boundaries.
- * Prints a table; exits non-zero only if the library fails.
+ * Each figure is the median of 5 timed calls of 2e7 automaton-steps, the set-ups of a table
+ * timed round-robin. Prints the tables; exits non-zero only if the library fails.
  *
  * `bench_mca run COLUMNS ROWS STEPS [name=value ...]` runs one friction set-up (5 nm
  * automata, 5 m/s, no ramp, unless overridden) for STEPS steps after a short warm-up and prints
@@ -107,11 +108,18 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Automaton-steps per second (wall and CPU, medians of REPEATS timed calls of the same
- * handle, 2e7 automaton-steps each) of one set-up. */
-#define REPEATS 3
-static int run(const char *boundary, int side, int rotation, int viscous, double *rate,
-               double *bytes, double *cpu_rate)
+/* Timed calls per figure; the figure is their median. */
+#define REPEATS 5
+
+/* One benchmark set-up: a handle stepped 2e7 automaton-steps per timed call. */
+typedef struct setup {
+    qf_mca *m;
+    double n;
+    uint64_t steps;
+    double wall[REPEATS], cpu[REPEATS]; /* automaton-steps per second of each call */
+} setup;
+
+static int make(setup *u, const char *boundary, int side, int rotation, int viscous)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
@@ -122,34 +130,56 @@ static int run(const char *boundary, int side, int rotation, int viscous, double
     c.viscous_forces = viscous;
     c.velocity_noise = 1.0;
     c.ramp_time = 0;
-    qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
-    if (qf_mca_create(&c, &m, msg, sizeof msg) != QF_OK) {
+    u->m = NULL;
+    if (qf_mca_create(&c, &u->m, msg, sizeof msg) != QF_OK) {
         fprintf(stderr, "bench_mca: %s\n", msg);
         return 1;
     }
-    double n = (double)side * side;
-    uint64_t steps = (uint64_t)fmax(20, 2e7 / n);
-    qf_status s = qf_mca_step(m, steps / 10);
-    double w[REPEATS], cr[REPEATS];
-    for (int r = 0; r < REPEATS && s == QF_OK; r++) {
-        double t0 = now(), c0 = cpu_now();
-        s = qf_mca_step(m, steps);
-        w[r] = n * (double)steps / (now() - t0);
-        cr[r] = n * (double)steps / (cpu_now() - c0);
-    }
-    if (s != QF_OK) {
-        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(m));
-        qf_mca_destroy(m);
+    u->n = (double)side * side;
+    u->steps = (uint64_t)fmax(20, 2e7 / u->n);
+    if (qf_mca_step(u->m, u->steps / 10) != QF_OK) { /* warm-up */
+        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(u->m));
         return 1;
     }
-    qsort(w, REPEATS, sizeof w[0], cmp_double);
-    qsort(cr, REPEATS, sizeof cr[0], cmp_double);
-    *rate = w[REPEATS / 2];
-    *cpu_rate = cr[REPEATS / 2];
-    *bytes = handle_bytes(m) / n;
-    qf_mca_destroy(m);
     return 0;
+}
+
+/* Timed call r of set-up u. */
+static int time_call(setup *u, int r)
+{
+    double t0 = now(), c0 = cpu_now();
+    qf_status s = qf_mca_step(u->m, u->steps);
+    u->wall[r] = u->n * (double)u->steps / (now() - t0);
+    u->cpu[r] = u->n * (double)u->steps / (cpu_now() - c0);
+    if (s != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(u->m));
+        return 1;
+    }
+    return 0;
+}
+
+static double median(double *v)
+{
+    qsort(v, REPEATS, sizeof v[0], cmp_double);
+    return v[REPEATS / 2];
+}
+
+/* Times the set-ups round-robin (call r of every set-up before call r + 1 of any), so that a
+ * change of the shared machine's load hits them all alike. */
+static int time_all(setup *u, int count)
+{
+    for (int r = 0; r < REPEATS; r++)
+        for (int k = 0; k < count; k++)
+            if (time_call(&u[k], r))
+                return 1;
+    return 0;
+}
+
+static void destroy_all(setup *u, int count)
+{
+    for (int k = 0; k < count; k++)
+        qf_mca_destroy(u[k].m);
 }
 
 int main(int argc, char **argv)
@@ -157,19 +187,27 @@ int main(int argc, char **argv)
     if (argc > 1 && strcmp(argv[1], "run") == 0)
         return run_one(argc, argv);
     int sides[] = {50, 100, 200, 400};
-    double lx[4], ly[4], rate, bytes, cpu;
-    printf("friction set-up, rotation and viscosity on (medians of %d, wall and CPU):\n",
+    setup u[8] = {{0}}; /* destroying a NULL handle is a no-op */
+    double lx[4], ly[4];
+    printf("friction set-up, rotation and viscosity on (medians of %d calls, round-robin over "
+           "N; wall and CPU):\n",
            REPEATS);
+    int bad = 0;
+    for (int k = 0; k < 4 && !bad; k++)
+        bad = make(&u[k], "friction", sides[k], 1, 1);
+    if (bad || time_all(u, 4)) {
+        destroy_all(u, 4);
+        return 1;
+    }
     for (int k = 0; k < 4; k++) {
-        if (run("friction", sides[k], 1, 1, &rate, &bytes, &cpu))
-            return 1;
-        double n = (double)sides[k] * sides[k];
+        double n = u[k].n, rate = median(u[k].wall), cpu = median(u[k].cpu);
         printf("  N = %6.0f: %.3g automaton-steps/s (CPU %.3g), %.3g s per step, %.0f "
                "bytes/automaton\n",
-               n, rate, cpu, n / cpu, bytes);
+               n, rate, cpu, n / cpu, handle_bytes(u[k].m) / n);
         lx[k] = log(n);
         ly[k] = log(n / cpu);
     }
+    destroy_all(u, 4);
     double mx = 0, my = 0, sxx = 0, sxy = 0;
     for (int k = 0; k < 4; k++) {
         mx += lx[k] / 4;
@@ -180,15 +218,20 @@ int main(int argc, char **argv)
         sxy += (lx[k] - mx) * (ly[k] - my);
     }
     printf("  CPU cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n", sxy / sxx);
-    printf("feature cost at N = 10000 (automaton-steps/s):\n");
+    printf("feature cost at N = 10000 (automaton-steps/s, round-robin):\n");
     const char *b[] = {"friction", "periodic"};
-    for (int bi = 0; bi < 2; bi++)
-        for (int rot = 1; rot >= 0; rot--)
-            for (int vis = 1; vis >= 0; vis--) {
-                if (run(b[bi], 100, rot, vis, &rate, &bytes, &cpu))
-                    return 1;
-                printf("  %-8s rotation %d viscous %d: %.3g (CPU %.3g)\n", b[bi], rot, vis,
-                       rate, cpu);
-            }
+    int count = 0;
+    for (int bi = 0; bi < 2 && !bad; bi++)
+        for (int rot = 1; rot >= 0 && !bad; rot--)
+            for (int vis = 1; vis >= 0 && !bad; vis--)
+                bad = make(&u[count++], b[bi], 100, rot, vis);
+    if (bad || time_all(u, count)) {
+        destroy_all(u, count);
+        return 1;
+    }
+    for (int k = 0; k < count; k++)
+        printf("  %-8s rotation %d viscous %d: %.3g (CPU %.3g)\n", b[k / 4], 1 - (k / 2) % 2,
+               1 - k % 2, median(u[k].wall), median(u[k].cpu));
+    destroy_all(u, count);
     return 0;
 }
