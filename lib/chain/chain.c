@@ -2,8 +2,6 @@
 /* The chain handle: creation, host-driven stepping with drive and observe callbacks, the
  * lock that keeps callbacks from mutating a running handle, and rollback on blow-up. */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,18 +12,6 @@ static const char *integrator_name(const qf_chain *c)
 {
     static const char *const names[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
     return names[c->cfg.integrator];
-}
-
-static qf_status fail(qf_chain *c, qf_status status, const char *format, ...)
-    QF_PRINTF_LIKE(3, 4);
-
-static qf_status fail(qf_chain *c, qf_status status, const char *format, ...)
-{
-    va_list args;
-    va_start(args, format);
-    vsnprintf(c->last_error, sizeof c->last_error, format, args);
-    va_end(args);
-    return status;
 }
 
 static int uses_gsl(const qf_chain *c)
@@ -52,7 +38,7 @@ static void free_arrays(qf_chain *c)
 
 void qf_chain_destroy(qf_chain *c)
 {
-    if (c == NULL || c->busy)
+    if (c == NULL || c->core.busy)
         return;
     qf_chain_gsl_free(c);
     qf_chain_ring_free(c);
@@ -124,7 +110,7 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     c->pe0 = qf_chain_potential(c, c->x);
     qf_chain_verlet_prepare(c);
     qf_chain_ring_reset(c);
-    c->observe_every = 1;
+    qf_handle_init(&c->core, "chain");
     c->stats.struct_size = sizeof c->stats;
     c->stats.dt = c->cfg.dt;
     c->stats.stable_dt = qf_chain_stable_dt_of(&c->cfg);
@@ -132,7 +118,7 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     return QF_OK;
 }
 
-const char *qf_chain_last_error(const qf_chain *c) { return c ? c->last_error : ""; }
+const char *qf_chain_last_error(const qf_chain *c) { return c ? c->core.last_error : ""; }
 
 qf_status qf_chain_get_config(const qf_chain *c, qf_chain_config *cfg)
 {
@@ -141,24 +127,11 @@ qf_status qf_chain_get_config(const qf_chain *c, qf_chain_config *cfg)
     return qf_params_copy_out(&qf_chain_param_table, &c->cfg, cfg);
 }
 
-static qf_status check_idle(qf_chain *c, const char *what)
-{
-    if (c->busy)
-        return fail(c, QF_ERR_BUSY, "%s: the chain is busy (called from a callback during a step)",
-                    what);
-    return QF_OK;
-}
-
 qf_status qf_chain_set_drive(qf_chain *c, qf_drive_fn fn, void *user)
 {
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(c, "qf_chain_set_drive");
-    if (status != QF_OK)
-        return status;
-    c->drive_fn = fn;
-    c->drive_user = user;
-    return QF_OK;
+    return qf_handle_set_drive(&c->core, fn, user, "qf_chain_set_drive");
 }
 
 qf_status qf_chain_set_observer(qf_chain *c, qf_observe_fn fn, void *user,
@@ -166,16 +139,7 @@ qf_status qf_chain_set_observer(qf_chain *c, qf_observe_fn fn, void *user,
 {
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(c, "qf_chain_set_observer");
-    if (status != QF_OK)
-        return status;
-    if (every_n_steps == 0)
-        return fail(c, QF_ERR_OUT_OF_RANGE,
-                    "qf_chain_set_observer: every_n_steps = 0: must be >= 1");
-    c->observe_fn = fn;
-    c->observe_user = user;
-    c->observe_every = every_n_steps;
-    return QF_OK;
+    return qf_handle_set_observer(&c->core, fn, user, every_n_steps, "qf_chain_set_observer");
 }
 
 /* Calls the drive callback and takes what it set, after checking it. */
@@ -185,26 +149,30 @@ static qf_status apply_drive(qf_chain *c)
     d.struct_size = sizeof d;
     d.step = c->st.step;
     d.time = c->st.time;
-    int r = c->drive_fn(&d, c->drive_user);
+    int r = c->core.drive_fn(&d, c->core.drive_user);
     if (r > 0)
         return QF_STOPPED;
     if (r < 0)
-        return fail(c, QF_ERR_ABORTED, "drive callback returned %d before step %llu", r,
-                    (unsigned long long)c->st.step);
+        return qf_handle_fail(&c->core, QF_ERR_ABORTED,
+                              "drive callback returned %d before step %llu", r,
+                              (unsigned long long)c->st.step);
     /* One message per field, so that the host learns which value was bad. */
     if (!isfinite(d.velocity))
-        return fail(c, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set velocity = %g m/s before step %llu: must be finite",
-                    d.velocity, (unsigned long long)c->st.step);
+        return qf_handle_fail(
+            &c->core, QF_ERR_INVALID_ARGUMENT,
+            "drive callback set velocity = %g m/s before step %llu: must be finite", d.velocity,
+            (unsigned long long)c->st.step);
     if (!isfinite(d.shear_stress))
-        return fail(c, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set shear_stress = %g Pa before step %llu: must be finite",
-                    d.shear_stress, (unsigned long long)c->st.step);
+        return qf_handle_fail(
+            &c->core, QF_ERR_INVALID_ARGUMENT,
+            "drive callback set shear_stress = %g Pa before step %llu: must be finite",
+            d.shear_stress, (unsigned long long)c->st.step);
     if (!(d.pressure > 0) || !isfinite(d.pressure))
-        return fail(c, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set pressure = %g Pa before step %llu: must be finite "
-                    "and > 0",
-                    d.pressure, (unsigned long long)c->st.step);
+        return qf_handle_fail(
+            &c->core, QF_ERR_INVALID_ARGUMENT,
+            "drive callback set pressure = %g Pa before step %llu: must be finite "
+            "and > 0",
+            d.pressure, (unsigned long long)c->st.step);
     int changed = d.velocity != c->drive.velocity || d.shear_stress != c->drive.shear_stress;
     c->drive.velocity = d.velocity;
     c->drive.shear_stress = d.shear_stress;
@@ -220,7 +188,7 @@ static qf_status apply_drive(qf_chain *c)
 
 static qf_status step_once(qf_chain *c, double h)
 {
-    if (c->drive_fn) {
+    if (c->core.drive_fn) {
         qf_status status = apply_drive(c);
         if (status != QF_OK)
             return status;
@@ -247,32 +215,34 @@ static qf_status step_once(qf_chain *c, double h)
                              isfinite(c->x[c->co.n]) && isfinite(c->v[c->co.n])))
         status = QF_ERR_UNSTABLE;
     if (status == QF_ERR_UNSTABLE)
-        return fail(c, status,
-                    "chain state became non-finite in step %llu (t = %.6g s), integrator "
-                    "'%s', dt = %.6g s (stable limit %.6g s); the state of the start of the "
-                    "call is restored",
-                    (unsigned long long)c->st.step, c->st.time, integrator_name(c), h,
-                    c->stats.stable_dt);
+        return qf_handle_fail(
+            &c->core, status,
+            "chain state became non-finite in step %llu (t = %.6g s), integrator "
+            "'%s', dt = %.6g s (stable limit %.6g s); the state of the start of the "
+            "call is restored",
+            (unsigned long long)c->st.step, c->st.time, integrator_name(c), h, c->stats.stable_dt);
     if (status == QF_ERR_SOLVER)
-        return fail(c, status,
-                    "integrator '%s' failed in step %llu (t = %.6g s): no progress within the "
-                    "tolerances rtol = %g, atol = %g; the state of the start of the call is "
-                    "restored",
-                    integrator_name(c), (unsigned long long)c->st.step, c->st.time,
-                    c->cfg.rtol, c->cfg.atol);
+        return qf_handle_fail(
+            &c->core, status,
+            "integrator '%s' failed in step %llu (t = %.6g s): no progress within the "
+            "tolerances rtol = %g, atol = %g; the state of the start of the call is "
+            "restored",
+            integrator_name(c), (unsigned long long)c->st.step, c->st.time, c->cfg.rtol,
+            c->cfg.atol);
     c->st.time = t1;
     c->st.step++;
     c->stats.steps = c->st.step;
     qf_chain_ring_update(c);
-    if (c->observe_fn && c->st.step % c->observe_every == 0) {
+    if (c->core.observe_fn && c->st.step % c->core.observe_every == 0) {
         qf_observation obs;
         qf_chain_fill_observation(c, &obs);
-        int r = c->observe_fn(&obs, c->observe_user);
+        int r = c->core.observe_fn(&obs, c->core.observe_user);
         if (r > 0)
             return QF_STOPPED;
         if (r < 0)
-            return fail(c, QF_ERR_ABORTED, "observe callback returned %d after step %llu", r,
-                        (unsigned long long)c->st.step);
+            return qf_handle_fail(&c->core, QF_ERR_ABORTED,
+                                  "observe callback returned %d after step %llu", r,
+                                  (unsigned long long)c->st.step);
     }
     return QF_OK;
 }
@@ -314,9 +284,9 @@ static void restore(qf_chain *c, const qf_drive *drive)
 static qf_status run_steps(qf_chain *c, uint64_t count, double t_end)
 {
     qf_drive drive;
-    c->last_error[0] = '\0';
+    c->core.last_error[0] = '\0';
     save(c, &drive);
-    c->busy = 1;
+    c->core.busy = 1;
     qf_status status = QF_OK;
     double dt = c->cfg.dt;
     if (isnan(t_end)) {
@@ -336,7 +306,7 @@ static qf_status run_steps(qf_chain *c, uint64_t count, double t_end)
                 c->st.time = t_end;
         }
     }
-    c->busy = 0;
+    c->core.busy = 0;
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_SOLVER)
         restore(c, &drive);
     return status;
@@ -346,7 +316,7 @@ qf_status qf_chain_step(qf_chain *c, uint64_t n)
 {
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(c, "qf_chain_step");
+    qf_status status = qf_handle_idle(&c->core, "qf_chain_step");
     return status != QF_OK ? status : run_steps(c, n, NAN);
 }
 
@@ -354,12 +324,13 @@ qf_status qf_chain_advance(qf_chain *c, double duration)
 {
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(c, "qf_chain_advance");
+    qf_status status = qf_handle_idle(&c->core, "qf_chain_advance");
     if (status != QF_OK)
         return status;
     if (!isfinite(duration) || duration < 0)
-        return fail(c, QF_ERR_OUT_OF_RANGE,
-                    "qf_chain_advance: duration = %g s: must be finite and >= 0", duration);
+        return qf_handle_fail(&c->core, QF_ERR_OUT_OF_RANGE,
+                              "qf_chain_advance: duration = %g s: must be finite and >= 0",
+                              duration);
     return run_steps(c, 0, c->st.time + duration);
 }
 
@@ -367,7 +338,7 @@ qf_status qf_chain_run(qf_chain *c)
 {
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(c, "qf_chain_run");
+    qf_status status = qf_handle_idle(&c->core, "qf_chain_run");
     if (status != QF_OK)
         return status;
     if (c->st.time >= c->cfg.duration)

@@ -6,6 +6,7 @@
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_rng.h>
 
+#include "core/handle.h"
 #include "core/params.h"
 #include "quasifluid/qf_chain.h"
 
@@ -62,18 +63,12 @@ struct qf_chain {
     double pe0; /* potential energy at creation */
     double p_in, p_diss, tau_top; /* rates at the current state */
     qf_drive drive;           /* boundary conditions of the current step */
-    qf_drive_fn drive_fn;
-    void *drive_user;
-    qf_observe_fn observe_fn;
-    void *observe_user;
-    uint64_t observe_every;
-    int busy;
+    qf_handle core;           /* callbacks, busy flag, last error */
     chain_ring ring;
     gsl_rng *rng;
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *gsl_driver; /* rkf45, rk8pd, msbdf */
     qf_chain_stats stats;
-    char last_error[QF_ERROR_MESSAGE_SIZE];
 };
 
 /* chain_resolve.c: full validation, automatic values, stability limit. */

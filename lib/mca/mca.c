@@ -3,25 +3,11 @@
  * lock against mutation from callbacks, blow-up and lost-automaton detection with rollback. */
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/message.h"
 #include "mca_internal.h"
-
-static qf_status fail(qf_mca *m, qf_status status, const char *format, ...)
-    QF_PRINTF_LIKE(3, 4);
-
-static qf_status fail(qf_mca *m, qf_status status, const char *format, ...)
-{
-    va_list args;
-    va_start(args, format);
-    vsnprintf(m->last_error, sizeof m->last_error, format, args);
-    va_end(args);
-    return status;
-}
 
 double qf_mca_ramp(const qf_mca *m, double t)
 {
@@ -39,7 +25,7 @@ double qf_mca_ramp_integral(const qf_mca *m, double t)
 
 void qf_mca_destroy(qf_mca *m)
 {
-    if (m == NULL || m->busy)
+    if (m == NULL || m->core.busy)
         return;
     if (m->rng)
         gsl_rng_free(m->rng);
@@ -124,7 +110,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->dt = m->cfg.dt;
     double elastic = qf_mca_elastic_dt(&m->cfg);
     m->stable_dt = fmin(elastic, qf_mca_viscous_dt(&m->cfg));
-    m->observe_every = 1;
+    qf_handle_init(&m->core, "mca");
     m->stats.struct_size = sizeof m->stats;
     m->stats.automata = m->n;
     m->stats.linked_pairs = m->nbonds;
@@ -135,7 +121,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     return QF_OK;
 }
 
-const char *qf_mca_last_error(const qf_mca *m) { return m ? m->last_error : ""; }
+const char *qf_mca_last_error(const qf_mca *m) { return m ? m->core.last_error : ""; }
 
 qf_status qf_mca_get_config(const qf_mca *m, qf_mca_config *cfg)
 {
@@ -144,39 +130,18 @@ qf_status qf_mca_get_config(const qf_mca *m, qf_mca_config *cfg)
     return qf_params_copy_out(&qf_mca_param_table, &m->cfg, cfg);
 }
 
-static qf_status check_idle(qf_mca *m, const char *what)
-{
-    if (m->busy)
-        return fail(m, QF_ERR_BUSY, "%s: the mca is busy (called from a callback during a step)",
-                    what);
-    return QF_OK;
-}
-
 qf_status qf_mca_set_drive(qf_mca *m, qf_drive_fn fn, void *user)
 {
     if (m == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(m, "qf_mca_set_drive");
-    if (status != QF_OK)
-        return status;
-    m->drive_fn = fn;
-    m->drive_user = user;
-    return QF_OK;
+    return qf_handle_set_drive(&m->core, fn, user, "qf_mca_set_drive");
 }
 
 qf_status qf_mca_set_observer(qf_mca *m, qf_observe_fn fn, void *user, uint64_t every_n_steps)
 {
     if (m == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(m, "qf_mca_set_observer");
-    if (status != QF_OK)
-        return status;
-    if (every_n_steps == 0)
-        return fail(m, QF_ERR_OUT_OF_RANGE, "qf_mca_set_observer: every_n_steps = 0: must be >= 1");
-    m->observe_fn = fn;
-    m->observe_user = user;
-    m->observe_every = every_n_steps;
-    return QF_OK;
+    return qf_handle_set_observer(&m->core, fn, user, every_n_steps, "qf_mca_set_observer");
 }
 
 static qf_status apply_drive(qf_mca *m)
@@ -185,22 +150,25 @@ static qf_status apply_drive(qf_mca *m)
     d.struct_size = sizeof d;
     d.step = m->sc.step;
     d.time = m->sc.time;
-    int r = m->drive_fn(&d, m->drive_user);
+    int r = m->core.drive_fn(&d, m->core.drive_user);
     if (r > 0)
         return QF_STOPPED;
     if (r < 0)
-        return fail(m, QF_ERR_ABORTED, "drive callback returned %d before step %llu", r,
-                    (unsigned long long)m->sc.step);
+        return qf_handle_fail(&m->core, QF_ERR_ABORTED,
+                              "drive callback returned %d before step %llu", r,
+                              (unsigned long long)m->sc.step);
     double cs = sqrt(m->co.G / m->cfg.density);
     if (!isfinite(d.velocity) || fabs(d.velocity) > 0.1 * cs)
-        return fail(m, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set velocity = %g m/s before step %llu: must be finite with "
-                    "|velocity| <= 0.1 c_s = %g m/s",
-                    d.velocity, (unsigned long long)m->sc.step, 0.1 * cs);
+        return qf_handle_fail(
+            &m->core, QF_ERR_INVALID_ARGUMENT,
+            "drive callback set velocity = %g m/s before step %llu: must be finite with "
+            "|velocity| <= 0.1 c_s = %g m/s",
+            d.velocity, (unsigned long long)m->sc.step, 0.1 * cs);
     if (!(d.pressure > 0) || !isfinite(d.pressure))
-        return fail(m, QF_ERR_INVALID_ARGUMENT,
-                    "drive callback set pressure = %g Pa before step %llu: must be finite and > 0",
-                    d.pressure, (unsigned long long)m->sc.step);
+        return qf_handle_fail(
+            &m->core, QF_ERR_INVALID_ARGUMENT,
+            "drive callback set pressure = %g Pa before step %llu: must be finite and > 0",
+            d.pressure, (unsigned long long)m->sc.step);
     m->drive.velocity = d.velocity;
     m->drive.pressure = d.pressure;
     return QF_OK;
@@ -277,7 +245,7 @@ static void kick(size_t lo, size_t hi, double *restrict v, const double *restric
 
 static qf_status step_once(qf_mca *m, double h)
 {
-    if (m->drive_fn) {
+    if (m->core.drive_fn) {
         qf_status status = apply_drive(m);
         if (status != QF_OK)
             return status;
@@ -316,8 +284,9 @@ static qf_status step_once(qf_mca *m, double h)
     if (qf_mca_needs_rebuild(m)) {
         qf_status status = qf_mca_rebuild_contacts(m);
         if (status != QF_OK)
-            return fail(m, status, "out of memory for the contact list in step %llu",
-                        (unsigned long long)m->sc.step);
+            return qf_handle_fail(&m->core, status,
+                                  "out of memory for the contact list in step %llu",
+                                  (unsigned long long)m->sc.step);
     }
     qf_mca_forces(m);
     if (m->free_range) {
@@ -344,30 +313,33 @@ static qf_status step_once(qf_mca *m, double h)
     long bad = check_state(m, h, &lost, &why);
     if (bad >= 0) {
         if (lost)
-            return fail(m, QF_ERR_LOST,
-                        "automaton %ld (row %d) left the domain through a non-periodic side in "
-                        "step %llu (t = %.6g s, y = %.6g m); the state of the start of the call "
-                        "is restored",
-                        bad, m->row[bad], (unsigned long long)m->sc.step, t0, m->y[bad]);
-        return fail(m, QF_ERR_UNSTABLE,
-                    "mca step %llu (t = %.6g s) blew up at automaton %ld (row %d): %s; dt = "
-                    "%.6g s (stable limit %.6g s); the state of the start of the call is "
-                    "restored",
-                    (unsigned long long)m->sc.step, t0, bad, m->row[bad], why, h, m->stable_dt);
+            return qf_handle_fail(
+                &m->core, QF_ERR_LOST,
+                "automaton %ld (row %d) left the domain through a non-periodic side in "
+                "step %llu (t = %.6g s, y = %.6g m); the state of the start of the call "
+                "is restored",
+                bad, m->row[bad], (unsigned long long)m->sc.step, t0, m->y[bad]);
+        return qf_handle_fail(
+            &m->core, QF_ERR_UNSTABLE,
+            "mca step %llu (t = %.6g s) blew up at automaton %ld (row %d): %s; dt = "
+            "%.6g s (stable limit %.6g s); the state of the start of the call is "
+            "restored",
+            (unsigned long long)m->sc.step, t0, bad, m->row[bad], why, h, m->stable_dt);
     }
     m->sc.time = t1;
     m->sc.step++;
     m->stats.steps = m->sc.step;
     m->stats.contacts = m->active_contacts;
-    if (m->observe_fn && m->sc.step % m->observe_every == 0) {
+    if (m->core.observe_fn && m->sc.step % m->core.observe_every == 0) {
         qf_observation obs;
         qf_mca_fill_observation(m, &obs);
-        int r = m->observe_fn(&obs, m->observe_user);
+        int r = m->core.observe_fn(&obs, m->core.observe_user);
         if (r > 0)
             return QF_STOPPED;
         if (r < 0)
-            return fail(m, QF_ERR_ABORTED, "observe callback returned %d after step %llu", r,
-                        (unsigned long long)m->sc.step);
+            return qf_handle_fail(&m->core, QF_ERR_ABORTED,
+                                  "observe callback returned %d after step %llu", r,
+                                  (unsigned long long)m->sc.step);
     }
     return QF_OK;
 }
@@ -414,9 +386,9 @@ static void restore(qf_mca *m, const qf_drive *drive)
 static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
 {
     qf_drive drive;
-    m->last_error[0] = '\0';
+    m->core.last_error[0] = '\0';
     save(m, &drive);
-    m->busy = 1;
+    m->core.busy = 1;
     qf_status status = QF_OK;
     double dt = m->dt;
     if (isnan(t_end)) {
@@ -431,7 +403,7 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
                 m->sc.time = t_end;
         }
     }
-    m->busy = 0;
+    m->core.busy = 0;
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)
         restore(m, &drive);
     return status;
@@ -441,7 +413,7 @@ qf_status qf_mca_step(qf_mca *m, uint64_t n)
 {
     if (m == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(m, "qf_mca_step");
+    qf_status status = qf_handle_idle(&m->core, "qf_mca_step");
     return status != QF_OK ? status : run_steps(m, n, NAN);
 }
 
@@ -449,12 +421,12 @@ qf_status qf_mca_advance(qf_mca *m, double duration)
 {
     if (m == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(m, "qf_mca_advance");
+    qf_status status = qf_handle_idle(&m->core, "qf_mca_advance");
     if (status != QF_OK)
         return status;
     if (!isfinite(duration) || duration < 0)
-        return fail(m, QF_ERR_OUT_OF_RANGE,
-                    "qf_mca_advance: duration = %g s: must be finite and >= 0", duration);
+        return qf_handle_fail(&m->core, QF_ERR_OUT_OF_RANGE,
+                              "qf_mca_advance: duration = %g s: must be finite and >= 0", duration);
     return run_steps(m, 0, m->sc.time + duration);
 }
 
@@ -462,18 +434,19 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
 {
     if (m == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(m, "qf_mca_apply_strain");
+    qf_status status = qf_handle_idle(&m->core, "qf_mca_apply_strain");
     if (status != QF_OK)
         return status;
     if (!m->co.periodic_y)
-        return fail(m, QF_ERR_NOT_SUPPORTED,
-                    "qf_mca_apply_strain: needs boundary 'periodic' (the friction set-up is "
-                    "loaded through its top row)");
+        return qf_handle_fail(
+            &m->core, QF_ERR_NOT_SUPPORTED,
+            "qf_mca_apply_strain: needs boundary 'periodic' (the friction set-up is "
+            "loaded through its top row)");
     if (!isfinite(exx) || !isfinite(eyy) || fabs(exx) > 0.1 || fabs(eyy) > 0.1)
-        return fail(m, QF_ERR_OUT_OF_RANGE,
-                    "qf_mca_apply_strain: exx = %g, eyy = %g: each must be finite with "
-                    "magnitude <= 0.1",
-                    exx, eyy);
+        return qf_handle_fail(&m->core, QF_ERR_OUT_OF_RANGE,
+                              "qf_mca_apply_strain: exx = %g, eyy = %g: each must be finite with "
+                              "magnitude <= 0.1",
+                              exx, eyy);
     /* The pairs' rotations (hence u_t) follow from the new positions in qf_mca_forces. */
     for (size_t i = 0; i < m->n; i++) {
         m->x[i] *= 1.0 + exx;
@@ -483,7 +456,8 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
     m->sc.ly *= 1.0 + eyy;
     status = qf_mca_rebuild_contacts(m);
     if (status != QF_OK)
-        return fail(m, status, "qf_mca_apply_strain: out of memory for the contact list");
+        return qf_handle_fail(&m->core, status,
+                              "qf_mca_apply_strain: out of memory for the contact list");
     qf_mca_forces(m);
     return QF_OK;
 }

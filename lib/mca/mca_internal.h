@@ -5,6 +5,7 @@
 
 #include <gsl/gsl_rng.h>
 
+#include "core/handle.h"
 #include "core/params.h"
 #include "quasifluid/qf_mca.h"
 
@@ -114,19 +115,13 @@ struct qf_mca {
     size_t backup_ncontacts;
     mca_scalars backup_sc;
     qf_drive drive;
-    qf_drive_fn drive_fn;
-    void *drive_user;
-    qf_observe_fn observe_fn;
-    void *observe_user;
-    uint64_t observe_every;
-    int busy;
+    qf_handle core; /* callbacks, busy flag, last error */
     double dt, stable_dt;
     double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
                            * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */
     int32_t worst_pair_i; /* an automaton of that pair (-1 when not searched) */
     gsl_rng *rng;
     qf_mca_stats stats;
-    char last_error[QF_ERROR_MESSAGE_SIZE];
 };
 
 /* mca_resolve.c */

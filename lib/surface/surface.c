@@ -11,7 +11,7 @@
 
 void qf_surface_destroy(qf_surface *s)
 {
-    if (s == NULL || s->busy)
+    if (s == NULL || s->core.busy)
         return;
     qf_surface_fft_free(&s->fft);
     if (s->rng)
@@ -99,7 +99,7 @@ qf_status qf_surface_create(const qf_surface_config *cfg, qf_surface **out, char
     s->drive.layer_depth = s->cfg.layer_depth;
     s->drive.shear_stress = NAN;
     s->drive.pressure = NAN;
-    s->observe_every = 1;
+    qf_handle_init(&s->core, "surface");
     s->dt_cached = NAN;
     s->d_cached = NAN;
     start(s);
@@ -107,7 +107,7 @@ qf_status qf_surface_create(const qf_surface_config *cfg, qf_surface **out, char
     return QF_OK;
 }
 
-const char *qf_surface_last_error(const qf_surface *s) { return s ? s->last_error : ""; }
+const char *qf_surface_last_error(const qf_surface *s) { return s ? s->core.last_error : ""; }
 
 qf_status qf_surface_get_config(const qf_surface *s, qf_surface_config *cfg)
 {
@@ -116,20 +116,11 @@ qf_status qf_surface_get_config(const qf_surface *s, qf_surface_config *cfg)
     return qf_params_copy_out(&qf_surface_param_table, &s->cfg, cfg);
 }
 
-static qf_status busy(qf_surface *s, const char *what)
-{
-    if (s->busy)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
-                              "%s: the surface is busy (called from a callback during a step)",
-                              what);
-    return QF_OK;
-}
-
 qf_status qf_surface_generate(qf_surface *s)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = busy(s, "qf_surface_generate");
+    qf_status status = qf_handle_idle(&s->core, "qf_surface_generate");
     if (status != QF_OK)
         return status;
     qf_surface_synthesise(&s->fft, &s->model, s->cfg.amplitude_distribution == QF_SURFACE_EXACT,
@@ -143,7 +134,7 @@ qf_status qf_surface_reset(qf_surface *s)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = busy(s, "qf_surface_reset");
+    qf_status status = qf_handle_idle(&s->core, "qf_surface_reset");
     if (status != QF_OK)
         return status;
     start(s);
@@ -181,23 +172,22 @@ qf_status qf_surface_set_heights(qf_surface *s, const double *heights, size_t co
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = busy(s, "qf_surface_set_heights");
+    qf_status status = qf_handle_idle(&s->core, "qf_surface_set_heights");
     if (status != QF_OK)
         return status;
     if (heights == NULL)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_NULL_ARGUMENT,
+        return qf_handle_fail(&s->core, QF_ERR_NULL_ARGUMENT,
                               "qf_surface_set_heights: the heights pointer is NULL");
     if (count != s->fft.n)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_INVALID_ARGUMENT,
+        return qf_handle_fail(&s->core, QF_ERR_INVALID_ARGUMENT,
                               "qf_surface_set_heights: count = %zu: the surface has %zu x %zu "
                               "= %zu points",
                               count, s->fft.nx, s->fft.ny, s->fft.n);
     for (size_t i = 0; i < count; i++)
         if (!isfinite(heights[i]))
-            return qf_message_set(s->last_error, sizeof s->last_error,
-                                  QF_ERR_INVALID_ARGUMENT,
-                                  "qf_surface_set_heights: height %zu = %g m: must be finite",
-                                  i, heights[i]);
+            return qf_handle_fail(&s->core, QF_ERR_INVALID_ARGUMENT,
+                                  "qf_surface_set_heights: height %zu = %g m: must be finite", i,
+                                  heights[i]);
     memcpy(s->z, heights, count * sizeof *heights);
     s->z_valid = 1;
     s->spec_valid = 0;

@@ -14,7 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/message.h"
 #include "surface_internal.h"
 
 static double qf_surface_d_of(const qf_surface *s)
@@ -36,12 +35,7 @@ qf_status qf_surface_set_drive(qf_surface *s, qf_drive_fn fn, void *user)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (s->busy)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
-                              "qf_surface_set_drive: the surface is busy");
-    s->drive_fn = fn;
-    s->drive_user = user;
-    return QF_OK;
+    return qf_handle_set_drive(&s->core, fn, user, "qf_surface_set_drive");
 }
 
 qf_status qf_surface_set_observer(qf_surface *s, qf_observe_fn fn, void *user,
@@ -49,16 +43,7 @@ qf_status qf_surface_set_observer(qf_surface *s, qf_observe_fn fn, void *user,
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (s->busy)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
-                              "qf_surface_set_observer: the surface is busy");
-    if (every_n_steps == 0)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_RANGE,
-                              "qf_surface_set_observer: every_n_steps = 0: must be >= 1");
-    s->observe_fn = fn;
-    s->observe_user = user;
-    s->observe_every = every_n_steps;
-    return QF_OK;
+    return qf_handle_set_observer(&s->core, fn, user, every_n_steps, "qf_surface_set_observer");
 }
 
 static void fill(const qf_surface *s, qf_observation *o)
@@ -136,15 +121,15 @@ static qf_status apply_drive(qf_surface *s)
     d.struct_size = sizeof d;
     d.step = s->step;
     d.time = s->time;
-    int r = s->drive_fn(&d, s->drive_user);
+    int r = s->core.drive_fn(&d, s->core.drive_user);
     if (r > 0)
         return QF_STOPPED;
     if (r < 0)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_ABORTED,
+        return qf_handle_fail(&s->core, QF_ERR_ABORTED,
                               "drive callback returned %d before step %llu", r,
                               (unsigned long long)s->step);
     if (!isfinite(d.velocity))
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_INVALID_ARGUMENT,
+        return qf_handle_fail(&s->core, QF_ERR_INVALID_ARGUMENT,
                               "drive callback set velocity = %g m/s before step %llu: must be "
                               "finite",
                               d.velocity, (unsigned long long)s->step);
@@ -152,8 +137,7 @@ static qf_status apply_drive(qf_surface *s)
         double dd = 0.5 * d.layer_depth * fabs(d.velocity);
         if (!isfinite(d.velocity) || !isfinite(d.layer_depth) || d.layer_depth < 0 ||
             !isfinite(dd))
-            return qf_message_set(s->last_error, sizeof s->last_error,
-                                  QF_ERR_INVALID_ARGUMENT,
+            return qf_handle_fail(&s->core, QF_ERR_INVALID_ARGUMENT,
                                   "drive callback set velocity = %g m/s, layer_depth = %g m "
                                   "before step %llu: both must be finite, layer_depth >= 0 "
                                   "(D = h |v|/2 finite)",
@@ -168,24 +152,24 @@ static qf_status apply_drive(qf_surface *s)
 
 static qf_status step_once(qf_surface *s, double h)
 {
-    if (s->drive_fn) {
+    if (s->core.drive_fn) {
         qf_status status = apply_drive(s);
         if (status != QF_OK)
             return status;
     }
     double d = qf_surface_d_of(s);
     if (!isfinite(d))
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_INVALID_ARGUMENT,
-                              "transport coefficient D = %g before step %llu: must be finite",
-                              d, (unsigned long long)s->step);
+        return qf_handle_fail(&s->core, QF_ERR_INVALID_ARGUMENT,
+                              "transport coefficient D = %g before step %llu: must be finite", d,
+                              (unsigned long long)s->step);
     qf_status status = coefficients(s, h, d);
     if (status == QF_ERR_UNSTABLE)
-        return qf_message_set(s->last_error, sizeof s->last_error, status,
+        return qf_handle_fail(&s->core, status,
                               "noise_strength = %g with dt = %g s gives a non-finite noise "
                               "amplitude before step %llu; nothing was changed",
                               s->cfg.noise_strength, h, (unsigned long long)s->step);
     if (status != QF_OK)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_MEMORY,
+        return qf_handle_fail(&s->core, QF_ERR_OUT_OF_MEMORY,
                               "out of memory for the evolution coefficients");
     qf_surface_sync_spec(s);
     /* The heights buffer is the white-noise buffer during the step: they are stale anyway. */
@@ -205,14 +189,14 @@ static qf_status step_once(qf_surface *s, double h)
     }
     s->time += h;
     s->step++;
-    if (s->observe_fn && s->step % s->observe_every == 0) {
+    if (s->core.observe_fn && s->step % s->core.observe_every == 0) {
         qf_observation obs;
         fill(s, &obs);
-        int r = s->observe_fn(&obs, s->observe_user);
+        int r = s->core.observe_fn(&obs, s->core.observe_user);
         if (r > 0)
             return QF_STOPPED;
         if (r < 0)
-            return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_ABORTED,
+            return qf_handle_fail(&s->core, QF_ERR_ABORTED,
                                   "observe callback returned %d after step %llu", r,
                                   (unsigned long long)s->step);
     }
@@ -221,8 +205,8 @@ static qf_status step_once(qf_surface *s, double h)
 
 static qf_status run_steps(qf_surface *s, uint64_t count, double t_end)
 {
-    s->last_error[0] = '\0';
-    s->busy = 1;
+    s->core.last_error[0] = '\0';
+    s->core.busy = 1;
     qf_status status = QF_OK;
     double dt = s->cfg.dt;
     if (isnan(t_end)) {
@@ -237,7 +221,7 @@ static qf_status run_steps(qf_surface *s, uint64_t count, double t_end)
                 s->time = t_end;
         }
     }
-    s->busy = 0;
+    s->core.busy = 0;
     return status;
 }
 
@@ -245,9 +229,9 @@ qf_status qf_surface_step(qf_surface *s, uint64_t n)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (s->busy)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
-                              "qf_surface_step: the surface is busy (called from a callback)");
+    qf_status idle = qf_handle_idle(&s->core, "qf_surface_step");
+    if (idle != QF_OK)
+        return idle;
     return run_steps(s, n, NAN);
 }
 
@@ -255,12 +239,11 @@ qf_status qf_surface_advance(qf_surface *s, double duration)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (s->busy)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
-                              "qf_surface_advance: the surface is busy (called from a "
-                              "callback)");
+    qf_status idle = qf_handle_idle(&s->core, "qf_surface_advance");
+    if (idle != QF_OK)
+        return idle;
     if (!isfinite(duration) || duration < 0)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_OUT_OF_RANGE,
+        return qf_handle_fail(&s->core, QF_ERR_OUT_OF_RANGE,
                               "qf_surface_advance: duration = %g s: must be finite and >= 0",
                               duration);
     return run_steps(s, 0, s->time + duration);
@@ -270,9 +253,9 @@ qf_status qf_surface_run(qf_surface *s)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (s->busy)
-        return qf_message_set(s->last_error, sizeof s->last_error, QF_ERR_BUSY,
-                              "qf_surface_run: the surface is busy (called from a callback)");
+    qf_status idle = qf_handle_idle(&s->core, "qf_surface_run");
+    if (idle != QF_OK)
+        return idle;
     if (s->time >= s->cfg.duration)
         return QF_OK;
     return run_steps(s, 0, s->cfg.duration);

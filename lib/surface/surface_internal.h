@@ -8,6 +8,7 @@
 #include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_rng.h>
 
+#include "core/handle.h"
 #include "core/params.h"
 #include "quasifluid/qf_surface.h"
 
@@ -92,13 +93,7 @@ struct qf_surface {
     double time;
     uint64_t step;
     qf_drive drive;
-    qf_drive_fn drive_fn;
-    void *drive_user;
-    qf_observe_fn observe_fn;
-    void *observe_user;
-    uint64_t observe_every;
-    int busy;
-    char last_error[QF_ERROR_MESSAGE_SIZE];
+    qf_handle core; /* callbacks, busy flag, last error */
 };
 
 /* Makes z (or spec) current from the other one. */

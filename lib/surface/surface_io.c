@@ -293,8 +293,8 @@ qf_status qf_surface_write_file(const qf_surface *s, const char *path)
     qf_surface *m = (qf_surface *)s; /* the lazy heights cache; logically const */
     FILE *fp = fopen(path, "w");
     if (fp == NULL)
-        return qf_message_set(m->last_error, sizeof m->last_error, QF_ERR_IO,
-                              "cannot open '%s' for writing: %s", path, strerror(errno));
+        return qf_handle_fail(&m->core, QF_ERR_IO, "cannot open '%s' for writing: %s", path,
+                              strerror(errno));
     qf_surface_sync_heights(m);
     const surface_fft *f = &s->fft;
     int ok = 1;
@@ -312,7 +312,6 @@ qf_status qf_surface_write_file(const qf_surface *s, const char *path)
     if (fclose(fp) != 0)
         ok = 0;
     if (!ok)
-        return qf_message_set(m->last_error, sizeof m->last_error, QF_ERR_IO,
-                              "error writing '%s'", path);
+        return qf_handle_fail(&m->core, QF_ERR_IO, "error writing '%s'", path);
     return QF_OK;
 }

@@ -2,22 +2,11 @@
 /* The wear handle: creation, the closed form at the handle's inputs, host-driven
  * accumulation of the worn depth with drive and observe callbacks, and the busy lock. */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/hash.h"
 #include "wear_internal.h"
-
-qf_status qf_wear_fail(qf_wear *w, qf_status status, const char *format, ...)
-{
-    va_list args;
-    va_start(args, format);
-    vsnprintf(w->last_error, sizeof w->last_error, format, args);
-    va_end(args);
-    return status;
-}
 
 size_t qf_wear_estimate_size(void) { return sizeof(qf_wear_estimate); }
 size_t qf_wear_mc_result_size(void) { return sizeof(qf_wear_mc_result); }
@@ -26,7 +15,7 @@ size_t qf_wear_engine_result_size(void) { return sizeof(qf_wear_engine_result); 
 
 void qf_wear_destroy(qf_wear *w)
 {
-    if (w == NULL || w->busy)
+    if (w == NULL || w->core.busy)
         return;
     qf_wear_engine_free(w);
     if (w->rng)
@@ -55,7 +44,7 @@ qf_status qf_wear_create(const qf_wear_config *cfg, qf_wear **out, char *msg, si
     w->in.layer_depth = NAN;
     w->observed_depth = NAN;
     w->prefactor = 1.0;
-    w->observe_every = 1;
+    qf_handle_init(&w->core, "wear estimator");
     w->st.wear_velocity = NAN;
     w->st.last.velocity = NAN;
     w->st.last.pressure = NAN;
@@ -81,21 +70,13 @@ qf_status qf_wear_create(const qf_wear_config *cfg, qf_wear **out, char *msg, si
     return QF_OK;
 }
 
-const char *qf_wear_last_error(const qf_wear *w) { return w ? w->last_error : ""; }
+const char *qf_wear_last_error(const qf_wear *w) { return w ? w->core.last_error : ""; }
 
 qf_status qf_wear_get_config(const qf_wear *w, qf_wear_config *cfg)
 {
     if (w == NULL || cfg == NULL)
         return QF_ERR_NULL_ARGUMENT;
     return qf_params_copy_out(&qf_wear_param_table, &w->cfg, cfg);
-}
-
-static qf_status check_idle(qf_wear *w, const char *what)
-{
-    if (w->busy)
-        return qf_wear_fail(w, QF_ERR_BUSY,
-                            "%s: the wear estimator is busy (called from a callback)", what);
-    return QF_OK;
 }
 
 /* Copies the first struct_size bytes of `full` into a caller's record. */
@@ -122,10 +103,10 @@ qf_status qf_wear_evaluate(qf_wear *w, double velocity, double pressure, double 
     qf_status status =
         qf_wear_closed_form(&w->cfg, w->prefactor, velocity, pressure, h, &full, msg, sizeof msg);
     if (status != QF_OK)
-        return qf_wear_fail(w, status, "%s", msg);
+        return qf_handle_fail(&w->core, status, "%s", msg);
     status = copy_out(est, &full, sizeof full);
     if (status != QF_OK)
-        return qf_wear_fail(w, status, "qf_wear_estimate struct_size not supported");
+        return qf_handle_fail(&w->core, status, "qf_wear_estimate struct_size not supported");
     return QF_OK;
 }
 
@@ -172,9 +153,9 @@ qf_status qf_wear_observe(const qf_wear *w, qf_observation *obs)
 static qf_status update_once(qf_wear *w, double v, double p, double h, double dt, int zero_ok)
 {
     if (!isfinite(dt) || dt < 0)
-        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
-                            "wear input 'dt' = %g s is out of range: must be finite and >= 0",
-                            dt);
+        return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
+                              "wear input 'dt' = %g s is out of range: must be finite and >= 0",
+                              dt);
     int observed = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED;
     double depth = isnan(h) ? qf_wear_depth_for(&w->cfg, fabs(v), w->observed_depth) : h;
     qf_wear_estimate e;
@@ -190,8 +171,8 @@ static qf_status update_once(qf_wear *w, double v, double p, double h, double dt
         status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, depth, &e, msg, sizeof msg);
     }
     if (status != QF_OK)
-        return qf_wear_fail(w, status, "qf_wear_update at step %llu: %s",
-                            (unsigned long long)w->st.step, msg);
+        return qf_handle_fail(&w->core, status, "qf_wear_update at step %llu: %s",
+                              (unsigned long long)w->st.step, msg);
     if (observed && h > 0)
         w->observed_depth = h;
     w->st.worn_depth += e.wear_velocity * dt;
@@ -201,17 +182,18 @@ static qf_status update_once(qf_wear *w, double v, double p, double h, double dt
     w->st.last.velocity = v;
     w->st.last.pressure = p;
     w->st.last.layer_depth = e.layer_depth;
-    if (w->observe_fn && w->st.step % w->observe_every == 0) {
+    if (w->core.observe_fn && w->st.step % w->core.observe_every == 0) {
         qf_observation obs;
         fill(w, &obs);
-        w->busy = 1;
-        int r = w->observe_fn(&obs, w->observe_user);
-        w->busy = 0;
+        w->core.busy = 1;
+        int r = w->core.observe_fn(&obs, w->core.observe_user);
+        w->core.busy = 0;
         if (r > 0)
             return QF_STOPPED;
         if (r < 0)
-            return qf_wear_fail(w, QF_ERR_ABORTED, "observe callback returned %d after update %llu",
-                                r, (unsigned long long)w->st.step);
+            return qf_handle_fail(&w->core, QF_ERR_ABORTED,
+                                  "observe callback returned %d after update %llu", r,
+                                  (unsigned long long)w->st.step);
     }
     return QF_OK;
 }
@@ -221,7 +203,7 @@ qf_status qf_wear_update_inputs(qf_wear *w, double velocity, double pressure,
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(w, "qf_wear_update");
+    qf_status status = qf_handle_idle(&w->core, "qf_wear_update");
     if (status != QF_OK)
         return status;
     return update_once(w, velocity, pressure, layer_depth, dt, 0);
@@ -231,14 +213,14 @@ qf_status qf_wear_update(qf_wear *w, const qf_observation *obs, double dt)
 {
     if (w == NULL || obs == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(w, "qf_wear_update");
+    qf_status status = qf_handle_idle(&w->core, "qf_wear_update");
     if (status != QF_OK)
         return status;
     /* Only the leading fields are read: an old, short record is fine. */
     if (obs->struct_size < offsetof(qf_observation, layer_depth) + sizeof(double))
-        return qf_wear_fail(w, QF_ERR_ABI_MISMATCH,
-                            "qf_wear_update: observation struct_size = %zu is too small",
-                            obs->struct_size);
+        return qf_handle_fail(&w->core, QF_ERR_ABI_MISMATCH,
+                              "qf_wear_update: observation struct_size = %zu is too small",
+                              obs->struct_size);
     double v = isnan(obs->sliding_velocity) ? w->cfg.velocity : obs->sliding_velocity;
     double p = isnan(obs->normal_stress) ? w->cfg.pressure : obs->normal_stress;
     double h = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED ? obs->layer_depth : NAN;
@@ -249,39 +231,25 @@ qf_status qf_wear_set_drive(qf_wear *w, qf_drive_fn fn, void *user)
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(w, "qf_wear_set_drive");
-    if (status != QF_OK)
-        return status;
-    w->drive_fn = fn;
-    w->drive_user = user;
-    return QF_OK;
+    return qf_handle_set_drive(&w->core, fn, user, "qf_wear_set_drive");
 }
 
-qf_status qf_wear_set_observer(qf_wear *w, qf_observe_fn fn, void *user, uint64_t every)
+qf_status qf_wear_set_observer(qf_wear *w, qf_observe_fn fn, void *user, uint64_t every_n_steps)
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(w, "qf_wear_set_observer");
-    if (status != QF_OK)
-        return status;
-    if (every == 0)
-        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
-                            "qf_wear_set_observer: every_n_steps = 0: must be >= 1");
-    w->observe_fn = fn;
-    w->observe_user = user;
-    w->observe_every = every;
-    return QF_OK;
+    return qf_handle_set_observer(&w->core, fn, user, every_n_steps, "qf_wear_set_observer");
 }
 
 qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(w, "qf_wear_step");
+    qf_status status = qf_handle_idle(&w->core, "qf_wear_step");
     if (status != QF_OK)
         return status;
     for (uint64_t i = 0; i < n && status == QF_OK; i++) {
-        if (w->drive_fn) {
+        if (w->core.drive_fn) {
             qf_drive d;
             memset(&d, 0, sizeof d);
             d.struct_size = sizeof d;
@@ -290,14 +258,16 @@ qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
             d.velocity = w->in.velocity;
             d.pressure = w->in.pressure;
             d.shear_stress = NAN;
-            w->busy = 1;
-            int r = w->drive_fn(&d, w->drive_user);
-            w->busy = 0;
+            w->core.busy = 1;
+            int r = w->core.drive_fn(&d, w->core.drive_user);
+            w->core.busy = 0;
             if (r > 0)
                 return QF_STOPPED;
             if (r < 0)
-                return qf_wear_fail(w, QF_ERR_ABORTED, "drive callback returned %d before update "
-                                    "%llu", r, (unsigned long long)w->st.step);
+                return qf_handle_fail(&w->core, QF_ERR_ABORTED,
+                                      "drive callback returned %d before update "
+                                      "%llu",
+                                      r, (unsigned long long)w->st.step);
             /* Checked by the update; the inputs are taken only when it succeeds. */
             status = update_once(w, d.velocity, d.pressure, NAN, dt, 0);
             if (status == QF_OK || status == QF_STOPPED) {
@@ -315,7 +285,7 @@ qf_status qf_wear_reset(qf_wear *w)
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status status = check_idle(w, "qf_wear_reset");
+    qf_status status = qf_handle_idle(&w->core, "qf_wear_reset");
     if (status != QF_OK)
         return status;
     w->st.time = 0;

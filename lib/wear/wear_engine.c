@@ -135,61 +135,64 @@ qf_status qf_wear_set_pressure_table(qf_wear *w, const double *angle, const doub
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (w->busy)
-        return qf_wear_fail(w, QF_ERR_BUSY, "qf_wear_set_pressure_table: the estimator is busy");
+    qf_status idle = qf_handle_idle(&w->core, "qf_wear_set_pressure_table");
+    if (idle != QF_OK)
+        return idle;
     if (count == 0 && angle == NULL && pressure == NULL) {
         qf_status status = builtin_table(w);
-        return status == QF_OK ? status
-                               : qf_wear_fail(w, status, "out of memory for the gas table");
+        return status == QF_OK
+                   ? status
+                   : qf_handle_fail(&w->core, status, "out of memory for the gas table");
     }
     if (angle == NULL || pressure == NULL)
-        return qf_wear_fail(w, QF_ERR_NULL_ARGUMENT,
-                            "qf_wear_set_pressure_table: crank_angle or gas_pressure is NULL");
+        return qf_handle_fail(&w->core, QF_ERR_NULL_ARGUMENT,
+                              "qf_wear_set_pressure_table: crank_angle or gas_pressure is NULL");
     if (count < 2)
-        return qf_wear_fail(w, QF_ERR_INVALID_ARGUMENT,
-                            "gas pressure table: %zu points: needs at least 2", count);
+        return qf_handle_fail(&w->core, QF_ERR_INVALID_ARGUMENT,
+                              "gas pressure table: %zu points: needs at least 2", count);
     double period = cycle_length(&w->cfg);
     const char *cycle = w->cfg.cycle == QF_WEAR_FOUR_STROKE ? "four_stroke" : "two_stroke";
     for (size_t i = 0; i < count; i++) {
         if (!isfinite(angle[i]))
-            return qf_wear_fail(w, QF_ERR_FORMAT,
-                                "gas pressure table: crank_angle[%zu] = %g rad: must be finite",
-                                i, angle[i]);
+            return qf_handle_fail(&w->core, QF_ERR_FORMAT,
+                                  "gas pressure table: crank_angle[%zu] = %g rad: must be finite",
+                                  i, angle[i]);
         if (i > 0 && !(angle[i] > angle[i - 1]))
-            return qf_wear_fail(w, QF_ERR_FORMAT,
-                                "gas pressure table: crank_angle[%zu] = %.9g rad is not above "
-                                "crank_angle[%zu] = %.9g rad: angles must be strictly "
-                                "increasing",
-                                i, angle[i], i - 1, angle[i - 1]);
+            return qf_handle_fail(&w->core, QF_ERR_FORMAT,
+                                  "gas pressure table: crank_angle[%zu] = %.9g rad is not above "
+                                  "crank_angle[%zu] = %.9g rad: angles must be strictly "
+                                  "increasing",
+                                  i, angle[i], i - 1, angle[i - 1]);
         if (!isfinite(pressure[i]) || pressure[i] < 0)
-            return qf_wear_fail(w, QF_ERR_FORMAT,
-                                "gas pressure table: gas_pressure[%zu] = %g Pa: must be finite "
-                                "and >= 0",
-                                i, pressure[i]);
+            return qf_handle_fail(&w->core, QF_ERR_FORMAT,
+                                  "gas pressure table: gas_pressure[%zu] = %g Pa: must be finite "
+                                  "and >= 0",
+                                  i, pressure[i]);
         if (!(w->cfg.ring_pressure + pressure[i] < w->cfg.yield_stress))
-            return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
-                                "gas pressure table: gas_pressure[%zu] = %.9g Pa: "
-                                "ring_pressure + gas_pressure must be < yield_stress = %.9g Pa",
-                                i, pressure[i], w->cfg.yield_stress);
+            return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
+                                  "gas pressure table: gas_pressure[%zu] = %.9g Pa: "
+                                  "ring_pressure + gas_pressure must be < yield_stress = %.9g Pa",
+                                  i, pressure[i], w->cfg.yield_stress);
     }
     double tol = 1e-9 * period;
     if (fabs(angle[0]) > tol || fabs(angle[count - 1] - period) > tol)
-        return qf_wear_fail(w, QF_ERR_FORMAT,
-                            "gas pressure table: crank angles span %.9g to %.9g rad: must span "
-                            "exactly one %s cycle, 0 to %.9g rad",
-                            angle[0], angle[count - 1], cycle, period);
+        return qf_handle_fail(&w->core, QF_ERR_FORMAT,
+                              "gas pressure table: crank angles span %.9g to %.9g rad: must span "
+                              "exactly one %s cycle, 0 to %.9g rad",
+                              angle[0], angle[count - 1], cycle, period);
     double *a = malloc(count * sizeof *a), *p = malloc(count * sizeof *p);
     if (a == NULL || p == NULL) {
         free(a);
         free(p);
-        return qf_wear_fail(w, QF_ERR_OUT_OF_MEMORY, "out of memory for the gas table");
+        return qf_handle_fail(&w->core, QF_ERR_OUT_OF_MEMORY, "out of memory for the gas table");
     }
     memcpy(a, angle, count * sizeof *a);
     memcpy(p, pressure, count * sizeof *p);
     a[0] = 0.0; /* within tol: pin the ends so that every wrapped angle is inside */
     a[count - 1] = period;
     qf_status status = install_table(w, a, p, count);
-    return status == QF_OK ? status : qf_wear_fail(w, status, "out of memory for the gas table");
+    return status == QF_OK ? status
+                           : qf_handle_fail(&w->core, status, "out of memory for the gas table");
 }
 
 static double gas_at(const qf_wear *w, double a)
@@ -222,10 +225,10 @@ static qf_status point_at(qf_wear *w, double a, qf_wear_engine_point *pt)
     double p = cfg->ring_pressure + gas;
     double h = qf_wear_depth_for(cfg, speed, w->observed_depth);
     if (!(h < cfg->ring_width) || !(h >= 0))
-        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
-                            "wear engine: layer depth %.9g m at crank angle %.6g rad is out of "
-                            "range: must be < ring_width = %.9g m",
-                            h, a, cfg->ring_width);
+        return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
+                              "wear engine: layer depth %.9g m at crank angle %.6g rad is out of "
+                              "range: must be < ring_width = %.9g m",
+                              h, a, cfg->ring_width);
     double c = isnan(cfg->contact_fraction) ? p / cfg->yield_stress : cfg->contact_fraction;
     double phi = boundary_share(cfg, speed);
     double ratio = h / cfg->ring_width;
@@ -246,12 +249,12 @@ qf_status qf_wear_engine_at(qf_wear *w, double a, qf_wear_engine_point *point)
     if (w == NULL || point == NULL)
         return QF_ERR_NULL_ARGUMENT;
     if (!isfinite(a))
-        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
-                            "qf_wear_engine_at: crank_angle = %g rad: must be finite", a);
+        return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
+                              "qf_wear_engine_at: crank_angle = %g rad: must be finite", a);
     size_t size = point->struct_size;
     if (size < sizeof(size_t) || size > sizeof(qf_wear_engine_point))
-        return qf_wear_fail(w, QF_ERR_ABI_MISMATCH,
-                            "qf_wear_engine_point struct_size = %zu not supported", size);
+        return qf_handle_fail(&w->core, QF_ERR_ABI_MISMATCH,
+                              "qf_wear_engine_point struct_size = %zu not supported", size);
     qf_wear_engine_point full;
     qf_status status = point_at(w, a, &full);
     if (status != QF_OK)
@@ -289,12 +292,13 @@ qf_status qf_wear_engine(qf_wear *w, qf_wear_engine_result *result)
 {
     if (w == NULL || result == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (w->busy)
-        return qf_wear_fail(w, QF_ERR_BUSY, "qf_wear_engine: the estimator is busy");
+    qf_status idle = qf_handle_idle(&w->core, "qf_wear_engine");
+    if (idle != QF_OK)
+        return idle;
     size_t size = result->struct_size;
     if (size < sizeof(size_t) || size > sizeof(qf_wear_engine_result))
-        return qf_wear_fail(w, QF_ERR_ABI_MISMATCH,
-                            "qf_wear_engine_result struct_size = %zu not supported", size);
+        return qf_handle_fail(&w->core, QF_ERR_ABI_MISMATCH,
+                              "qf_wear_engine_result struct_size = %zu not supported", size);
     const qf_wear_config *cfg = &w->cfg;
     double period = cycle_length(cfg);
     double omega = omega_of(cfg);

@@ -6,6 +6,7 @@
 #include <gsl/gsl_interp.h>
 #include <gsl/gsl_rng.h>
 
+#include "core/handle.h"
 #include "core/message.h"
 #include "core/params.h"
 #include "quasifluid/qf_wear.h"
@@ -34,12 +35,7 @@ struct qf_wear {
     double observed_depth; /* layer depth of the last observation (source observed) */
     double prefactor;      /* 1, or measured by the Monte Carlo (model montecarlo) */
     wear_state st;
-    qf_drive_fn drive_fn;
-    void *drive_user;
-    qf_observe_fn observe_fn;
-    void *observe_user;
-    uint64_t observe_every;
-    int busy;
+    qf_handle core; /* callbacks, busy flag, last error */
     gsl_rng *rng;
     double *exit_times; /* of the last Monte Carlo run */
     size_t exit_count;
@@ -51,7 +47,6 @@ struct qf_wear {
     gsl_interp_accel *accel;
     double *profile_y, *profile_rate; /* liner profile of the last engine run */
     size_t profile_count;
-    char last_error[QF_ERROR_MESSAGE_SIZE];
 };
 
 /* wear_params.c: full validation of a config. */
@@ -64,10 +59,6 @@ qf_status qf_wear_closed_form(const qf_wear_config *cfg, double prefactor, doubl
                               char *msg, size_t msg_size);
 /* Layer depth per source at speed |v| (observed: `observed`). */
 double qf_wear_depth_for(const qf_wear_config *cfg, double speed, double observed);
-
-/* wear.c */
-qf_status qf_wear_fail(qf_wear *w, qf_status status, const char *format, ...)
-    QF_PRINTF_LIKE(3, 4);
 
 /* wear_mc.c */
 qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t msg_size);

@@ -233,11 +233,12 @@ qf_status qf_wear_monte_carlo(qf_wear *w, qf_wear_mc_result *result)
 {
     if (w == NULL || result == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (w->busy)
-        return qf_wear_fail(w, QF_ERR_BUSY, "qf_wear_monte_carlo: the estimator is busy");
+    qf_status idle = qf_handle_idle(&w->core, "qf_wear_monte_carlo");
+    if (idle != QF_OK)
+        return idle;
     char msg[QF_ERROR_MESSAGE_SIZE];
     qf_status status = qf_wear_mc_run(w, result, msg, sizeof msg);
-    return status == QF_OK ? status : qf_wear_fail(w, status, "%s", msg);
+    return status == QF_OK ? status : qf_handle_fail(&w->core, status, "%s", msg);
 }
 
 qf_status qf_wear_mc_result_get(const qf_wear *w, qf_wear_mc_result *result)
@@ -274,18 +275,19 @@ qf_status qf_wear_mc_msd(qf_wear *w, uint64_t jumps, uint64_t walkers, double *m
 {
     if (w == NULL || msd == NULL || msd_stderr == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (w->busy)
-        return qf_wear_fail(w, QF_ERR_BUSY, "qf_wear_mc_msd: the estimator is busy");
+    qf_status idle = qf_handle_idle(&w->core, "qf_wear_mc_msd");
+    if (idle != QF_OK)
+        return idle;
     if (walkers < 2 || jumps == 0)
-        return qf_wear_fail(w, QF_ERR_OUT_OF_RANGE,
-                            "qf_wear_mc_msd: jumps = %llu, walkers = %llu: need jumps >= 1 and "
-                            "walkers >= 2",
-                            (unsigned long long)jumps, (unsigned long long)walkers);
+        return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
+                              "qf_wear_mc_msd: jumps = %llu, walkers = %llu: need jumps >= 1 and "
+                              "walkers >= 2",
+                              (unsigned long long)jumps, (unsigned long long)walkers);
     if ((double)jumps * (double)walkers > w->cfg.max_particle_steps)
-        return qf_wear_fail(w, QF_ERR_NOT_SUPPORTED,
-                            "qf_wear_mc_msd: jumps*walkers = %.3g exceeds max_particle_steps = "
-                            "%.3g",
-                            (double)jumps * (double)walkers, w->cfg.max_particle_steps);
+        return qf_handle_fail(&w->core, QF_ERR_NOT_SUPPORTED,
+                              "qf_wear_mc_msd: jumps*walkers = %.3g exceeds max_particle_steps = "
+                              "%.3g",
+                              (double)jumps * (double)walkers, w->cfg.max_particle_steps);
     double h = qf_wear_depth_for(&w->cfg, w->cfg.velocity, w->observed_depth);
     bits b = {w->rng, 0, 0};
     double sum = 0, sum2 = 0;
