@@ -178,31 +178,21 @@ static qf_status apply_drive(qf_mca *m)
  * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
  * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
  * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough. */
-/* 1 when some automaton fails a test of check_state: branch-free, for the vectoriser
- * (isfinite(s) is |s| <= DBL_MAX); check_state then finds which and why. */
-QF_MCA_MULTIVERSIONED
-static int state_suspect(size_t n, const double *restrict x, const double *restrict y,
-                         const double *restrict vx, const double *restrict vy,
-                         const double *restrict th, const double *restrict om, double vmax,
-                         double wmax, double ylo, double yhi, int friction)
+/* The bounds of the state screen for a step h (the top's y offset as at the screen). */
+static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
 {
-    int bad = 0;
-    for (size_t i = 0; i < n; i++) {
-        double s = x[i] + y[i] + vx[i] + vy[i] + th[i] + om[i];
-        bad |= !(fabs(s) <= DBL_MAX);
-        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(om[i]) <= wmax);
-        bad |= friction & ((y[i] < ylo) | (y[i] > yhi));
-    }
-    return bad;
+    how->ylo = -2.0 * m->co.d;
+    how->yhi = m->co.ly + m->sc.top_y + 2.0 * m->co.d;
+    how->vmax = 0.5 * m->co.d / h;
+    how->wmax = 1.0 / h;
 }
 
-static long check_state(const qf_mca *m, double h, int *lost, const char **why)
+/* The automaton that failed the screen (suspect: the sweep's verdict), or -1. */
+static long check_state(const qf_mca *m, const mca_sweep *how, int suspect, int *lost,
+                        const char **why)
 {
-    double ylo = -2.0 * m->co.d, yhi = m->co.ly + m->sc.top_y + 2.0 * m->co.d;
-    double vmax = 0.5 * m->co.d / h, wmax = 1.0 / h;
+    double ylo = how->ylo, yhi = how->yhi, vmax = how->vmax, wmax = how->wmax;
     *lost = 0;
-    int suspect = state_suspect(m->n, m->x, m->y, m->vx, m->vy, m->th, m->om, vmax, wmax, ylo,
-                                yhi, m->co.friction != 0);
     for (size_t i = 0; suspect && i < m->n; i++) {
         double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->th[i] + m->om[i];
         if (!isfinite(s)) {
@@ -225,27 +215,27 @@ static long check_state(const qf_mca *m, double h, int *lost, const char **why)
     return -1;
 }
 
-/* The half kick and drift of the free automata [lo, hi) (velocity Verlet). */
-QF_MCA_MULTIVERSIONED
-static void kick_drift(size_t lo, size_t hi, double *restrict x, double *restrict v,
-                       const double *restrict f, double hm, double h)
+/* The opening half kick and drift of every free automaton (velocity Verlet). */
+static void drift_all(qf_mca *m, double hm, double hj, double h)
 {
-    for (size_t i = lo; i < hi; i++) {
-        v[i] += hm * f[i];
-        x[i] += h * v[i];
+    for (size_t i = 0; i < m->n; i++) {
+        if (m->kind[i] != MCA_FREE)
+            continue;
+        m->vx[i] += hm * m->fx[i];
+        m->vy[i] += hm * m->fy[i];
+        m->x[i] += h * m->vx[i];
+        m->y[i] += h * m->vy[i];
+        if (m->co.rotation) {
+            m->om[i] += hj * m->tq[i];
+            m->th[i] += h * m->om[i];
+        }
     }
-}
-
-QF_MCA_MULTIVERSIONED
-static void kick(size_t lo, size_t hi, double *restrict v, const double *restrict f, double hm)
-{
-    for (size_t i = lo; i < hi; i++)
-        v[i] += hm * f[i];
 }
 
 static qf_status step_once(qf_mca *m, double h)
 {
     if (m->core.drive_fn) {
+        qf_mca_measure_pairs(m); /* the callback may observe the domain */
         qf_status status = apply_drive(m);
         if (status != QF_OK)
             return status;
@@ -254,24 +244,6 @@ static qf_status step_once(qf_mca *m, double h)
     double t0 = m->sc.time, t1 = t0 + h;
     double hm = 0.5 * h / co->m, hj = 0.5 * h / co->J;
     double fn = m->drive.pressure * m->sc.lx * co->tz;
-    if (m->free_range) {
-        kick_drift(m->free_lo, m->free_hi, m->x, m->vx, m->fx, hm, h);
-        kick_drift(m->free_lo, m->free_hi, m->y, m->vy, m->fy, hm, h);
-        if (co->rotation)
-            kick_drift(m->free_lo, m->free_hi, m->th, m->om, m->tq, hj, h);
-    }
-    for (size_t i = 0; !m->free_range && i < m->n; i++) {
-        if (m->kind[i] != MCA_FREE)
-            continue;
-        m->vx[i] += hm * m->fx[i];
-        m->vy[i] += hm * m->fy[i];
-        m->x[i] += h * m->vx[i];
-        m->y[i] += h * m->vy[i];
-        if (co->rotation) {
-            m->om[i] += hj * m->tq[i];
-            m->th[i] += h * m->om[i];
-        }
-    }
     if (co->friction) {
         double v = m->drive.velocity;
         double x1 = m->sc.top_x + v * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
@@ -281,36 +253,36 @@ static qf_status step_once(qf_mca *m, double h)
         m->sc.top_x = x1;
         place_top(m, vhalf);
     }
-    if (qf_mca_needs_rebuild(m)) {
-        qf_status status = qf_mca_rebuild_contacts(m);
-        if (status != QF_OK)
-            return qf_handle_fail(&m->core, status,
-                                  "out of memory for the contact list in step %llu",
-                                  (unsigned long long)m->sc.step);
+    /* The drift joins the sweep when the last sweep found that it moves no free automaton
+     * beyond the skin test and the rigid ones have not moved beyond it either; otherwise it
+     * runs first and the contacts are rebuilt if the test says so. */
+    mca_sweep how = {.kinematics = 1, .kick = 1, .h = h, .hm = hm, .hj = hj};
+    how.drift = m->next_valid && m->next_h == h && !m->next_moved &&
+                !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
+                !qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
+    if (!how.drift) {
+        drift_all(m, hm, hj, h);
+        if (qf_mca_needs_rebuild(m)) {
+            qf_status status = qf_mca_rebuild_contacts(m);
+            if (status != QF_OK)
+                return qf_handle_fail(&m->core, status, "out of memory for the contact list in step %llu",
+                            (unsigned long long)m->sc.step);
+        }
     }
-    qf_mca_forces(m);
-    if (m->free_range) {
-        kick(m->free_lo, m->free_hi, m->vx, m->fx, hm);
-        kick(m->free_lo, m->free_hi, m->vy, m->fy, hm);
-        if (co->rotation)
-            kick(m->free_lo, m->free_hi, m->om, m->tq, hj);
-    }
-    for (size_t i = 0; !m->free_range && i < m->n; i++) {
-        if (m->kind[i] != MCA_FREE)
-            continue;
-        m->vx[i] += hm * m->fx[i];
-        m->vy[i] += hm * m->fy[i];
-        if (co->rotation)
-            m->om[i] += hj * m->tq[i];
-    }
+    /* The forces at the new positions, the closing half kick and the state screen in one
+     * sweep; the top's state changes after it, so its row is screened again. */
+    screen_bounds(m, h, &how);
+    int suspect = qf_mca_sweep(m, &how);
     if (co->friction) {
         sum_top_forces(m);
         m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
         place_top(m, m->drive.velocity * qf_mca_ramp(m, t1));
+        screen_bounds(m, h, &how);
+        suspect |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, &how);
     }
     int lost = 0;
     const char *why = "";
-    long bad = check_state(m, h, &lost, &why);
+    long bad = check_state(m, &how, suspect, &lost, &why);
     if (bad >= 0) {
         if (lost)
             return qf_handle_fail(
@@ -331,6 +303,7 @@ static qf_status step_once(qf_mca *m, double h)
     m->stats.steps = m->sc.step;
     m->stats.contacts = m->active_contacts;
     if (m->core.observe_fn && m->sc.step % m->core.observe_every == 0) {
+        qf_mca_measure_pairs(m);
         qf_observation obs;
         qf_mca_fill_observation(m, &obs);
         int r = m->core.observe_fn(&obs, m->core.observe_user);
@@ -404,6 +377,7 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
         }
     }
     m->core.busy = 0;
+    qf_mca_measure_pairs(m);
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)
         restore(m, &drive);
     return status;

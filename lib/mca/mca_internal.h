@@ -42,6 +42,8 @@ typedef struct mca_pair {
     double eps;      /* central strain (r - r0)/r0 */
     double nx, ny;   /* unit normal i -> j */
     double r;        /* current distance */
+    double fx, fy;   /* contacts: force on the i end at the last evaluation (-f on j), N */
+    double tq;       /* contacts: torque on both ends, N m */
     int32_t active;  /* contacts: 1 when touching at the last evaluation */
 } mca_pair;
 
@@ -50,18 +52,31 @@ typedef struct mca_pair {
 #define MCA_BOND_FIELDS 6
 
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
- * vectorises them. Part 1 never switches a pair, so the list, its order and the incidence
- * lists are fixed once qf_mca_build (or qf_mca_index_bonds after an edit) has run. Fields as
- * in mca_pair. */
+ * vectorises them. The list is kept in increasing order of the i end (the sweep of
+ * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). Part 1
+ * never switches a pair, so the list, its order and the incidence lists are fixed once
+ * qf_mca_build (or qf_mca_index_bonds after an edit) has run. Fields as in mca_pair. */
 typedef struct mca_bonds {
     int32_t *i, *j;
     double *r0, *th0;
     double *phi, *ut, *nx, *ny, *r, *eps; /* views into state; sigma_n and tau are not
-                                           * stored: qf_mca_bond_sn/_tau recompute them */
+                                           * stored: qf_mca_bond_sn/_tau recompute them.
+                                           * ut, r and eps are as of the last
+                                           * qf_mca_measure_pairs (the stepping sweep keeps
+                                           * them in its ring only) */
     double *state, *backup;   /* MCA_BOND_FIELDS x cap */
-    /* Scratch: fx[2b] the force of pair b on its i end, fx[2b + 1] = -fx[2b] on its j end
-     * (likewise fy; indexed by the incidence entries), tq[b] its torque on both ends. */
+    /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
+    int32_t *start;
+    /* Scratch ring of the sweep: for pair b in slot s = b & ring_mask, fx[2s] its force on
+     * its i end, fx[2s + 1] = -fx[2s] on its j end (likewise fy), tq[s] its torque on both
+     * ends. The ring holds the pairs between their force and their last gather (about 2
+     * reaches of automata), so it stays in cache; with a reach of the whole domain it holds
+     * every pair. The slot after the ring (fx[2 ring], tq[ring]) holds +0 for the
+     * padding pair. */
     double *fx, *fy, *tq;
+    double *reps, *rut, *rr;  /* r, eps and u_t of pair b in slot b & ring_mask (+0 at slot
+                               * ring: the padding pair's strain) */
+    size_t ring_mask;         /* ring size - 1, a power of two minus one */
     /* Per automaton k, its pairs in increasing pair index in QF_MCA_MAX_BONDS slots:
      * inc[6k + s] holds 2b + 1 where k is the pair's j end, 2b where it is the i end; unused
      * slots point at the padding pair nbonds, whose eps and forces are +0. Summing forces
@@ -69,6 +84,7 @@ typedef struct mca_bonds {
      * order would (adding +0 to a sum that is never -0 changes no bit). nlinks[k] is the
      * number of used slots. */
     int32_t *inc, *nlinks;
+    int32_t *rinc; /* per incidence slot, its entry in the ring of the sweep (below) */
     size_t cap; /* >= nbonds + 1 (the padding pair) */
 } mca_bonds;
 
@@ -94,7 +110,6 @@ struct qf_mca {
     double *x, *y, *vx, *vy, *th, *om, *fx, *fy, *tq;
     double *x0, *y0;       /* initial positions (top row reference) */
     double *xref, *yref;   /* positions at the last neighbour rebuild */
-    double *esum;          /* per automaton: sum of pair strains; */
     double *theta;         /* in-plane volumetric strain */
     int32_t *ncount;       /* contacting pairs */
     int32_t *bond_of;      /* n x QF_MCA_MAX_BONDS partners, -1 padded */
@@ -104,6 +119,15 @@ struct qf_mca {
     size_t nbonds;
     mca_pair *contacts;
     size_t ncontacts, contacts_cap, active_contacts;
+    /* Contacts of each automaton in list order: cinc[cstart[k] .. cstart[k + 1]) holds 2c
+     * where k is the i end of contact c, 2c + 1 where it is the j end. */
+    int32_t *cstart, *cinc;
+    size_t cinc_cap;
+    /* The largest index distance |i - j| of a linked pair (bond_reach) and of any pair
+     * (reach): the lag between the stages of the sweep. */
+    size_t bond_reach, reach;
+    size_t min_reach; /* the stages at least this far apart (tests: n makes them separate
+                       * passes over the whole domain); 0 by default */
     int32_t *cell_head, *cell_next; /* cell lists */
     size_t cells_cap;
     size_t ntop;           /* automata in the top row */
@@ -116,6 +140,11 @@ struct qf_mca {
     mca_scalars backup_sc;
     qf_drive drive;
     qf_handle core; /* callbacks, busy flag, last error */
+    /* The closing sweep of a step has run the next step's rebuild test on the free automata
+     * at the positions the next drift will give for a step next_h (next_moved: its result);
+     * any other change of the state clears next_valid. */
+    int next_valid, next_moved;
+    double next_h;
     double dt, stable_dt;
     double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
                            * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */
@@ -135,7 +164,9 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg);
 /* mca_lattice.c: allocation, packing, bonds. */
 qf_status qf_mca_build(qf_mca *m);
 void qf_mca_free_arrays(qf_mca *m);
-/* (Re)builds the incidence lists of the linked pairs after the pair list changed. */
+/* (Re)builds the incidence lists, start offsets and reach of the linked pairs after the pair
+ * list changed; QF_ERR_INVALID_ARGUMENT when the list is not in increasing i order or not a
+ * hexagonal packing. */
 qf_status qf_mca_index_bonds(qf_mca *m);
 /* Copies linked pair from into slot to (all fields; for editing the list). */
 void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from);
@@ -144,14 +175,42 @@ void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from);
 qf_status qf_mca_rebuild_contacts(qf_mca *m);
 /* 1 when some automaton moved more than skin/2 since the last rebuild. */
 int qf_mca_needs_rebuild(const qf_mca *m);
+/* The same test on the automata [lo, hi) at positions x, y. */
+int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo,
+                        size_t hi);
 double qf_mca_min_image(double d, double l);
 
-/* mca_forces.c: pair kinematics (advancing each bond's rotation from its last normal) and
- * forces and torques at the current positions and angles. */
+/* mca_sweep.c: the sweep. One pass over the automata in index order runs, stage after stage
+ * a reach apart, the opening half kick and drift (optional), the pair kinematics, the
+ * volumetric strains, the pair forces and the automata's forces with (optionally) the
+ * closing half kick and the state screen; the per-pair values between the stages live in a
+ * ring that stays in cache. */
+typedef struct mca_sweep {
+    int drift;       /* the opening half kick and drift of the free automata (free_range) */
+    int kinematics;  /* advance the pair kinematics from the positions (else use the stored) */
+    int kick;        /* the closing half kick of velocity Verlet, the state screen and the
+                      * prediction of the next step's rebuild test (free_range) */
+    double h;        /* the step, s */
+    double hm, hj;   /* half-kick factors h/(2m), h/(2J) */
+    double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
+} mca_sweep;
+/* Runs a sweep; returns 1 when the state screen found an automaton to look at. */
+int qf_mca_sweep(qf_mca *m, const mca_sweep *how);
+/* 1 when some automaton of [lo, hi) fails the state screen. */
+int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep *how);
+/* Pair kinematics (advancing each bond's rotation from its last normal) and forces and
+ * torques at the current positions and angles. */
 void qf_mca_forces(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);
-/* Normal and shear stress of linked pair b at the last evaluation (from its eps, u_t and the
+/* Stores r, eps and u_t of every linked pair at the current positions (the same bits as the
+ * sweep computed): what the observers read. */
+void qf_mca_measure_pairs(qf_mca *m);
+/* Sizes the ring of the sweep for the current pairs and reach (after the lists changed). */
+qf_status qf_mca_size_ring(qf_mca *m);
+
+/* mca_stress.c: what the observers compute from the stored pair state.
+ * Normal and shear stress of linked pair b at the last evaluation (from its eps, u_t and the
  * automata's theta: the same expressions, hence the same bits, as in the force loop). */
 double qf_mca_bond_sn(const qf_mca *m, size_t b);
 double qf_mca_bond_tau(const qf_mca *m, size_t b);
@@ -159,6 +218,8 @@ double qf_mca_bond_tau(const qf_mca *m, size_t b);
 void qf_mca_all_stresses(const qf_mca *m, double *s);
 double qf_mca_elastic_energy(const qf_mca *m);
 double qf_mca_kinetic_energy(const qf_mca *m);
+
+/* mca.c: the top's velocity ramp (factor in [0, 1]) and its time integral. */
 double qf_mca_ramp(const qf_mca *m, double t);
 double qf_mca_ramp_integral(const qf_mca *m, double t);
 

@@ -15,8 +15,8 @@
 void qf_mca_free_arrays(qf_mca *m)
 {
     double *d[] = {m->x,    m->y,    m->vx,   m->vy,   m->th,    m->om,    m->fx,
-                   m->fy,   m->tq,   m->x0,   m->y0,   m->xref,  m->yref,  m->esum,
-                   m->theta, m->backup};
+                   m->fy,   m->tq,   m->x0,   m->y0,   m->xref,  m->yref,  m->theta,
+                   m->backup};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -33,9 +33,16 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.fx);
     free(m->bond.fy);
     free(m->bond.tq);
+    free(m->bond.reps);
+    free(m->bond.rut);
+    free(m->bond.rr);
     free(m->bond.inc);
+    free(m->bond.rinc);
     free(m->bond.nlinks);
+    free(m->bond.start);
     free(m->contacts);
+    free(m->cstart);
+    free(m->cinc);
     free(m->backup_contacts);
     free(m->cell_head);
     free(m->cell_next);
@@ -107,7 +114,6 @@ qf_status qf_mca_build(qf_mca *m)
     m->y0 = dalloc(n, &ok);
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
-    m->esum = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
     m->backup = dalloc(9 * n, &ok);
     m->ncount = calloc(n, sizeof *m->ncount);
@@ -124,10 +130,10 @@ qf_status qf_mca_build(qf_mca *m)
     bd->th0 = dalloc(cap, &ok);
     bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
-    bd->fx = dalloc(2 * cap, &ok);
-    bd->fy = dalloc(2 * cap, &ok);
-    bd->tq = dalloc(cap, &ok);
-    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j)
+    bd->start = malloc((n + 1) * sizeof *bd->start);
+    m->cstart = calloc(n + 1, sizeof *m->cstart);
+    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i ||
+        !bd->j || !bd->start || !m->cstart)
         return QF_ERR_OUT_OF_MEMORY;
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
@@ -203,25 +209,37 @@ qf_status qf_mca_index_bonds(qf_mca *m)
     mca_bonds *bd = &m->bond;
     size_t n = m->n, pad = m->nbonds;
     free(bd->inc);
+    free(bd->rinc);
     free(bd->nlinks);
     bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
+    bd->rinc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->rinc);
     bd->nlinks = calloc(n ? n : 1, sizeof *bd->nlinks);
-    if (!bd->inc || !bd->nlinks)
+    if (!bd->inc || !bd->rinc || !bd->nlinks)
         return QF_ERR_OUT_OF_MEMORY;
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         bd->inc[k] = (int32_t)(2 * pad);
     /* Filling in increasing pair index keeps each automaton's slots in that order. */
+    size_t reach = 0, k = 0;
     for (size_t b = 0; b < m->nbonds; b++) {
         size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
+        if (b > 0 && i < (size_t)bd->i[b - 1])
+            return QF_ERR_INVALID_ARGUMENT; /* the sweep walks the pairs in i order */
         if (bd->nlinks[i] >= QF_MCA_MAX_BONDS || bd->nlinks[j] >= QF_MCA_MAX_BONDS)
             return QF_ERR_INVALID_ARGUMENT; /* not a hexagonal packing */
         bd->inc[i * QF_MCA_MAX_BONDS + (size_t)bd->nlinks[i]++] = (int32_t)(2 * b);
         bd->inc[j * QF_MCA_MAX_BONDS + (size_t)bd->nlinks[j]++] = (int32_t)(2 * b + 1);
+        size_t dist = i > j ? i - j : j - i;
+        reach = dist > reach ? dist : reach;
+        while (k <= i)
+            bd->start[k++] = (int32_t)b;
     }
-    /* The padding pair: contributes +0 strain, force and torque. */
-    bd->eps[pad] = bd->tq[pad] = 0.0;
-    bd->fx[2 * pad] = bd->fy[2 * pad] = 0.0;
-    return QF_OK;
+    while (k <= n)
+        bd->start[k++] = (int32_t)m->nbonds;
+    m->bond_reach = reach;
+    m->reach = reach > m->reach ? reach : m->reach;
+    /* The padding pair: contributes +0 strain (the gather masks its force). */
+    bd->eps[pad] = 0.0;
+    return qf_mca_size_ring(m);
 }
 
 void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)

@@ -44,6 +44,43 @@ static int push_contact(qf_mca *m, size_t i, size_t j)
     return 1;
 }
 
+/* The contacts of each automaton in list order (the incidence lists of the sweep), the reach
+ * of all pairs and the ring of the sweep for it. */
+static qf_status index_contacts(qf_mca *m)
+{
+    size_t n = m->n;
+    if (2 * m->ncontacts > m->cinc_cap) {
+        size_t cap = 2 * m->contacts_cap;
+        int32_t *c = realloc(m->cinc, cap * sizeof *c);
+        if (!c)
+            return QF_ERR_OUT_OF_MEMORY;
+        m->cinc = c;
+        m->cinc_cap = cap;
+    }
+    memset(m->cstart, 0, (n + 1) * sizeof *m->cstart);
+    size_t reach = m->bond_reach;
+    for (size_t c = 0; c < m->ncontacts; c++) {
+        size_t i = (size_t)m->contacts[c].i, j = (size_t)m->contacts[c].j;
+        m->cstart[i + 1]++;
+        m->cstart[j + 1]++;
+        size_t dist = i > j ? i - j : j - i;
+        reach = dist > reach ? dist : reach;
+    }
+    for (size_t k = 0; k < n; k++)
+        m->cstart[k + 1] += m->cstart[k];
+    /* Filled in list order with cstart[k] as the cursor of list k, which leaves it at the
+     * start of list k + 1: shifted back by one afterwards. */
+    for (size_t c = 0; c < m->ncontacts; c++) {
+        m->cinc[m->cstart[m->contacts[c].i]++] = (int32_t)(2 * c);
+        m->cinc[m->cstart[m->contacts[c].j]++] = (int32_t)(2 * c + 1);
+    }
+    for (size_t k = n; k > 0; k--)
+        m->cstart[k] = m->cstart[k - 1];
+    m->cstart[0] = 0;
+    m->reach = reach > m->min_reach ? reach : m->min_reach;
+    return qf_mca_size_ring(m);
+}
+
 static double wrap(double v, double l) { return v - l * floor(v / l); }
 
 qf_status qf_mca_rebuild_contacts(qf_mca *m)
@@ -144,6 +181,9 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
             }
         }
     }
+    qf_status status = index_contacts(m);
+    if (status != QF_OK)
+        return status;
     memcpy(m->xref, m->x, m->n * sizeof *m->x);
     memcpy(m->yref, m->y, m->n * sizeof *m->y);
     m->stats.neighbour_rebuilds++;
@@ -151,23 +191,25 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     return QF_OK;
 }
 
-/* Branch-free (vectorised) test of every automaton's displacement since the rebuild. */
+/* Branch-free (vectorised) test of the displacements of [lo, hi) since the rebuild. */
 QF_MCA_MULTIVERSIONED
-static int moved_beyond(size_t n, const double *restrict x, const double *restrict y,
+static int moved_beyond(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
                         const double *restrict xr, const double *restrict yr, double lim2)
 {
     int any = 0;
-    for (size_t i = 0; i < n; i++) {
+    for (size_t i = lo; i < hi; i++) {
         double dx = x[i] - xr[i], dy = y[i] - yr[i];
         any |= dx * dx + dy * dy > lim2;
     }
     return any;
 }
 
-int qf_mca_needs_rebuild(const qf_mca *m)
+int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo, size_t hi)
 {
     double lim2 = 0.25 * m->cfg.skin * m->cfg.skin;
     if (m->cfg.skin == 0)
         lim2 = 0.25 * 0.01 * m->co.d * m->co.d;
-    return moved_beyond(m->n, m->x, m->y, m->xref, m->yref, lim2);
+    return moved_beyond(lo, hi, x, y, m->xref, m->yref, lim2);
 }
+
+int qf_mca_needs_rebuild(const qf_mca *m) { return qf_mca_moved_beyond(m, m->x, m->y, 0, m->n); }

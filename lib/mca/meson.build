@@ -3,7 +3,9 @@ lib_sources += files(
   'mca_resolve.c',
   'mca_lattice.c',
   'mca_neighbours.c',
-  'mca_forces.c',
+  'mca_kernels.c',
+  'mca_sweep.c',
+  'mca_stress.c',
   'mca.c',
   'mca_observe.c',
 )

@@ -1,0 +1,226 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Pair kinematics and the elastic many-body pair law (physics.md §1.3, §1.4, §1.7; the shear
+ * factor deviates from §1.3, see docs/mca.md):
+ *   eps_ij  = (r - r0)/r0,  theta_i = (2/N_i) sum_j eps_ij over linked and touching pairs,
+ *   sigma_n = 2G eps_ij + lambda (theta_i + theta_j)/2,
+ *   tau     = 2G u_t / r0,  u_t = r0 [phi_ij - (theta_i + theta_j - theta_0)/2],
+ * phi_ij the rotation of the bond since linking: du_t/dt = (r0/r) v_t with
+ * v_t = (V_j - V_i).t - (r/2)(w_i + w_j). The tangential force is S tau r0/r, the torques
+ * (r0/2) S tau, so that the law is the exact gradient of
+ *   W = S r0 [G sum eps^2 + sum_i lambda N_i theta_i^2 / 8] + sum G S u_t^2 / r0
+ * (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not, docs/mca.md),
+ * and whose Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly (check M1).
+ * Unlinked pairs in contact: the same normal stress, clipped to compression, and with
+ * viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point velocities.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "mca_kernels.h"
+
+#define QF_MULTIVERSIONED QF_MCA_MULTIVERSIONED
+
+/*
+ * Kinematics of linked pairs [0, count) of the block starting at the given arrays: geometry,
+ * eps, the rotation phi advanced from the old normal and u_t. A bond turns by far less than
+ * 1e-3 rad per step, where atan(x) = x (1 - x^2/3 + x^4/5) is exact to below half an ulp
+ * (next term x^7/7) and several times cheaper than atan2; pairs outside that range keep phi
+ * and are counted; ox, oy hold the old normals (saved by the caller for bond_turn_fixup).
+ * The minimum image is taken in y too, with ly = DBL_MAX when y is not periodic: then
+ * nearbyint(dy/ly) = 0 and dy is unchanged for every finite dy. Branch-free for
+ * the vectoriser (gathers of the positions; sqrt and division are correctly rounded in
+ * every clone, ISO C mode forbids contraction, so all clones give the same bits).
+ */
+QF_MULTIVERSIONED
+size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                              const double *restrict x, const double *restrict y,
+                              const double *restrict th, const double *restrict r0,
+                              const double *restrict th0, double *restrict phi, double *restrict ut,
+                              double *restrict nx, double *restrict ny, double *restrict rr,
+                              double *restrict eps, const double *restrict ox,
+                              const double *restrict oy, double lx, double ly, int rot)
+{
+    size_t slow = 0;
+    for (size_t b = 0; b < count; b++) {
+        size_t i = (size_t)bi[b], j = (size_t)bj[b];
+        double dx = x[j] - x[i], dy = y[j] - y[i];
+        dx = dx - lx * nearbyint(dx / lx);
+        dy = dy - ly * nearbyint(dy / ly);
+        double r = sqrt(dx * dx + dy * dy);
+        double n_x = dx / r, n_y = dy / r;
+        double o_x = ox[b], o_y = oy[b];
+        double cross = o_x * n_y - o_y * n_x, dot = o_x * n_x + o_y * n_y;
+        int ok = (dot > 0) & (fabs(cross) < 1e-3 * dot);
+        double t = cross / dot, t2 = t * t;
+        double turn = t * (1.0 - t2 * (1.0 / 3.0 - t2 * 0.2));
+        double p = phi[b] + keep_if(turn, ok); /* phi is never -0: + 0 keeps its bits */
+        slow += (size_t)!ok;
+        phi[b] = p;
+        double spin = keep_if(th[i] + th[j] - th0[b], rot);
+        ut[b] = r0[b] * (p - 0.5 * spin);
+        rr[b] = r;
+        nx[b] = n_x;
+        ny[b] = n_y;
+        eps[b] = (r - r0[b]) / r0[b];
+    }
+    return slow;
+}
+
+/* r, eps and u_t of linked pairs [0, count) from the positions and the stored rotations: the
+ * expressions of bond_kinematics, hence its bits. */
+QF_MULTIVERSIONED
+void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                         const double *restrict x, const double *restrict y,
+                         const double *restrict th, const double *restrict r0,
+                         const double *restrict th0, const double *restrict phi,
+                         double *restrict ut, double *restrict rr, double *restrict eps, double lx,
+                         double ly, int rot)
+{
+    for (size_t b = 0; b < count; b++) {
+        size_t i = (size_t)bi[b], j = (size_t)bj[b];
+        double dx = x[j] - x[i], dy = y[j] - y[i];
+        dx = dx - lx * nearbyint(dx / lx);
+        dy = dy - ly * nearbyint(dy / ly);
+        double r = sqrt(dx * dx + dy * dy);
+        double spin = keep_if(th[i] + th[j] - th0[b], rot);
+        ut[b] = r0[b] * (phi[b] - 0.5 * spin);
+        rr[b] = r;
+        eps[b] = (r - r0[b]) / r0[b];
+    }
+}
+
+/* Stresses of the linked pairs and their forces on the i end and torques (both ends). */
+QF_MULTIVERSIONED
+void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                        const double *restrict theta, const double *restrict r0,
+                        const double *restrict eps, const double *restrict ut,
+                        const double *restrict rr, const double *restrict nx,
+                        const double *restrict ny, double *restrict fx, double *restrict fy,
+                        double *restrict tq, double G2, double hl, double S)
+{
+    for (size_t b = 0; b < count; b++) {
+        size_t i = (size_t)bi[b], j = (size_t)bj[b];
+        double s_n = G2 * eps[b] + hl * (theta[i] + theta[j]);
+        double t = G2 * ut[b] / r0[b];
+        /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
+         * both ends. */
+        double ft = t * r0[b] / rr[b];
+        double f_x = S * (s_n * nx[b] - ft * ny[b]), f_y = S * (s_n * ny[b] + ft * nx[b]);
+        fx[2 * b] = f_x;
+        fx[2 * b + 1] = -f_x;
+        fy[2 * b] = f_y;
+        fy[2 * b + 1] = -f_y;
+        tq[b] = 0.5 * r0[b] * t * S;
+    }
+}
+
+/* Per automaton k of [lo, hi): the sum of the strains of its linked pairs in pair order (the
+ * padding slots add +0) into esum[k - lo], and their number. */
+QF_MULTIVERSIONED
+void qf_mca_bond_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
+                             const int32_t *restrict nl, const double *restrict eps,
+                             double *restrict esum, int32_t *restrict ncount)
+{
+    for (size_t k = lo; k < hi; k++) {
+        const int32_t *s = inc + QF_MCA_MAX_BONDS * k;
+        double acc = 0.0;
+        for (int q = 0; q < QF_MCA_MAX_BONDS; q++)
+            acc += eps[s[q] >> 1];
+        esum[k - lo] = acc;
+        ncount[k] = nl[k];
+    }
+}
+
+/* Per automaton k of [lo, hi): the forces and torques of its linked pairs, added in pair
+ * order (the same terms in the same order as the scatter fx[i] += f, fx[j] -= f over the
+ * pairs: x - f and x + (-f) are the same number; the ring holds f and -f, rinc the ring entry
+ * of each incidence slot, the padding slots an entry that holds +0). */
+QF_MULTIVERSIONED
+void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict rinc,
+                               const double *restrict bfx, const double *restrict bfy,
+                               const double *restrict btq, double *restrict fx, double *restrict fy,
+                               double *restrict tq, int rot)
+{
+    for (size_t k = lo; k < hi; k++) {
+        const int32_t *s = rinc + QF_MCA_MAX_BONDS * k;
+        double ax = 0.0, ay = 0.0, at = 0.0;
+        for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
+            int32_t e = s[q];
+            ax += bfx[e];
+            ay += bfy[e];
+            at += btq[e >> 1];
+        }
+        fx[k] = ax;
+        fy[k] = ay;
+        tq[k] = keep_if(at, rot);
+    }
+}
+
+/* 1 when some |eps| exceeds limit or is NaN. */
+QF_MULTIVERSIONED
+int qf_mca_strain_beyond(size_t count, const double *restrict eps, double limit)
+{
+    int any = 0;
+    for (size_t b = 0; b < count; b++)
+        any |= !(fabs(eps[b]) <= limit);
+    return any;
+}
+
+/* theta_k = (2/N_k) sum eps for k in [lo, hi), 0 without pairs. */
+QF_MULTIVERSIONED
+void qf_mca_volumetric_strains(size_t lo, size_t hi, const double *restrict esum,
+                               const int32_t *restrict ncount, double *restrict theta)
+{
+    for (size_t k = lo; k < hi; k++)
+        theta[k] = keep_if(2.0 * esum[k - lo] / (double)ncount[k], ncount[k] != 0);
+}
+
+/* The closing half kick of the free automata [lo, hi). */
+QF_MULTIVERSIONED
+void qf_mca_kick(size_t lo, size_t hi, double *restrict v, const double *restrict f, double hm)
+{
+    for (size_t i = lo; i < hi; i++)
+        v[i] += hm * f[i];
+}
+
+/* The opening half kick and drift of the free automata [lo, hi) (velocity Verlet). */
+QF_MULTIVERSIONED
+void qf_mca_kick_drift(size_t lo, size_t hi, double *restrict x, double *restrict v,
+                       const double *restrict f, double hm, double h)
+{
+    for (size_t i = lo; i < hi; i++) {
+        v[i] += hm * f[i];
+        x[i] += h * v[i];
+    }
+}
+
+/* The positions [lo, hi) that kick_drift will give (the same expressions, the same bits),
+ * into px[i - lo]. */
+QF_MULTIVERSIONED
+void qf_mca_drift_ahead(size_t lo, size_t hi, const double *restrict x, const double *restrict v,
+                        const double *restrict f, double hm, double h, double *restrict px)
+{
+    for (size_t i = lo; i < hi; i++)
+        px[i - lo] = x[i] + h * (v[i] + hm * f[i]);
+}
+
+/* Branch-free (vectorised) screen of the automata [lo, hi) for the tests of check_state in
+ * mca.c (isfinite(s) is |s| <= DBL_MAX); check_state then finds which and why. */
+QF_MULTIVERSIONED
+int qf_mca_screen(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
+                  const double *restrict vx, const double *restrict vy, const double *restrict th,
+                  const double *restrict om, double vmax, double wmax, double ylo, double yhi,
+                  int friction)
+{
+    int bad = 0;
+    for (size_t i = lo; i < hi; i++) {
+        double s = x[i] + y[i] + vx[i] + vy[i] + th[i] + om[i];
+        bad |= !(fabs(s) <= DBL_MAX);
+        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(om[i]) <= wmax);
+        bad |= friction & ((y[i] < ylo) | (y[i] > yhi));
+    }
+    return bad;
+}

@@ -1,0 +1,75 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The vectorised loops of the MCA step (mca_kernels.c) and the small helpers they share with
+ * the sweep (mca_sweep.c). Each loop is compiled for AVX-512, AVX2 and baseline x86-64 and
+ * chosen at load time; ISO C mode (no contraction) gives the same bits in every clone. */
+#ifndef QF_MCA_KERNELS_H
+#define QF_MCA_KERNELS_H
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "mca_internal.h"
+
+/* Minimum image without the division and the rounding in the common case: for |d| < l/4,
+ * d/l rounds to (signed) zero and d - l*nearbyint(d/l) is d itself (d is never -0: it is a
+ * difference of positions), so the result has the same bits as qf_mca_min_image. */
+static inline double min_image(double d, double l)
+{
+    double w = d - l * nearbyint(d / l); /* computed anyway: a select, no branch */
+    return fabs(d) < 0.25 * l ? d : w;
+}
+
+/* v where ok is 1, +0 where it is 0: a bit mask, which GCC vectorises where a conditional
+ * expression over a possibly trapping value (-ftrapping-math) stays a branch. */
+static inline double keep_if(double v, int ok)
+{
+    uint64_t u;
+    memcpy(&u, &v, sizeof u);
+    u &= (uint64_t)0 - (uint64_t)ok;
+    memcpy(&v, &u, sizeof v);
+    return v;
+}
+
+/* Linked-pair kernels over pairs [0, count) of the arrays given (see mca_kernels.c). */
+size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                              const double *restrict x, const double *restrict y,
+                              const double *restrict th, const double *restrict r0,
+                              const double *restrict th0, double *restrict phi, double *restrict ut,
+                              double *restrict nx, double *restrict ny, double *restrict rr,
+                              double *restrict eps, const double *restrict ox,
+                              const double *restrict oy, double lx, double ly, int rot);
+void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                         const double *restrict x, const double *restrict y,
+                         const double *restrict th, const double *restrict r0,
+                         const double *restrict th0, const double *restrict phi,
+                         double *restrict ut, double *restrict rr, double *restrict eps, double lx,
+                         double ly, int rot);
+void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+                        const double *restrict theta, const double *restrict r0,
+                        const double *restrict eps, const double *restrict ut,
+                        const double *restrict rr, const double *restrict nx,
+                        const double *restrict ny, double *restrict fx, double *restrict fy,
+                        double *restrict tq, double G2, double hl, double S);
+void qf_mca_bond_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
+                             const int32_t *restrict nl, const double *restrict eps,
+                             double *restrict esum, int32_t *restrict ncount);
+void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict rinc,
+                               const double *restrict bfx, const double *restrict bfy,
+                               const double *restrict btq, double *restrict fx, double *restrict fy,
+                               double *restrict tq, int rot);
+int qf_mca_strain_beyond(size_t count, const double *restrict eps, double limit);
+void qf_mca_volumetric_strains(size_t lo, size_t hi, const double *restrict esum,
+                               const int32_t *restrict ncount, double *restrict theta);
+void qf_mca_kick(size_t lo, size_t hi, double *restrict v, const double *restrict f, double hm);
+void qf_mca_kick_drift(size_t lo, size_t hi, double *restrict x, double *restrict v,
+                       const double *restrict f, double hm, double h);
+void qf_mca_drift_ahead(size_t lo, size_t hi, const double *restrict x, const double *restrict v,
+                        const double *restrict f, double hm, double h, double *restrict px);
+int qf_mca_screen(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
+                  const double *restrict vx, const double *restrict vy, const double *restrict th,
+                  const double *restrict om, double vmax, double wmax, double ylo, double yhi,
+                  int friction);
+
+#endif

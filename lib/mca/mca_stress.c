@@ -1,0 +1,92 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* What the observers compute from the pair state: the pair stresses, the homogenised
+ * (Love-Weber) stress of every automaton and the energies (the pair law: mca_kernels.c). */
+#include <math.h>
+#include <string.h>
+
+#include "mca_internal.h"
+
+static void add_stress_of(double *s, double nx, double ny, double r, double r0, double sn,
+                          double tau, double scale)
+{
+    /* Love-Weber: branch (r/2) n times the pair force S (sigma_n n + tau (r0/r) t), i.e.
+     * S [(r/2) sigma_n n n + (r0/2) tau (n t + t n)/2]. */
+    double tx = -ny, ty = nx;
+    double a = scale * 0.5 * r, b = scale * 0.5 * r0;
+    s[0] += a * sn * nx * nx + b * tau * nx * tx;
+    s[1] += a * sn * ny * ny + b * tau * ny * ty;
+    s[2] += a * sn * nx * ny + b * 0.5 * tau * (nx * ty + tx * ny);
+}
+
+static void add_stress(double *s, const mca_pair *p, double scale)
+{
+    add_stress_of(s, p->nx, p->ny, p->r, p->r0, p->sn, p->tau, scale);
+}
+
+double qf_mca_bond_sn(const qf_mca *m, size_t b)
+{
+    double G2 = 2.0 * m->co.G, hl = 0.5 * m->co.lambda;
+    const mca_bonds *bd = &m->bond;
+    return G2 * bd->eps[b] + hl * (m->theta[bd->i[b]] + m->theta[bd->j[b]]);
+}
+
+double qf_mca_bond_tau(const qf_mca *m, size_t b)
+{
+    double G2 = 2.0 * m->co.G;
+    return G2 * m->bond.ut[b] / m->bond.r0[b];
+}
+
+static void add_bond_stress(double *s, const qf_mca *m, size_t b, double scale)
+{
+    const mca_bonds *bd = &m->bond;
+    add_stress_of(s, bd->nx[b], bd->ny[b], bd->r[b], bd->r0[b], qf_mca_bond_sn(m, b),
+                  qf_mca_bond_tau(m, b), scale);
+}
+
+void qf_mca_all_stresses(const qf_mca *m, double *s)
+{
+    double scale = m->co.S / ((sqrt(3.0) / 2.0) * m->co.d * m->co.d * m->co.tz);
+    memset(s, 0, 3 * m->n * sizeof *s);
+    /* The contribution is the same at both ends (n -> -n, t -> -t). */
+    for (size_t b = 0; b < m->nbonds; b++) {
+        add_bond_stress(s + 3 * (size_t)m->bond.i[b], m, b, scale);
+        add_bond_stress(s + 3 * (size_t)m->bond.j[b], m, b, scale);
+    }
+    for (size_t c = 0; c < m->ncontacts; c++) {
+        if (!m->contacts[c].active)
+            continue;
+        add_stress(s + 3 * (size_t)m->contacts[c].i, &m->contacts[c], scale);
+        add_stress(s + 3 * (size_t)m->contacts[c].j, &m->contacts[c], scale);
+    }
+}
+
+double qf_mca_elastic_energy(const qf_mca *m)
+{
+    const mca_coeffs *co = &m->co;
+    double sr0 = co->S * co->d, w = 0.0;
+    const mca_bonds *bd = &m->bond;
+    for (size_t b = 0; b < m->nbonds; b++)
+        w += sr0 * co->G * bd->eps[b] * bd->eps[b] +
+             co->G * co->S * bd->ut[b] * bd->ut[b] / bd->r0[b];
+    for (size_t c = 0; c < m->ncontacts; c++)
+        if (m->contacts[c].active)
+            w += sr0 * co->G * m->contacts[c].eps * m->contacts[c].eps;
+    for (size_t i = 0; i < m->n; i++)
+        w += sr0 * co->lambda * (double)m->ncount[i] * m->theta[i] * m->theta[i] / 8.0;
+    return w;
+}
+
+double qf_mca_kinetic_energy(const qf_mca *m)
+{
+    double k = 0.0;
+    for (size_t i = 0; i < m->n; i++) {
+        if (m->kind[i] != MCA_FREE)
+            continue;
+        k += 0.5 * m->co.m * (m->vx[i] * m->vx[i] + m->vy[i] * m->vy[i]);
+        if (m->co.rotation)
+            k += 0.5 * m->co.J * m->om[i] * m->om[i];
+    }
+    if (m->co.friction)
+        k += 0.5 * m->top_mass * m->sc.top_vy * m->sc.top_vy;
+    return k;
+}

@@ -1,0 +1,392 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The sweep of the MCA step: one pass over the automata in index order in which stages a
+ * reach apart drift the automata, advance the pair kinematics, form the volumetric strains,
+ * evaluate the pair forces and gather them with the closing kick (the pair law: see
+ * mca_kernels.c). The per-pair values between the stages live in a ring that stays in cache,
+ * so that a step streams the persistent state about once.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mca_kernels.h"
+
+/* Geometry of contact p at the current positions. */
+static inline void geometry(const qf_mca *m, mca_pair *p)
+{
+    double dx = min_image(m->x[p->j] - m->x[p->i], m->sc.lx);
+    double dy = m->y[p->j] - m->y[p->i];
+    if (m->co.periodic_y)
+        dy = min_image(dy, m->sc.ly);
+    double r = sqrt(dx * dx + dy * dy);
+    p->r = r;
+    p->nx = dx / r;
+    p->ny = dy / r;
+    p->eps = (r - p->r0) / p->r0;
+}
+
+/* Linked pairs per block of the kinematics pass: the old normals of a block are kept (in
+ * L1) for the rare pairs that need atan2. */
+#define BOND_BLOCK 256
+
+/* The pairs of a block that turned too far for the series: phi advanced with atan2. */
+static void bond_turn_fixup(qf_mca *m, size_t b0, size_t count, const double *ox, const double *oy,
+                            double *ut)
+{
+    mca_bonds *bd = &m->bond;
+    for (size_t k = 0; k < count; k++) {
+        size_t b = b0 + k;
+        double cross = ox[k] * bd->ny[b] - oy[k] * bd->nx[b];
+        double dot = ox[k] * bd->nx[b] + oy[k] * bd->ny[b];
+        if (dot > 0 && fabs(cross) < 1e-3 * dot)
+            continue;
+        bd->phi[b] += atan2(cross, dot);
+        size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
+        double spin = m->co.rotation ? m->th[i] + m->th[j] - bd->th0[b] : 0.0;
+        ut[k] = bd->r0[b] * (bd->phi[b] - 0.5 * spin);
+    }
+}
+
+/* The bits of the sweep's ring values: qf_mca_bond_measure repeats the expressions of
+ * qf_mca_bond_kinematics (and of the atan2 fixup's u_t) on the positions and rotations the
+ * sweep left. */
+void qf_mca_measure_pairs(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    qf_mca_bond_measure(m->nbonds, bd->i, bd->j, m->x, m->y, m->th, bd->r0, bd->th0, bd->phi,
+                        bd->ut, bd->r, bd->eps, m->sc.lx, m->co.periodic_y ? m->sc.ly : DBL_MAX,
+                        m->co.rotation != 0);
+}
+
+int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
+{
+    return qf_mca_screen(lo, hi, m->x, m->y, m->vx, m->vy, m->th, m->om, how->vmax, how->wmax,
+                         how->ylo, how->yhi, m->co.friction != 0);
+}
+
+/* Automata per chunk of the sweep. */
+#define SWEEP_CHUNK 128
+
+/* The free automata of [lo, hi) as [*a, *z). */
+static int free_part(const qf_mca *m, size_t lo, size_t hi, size_t *a, size_t *z)
+{
+    *a = lo > m->free_lo ? lo : m->free_lo;
+    *z = hi < m->free_hi ? hi : m->free_hi;
+    return *a < *z;
+}
+
+/* Stage 0: the opening half kick and drift of the free automata of [lo, hi). */
+static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
+{
+    size_t a, z;
+    if (!free_part(m, lo, hi, &a, &z))
+        return;
+    qf_mca_kick_drift(a, z, m->x, m->vx, m->fx, how->hm, how->h);
+    qf_mca_kick_drift(a, z, m->y, m->vy, m->fy, how->hm, how->h);
+    if (m->co.rotation)
+        qf_mca_kick_drift(a, z, m->th, m->om, m->tq, how->hj, how->h);
+}
+
+/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi). */
+static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
+{
+    mca_bonds *bd = &m->bond;
+    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
+        if (m->cinc[q] & 1)
+            continue;
+        mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        geometry(m, p);
+        p->active = p->r < p->r0;
+    }
+    double ox[BOND_BLOCK], oy[BOND_BLOCK];
+    size_t end = (size_t)bd->start[hi];
+    for (size_t b0 = (size_t)bd->start[lo]; b0 < end;) {
+        /* Blocks that do not wrap around the ring, which takes r, eps and u_t. */
+        size_t slot = b0 & bd->ring_mask, cnt = bd->ring_mask + 1 - slot;
+        cnt = cnt < BOND_BLOCK ? cnt : BOND_BLOCK;
+        cnt = cnt < end - b0 ? cnt : end - b0;
+        memcpy(ox, bd->nx + b0, cnt * sizeof *ox);
+        memcpy(oy, bd->ny + b0, cnt * sizeof *oy);
+        size_t slow = qf_mca_bond_kinematics(
+            cnt, bd->i + b0, bd->j + b0, m->x, m->y, m->th, bd->r0 + b0, bd->th0 + b0, bd->phi + b0,
+            bd->rut + slot, bd->nx + b0, bd->ny + b0, bd->rr + slot, bd->reps + slot, ox, oy,
+            m->sc.lx, m->co.periodic_y ? m->sc.ly : DBL_MAX, m->co.rotation != 0);
+        if (slow)
+            bond_turn_fixup(m, b0, cnt, ox, oy, bd->rut + slot);
+        b0 += cnt;
+    }
+}
+
+/* Stage 2: volumetric strains of the automata [lo, hi): their linked pairs (strains from the
+ * ring, or with stored from the pair arrays), then their touching contacts in list order
+ * (the order of the original scatter over the pairs). */
+static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
+{
+    mca_bonds *bd = &m->bond;
+    double esum[SWEEP_CHUNK];
+    if (stored)
+        qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
+    else
+        qf_mca_bond_strain_sums(lo, hi, bd->rinc, bd->nlinks, bd->reps, esum, m->ncount);
+    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
+        const mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        size_t k = (size_t)(m->cinc[q] & 1 ? p->j : p->i);
+        if (p->active) {
+            esum[k - lo] += p->eps;
+            m->ncount[k]++;
+        }
+    }
+    qf_mca_volumetric_strains(lo, hi, esum, m->ncount, m->theta);
+}
+
+/* Stress, force and torque of contact p (repulsion only; the viscous force of §1.7). */
+static void contact_force(const qf_mca *m, mca_pair *p)
+{
+    const mca_coeffs *co = &m->co;
+    p->fx = p->fy = p->tq = 0.0;
+    p->sn = p->tau = 0.0;
+    if (!p->active)
+        return;
+    double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
+    double sn = G2 * p->eps + hl * (m->theta[p->i] + m->theta[p->j]);
+    p->sn = sn < 0 ? sn : 0.0;
+    double fx = S * p->sn * p->nx, fy = S * p->sn * p->ny, torque = 0.0;
+    if (co->viscous) {
+        size_t i = (size_t)p->i, j = (size_t)p->j;
+        double wx = m->vx[j] - m->vx[i], wy = m->vy[j] - m->vy[i];
+        if (co->rotation) {
+            double w = 0.5 * p->r * (m->om[i] + m->om[j]);
+            wx += w * p->ny; /* - w t */
+            wy -= w * p->nx;
+        }
+        double c_ = co->eta * S / p->r;
+        double vfx = c_ * wx, vfy = c_ * wy;
+        fx += vfx;
+        fy += vfy;
+        double ft = -vfx * p->ny + vfy * p->nx;
+        p->tau = ft / S; /* the tangential viscous traction, reported as the pair's tau */
+        torque = 0.5 * p->r * ft;
+    }
+    p->fx = fx;
+    p->fy = fy;
+    p->tq = torque;
+}
+
+/* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
+ * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs. */
+static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyond, size_t *active)
+{
+    const mca_coeffs *co = &m->co;
+    mca_bonds *bd = &m->bond;
+    double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
+    size_t b = (size_t)bd->start[lo], end = (size_t)bd->start[hi];
+    while (b < end) {
+        size_t slot = b & bd->ring_mask, cnt = bd->ring_mask + 1 - slot;
+        if (cnt > end - b)
+            cnt = end - b;
+        const double *eps = stored ? bd->eps + b : bd->reps + slot;
+        const double *ut = stored ? bd->ut + b : bd->rut + slot;
+        const double *rr = stored ? bd->r + b : bd->rr + slot;
+        *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
+        qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, rr, bd->nx + b,
+                           bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot, bd->tq + slot, G2, hl,
+                           S);
+        b += cnt;
+    }
+    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
+        if (m->cinc[q] & 1)
+            continue; /* the j end: the contact belongs to its i end's chunk */
+        mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        contact_force(m, p);
+        *active += (size_t)p->active;
+    }
+}
+
+/* Stage 4: forces and torques of the automata [lo, hi): linked pairs from the ring, then the
+ * touching contacts in list order; with how->kick the closing half kick of the free ones
+ * and the state screen. Returns the screen's verdict (0 without kick). */
+static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
+{
+    mca_bonds *bd = &m->bond;
+    int rot = m->co.rotation != 0;
+    qf_mca_bond_gather_forces(lo, hi, bd->rinc, bd->fx, bd->fy, bd->tq, m->fx, m->fy, m->tq, rot);
+    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
+        const mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        if (!p->active)
+            continue;
+        if (m->cinc[q] & 1) {
+            m->fx[p->j] -= p->fx;
+            m->fy[p->j] -= p->fy;
+        } else {
+            m->fx[p->i] += p->fx;
+            m->fy[p->i] += p->fy;
+        }
+        if (rot)
+            m->tq[m->cinc[q] & 1 ? p->j : p->i] += p->tq;
+    }
+    if (!how->kick)
+        return 0;
+    size_t a, z;
+    if (m->free_range && free_part(m, lo, hi, &a, &z)) {
+        qf_mca_kick(a, z, m->vx, m->fx, how->hm);
+        qf_mca_kick(a, z, m->vy, m->fy, how->hm);
+        if (rot)
+            qf_mca_kick(a, z, m->om, m->tq, how->hj);
+        /* The next step's rebuild test, at the positions its drift will give. */
+        double px[SWEEP_CHUNK], py[SWEEP_CHUNK];
+        qf_mca_drift_ahead(a, z, m->x, m->vx, m->fx, how->hm, how->h, px);
+        qf_mca_drift_ahead(a, z, m->y, m->vy, m->fy, how->hm, how->h, py);
+        m->next_moved |= qf_mca_moved_beyond(m, px - a, py - a, a, z);
+    } else if (!m->free_range) {
+        for (size_t i = lo; i < hi; i++) {
+            if (m->kind[i] != MCA_FREE)
+                continue;
+            m->vx[i] += how->hm * m->fx[i];
+            m->vy[i] += how->hm * m->fy[i];
+            if (rot)
+                m->om[i] += how->hj * m->tq[i];
+        }
+    }
+    return qf_mca_state_suspect(m, lo, hi, how);
+}
+
+/* [p, p + B) clipped to [0, n). */
+static void clip(long p, long n, size_t *lo, size_t *hi)
+{
+    long a = p < 0 ? 0 : p, z = p + SWEEP_CHUNK;
+    if (z > n)
+        z = n;
+    if (a > z)
+        a = z;
+    *lo = (size_t)a;
+    *hi = (size_t)z;
+}
+
+/*
+ * The stages run a reach R apart (the largest |i - j| of a pair): stage 1 sees pairs whose
+ * ends stage 0 has moved; when stage 2 reaches automaton k, stage 1 has seen every pair with
+ * an end within R of k; stage 3 needs the theta of both ends of a pair, stage 4 the forces of
+ * every pair of its automaton, and the contacts' viscous forces the velocities between the
+ * two kicks. Each automaton and pair passes each stage once, with the same operands in the
+ * same order as in separate passes over the whole domain (test_mca_sweep.c checks the bits).
+ * With kinematics the pairs' r, eps and u_t stay in the ring, and are stored for the
+ * observers only when the sweep ends a call of its own (forces without a kick) or has found
+ * a strain beyond the blow-up limit; the stepping code stores them when a call or a callback
+ * needs them (qf_mca_measure_pairs). Without kinematics the stored values are used.
+ */
+int qf_mca_sweep(qf_mca *m, const mca_sweep *how)
+{
+    long n = (long)m->n, R = (long)m->reach;
+    int beyond = 0, suspect = 0;
+    size_t active = 0, lo, hi;
+    m->next_moved = 0;
+    for (long p = 0; p - 4 * R < n; p += SWEEP_CHUNK) {
+        clip(p, n, &lo, &hi);
+        if (how->drift && lo < hi)
+            stage_drift(m, lo, hi, how);
+        clip(p - R, n, &lo, &hi);
+        if (how->kinematics && lo < hi)
+            stage_kinematics(m, lo, hi);
+        clip(p - 2 * R, n, &lo, &hi);
+        if (lo < hi)
+            stage_strains(m, lo, hi, !how->kinematics);
+        clip(p - 3 * R, n, &lo, &hi);
+        if (lo < hi)
+            stage_forces(m, lo, hi, !how->kinematics, &beyond, &active);
+        clip(p - 4 * R, n, &lo, &hi);
+        if (lo < hi)
+            suspect |= stage_gather(m, lo, hi, how);
+    }
+    m->next_valid = how->kick && m->free_range;
+    m->next_h = how->h;
+    m->active_contacts = active;
+    if (how->kinematics && (beyond || !how->kick))
+        qf_mca_measure_pairs(m);
+    /* The largest strain and its pair only matter beyond the blow-up strain: the screen
+     * first, the ordered search (first pair of the largest |eps|, NaN counting as largest)
+     * only then. */
+    double worst = 0.0;
+    int32_t worst_i = -1;
+    mca_bonds *bd = &m->bond;
+    for (size_t b = 0; beyond && b < m->nbonds; b++) {
+        if (!(fabs(bd->eps[b]) <= worst)) { /* NaN counts as worst */
+            worst = fabs(bd->eps[b]);
+            worst_i = bd->i[b];
+        }
+    }
+    m->worst_strain = worst;
+    m->worst_pair_i = worst_i;
+    return suspect;
+}
+
+void qf_mca_forces(qf_mca *m)
+{
+    mca_sweep how = {.kinematics = 1};
+    qf_mca_sweep(m, &how);
+}
+
+void qf_mca_pair_stresses(qf_mca *m)
+{
+    mca_sweep how = {.kinematics = 0};
+    qf_mca_sweep(m, &how);
+}
+
+/* Smallest power of two >= v. */
+static size_t pow2_at_least(size_t v)
+{
+    size_t p = 1;
+    while (p < v)
+        p <<= 1;
+    return p;
+}
+
+qf_status qf_mca_size_ring(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK, need = 1;
+    /* A pair's r, eps and u_t are in the ring from stage 1 (at its i end) to stage 3 (at its
+     * i end, with stage 2 at its later end in between), its forces from stage 3 to stage 4 at
+     * its later end: in both rings, pairs whose i ends are less than 2R + B apart (B the
+     * chunk) are in flight together and must not share a slot. */
+    for (size_t k = 0; k < n; k++) {
+        size_t z = k + w < n ? k + w : n;
+        size_t c = (size_t)(bd->start[z] - bd->start[k]);
+        need = c > need ? c : need;
+        if (z == n)
+            break;
+    }
+    size_t ring = pow2_at_least(need);
+    if (ring > bd->ring_mask + 1 || !bd->fx) {
+        /* Slot ring (entries 2 ring, 2 ring + 1 of the forces) stays +0: the padding slots'
+         * entry. */
+        double *a[6] = {calloc(2 * ring + 2, sizeof(double)), calloc(2 * ring + 2, sizeof(double)),
+                        calloc(ring + 1, sizeof(double)),     calloc(ring + 1, sizeof(double)),
+                        calloc(ring + 1, sizeof(double)),     calloc(ring + 1, sizeof(double))};
+        double **to[6] = {&bd->fx, &bd->fy, &bd->tq, &bd->reps, &bd->rut, &bd->rr};
+        int ok = 1;
+        for (int k = 0; k < 6; k++)
+            ok &= a[k] != NULL;
+        for (int k = 0; k < 6; k++) {
+            if (ok) {
+                free(*to[k]);
+                *to[k] = a[k];
+            } else {
+                free(a[k]);
+            }
+        }
+        if (!ok)
+            return QF_ERR_OUT_OF_MEMORY;
+        bd->ring_mask = ring - 1;
+    }
+    /* The ring entries of the incidence slots (the padding pair to the +0 slot). */
+    size_t mask = bd->ring_mask;
+    for (size_t q = 0; q < n * QF_MCA_MAX_BONDS; q++) {
+        size_t e = (size_t)bd->inc[q], b = e >> 1;
+        size_t slot = b == m->nbonds ? mask + 1 : b & mask;
+        bd->rinc[q] = (int32_t)(2 * slot + (e & 1));
+    }
+    return QF_OK;
+}
