@@ -70,6 +70,8 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     if (m == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for an mca");
     m->cfg = full;
+    m->fuse_steps = QF_MCA_FUSE_DEFAULT;
+    m->fuse_margin = QF_MCA_FUSE_MARGIN;
     qf_mca_coeffs_from(&m->cfg, &m->co);
     status = qf_mca_build(m);
     if (status == QF_OK && (m->rng = gsl_rng_alloc(gsl_rng_mt19937)) == NULL)
@@ -232,6 +234,90 @@ static void drift_all(qf_mca *m, double hm, double hj, double h)
     }
 }
 
+/* The top's opening update of a step h from sc.time: its x offset follows the drive, its y
+ * state gets the half kick of the net normal force and the drift; the row is placed. */
+static void top_open(qf_mca *m, double h)
+{
+    double t0 = m->sc.time, t1 = t0 + h;
+    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
+    double v = m->drive.velocity;
+    double x1 = m->sc.top_x + v * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
+    double vhalf = (x1 - m->sc.top_x) / h;
+    m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
+    m->sc.top_y += h * m->sc.top_vy;
+    m->sc.top_x = x1;
+    place_top(m, vhalf);
+}
+
+/* The top's closing update of a step h from sc.time: the forces on the row, the second half
+ * kick, the velocity at the end of the step. */
+static void top_close(qf_mca *m, double h)
+{
+    double t1 = m->sc.time + h;
+    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
+    sum_top_forces(m);
+    m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
+    place_top(m, m->drive.velocity * qf_mca_ramp(m, t1));
+}
+
+/* A completed step h. */
+static void count_step(qf_mca *m, double h)
+{
+    m->sc.time = m->sc.time + h;
+    m->sc.step++;
+    m->stats.steps = m->sc.step;
+    m->stats.contacts = m->active_contacts;
+}
+
+/* The observer after a step that is due one and has not had it in this call (a call that
+ * runs steps again after a failed fused block passes steps it has observed). */
+static qf_status observe(qf_mca *m)
+{
+    if (!m->core.observe_fn || m->sc.step % m->core.observe_every != 0 ||
+        m->sc.step <= m->observed)
+        return QF_OK;
+    m->observed = m->sc.step;
+    qf_mca_measure_pairs(m);
+    qf_observation obs;
+    qf_mca_fill_observation(m, &obs);
+    int r = m->core.observe_fn(&obs, m->core.observe_user);
+    if (r > 0)
+        return QF_STOPPED;
+    if (r < 0)
+        return qf_handle_fail(&m->core, QF_ERR_ABORTED,
+                              "observe callback returned %d after step %llu", r,
+                              (unsigned long long)m->sc.step);
+    return QF_OK;
+}
+
+/* The opening half of a step h: the top's update and, unless the previous sweep predicted
+ * that the drift moves no free automaton beyond the skin test (then it joins the sweep,
+ * how->drift) and the rigid ones have not moved beyond it either, the drift and the
+ * rebuild of the contacts if the test says so. */
+static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
+{
+    const mca_coeffs *co = &m->co;
+    *how = (mca_sweep){.kinematics = 1, .kick = 1, .h = h, .hm = 0.5 * h / co->m,
+                       .hj = 0.5 * h / co->J, .steps = 1};
+    if (co->friction)
+        top_open(m, h);
+    how->drift = m->next_valid && m->next_h == h && !m->next_moved &&
+                 !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
+                 !qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
+    if (!how->drift) {
+        drift_all(m, how->hm, how->hj, h);
+        if (qf_mca_needs_rebuild(m)) {
+            qf_status status = qf_mca_rebuild_contacts(m);
+            if (status != QF_OK)
+                return qf_handle_fail(&m->core, status,
+                                      "out of memory for the contact list in step %llu",
+                                      (unsigned long long)m->sc.step);
+        }
+    }
+    screen_bounds(m, h, how);
+    return QF_OK;
+}
+
 static qf_status step_once(qf_mca *m, double h)
 {
     if (m->core.drive_fn) {
@@ -240,43 +326,16 @@ static qf_status step_once(qf_mca *m, double h)
         if (status != QF_OK)
             return status;
     }
-    const mca_coeffs *co = &m->co;
-    double t0 = m->sc.time, t1 = t0 + h;
-    double hm = 0.5 * h / co->m, hj = 0.5 * h / co->J;
-    double fn = m->drive.pressure * m->sc.lx * co->tz;
-    if (co->friction) {
-        double v = m->drive.velocity;
-        double x1 = m->sc.top_x + v * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
-        double vhalf = (x1 - m->sc.top_x) / h;
-        m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
-        m->sc.top_y += h * m->sc.top_vy;
-        m->sc.top_x = x1;
-        place_top(m, vhalf);
-    }
-    /* The drift joins the sweep when the last sweep found that it moves no free automaton
-     * beyond the skin test and the rigid ones have not moved beyond it either; otherwise it
-     * runs first and the contacts are rebuilt if the test says so. */
-    mca_sweep how = {.kinematics = 1, .kick = 1, .h = h, .hm = hm, .hj = hj};
-    how.drift = m->next_valid && m->next_h == h && !m->next_moved &&
-                !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
-                !qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
-    if (!how.drift) {
-        drift_all(m, hm, hj, h);
-        if (qf_mca_needs_rebuild(m)) {
-            qf_status status = qf_mca_rebuild_contacts(m);
-            if (status != QF_OK)
-                return qf_handle_fail(&m->core, status, "out of memory for the contact list in step %llu",
-                            (unsigned long long)m->sc.step);
-        }
-    }
+    double t0 = m->sc.time;
+    mca_sweep how;
+    qf_status status = open_step(m, h, &how);
+    if (status != QF_OK)
+        return status;
     /* The forces at the new positions, the closing half kick and the state screen in one
      * sweep; the top's state changes after it, so its row is screened again. */
-    screen_bounds(m, h, &how);
     int suspect = qf_mca_sweep(m, &how);
-    if (co->friction) {
-        sum_top_forces(m);
-        m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
-        place_top(m, m->drive.velocity * qf_mca_ramp(m, t1));
+    if (m->co.friction) {
+        top_close(m, h);
         screen_bounds(m, h, &how);
         suspect |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, &how);
     }
@@ -298,83 +357,228 @@ static qf_status step_once(qf_mca *m, double h)
             "restored",
             (unsigned long long)m->sc.step, t0, bad, m->row[bad], why, h, m->stable_dt);
     }
-    m->sc.time = t1;
-    m->sc.step++;
-    m->stats.steps = m->sc.step;
-    m->stats.contacts = m->active_contacts;
-    if (m->core.observe_fn && m->sc.step % m->core.observe_every == 0) {
-        qf_mca_measure_pairs(m);
-        qf_observation obs;
-        qf_mca_fill_observation(m, &obs);
-        int r = m->core.observe_fn(&obs, m->core.observe_user);
-        if (r > 0)
-            return QF_STOPPED;
-        if (r < 0)
-            return qf_handle_fail(&m->core, QF_ERR_ABORTED,
-                                  "observe callback returned %d after step %llu", r,
-                                  (unsigned long long)m->sc.step);
+    count_step(m, h);
+    return observe(m);
+}
+
+int qf_mca_between_steps(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int open)
+{
+    int again = 0;
+    if (m->co.friction) {
+        top_close(m, how->h);
+        again |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, how);
+        /* The lost test of check_state, with the top's offset of this step. */
+        again |= !(tally->ymax <= m->co.ly + m->sc.top_y + 2.0 * m->co.d);
     }
-    return QF_OK;
+    m->active_contacts = tally->active;
+    count_step(m, how->h);
+    if (open) {
+        /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
+        again |= tally->moved2 > qf_mca_skin_limit2(m);
+        if (m->co.friction) {
+            top_open(m, how->h);
+            again |= qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
+        }
+    }
+    return again;
+}
+
+/* The largest displacement since the last rebuild of the top row, at its next position for
+ * a step h, and that step's displacement (both squared); 0 without friction. */
+static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2)
+{
+    *moved2 = *stride2 = 0.0;
+    if (!m->co.friction)
+        return;
+    double t0 = m->sc.time, t1 = t0 + h, fn = m->drive.pressure * m->sc.lx * m->co.tz;
+    double sx = m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
+    double sy = h * (m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass);
+    size_t k = m->n - 1;
+    double dx = m->x[k] + sx - m->xref[k], dy = m->y[k] + sy - m->yref[k];
+    *moved2 = dx * dx + dy * dy;
+    *stride2 = sx * sx + sy * sy;
+}
+
+/*
+ * The steps of the next block (at most `left`): several only when nothing between them
+ * needs the host (no drive callback; an observer only after the block's last step), the
+ * free automata are one range and the last sweep's prediction is at hand; then as many as
+ * keep the skin test passed with a margin of two (fuse_margin): D + 2 (T - 1) s < skin/2, D
+ * the largest displacement since the rebuild after the block's first drift (0 when it
+ * rebuilds), s the largest displacement of one step. A block that still fails the test is run again step by
+ * step (qf_mca_sweep_steps), so the margin only saves that work.
+ */
+static int plan_block(const qf_mca *m, double h, uint64_t left)
+{
+    if (m->fuse_steps <= 1 || m->replay || m->core.drive_fn || !m->free_range ||
+        !m->next_valid || m->next_h != h || left < 2)
+        return 1;
+    uint64_t steps = left < (uint64_t)m->fuse_steps ? left : (uint64_t)m->fuse_steps;
+    if (m->core.observe_fn) {
+        uint64_t due = m->core.observe_every - m->sc.step % m->core.observe_every;
+        steps = due < steps ? due : steps;
+    }
+    double top2, top_stride2, lim = sqrt(qf_mca_skin_limit2(m));
+    top_ahead(m, h, &top2, &top_stride2);
+    double moved = sqrt(fmax(m->next_moved2, top2));
+    double stride = sqrt(fmax(m->next_stride2, top_stride2));
+    if (m->next_moved || moved > lim)
+        moved = 0.0; /* the block's first drift rebuilds the contacts */
+    if (stride > 0 && m->fuse_margin > 0) {
+        double room = floor((lim - moved) / (m->fuse_margin * stride));
+        if (!(room + 1.0 >= (double)steps))
+            steps = room > 0 ? (uint64_t)room + 1 : 1;
+    }
+    return (int)steps;
+}
+
+/* A fused block of `steps` steps h (plan_block); 1 when it failed and the call must run
+ * again step by step. */
+static int run_block(qf_mca *m, double h, int steps, qf_status *status)
+{
+    mca_sweep how;
+    *status = open_step(m, h, &how);
+    if (*status != QF_OK)
+        return 0;
+    how.fused = 1;
+    how.steps = steps;
+    how.yhi = HUGE_VAL; /* the lost test runs at the end of each step (qf_mca_between_steps) */
+    mca_tally tally[QF_MCA_FUSE_MAX];
+    if (qf_mca_sweep_steps(m, &how, tally) < 0)
+        return 1;
+    m->fused_steps += (uint64_t)steps;
+    *status = observe(m);
+    return 0;
 }
 
 static double **dynamic_arrays(qf_mca *m, double **a)
 {
     a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->th;
     a[5] = m->om, a[6] = m->fx, a[7] = m->fy, a[8] = m->tq;
+    a[9] = m->xref, a[10] = m->yref;
     return a;
 }
 
+/* The state at the start of a call, with what a rerun needs to take the same path (the
+ * contact list as it is, the positions of its rebuild, the prediction, the statistics). */
 static void save(qf_mca *m, qf_drive *drive)
 {
-    double *a[9];
+    double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
-    for (size_t k = 0; k < 9; k++)
+    for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
         memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
     memcpy(m->bond.backup, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
     if (m->ncontacts)
         memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
     m->backup_ncontacts = m->ncontacts;
     m->backup_sc = m->sc;
+    m->backup_stats = m->stats;
+    m->backup_next = (mca_prediction){m->next_valid, m->next_moved, m->next_h, m->next_moved2,
+                                      m->next_stride2};
     *drive = m->drive;
 }
 
-static void restore(qf_mca *m, const qf_drive *drive)
+static void restore_arrays(qf_mca *m, const qf_drive *drive)
 {
-    double *a[9];
+    double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
-    for (size_t k = 0; k < 9; k++)
+    for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
     memcpy(m->bond.state, m->bond.backup, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
-    /* The candidate list is rebuilt from the restored positions: it only lists pairs, and
-     * a pair beyond contact contributes nothing. */
     m->sc = m->backup_sc;
     m->drive = *drive;
+}
+
+/* After an error: the state of the start of the call. The candidate list is rebuilt from the
+ * restored positions: it only lists pairs, and a pair beyond contact contributes nothing. */
+static void restore(qf_mca *m, const qf_drive *drive)
+{
+    restore_arrays(m, drive);
     qf_mca_rebuild_contacts(m);
     qf_mca_forces(m);
+    double *a[MCA_BACKUP_ARRAYS];
+    dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
     m->stats.steps = m->sc.step;
 }
 
+/* Before a rerun: the start of the call exactly, the contact list and the prediction
+ * included, so that the rerun takes the path the call would have taken step by step. Every
+ * value a step reads is restored or recomputed by it before it reads it (the pairs' r, eps,
+ * theta and the contacts' geometry come from the positions). */
+static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
+{
+    restore_arrays(m, drive);
+    if (m->backup_ncontacts)
+        memcpy(m->contacts, m->backup_contacts, m->backup_ncontacts * sizeof *m->contacts);
+    m->ncontacts = m->backup_ncontacts;
+    m->stats = m->backup_stats;
+    m->next_valid = m->backup_next.valid;
+    m->next_moved = m->backup_next.moved;
+    m->next_h = m->backup_next.h;
+    m->next_moved2 = m->backup_next.moved2;
+    m->next_stride2 = m->backup_next.stride2;
+    return qf_mca_index_contacts(m);
+}
+
+/* The full steps of dt left before t_end that certainly precede the last step (which may be
+ * shorter): the steps a block may take. */
+static uint64_t full_steps_before(const qf_mca *m, double dt, double t_end)
+{
+    double k = floor((t_end - m->sc.time) / dt) - 1.0;
+    return k >= 1.0 ? (k < 1e18 ? (uint64_t)k : UINT64_MAX) : 0;
+}
+
+/* Steps the call: fused blocks where plan_block allows them, single steps elsewhere. A block
+ * that fails restores the start of the call and the call runs again step by step (its
+ * observers are not called again for the steps they have seen); a second failure makes no
+ * difference to that. */
 static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
 {
     qf_drive drive;
     m->core.last_error[0] = '\0';
     save(m, &drive);
     m->core.busy = 1;
+    m->replay = 0;
+    m->observed = m->sc.step;
+    uint64_t first = m->sc.step;
     qf_status status = QF_OK;
     double dt = m->dt;
-    if (isnan(t_end)) {
-        for (uint64_t i = 0; i < count && status == QF_OK; i++)
-            status = step_once(m, dt);
-    } else {
-        while (status == QF_OK && m->sc.time < t_end) {
-            double left = t_end - m->sc.time;
-            double h = left <= dt * (1.0 + 1e-9) ? left : dt;
-            status = step_once(m, h);
-            if (h == left && status == QF_OK)
-                m->sc.time = t_end;
+    for (;;) {
+        int failed = 0;
+        if (isnan(t_end)) {
+            while (status == QF_OK && m->sc.step - first < count) {
+                int steps = plan_block(m, dt, count - (m->sc.step - first));
+                if (steps > 1)
+                    failed = run_block(m, dt, steps, &status);
+                else
+                    status = step_once(m, dt);
+                if (failed)
+                    break;
+            }
+        } else {
+            while (status == QF_OK && m->sc.time < t_end) {
+                int steps = plan_block(m, dt, full_steps_before(m, dt, t_end));
+                if (steps > 1) {
+                    if ((failed = run_block(m, dt, steps, &status)) != 0)
+                        break;
+                    continue;
+                }
+                double left = t_end - m->sc.time;
+                double h = left <= dt * (1.0 + 1e-9) ? left : dt;
+                status = step_once(m, h);
+                if (h == left && status == QF_OK)
+                    m->sc.time = t_end;
+            }
         }
+        if (!failed)
+            break;
+        m->fused_reruns++;
+        status = restore_exactly(m, &drive);
+        if (status != QF_OK)
+            break;
+        m->replay = 1;
     }
     m->core.busy = 0;
     qf_mca_measure_pairs(m);

@@ -102,6 +102,19 @@ typedef struct mca_scalars {
     double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
 } mca_scalars;
 
+/* The dynamic arrays of n saved at the start of a call. */
+#define MCA_BACKUP_ARRAYS 11
+/* The next step's rebuild test as the last sweep predicted it (see qf_mca.next_valid). */
+typedef struct mca_prediction {
+    int valid, moved;
+    double h, moved2, stride2;
+} mca_prediction;
+/* The most steps per fused sweep by default: enough for the cache to serve every step of a
+ * block but the first (docs/performance.md). */
+#define QF_MCA_FUSE_DEFAULT 4
+/* plan_block's default safety factor. */
+#define QF_MCA_FUSE_MARGIN 2.0
+
 struct qf_mca {
     qf_mca_config cfg; /* resolved */
     mca_coeffs co;
@@ -134,17 +147,28 @@ struct qf_mca {
     size_t free_lo, free_hi; /* the free automata are [free_lo, free_hi) when free_range */
     int free_range;
     double top_mass;
-    double *backup;        /* dynamic arrays at the start of a call */
+    double *backup;        /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
+                            * vy, th, om, fx, fy, tq, xref, yref */
     mca_pair *backup_contacts;
     size_t backup_ncontacts;
     mca_scalars backup_sc;
+    qf_mca_stats backup_stats;
+    mca_prediction backup_next;
     qf_drive drive;
     qf_handle core; /* callbacks, busy flag, last error */
     /* The closing sweep of a step has run the next step's rebuild test on the free automata
      * at the positions the next drift will give for a step next_h (next_moved: its result);
      * any other change of the state clears next_valid. */
     int next_valid, next_moved;
-    double next_h;
+    double next_h, next_moved2, next_stride2; /* the prediction's largest squared
+                                                * displacement since the rebuild and step */
+    int fuse_steps;      /* the most steps per fused sweep (1: none); sizes the ring */
+    double fuse_margin;  /* plan_block's safety factor on the skin test (2; tests: 0 plans
+                          * blocks that ignore the test, to exercise the reruns) */
+    int replay;          /* a fused block failed: the call runs again step by step */
+    uint64_t observed;   /* the last step the observer has seen in this call */
+    uint64_t fused_reruns; /* calls run again step by step after a failed block (bench) */
+    uint64_t fused_steps;  /* steps run in fused blocks (bench) */
     double dt, stable_dt;
     double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
                            * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */
@@ -173,11 +197,18 @@ void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from);
 
 /* mca_neighbours.c */
 qf_status qf_mca_rebuild_contacts(qf_mca *m);
+/* The contacts of each automaton, the reach and the ring of the sweep for the contact list as
+ * it is (after it was rebuilt or restored). */
+qf_status qf_mca_index_contacts(qf_mca *m);
+/* Sets the most steps per fused sweep (1 ... QF_MCA_FUSE_MAX; 1: none) and sizes the ring. */
+qf_status qf_mca_set_fuse_steps(qf_mca *m, int steps);
 /* 1 when some automaton moved more than skin/2 since the last rebuild. */
 int qf_mca_needs_rebuild(const qf_mca *m);
 /* The same test on the automata [lo, hi) at positions x, y. */
 int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo,
                         size_t hi);
+/* The squared displacement since the last rebuild beyond which the contacts are rebuilt. */
+double qf_mca_skin_limit2(const qf_mca *m);
 double qf_mca_min_image(double d, double l);
 
 /* mca_sweep.c: the sweep. One pass over the automata in index order runs, stage after stage
@@ -193,9 +224,33 @@ typedef struct mca_sweep {
     double h;        /* the step, s */
     double hm, hj;   /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
+    int fused;       /* steps > 1 in one pass (qf_mca_sweep_steps; needs drift, kinematics,
+                      * kick and free_range); the steps are closed by qf_mca_between_steps */
+    int steps;       /* steps of a fused sweep, 1 ... QF_MCA_FUSE_MAX */
 } mca_sweep;
+/* What a sweep found in one of its steps. */
+typedef struct mca_tally {
+    int beyond, suspect; /* a strain beyond the blow-up limit; an automaton to look at */
+    size_t active;       /* touching contacts */
+    double ymax;         /* fused: the largest y of the automata (for the lost test) */
+    double moved2;       /* the largest squared displacement since the rebuild at the
+                          * positions the next step's drift will give (free automata) */
+    double stride2;      /* the largest squared displacement of that drift */
+} mca_tally;
+/* The most steps a fused sweep runs in one pass. */
+#define QF_MCA_FUSE_MAX 16
 /* Runs a sweep; returns 1 when the state screen found an automaton to look at. */
 int qf_mca_sweep(qf_mca *m, const mca_sweep *how);
+/* Runs how->steps steps in one pass when how->fused (else one sweep), tally[t] what step t
+ * found; returns -1 when a fused block stopped because a step needs to run on its own (a
+ * rebuild of the contacts, a blow-up, a lost automaton: the state is then part-way and must
+ * be restored), else as qf_mca_sweep. */
+int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally);
+/* mca.c: between steps t and t + 1 of a fused sweep (with open, else after its last step):
+ * closes step t (top update, screen of the top row, lost test, time and step count) and
+ * opens step t + 1 (the top's opening update); returns 1 when the block must be run again
+ * step by step (a failed screen, or a step that needs a rebuild of the contacts). */
+int qf_mca_between_steps(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int open);
 /* 1 when some automaton of [lo, hi) fails the state screen. */
 int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep *how);
 /* Pair kinematics (advancing each bond's rotation from its last normal) and forces and

@@ -197,14 +197,70 @@ void qf_mca_kick_drift(size_t lo, size_t hi, double *restrict x, double *restric
     }
 }
 
-/* The positions [lo, hi) that kick_drift will give (the same expressions, the same bits),
- * into px[i - lo]. */
-QF_MULTIVERSIONED
-void qf_mca_drift_ahead(size_t lo, size_t hi, const double *restrict x, const double *restrict v,
-                        const double *restrict f, double hm, double h, double *restrict px)
+/* The bits of a double >= 0 (or NaN) as an unsigned integer: for such values the integer
+ * order is the numerical order (NaN above +inf), and integer maxima vectorise where
+ * floating-point ones do not without -ffast-math. */
+static inline uint64_t order_bits(double v)
 {
-    for (size_t i = lo; i < hi; i++)
-        px[i - lo] = x[i] + h * (v[i] + hm * f[i]);
+    uint64_t u;
+    memcpy(&u, &v, sizeof u);
+    return u;
+}
+
+static inline double from_bits(uint64_t u)
+{
+    double v;
+    memcpy(&v, &u, sizeof v);
+    return v;
+}
+
+QF_MULTIVERSIONED
+void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x,
+                         const double *restrict y, const double *restrict vx,
+                         const double *restrict vy, const double *restrict fx,
+                         const double *restrict fy, double hm, double h,
+                         const double *restrict xr, const double *restrict yr, double *moved2,
+                         double *stride2)
+{
+    uint64_t mv = order_bits(*moved2), st = order_bits(*stride2);
+    for (size_t i = lo; i < hi; i++) {
+        /* The positions kick_drift will give: the same expressions, the same bits. */
+        double px = x[i] + h * (vx[i] + hm * fx[i]), py = y[i] + h * (vy[i] + hm * fy[i]);
+        double ax = px - xr[i], ay = py - yr[i], sx = px - x[i], sy = py - y[i];
+        uint64_t a = order_bits(ax * ax + ay * ay), s = order_bits(sx * sx + sy * sy);
+        mv = a > mv ? a : mv;
+        st = s > st ? s : st;
+    }
+    *moved2 = from_bits(mv);
+    *stride2 = from_bits(st);
+}
+
+/* A signed integer in the numerical order of finite doubles (negative ones have their
+ * magnitude bits flipped), and back. */
+static inline int64_t signed_order(double v)
+{
+    int64_t i;
+    memcpy(&i, &v, sizeof i);
+    return i ^ (int64_t)((uint64_t)(i >> 63) >> 1);
+}
+
+static inline double from_signed_order(int64_t i)
+{
+    i ^= (int64_t)((uint64_t)(i >> 63) >> 1);
+    double v;
+    memcpy(&v, &i, sizeof v);
+    return v;
+}
+
+QF_MULTIVERSIONED
+double qf_mca_max(size_t lo, size_t hi, const double *restrict v)
+{
+    int64_t top = signed_order(-HUGE_VAL);
+    for (size_t i = lo; i < hi; i++) {
+        int64_t k = signed_order(v[i]);
+        top = k > top ? k : top;
+    }
+    return from_signed_order(top);
 }
 
 /* Branch-free (vectorised) screen of the automata [lo, hi) for the tests of check_state in

@@ -65,8 +65,18 @@ void qf_mca_volumetric_strains(size_t lo, size_t hi, const double *restrict esum
 void qf_mca_kick(size_t lo, size_t hi, double *restrict v, const double *restrict f, double hm);
 void qf_mca_kick_drift(size_t lo, size_t hi, double *restrict x, double *restrict v,
                        const double *restrict f, double hm, double h);
-void qf_mca_drift_ahead(size_t lo, size_t hi, const double *restrict x, const double *restrict v,
-                        const double *restrict f, double hm, double h, double *restrict px);
+/* For the automata [lo, hi) at the positions the next kick_drift will give them: the largest
+ * squared displacement since the rebuild at (xr, yr) and the largest of that drift, into
+ * *moved2 and *stride2 (kept when larger). */
+void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x,
+                         const double *restrict y, const double *restrict vx,
+                         const double *restrict vy, const double *restrict fx,
+                         const double *restrict fy, double hm, double h,
+                         const double *restrict xr, const double *restrict yr, double *moved2,
+                         double *stride2);
+/* The largest v[lo .. hi) (a NaN counts as larger or smaller than every number, by its sign
+ * bit: the screen reports it anyway). */
+double qf_mca_max(size_t lo, size_t hi, const double *restrict v);
 int qf_mca_screen(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
                   const double *restrict vx, const double *restrict vy, const double *restrict th,
                   const double *restrict om, double vmax, double wmax, double ylo, double yhi,

@@ -30,12 +30,7 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.th0);
     free(m->bond.state);
     free(m->bond.backup);
-    free(m->bond.fx);
-    free(m->bond.fy);
-    free(m->bond.tq);
-    free(m->bond.reps);
-    free(m->bond.rut);
-    free(m->bond.rr);
+    free(m->bond.fx); /* one block with fy, tq, reps, rut and rr (qf_mca_size_ring) */
     free(m->bond.inc);
     free(m->bond.rinc);
     free(m->bond.nlinks);
@@ -115,7 +110,7 @@ qf_status qf_mca_build(qf_mca *m)
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
-    m->backup = dalloc(9 * n, &ok);
+    m->backup = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
     m->ncount = calloc(n, sizeof *m->ncount);
     m->bond_of = malloc(n * QF_MCA_MAX_BONDS * sizeof *m->bond_of);
     m->kind = calloc(n, 1);

@@ -46,7 +46,7 @@ static int push_contact(qf_mca *m, size_t i, size_t j)
 
 /* The contacts of each automaton in list order (the incidence lists of the sweep), the reach
  * of all pairs and the ring of the sweep for it. */
-static qf_status index_contacts(qf_mca *m)
+qf_status qf_mca_index_contacts(qf_mca *m)
 {
     size_t n = m->n;
     if (2 * m->ncontacts > m->cinc_cap) {
@@ -181,7 +181,7 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
             }
         }
     }
-    qf_status status = index_contacts(m);
+    qf_status status = qf_mca_index_contacts(m);
     if (status != QF_OK)
         return status;
     memcpy(m->xref, m->x, m->n * sizeof *m->x);
@@ -204,12 +204,25 @@ static int moved_beyond(size_t lo, size_t hi, const double *restrict x, const do
     return any;
 }
 
-int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo, size_t hi)
+double qf_mca_skin_limit2(const qf_mca *m)
 {
     double lim2 = 0.25 * m->cfg.skin * m->cfg.skin;
     if (m->cfg.skin == 0)
         lim2 = 0.25 * 0.01 * m->co.d * m->co.d;
-    return moved_beyond(lo, hi, x, y, m->xref, m->yref, lim2);
+    return lim2;
+}
+
+int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo, size_t hi)
+{
+    return moved_beyond(lo, hi, x, y, m->xref, m->yref, qf_mca_skin_limit2(m));
 }
 
 int qf_mca_needs_rebuild(const qf_mca *m) { return qf_mca_moved_beyond(m, m->x, m->y, 0, m->n); }
+
+qf_status qf_mca_set_fuse_steps(qf_mca *m, int steps)
+{
+    if (steps < 1 || steps > QF_MCA_FUSE_MAX)
+        return QF_ERR_INVALID_ARGUMENT;
+    m->fuse_steps = steps;
+    return qf_mca_size_ring(m);
+}

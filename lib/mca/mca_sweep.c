@@ -68,7 +68,7 @@ int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep 
 }
 
 /* Automata per chunk of the sweep. */
-#define SWEEP_CHUNK 128
+#define SWEEP_CHUNK 1024
 
 /* The free automata of [lo, hi) as [*a, *z). */
 static int free_part(const qf_mca *m, size_t lo, size_t hi, size_t *a, size_t *z)
@@ -208,7 +208,8 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
 /* Stage 4: forces and torques of the automata [lo, hi): linked pairs from the ring, then the
  * touching contacts in list order; with how->kick the closing half kick of the free ones
  * and the state screen. Returns the screen's verdict (0 without kick). */
-static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
+static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how,
+                        mca_tally *tally)
 {
     mca_bonds *bd = &m->bond;
     int rot = m->co.rotation != 0;
@@ -236,10 +237,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
         if (rot)
             qf_mca_kick(a, z, m->om, m->tq, how->hj);
         /* The next step's rebuild test, at the positions its drift will give. */
-        double px[SWEEP_CHUNK], py[SWEEP_CHUNK];
-        qf_mca_drift_ahead(a, z, m->x, m->vx, m->fx, how->hm, how->h, px);
-        qf_mca_drift_ahead(a, z, m->y, m->vy, m->fy, how->hm, how->h, py);
-        m->next_moved |= qf_mca_moved_beyond(m, px - a, py - a, a, z);
+        qf_mca_drift_extent(a, z, m->x, m->y, m->vx, m->vy, m->fx, m->fy, how->hm, how->h,
+                            m->xref, m->yref, &tally->moved2, &tally->stride2);
     } else if (!m->free_range) {
         for (size_t i = lo; i < hi; i++) {
             if (m->kind[i] != MCA_FREE)
@@ -250,6 +249,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
                 m->om[i] += how->hj * m->tq[i];
         }
     }
+    if (how->fused && m->co.friction)
+        tally->ymax = fmax(tally->ymax, qf_mca_max(lo, hi, m->y));
     return qf_mca_state_suspect(m, lo, hi, how);
 }
 
@@ -266,6 +267,33 @@ static void clip(long p, long n, size_t *lo, size_t *hi)
 }
 
 /*
+ * The automata-index distance between the same stage of two consecutive steps of a fused
+ * sweep (stage s of step t works on the chunk at p - t lag - s R): step t + 1 drifts an
+ * automaton in the chunk step t's gather (4R behind the drift) has just finished; it
+ * advances a pair after step t's gather has read the pair's values at its later end (within R
+ * of the earlier one, one chunk of rounding); its kinematics reach the pairs of the rigid
+ * top row only after step t has ended, so after the top's opening update for step t + 1.
+ */
+static long step_lag(const qf_mca *m)
+{
+    long top = m->co.friction ? (long)m->ntop : 0;
+    return 4 * (long)m->reach + SWEEP_CHUNK + top;
+}
+
+/* Ends step t of a fused sweep: its closing top update, the screen of the top row, the
+ * bookkeeping of a completed step and, unless it is the last one, the opening of step t + 1.
+ * Returns 1 when the block must be run again step by step. */
+static int end_step(qf_mca *m, const mca_sweep *how, mca_tally *tally, int t)
+{
+    int again = tally->beyond | tally->suspect;
+    if (how->fused) {
+        again |= qf_mca_between_steps(m, how, tally, t + 1 < how->steps);
+        m->active_contacts = tally->active;
+    }
+    return again;
+}
+
+/*
  * The stages run a reach R apart (the largest |i - j| of a pair): stage 1 sees pairs whose
  * ends stage 0 has moved; when stage 2 reaches automaton k, stage 1 has seen every pair with
  * an end within R of k; stage 3 needs the theta of both ends of a pair, stage 4 the forces of
@@ -276,32 +304,57 @@ static void clip(long p, long n, size_t *lo, size_t *hi)
  * observers only when the sweep ends a call of its own (forces without a kick) or has found
  * a strain beyond the blow-up limit; the stepping code stores them when a call or a callback
  * needs them (qf_mca_measure_pairs). Without kinematics the stored values are used.
+ *
+ * A fused sweep (how->fused) runs how->steps steps in the same pass, each step_lag behind
+ * the one before: the state of the automata between the first step's drift and the last
+ * step's gather (a few rows) stays in cache for all of them, so that the block streams the
+ * domain from memory once instead of once per step. Every automaton and pair still sees the
+ * same operations in the same order as in one sweep per step. The sweep stops as soon as
+ * a step needs what a block cannot give it (a contact rebuild, a blow-up, a lost automaton)
+ * and returns -1: the caller then restores and runs those steps one by one.
  */
-int qf_mca_sweep(qf_mca *m, const mca_sweep *how)
+int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
 {
-    long n = (long)m->n, R = (long)m->reach;
-    int beyond = 0, suspect = 0;
-    size_t active = 0, lo, hi;
-    m->next_moved = 0;
-    for (long p = 0; p - 4 * R < n; p += SWEEP_CHUNK) {
-        clip(p, n, &lo, &hi);
-        if (how->drift && lo < hi)
-            stage_drift(m, lo, hi, how);
-        clip(p - R, n, &lo, &hi);
-        if (how->kinematics && lo < hi)
-            stage_kinematics(m, lo, hi);
-        clip(p - 2 * R, n, &lo, &hi);
-        if (lo < hi)
-            stage_strains(m, lo, hi, !how->kinematics);
-        clip(p - 3 * R, n, &lo, &hi);
-        if (lo < hi)
-            stage_forces(m, lo, hi, !how->kinematics, &beyond, &active);
-        clip(p - 4 * R, n, &lo, &hi);
-        if (lo < hi)
-            suspect |= stage_gather(m, lo, hi, how);
+    long n = (long)m->n, R = (long)m->reach, lag = how->fused ? step_lag(m) : 0;
+    int steps = how->fused ? how->steps : 1, suspect = 0;
+    size_t lo, hi;
+    for (int t = 0; t < steps; t++)
+        tally[t] = (mca_tally){.ymax = -HUGE_VAL};
+    for (long p = 0; p - lag * (steps - 1) - 4 * R < n; p += SWEEP_CHUNK) {
+        for (int t = 0; t < steps; t++) {
+            long q = p - lag * t;
+            if (q + SWEEP_CHUNK <= 0)
+                break; /* this step and the later ones have not started */
+            if (q - 4 * R >= n)
+                continue; /* done */
+            mca_tally *k = &tally[t];
+            clip(q, n, &lo, &hi);
+            if ((how->drift || t > 0) && lo < hi)
+                stage_drift(m, lo, hi, how);
+            clip(q - R, n, &lo, &hi);
+            if (how->kinematics && lo < hi)
+                stage_kinematics(m, lo, hi);
+            clip(q - 2 * R, n, &lo, &hi);
+            if (lo < hi)
+                stage_strains(m, lo, hi, !how->kinematics);
+            clip(q - 3 * R, n, &lo, &hi);
+            if (lo < hi)
+                stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
+            clip(q - 4 * R, n, &lo, &hi);
+            if (lo < hi)
+                k->suspect |= stage_gather(m, lo, hi, how, k);
+            if (how->fused && hi == (size_t)n && lo < hi && end_step(m, how, k, t))
+                return -1;
+        }
     }
+    suspect = tally[steps - 1].suspect;
+    size_t active = tally[steps - 1].active;
+    int beyond = tally[steps - 1].beyond;
     m->next_valid = how->kick && m->free_range;
+    m->next_moved = tally[steps - 1].moved2 > qf_mca_skin_limit2(m);
     m->next_h = how->h;
+    m->next_moved2 = tally[steps - 1].moved2;
+    m->next_stride2 = tally[steps - 1].stride2;
     m->active_contacts = active;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);
@@ -322,6 +375,15 @@ int qf_mca_sweep(qf_mca *m, const mca_sweep *how)
     return suspect;
 }
 
+int qf_mca_sweep(qf_mca *m, const mca_sweep *how)
+{
+    mca_sweep one = *how;
+    mca_tally tally;
+    one.fused = 0;
+    one.steps = 1;
+    return qf_mca_sweep_steps(m, &one, &tally);
+}
+
 void qf_mca_forces(qf_mca *m)
 {
     mca_sweep how = {.kinematics = 1};
@@ -333,6 +395,10 @@ void qf_mca_pair_stresses(qf_mca *m)
     mca_sweep how = {.kinematics = 0};
     qf_mca_sweep(m, &how);
 }
+
+/* The shift between the ring's arrays, doubles (see qf_mca_size_ring): 72 doubles = 9 cache
+ * lines, so that the six arrays start at six different offsets in a page. */
+#define RING_STAGGER 72
 
 /* Smallest power of two >= v. */
 static size_t pow2_at_least(size_t v)
@@ -346,7 +412,9 @@ static size_t pow2_at_least(size_t v)
 qf_status qf_mca_size_ring(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
-    size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK, need = 1;
+    size_t steps = m->fuse_steps > 1 ? (size_t)m->fuse_steps : 1;
+    size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK + (steps - 1) * (size_t)step_lag(m);
+    size_t need = 1;
     /* A pair's r, eps and u_t are in the ring from stage 1 (at its i end) to stage 3 (at its
      * i end, with stage 2 at its later end in between), its forces from stage 3 to stage 4 at
      * its later end: in both rings, pairs whose i ends are less than 2R + B apart (B the
@@ -360,25 +428,25 @@ qf_status qf_mca_size_ring(qf_mca *m)
     }
     size_t ring = pow2_at_least(need);
     if (ring > bd->ring_mask + 1 || !bd->fx) {
-        /* Slot ring (entries 2 ring, 2 ring + 1 of the forces) stays +0: the padding slots'
-         * entry. */
-        double *a[6] = {calloc(2 * ring + 2, sizeof(double)), calloc(2 * ring + 2, sizeof(double)),
-                        calloc(ring + 1, sizeof(double)),     calloc(ring + 1, sizeof(double)),
-                        calloc(ring + 1, sizeof(double)),     calloc(ring + 1, sizeof(double))};
-        double **to[6] = {&bd->fx, &bd->fy, &bd->tq, &bd->reps, &bd->rut, &bd->rr};
-        int ok = 1;
+        /* One block for the six arrays, each RING_STAGGER doubles further into a page than
+         * the one before: arrays of a power-of-two size would otherwise start at the same
+         * offset in a page, and the sweep's stores to one and loads from another would
+         * collide in the processor's 4 KiB address check. Slot ring (entries 2 ring,
+         * 2 ring + 1 of the forces) stays +0: the padding slots' entry. */
+        size_t len[6] = {2 * ring + 2, 2 * ring + 2, ring + 1, ring + 1, ring + 1, ring + 1};
+        size_t total = 0;
         for (int k = 0; k < 6; k++)
-            ok &= a[k] != NULL;
-        for (int k = 0; k < 6; k++) {
-            if (ok) {
-                free(*to[k]);
-                *to[k] = a[k];
-            } else {
-                free(a[k]);
-            }
-        }
-        if (!ok)
+            total += len[k] + RING_STAGGER;
+        double *block = calloc(total, sizeof(double));
+        if (!block)
             return QF_ERR_OUT_OF_MEMORY;
+        free(bd->fx); /* the block of the previous ring */
+        double **to[6] = {&bd->fx, &bd->fy, &bd->tq, &bd->reps, &bd->rut, &bd->rr};
+        double *at = block;
+        for (int k = 0; k < 6; k++) {
+            *to[k] = at;
+            at += len[k] + RING_STAGGER;
+        }
         bd->ring_mask = ring - 1;
     }
     /* The ring entries of the incidence slots (the padding pair to the +0 slot). */

@@ -44,7 +44,7 @@ static double cpu_now(void)
 static double handle_bytes(const qf_mca *m)
 {
     double n = (double)m->n, cap = (double)m->bond.cap;
-    double per_automaton = (14 + 9) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 + 4 +
+    double per_automaton = (14 + MCA_BACKUP_ARRAYS) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 + 4 +
                            2 * QF_MCA_MAX_BONDS * 4 + 4 + 4;
     double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8;
     double ring = (double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) * 8;
@@ -69,7 +69,12 @@ static int run_one(int argc, char **argv)
     c.velocity = 5.0;
     c.ramp_time = 0;
     uint64_t steps = strtoull(argv[4], NULL, 10);
+    int fuse = QF_MCA_FUSE_DEFAULT;
     for (int k = 5; k < argc; k++) {
+        if (strncmp(argv[k], "fuse=", 5) == 0) { /* steps per fused sweep (1: none) */
+            fuse = atoi(argv[k] + 5);
+            continue;
+        }
         char name[64];
         const char *eq = strchr(argv[k], '=');
         if (!eq || (size_t)(eq - argv[k]) >= sizeof name) {
@@ -89,7 +94,13 @@ static int run_one(int argc, char **argv)
         fprintf(stderr, "bench_mca: %s\n", msg);
         return 1;
     }
-    qf_status s = qf_mca_step(m, steps / 20 + 1);
+    qf_status s = qf_mca_set_fuse_steps(m, fuse);
+    if (s != QF_OK) {
+        fprintf(stderr, "bench_mca: fuse=%d is not in 1 ... %d\n", fuse, QF_MCA_FUSE_MAX);
+        qf_mca_destroy(m);
+        return 2;
+    }
+    s = qf_mca_step(m, steps / 20 + 1);
     double w0 = now(), c0 = cpu_now();
     if (s == QF_OK)
         s = qf_mca_step(m, steps);
@@ -99,8 +110,11 @@ static int run_one(int argc, char **argv)
         qf_mca_destroy(m);
         return 1;
     }
-    printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f\n", m->n,
-           (unsigned long long)steps, wall, cpu, handle_bytes(m) / (double)m->n);
+    printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f "
+           "rebuilds=%llu reruns=%llu fused_steps=%llu\n",
+           m->n, (unsigned long long)steps, wall, cpu, handle_bytes(m) / (double)m->n,
+           (unsigned long long)m->stats.neighbour_rebuilds, (unsigned long long)m->fused_reruns,
+           (unsigned long long)m->fused_steps);
     qf_mca_destroy(m);
     return 0;
 }

@@ -1,0 +1,296 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Fused sweeps (several steps in one pass over the automata, lib/mca/mca_sweep.c) must give
+ * the bits of one step at a time: the same state, the same neighbour rebuilds at the same
+ * steps, the same observations, the same errors with the same messages, whatever the
+ * geometry, the features and the calls. A block that cannot keep the contacts of its first
+ * step, or that blows up, is run again step by step from the start of the call; with the
+ * planner's safety margin off (fuse_margin = 0) that happens often, and must change nothing
+ * either. Each check also asserts that fused blocks did run, so that it cannot pass by
+ * never fusing.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mca/mca_internal.h"
+#include "qf_test.h"
+#include "quasifluid/quasifluid.h"
+
+typedef struct setup {
+    const char *boundary;
+    int columns, rows, rotation, viscous;
+    double velocity, noise, skin_fraction; /* skin as a fraction of d; 0: the default */
+} setup;
+
+static qf_mca *make(const setup *u, int fuse, double margin)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    qf_mca_config_set_string(&c, "boundary", u->boundary);
+    c.columns = u->columns;
+    c.rows = u->rows;
+    c.rotation = u->rotation;
+    c.viscous_forces = u->viscous;
+    c.velocity = u->velocity;
+    c.ramp_time = 0;
+    c.velocity_noise = u->noise;
+    if (u->skin_fraction > 0)
+        c.skin = u->skin_fraction * c.diameter;
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    assert_status(qf_mca_set_fuse_steps(m, fuse), QF_OK, "fuse steps");
+    m->fuse_margin = margin;
+    return m;
+}
+
+static uint64_t hash_of(const qf_mca *m)
+{
+    uint64_t h;
+    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
+    return h;
+}
+
+static qf_mca_stats stats_of(const qf_mca *m)
+{
+    qf_mca_stats s = {.struct_size = sizeof s};
+    assert_status(qf_mca_stats_get(m, &s), QF_OK, "stats");
+    return s;
+}
+
+/* a and b hold the same state, bit for bit, and have rebuilt their contacts as often. */
+static void assert_same(const qf_mca *a, const qf_mca *b)
+{
+    assert_int_equal(hash_of(a), hash_of(b));
+    assert_memory_equal(a->fx, b->fx, a->n * sizeof(double));
+    assert_memory_equal(a->fy, b->fy, a->n * sizeof(double));
+    assert_memory_equal(a->tq, b->tq, a->n * sizeof(double));
+    assert_memory_equal(a->theta, b->theta, a->n * sizeof(double));
+    assert_memory_equal(&a->sc, &b->sc, sizeof a->sc);
+    qf_mca_stats sa = stats_of(a), sb = stats_of(b);
+    assert_int_equal(sa.steps, sb.steps);
+    assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
+    assert_int_equal(sa.contacts, sb.contacts);
+    qf_observation oa = {.struct_size = sizeof oa}, ob = {.struct_size = sizeof ob};
+    assert_status(qf_mca_observe(a, &oa), QF_OK, "observe");
+    assert_status(qf_mca_observe(b, &ob), QF_OK, "observe");
+    assert_memory_equal(&oa.potential_energy, &ob.potential_energy, sizeof(double));
+    assert_memory_equal(&oa.kinetic_energy, &ob.kinetic_energy, sizeof(double));
+    assert_memory_equal(&oa.friction_coefficient, &ob.friction_coefficient, sizeof(double));
+}
+
+/* `steps` steps in calls of `per_call` with fused blocks of up to `fuse` steps against one
+ * step per call without fusion. With the margin, most steps are fused; without it, blocks
+ * fail and are run again (the call then goes on step by step). */
+static void fused_against_single(const setup *u, int fuse, double margin, uint64_t steps,
+                                 uint64_t per_call)
+{
+    qf_mca *a = make(u, fuse, margin);
+    qf_mca *b = make(u, 1, margin);
+    for (uint64_t done = 0; done < steps; done += per_call)
+        assert_status(qf_mca_step(a, per_call), QF_OK, qf_mca_last_error(a));
+    for (uint64_t k = 0; k < steps; k++)
+        assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
+    print_message("# %s %dx%d rot %d visc %d fuse %d margin %g: %llu of %llu steps fused, "
+                  "%llu reruns, %llu rebuilds, reach %zu of %zu\n",
+                  u->boundary, u->columns, u->rows, u->rotation, u->viscous, fuse, margin,
+                  (unsigned long long)a->fused_steps, (unsigned long long)steps,
+                  (unsigned long long)a->fused_reruns,
+                  (unsigned long long)stats_of(a).neighbour_rebuilds, a->reach, a->n);
+    if (margin > 0)
+        assert_true(a->fused_steps > steps / 2);
+    else
+        assert_true(a->fused_reruns > 0);
+    assert_int_equal(b->fused_steps, 0);
+    assert_same(a, b);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+static void test_fused_same_bits(void **state)
+{
+    (void)state;
+    /* Narrow, wide and tall friction set-ups (the reach, the chunk and the top row against
+     * the step lag), each feature off in turn, a periodic block (reach of the whole domain),
+     * blocks of 2 to QF_MCA_FUSE_MAX steps. */
+    const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
+    const setup wide = {"friction", 150, 12, 1, 1, 10.0, 5.0, 0};
+    const setup tall = {"friction", 12, 60, 1, 1, 10.0, 5.0, 0};
+    const setup still = {"friction", 23, 17, 0, 0, 10.0, 5.0, 0};
+    const setup block = {"periodic", 10, 8, 1, 1, 0.0, 5.0, 0};
+    fused_against_single(&narrow, 4, QF_MCA_FUSE_MARGIN, 2000, 2000);
+    fused_against_single(&narrow, 2, QF_MCA_FUSE_MARGIN, 600, 600);
+    fused_against_single(&narrow, 3, QF_MCA_FUSE_MARGIN, 600, 100);
+    fused_against_single(&narrow, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 600, 600);
+    fused_against_single(&wide, 4, QF_MCA_FUSE_MARGIN, 400, 400);
+    fused_against_single(&tall, 8, QF_MCA_FUSE_MARGIN, 400, 400);
+    fused_against_single(&still, 4, QF_MCA_FUSE_MARGIN, 600, 600);
+    fused_against_single(&block, 4, QF_MCA_FUSE_MARGIN, 400, 400);
+}
+
+static void test_failed_blocks_rerun_same_bits(void **state)
+{
+    (void)state;
+    /* A thin skin and fast, noisy automata: the contacts are rebuilt every few steps. Without
+     * the margin most blocks cross a rebuild, fail and are run again. */
+    const setup busy = {"friction", 16, 10, 1, 1, 200.0, 50.0, 0.02};
+    fused_against_single(&busy, QF_MCA_FUSE_MAX, 0.0, 300, 50);
+    fused_against_single(&busy, 4, QF_MCA_FUSE_MARGIN, 300, 300);
+}
+
+typedef struct watch {
+    int calls;
+    uint64_t steps[200];
+    double energy[200];
+} watch;
+
+static int record(const qf_observation *o, void *user)
+{
+    watch *w = user;
+    assert_true(w->calls < 200);
+    w->steps[w->calls] = o->step;
+    w->energy[w->calls] = o->potential_energy;
+    w->calls++;
+    return 0;
+}
+
+static void test_observers_see_each_step_once(void **state)
+{
+    (void)state;
+    const setup busy = {"friction", 16, 10, 1, 1, 200.0, 50.0, 0.02};
+    static watch wa, wb;
+    memset(&wa, 0, sizeof wa);
+    memset(&wb, 0, sizeof wb);
+    qf_mca *a = make(&busy, QF_MCA_FUSE_MAX, 0.0);
+    qf_mca *b = make(&busy, 1, 0.0);
+    assert_status(qf_mca_set_observer(a, record, &wa, 7), QF_OK, "observer");
+    assert_status(qf_mca_set_observer(b, record, &wb, 7), QF_OK, "observer");
+    assert_status(qf_mca_step(a, 700), QF_OK, qf_mca_last_error(a));
+    for (int k = 0; k < 700; k++)
+        assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
+    assert_true(a->fused_steps > 0 && a->fused_reruns > 0);
+    assert_int_equal(wa.calls, 100);
+    assert_int_equal(wb.calls, 100);
+    assert_memory_equal(wa.steps, wb.steps, sizeof wa.steps);
+    assert_memory_equal(wa.energy, wb.energy, sizeof wa.energy);
+    assert_same(a, b);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+static int keep_drive(qf_drive *d, void *user)
+{
+    (void)d;
+    (void)user;
+    return 0;
+}
+
+static void test_drive_callback_steps_singly(void **state)
+{
+    (void)state;
+    /* The drive callback may change the loading before every step: no block. */
+    const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
+    qf_mca *a = make(&narrow, 4, QF_MCA_FUSE_MARGIN);
+    assert_status(qf_mca_set_drive(a, keep_drive, NULL), QF_OK, "drive");
+    assert_status(qf_mca_step(a, 200), QF_OK, qf_mca_last_error(a));
+    assert_int_equal(a->fused_steps, 0);
+    qf_mca_destroy(a);
+}
+
+static void test_advance_same_bits(void **state)
+{
+    (void)state;
+    /* Durations that end with a shorter step: the blocks stop short of it. */
+    const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
+    qf_mca *a = make(&narrow, 4, QF_MCA_FUSE_MARGIN);
+    qf_mca *b = make(&narrow, 1, QF_MCA_FUSE_MARGIN);
+    for (int k = 0; k < 3; k++) {
+        assert_status(qf_mca_advance(a, 123.4 * a->dt), QF_OK, qf_mca_last_error(a));
+        assert_status(qf_mca_advance(b, 123.4 * b->dt), QF_OK, qf_mca_last_error(b));
+    }
+    assert_true(a->fused_steps > 300);
+    assert_same(a, b);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+/* One free automaton of the row under the top pulled down fast: its bonds stretch beyond
+ * the blow-up strain some steps into the call. */
+static void throw_one(qf_mca *m)
+{
+    size_t k = m->free_hi - 3;
+    m->vy[k] = -0.1 * m->co.d / m->dt;
+    m->next_valid = 0;
+}
+
+static void test_errors_same_as_single(void **state)
+{
+    (void)state;
+    /* Without the margin the blocks run on into the blow-up. */
+    const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
+    qf_mca *a = make(&narrow, 8, 0.0);
+    qf_mca *b = make(&narrow, 1, 0.0);
+    assert_status(qf_mca_step(a, 50), QF_OK, qf_mca_last_error(a));
+    assert_status(qf_mca_step(b, 50), QF_OK, qf_mca_last_error(b));
+    throw_one(a);
+    throw_one(b);
+    uint64_t before = hash_of(a);
+    assert_int_equal(before, hash_of(b));
+    qf_status sa = qf_mca_step(a, 400), sb = qf_mca_step(b, 400);
+    print_message("# %s | %s\n", qf_status_name(sa), qf_mca_last_error(a));
+    assert_true(sa == QF_ERR_LOST || sa == QF_ERR_UNSTABLE);
+    assert_int_equal(sa, sb);
+    assert_string_equal(qf_mca_last_error(a), qf_mca_last_error(b));
+    assert_true(a->fused_reruns > 0);
+    /* Both restored to the start of the call, and usable. */
+    assert_int_equal(hash_of(a), before);
+    assert_int_equal(hash_of(b), before);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+static void test_lost_same_as_single(void **state)
+{
+    (void)state;
+    /* One automaton teleported above the top (a poke: bonds never break in part 1) and a
+     * prediction that lets the next step start a block: the block finds it outside. */
+    const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
+    qf_mca *a = make(&narrow, 8, QF_MCA_FUSE_MARGIN);
+    qf_mca *b = make(&narrow, 1, QF_MCA_FUSE_MARGIN);
+    qf_mca *pair[2] = {a, b};
+    for (int k = 0; k < 2; k++) {
+        qf_mca *m = pair[k];
+        assert_status(qf_mca_step(m, 20), QF_OK, qf_mca_last_error(m));
+        m->y[m->free_hi - 5] = m->co.ly + m->sc.top_y + 5.0 * m->co.d;
+        qf_mca_forces(m); /* the pair state consistent with the poke */
+        m->next_valid = 1;
+        m->next_h = m->dt;
+        m->next_moved = 0;
+    }
+    uint64_t before = hash_of(a);
+    qf_status sa = qf_mca_step(a, 100), sb = qf_mca_step(b, 100);
+    print_message("# %s | %s\n", qf_status_name(sa), qf_mca_last_error(a));
+    assert_int_equal(sa, QF_ERR_LOST);
+    assert_int_equal(sb, QF_ERR_LOST);
+    assert_string_equal(qf_mca_last_error(a), qf_mca_last_error(b));
+    assert_true(a->fused_reruns > 0);
+    assert_int_equal(hash_of(a), before);
+    assert_int_equal(hash_of(b), before);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fused_same_bits),
+        cmocka_unit_test(test_failed_blocks_rerun_same_bits),
+        cmocka_unit_test(test_observers_see_each_step_once),
+        cmocka_unit_test(test_drive_callback_steps_singly),
+        cmocka_unit_test(test_advance_same_bits),
+        cmocka_unit_test(test_errors_same_as_single),
+        cmocka_unit_test(test_lost_same_as_single),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
