@@ -150,7 +150,10 @@ QF_API qf_status qf_mca_set_observer(qf_mca *mca, qf_observe_fn fn, void *user,
 /**
  * Takes `n` steps of dt. A non-finite state gives ::QF_ERR_UNSTABLE and an automaton leaving
  * the domain through a non-periodic side ::QF_ERR_LOST, both naming the step and the
- * automaton; the state of the start of the call is then restored.
+ * automaton; the state of the start of the call is then restored. The result does not depend
+ * on how the steps are split into calls: one call of n steps and n calls of one give the same
+ * bits (a long call runs several steps per pass over the domain where no callback needs the
+ * state in between, which is faster on domains larger than the cache).
  */
 QF_API qf_status qf_mca_step(qf_mca *mca, uint64_t n);
 /** Integrates over `duration` seconds (the last step is shortened to land exactly). */

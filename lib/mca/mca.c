@@ -273,8 +273,7 @@ static void count_step(qf_mca *m, double h)
  * runs steps again after a failed fused block passes steps it has observed). */
 static qf_status observe(qf_mca *m)
 {
-    if (!m->core.observe_fn || m->sc.step % m->core.observe_every != 0 ||
-        m->sc.step <= m->observed)
+    if (!m->core.observe_fn || m->sc.step % m->core.observe_every != 0 || m->sc.step <= m->observed)
         return QF_OK;
     m->observed = m->sc.step;
     qf_mca_measure_pairs(m);
@@ -297,8 +296,12 @@ static qf_status observe(qf_mca *m)
 static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
 {
     const mca_coeffs *co = &m->co;
-    *how = (mca_sweep){.kinematics = 1, .kick = 1, .h = h, .hm = 0.5 * h / co->m,
-                       .hj = 0.5 * h / co->J, .steps = 1};
+    *how = (mca_sweep){.kinematics = 1,
+                       .kick = 1,
+                       .h = h,
+                       .hm = 0.5 * h / co->m,
+                       .hj = 0.5 * h / co->J,
+                       .steps = 1};
     if (co->friction)
         top_open(m, h);
     how->drift = m->next_valid && m->next_h == h && !m->next_moved &&
@@ -405,13 +408,13 @@ static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2
  * free automata are one range and the last sweep's prediction is at hand; then as many as
  * keep the skin test passed with a margin of two (fuse_margin): D + 2 (T - 1) s < skin/2, D
  * the largest displacement since the rebuild after the block's first drift (0 when it
- * rebuilds), s the largest displacement of one step. A block that still fails the test is run again step by
- * step (qf_mca_sweep_steps), so the margin only saves that work.
+ * rebuilds), s the largest displacement of one step. A block that still fails the test is run again
+ * step by step (qf_mca_sweep_steps), so the margin only saves that work.
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fuse_steps <= 1 || m->replay || m->core.drive_fn || !m->free_range ||
-        !m->next_valid || m->next_h != h || left < 2)
+    if (m->fuse_steps <= 1 || m->replay || m->core.drive_fn || !m->free_range || !m->next_valid ||
+        m->next_h != h || left < 2)
         return 1;
     uint64_t steps = left < (uint64_t)m->fuse_steps ? left : (uint64_t)m->fuse_steps;
     if (m->core.observe_fn) {
@@ -473,8 +476,8 @@ static void save(qf_mca *m, qf_drive *drive)
     m->backup_ncontacts = m->ncontacts;
     m->backup_sc = m->sc;
     m->backup_stats = m->stats;
-    m->backup_next = (mca_prediction){m->next_valid, m->next_moved, m->next_h, m->next_moved2,
-                                      m->next_stride2};
+    m->backup_next =
+        (mca_prediction){m->next_valid, m->next_moved, m->next_h, m->next_moved2, m->next_stride2};
     *drive = m->drive;
 }
 

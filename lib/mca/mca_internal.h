@@ -74,9 +74,9 @@ typedef struct mca_bonds {
      * every pair. The slot after the ring (fx[2 ring], tq[ring]) holds +0 for the
      * padding pair. */
     double *fx, *fy, *tq;
-    double *reps, *rut, *rr;  /* r, eps and u_t of pair b in slot b & ring_mask (+0 at slot
-                               * ring: the padding pair's strain) */
-    size_t ring_mask;         /* ring size - 1, a power of two minus one */
+    double *reps, *rut, *rr; /* r, eps and u_t of pair b in slot b & ring_mask (+0 at slot
+                              * ring: the padding pair's strain) */
+    size_t ring_mask;        /* ring size - 1, a power of two minus one */
     /* Per automaton k, its pairs in increasing pair index in QF_MCA_MAX_BONDS slots:
      * inc[6k + s] holds 2b + 1 where k is the pair's j end, 2b where it is the i end; unused
      * slots point at the padding pair nbonds, whose eps and forces are +0. Summing forces
@@ -147,8 +147,8 @@ struct qf_mca {
     size_t free_lo, free_hi; /* the free automata are [free_lo, free_hi) when free_range */
     int free_range;
     double top_mass;
-    double *backup;        /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
-                            * vy, th, om, fx, fy, tq, xref, yref */
+    double *backup; /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
+                     * vy, th, om, fx, fy, tq, xref, yref */
     mca_pair *backup_contacts;
     size_t backup_ncontacts;
     mca_scalars backup_sc;
@@ -161,12 +161,12 @@ struct qf_mca {
      * any other change of the state clears next_valid. */
     int next_valid, next_moved;
     double next_h, next_moved2, next_stride2; /* the prediction's largest squared
-                                                * displacement since the rebuild and step */
-    int fuse_steps;      /* the most steps per fused sweep (1: none); sizes the ring */
-    double fuse_margin;  /* plan_block's safety factor on the skin test (2; tests: 0 plans
-                          * blocks that ignore the test, to exercise the reruns) */
-    int replay;          /* a fused block failed: the call runs again step by step */
-    uint64_t observed;   /* the last step the observer has seen in this call */
+                                               * displacement since the rebuild and step */
+    int fuse_steps;        /* the most steps per fused sweep (1: none); sizes the ring */
+    double fuse_margin;    /* plan_block's safety factor on the skin test (2; tests: 0 plans
+                            * blocks that ignore the test, to exercise the reruns) */
+    int replay;            /* a fused block failed: the call runs again step by step */
+    uint64_t observed;     /* the last step the observer has seen in this call */
     uint64_t fused_reruns; /* calls run again step by step after a failed block (bench) */
     uint64_t fused_steps;  /* steps run in fused blocks (bench) */
     double dt, stable_dt;
@@ -205,8 +205,7 @@ qf_status qf_mca_set_fuse_steps(qf_mca *m, int steps);
 /* 1 when some automaton moved more than skin/2 since the last rebuild. */
 int qf_mca_needs_rebuild(const qf_mca *m);
 /* The same test on the automata [lo, hi) at positions x, y. */
-int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo,
-                        size_t hi);
+int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_t lo, size_t hi);
 /* The squared displacement since the last rebuild beyond which the contacts are rebuilt. */
 double qf_mca_skin_limit2(const qf_mca *m);
 double qf_mca_min_image(double d, double l);
@@ -217,16 +216,16 @@ double qf_mca_min_image(double d, double l);
  * closing half kick and the state screen; the per-pair values between the stages live in a
  * ring that stays in cache. */
 typedef struct mca_sweep {
-    int drift;       /* the opening half kick and drift of the free automata (free_range) */
-    int kinematics;  /* advance the pair kinematics from the positions (else use the stored) */
-    int kick;        /* the closing half kick of velocity Verlet, the state screen and the
-                      * prediction of the next step's rebuild test (free_range) */
-    double h;        /* the step, s */
-    double hm, hj;   /* half-kick factors h/(2m), h/(2J) */
+    int drift;      /* the opening half kick and drift of the free automata (free_range) */
+    int kinematics; /* advance the pair kinematics from the positions (else use the stored) */
+    int kick;       /* the closing half kick of velocity Verlet, the state screen and the
+                     * prediction of the next step's rebuild test (free_range) */
+    double h;       /* the step, s */
+    double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
-    int fused;       /* steps > 1 in one pass (qf_mca_sweep_steps; needs drift, kinematics,
-                      * kick and free_range); the steps are closed by qf_mca_between_steps */
-    int steps;       /* steps of a fused sweep, 1 ... QF_MCA_FUSE_MAX */
+    int fused; /* steps > 1 in one pass (qf_mca_sweep_steps; needs drift, kinematics,
+                * kick and free_range); the steps are closed by qf_mca_between_steps */
+    int steps; /* steps of a fused sweep, 1 ... QF_MCA_FUSE_MAX */
 } mca_sweep;
 /* What a sweep found in one of its steps. */
 typedef struct mca_tally {

@@ -215,10 +215,9 @@ static inline double from_bits(uint64_t u)
 }
 
 QF_MULTIVERSIONED
-void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x,
-                         const double *restrict y, const double *restrict vx,
-                         const double *restrict vy, const double *restrict fx,
-                         const double *restrict fy, double hm, double h,
+void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
+                         const double *restrict vx, const double *restrict vy,
+                         const double *restrict fx, const double *restrict fy, double hm, double h,
                          const double *restrict xr, const double *restrict yr, double *moved2,
                          double *stride2)
 {

@@ -68,10 +68,9 @@ void qf_mca_kick_drift(size_t lo, size_t hi, double *restrict x, double *restric
 /* For the automata [lo, hi) at the positions the next kick_drift will give them: the largest
  * squared displacement since the rebuild at (xr, yr) and the largest of that drift, into
  * *moved2 and *stride2 (kept when larger). */
-void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x,
-                         const double *restrict y, const double *restrict vx,
-                         const double *restrict vy, const double *restrict fx,
-                         const double *restrict fy, double hm, double h,
+void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
+                         const double *restrict vx, const double *restrict vy,
+                         const double *restrict fx, const double *restrict fy, double hm, double h,
                          const double *restrict xr, const double *restrict yr, double *moved2,
                          double *stride2);
 /* The largest v[lo .. hi) (a NaN counts as larger or smaller than every number, by its sign

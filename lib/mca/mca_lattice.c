@@ -14,9 +14,8 @@
 
 void qf_mca_free_arrays(qf_mca *m)
 {
-    double *d[] = {m->x,    m->y,    m->vx,   m->vy,   m->th,    m->om,    m->fx,
-                   m->fy,   m->tq,   m->x0,   m->y0,   m->xref,  m->yref,  m->theta,
-                   m->backup};
+    double *d[] = {m->x,  m->y,  m->vx, m->vy,   m->th,   m->om,    m->fx,    m->fy,
+                   m->tq, m->x0, m->y0, m->xref, m->yref, m->theta, m->backup};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -127,8 +126,8 @@ qf_status qf_mca_build(qf_mca *m)
     bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
     m->cstart = calloc(n + 1, sizeof *m->cstart);
-    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i ||
-        !bd->j || !bd->start || !m->cstart)
+    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j ||
+        !bd->start || !m->cstart)
         return QF_ERR_OUT_OF_MEMORY;
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)

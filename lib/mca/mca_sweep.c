@@ -208,8 +208,7 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
 /* Stage 4: forces and torques of the automata [lo, hi): linked pairs from the ring, then the
  * touching contacts in list order; with how->kick the closing half kick of the free ones
  * and the state screen. Returns the screen's verdict (0 without kick). */
-static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how,
-                        mca_tally *tally)
+static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, mca_tally *tally)
 {
     mca_bonds *bd = &m->bond;
     int rot = m->co.rotation != 0;
@@ -237,8 +236,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how,
         if (rot)
             qf_mca_kick(a, z, m->om, m->tq, how->hj);
         /* The next step's rebuild test, at the positions its drift will give. */
-        qf_mca_drift_extent(a, z, m->x, m->y, m->vx, m->vy, m->fx, m->fy, how->hm, how->h,
-                            m->xref, m->yref, &tally->moved2, &tally->stride2);
+        qf_mca_drift_extent(a, z, m->x, m->y, m->vx, m->vy, m->fx, m->fy, how->hm, how->h, m->xref,
+                            m->yref, &tally->moved2, &tally->stride2);
     } else if (!m->free_range) {
         for (size_t i = lo; i < hi; i++) {
             if (m->kind[i] != MCA_FREE)
@@ -280,17 +279,13 @@ static long step_lag(const qf_mca *m)
     return 4 * (long)m->reach + SWEEP_CHUNK + top;
 }
 
-/* Ends step t of a fused sweep: its closing top update, the screen of the top row, the
- * bookkeeping of a completed step and, unless it is the last one, the opening of step t + 1.
+/* Ends step t of a fused sweep (qf_mca_between_steps: the top's closing update, the lost
+ * test, the step's bookkeeping and, unless it is the last one, the opening of step t + 1).
  * Returns 1 when the block must be run again step by step. */
-static int end_step(qf_mca *m, const mca_sweep *how, mca_tally *tally, int t)
+static int end_step(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int t)
 {
     int again = tally->beyond | tally->suspect;
-    if (how->fused) {
-        again |= qf_mca_between_steps(m, how, tally, t + 1 < how->steps);
-        m->active_contacts = tally->active;
-    }
-    return again;
+    return qf_mca_between_steps(m, how, tally, t + 1 < how->steps) | again;
 }
 
 /*
@@ -306,17 +301,18 @@ static int end_step(qf_mca *m, const mca_sweep *how, mca_tally *tally, int t)
  * needs them (qf_mca_measure_pairs). Without kinematics the stored values are used.
  *
  * A fused sweep (how->fused) runs how->steps steps in the same pass, each step_lag behind
- * the one before: the state of the automata between the first step's drift and the last
- * step's gather (a few rows) stays in cache for all of them, so that the block streams the
- * domain from memory once instead of once per step. Every automaton and pair still sees the
- * same operations in the same order as in one sweep per step. The sweep stops as soon as
- * a step needs what a block cannot give it (a contact rebuild, a blow-up, a lost automaton)
+ * the one before: the automata between the first step's drift and the last step's gather
+ * ((steps - 1) lags and four reaches: about 35 rows of a 400-wide block at four steps, some
+ * 10 MB) stay in the last-level cache for every step of the block but the first, so that the
+ * block streams the domain from memory once instead of once per step. Every automaton and pair
+ * still sees the same operations in the same order as in one sweep per step. The sweep stops as
+ * soon as a step needs what a block cannot give it (a contact rebuild, a blow-up, a lost automaton)
  * and returns -1: the caller then restores and runs those steps one by one.
  */
 int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
 {
     long n = (long)m->n, R = (long)m->reach, lag = how->fused ? step_lag(m) : 0;
-    int steps = how->fused ? how->steps : 1, suspect = 0;
+    int steps = how->fused ? how->steps : 1;
     size_t lo, hi;
     for (int t = 0; t < steps; t++)
         tally[t] = (mca_tally){.ymax = -HUGE_VAL};
@@ -347,9 +343,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 return -1;
         }
     }
-    suspect = tally[steps - 1].suspect;
+    int suspect = tally[steps - 1].suspect, beyond = tally[steps - 1].beyond;
     size_t active = tally[steps - 1].active;
-    int beyond = tally[steps - 1].beyond;
     m->next_valid = how->kick && m->free_range;
     m->next_moved = tally[steps - 1].moved2 > qf_mca_skin_limit2(m);
     m->next_h = how->h;
