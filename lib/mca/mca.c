@@ -408,8 +408,8 @@ static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2
  * free automata are one range and the last sweep's prediction is at hand; then as many as
  * keep the skin test passed with a margin of two (fuse_margin): D + 2 (T - 1) s < skin/2, D
  * the largest displacement since the rebuild after the block's first drift (0 when it
- * rebuilds), s the largest displacement of one step. A block that still fails the test is run again
- * step by step (qf_mca_sweep_steps), so the margin only saves that work.
+ * rebuilds), s the largest displacement of one step. A block that still fails the test is
+ * run again step by step (qf_mca_sweep_steps), so the margin only saves that work.
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
