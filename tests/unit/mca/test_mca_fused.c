@@ -224,6 +224,22 @@ static void throw_one(qf_mca *m)
     m->next_valid = 0;
 }
 
+/* `steps` steps of a (fused) and b (single steps) from the same state end in the same error
+ * with the same message, after a rerun of a, and leave both at the start of the call. */
+static qf_status fail_alike(qf_mca *a, qf_mca *b, uint64_t steps)
+{
+    uint64_t before = hash_of(a);
+    assert_int_equal(before, hash_of(b));
+    qf_status sa = qf_mca_step(a, steps), sb = qf_mca_step(b, steps);
+    print_message("# %s | %s\n", qf_status_name(sa), qf_mca_last_error(a));
+    assert_int_equal(sa, sb);
+    assert_string_equal(qf_mca_last_error(a), qf_mca_last_error(b));
+    assert_true(a->fused_reruns > 0);
+    assert_int_equal(hash_of(a), before);
+    assert_int_equal(hash_of(b), before);
+    return sa;
+}
+
 static void test_errors_same_as_single(void **state)
 {
     (void)state;
@@ -235,17 +251,7 @@ static void test_errors_same_as_single(void **state)
     assert_status(qf_mca_step(b, 50), QF_OK, qf_mca_last_error(b));
     throw_one(a);
     throw_one(b);
-    uint64_t before = hash_of(a);
-    assert_int_equal(before, hash_of(b));
-    qf_status sa = qf_mca_step(a, 400), sb = qf_mca_step(b, 400);
-    print_message("# %s | %s\n", qf_status_name(sa), qf_mca_last_error(a));
-    assert_true(sa == QF_ERR_LOST || sa == QF_ERR_UNSTABLE);
-    assert_int_equal(sa, sb);
-    assert_string_equal(qf_mca_last_error(a), qf_mca_last_error(b));
-    assert_true(a->fused_reruns > 0);
-    /* Both restored to the start of the call, and usable. */
-    assert_int_equal(hash_of(a), before);
-    assert_int_equal(hash_of(b), before);
+    assert_int_equal(fail_alike(a, b, 400), QF_ERR_UNSTABLE);
     qf_mca_destroy(a);
     qf_mca_destroy(b);
 }
@@ -268,15 +274,7 @@ static void test_lost_same_as_single(void **state)
         m->next_h = m->dt;
         m->next_moved = 0;
     }
-    uint64_t before = hash_of(a);
-    qf_status sa = qf_mca_step(a, 100), sb = qf_mca_step(b, 100);
-    print_message("# %s | %s\n", qf_status_name(sa), qf_mca_last_error(a));
-    assert_int_equal(sa, QF_ERR_LOST);
-    assert_int_equal(sb, QF_ERR_LOST);
-    assert_string_equal(qf_mca_last_error(a), qf_mca_last_error(b));
-    assert_true(a->fused_reruns > 0);
-    assert_int_equal(hash_of(a), before);
-    assert_int_equal(hash_of(b), before);
+    assert_int_equal(fail_alike(a, b, 100), QF_ERR_LOST);
     qf_mca_destroy(a);
     qf_mca_destroy(b);
 }
