@@ -317,6 +317,10 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
                                       (unsigned long long)m->sc.step);
         }
     }
+    if (m->ring_short && qf_mca_size_ring(m) != QF_OK)
+        return qf_handle_fail(&m->core, QF_ERR_OUT_OF_MEMORY,
+                              "out of memory for the pair values of the sweep in step %llu",
+                              (unsigned long long)m->sc.step);
     screen_bounds(m, h, how);
     return QF_OK;
 }
@@ -413,8 +417,8 @@ static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fuse_steps <= 1 || m->replay || m->core.drive_fn || !m->free_range || !m->next_valid ||
-        m->next_h != h || left < 2)
+    if (m->fuse_steps <= 1 || m->sc.step < m->replay_until || m->core.drive_fn || !m->free_range ||
+        !m->next_valid || m->next_h != h || left < 2)
         return 1;
     uint64_t steps = left < (uint64_t)m->fuse_steps ? left : (uint64_t)m->fuse_steps;
     if (m->core.observe_fn) {
@@ -533,56 +537,58 @@ static uint64_t full_steps_before(const qf_mca *m, double dt, double t_end)
     return k >= 1.0 ? (k < 1e18 ? (uint64_t)k : UINT64_MAX) : 0;
 }
 
+/* 1 while the call has steps to take (count of them, or until t_end when count is NaN). */
+static int steps_left(const qf_mca *m, uint64_t first, uint64_t count, double t_end)
+{
+    return isnan(t_end) ? m->sc.step - first < count : m->sc.time < t_end;
+}
+
 /* Steps the call: fused blocks where plan_block allows them, single steps elsewhere. A block
- * that fails restores the start of the call and the call runs again step by step (its
- * observers are not called again for the steps they have seen); a second failure makes no
- * difference to that. */
+ * that fails restores the start of the call, which runs again, step by step up to the end of
+ * that block and fused after it (observers are not called again for the steps they have
+ * seen); after a second failure the rest of the call runs step by step. */
 static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
 {
     qf_drive drive;
     m->core.last_error[0] = '\0';
     save(m, &drive);
     m->core.busy = 1;
-    m->replay = 0;
+    m->replay_until = 0;
     m->observed = m->sc.step;
     uint64_t first = m->sc.step;
     qf_status status = QF_OK;
     double dt = m->dt;
-    for (;;) {
-        int failed = 0;
-        if (isnan(t_end)) {
-            while (status == QF_OK && m->sc.step - first < count) {
-                int steps = plan_block(m, dt, count - (m->sc.step - first));
-                if (steps > 1)
-                    failed = run_block(m, dt, steps, &status);
-                else
-                    status = step_once(m, dt);
-                if (failed)
+    for (int failures = 0;;) {
+        uint64_t failed_end = 0; /* the last step + 1 of a failed block */
+        while (status == QF_OK && steps_left(m, first, count, t_end)) {
+            uint64_t left =
+                isnan(t_end) ? count - (m->sc.step - first) : full_steps_before(m, dt, t_end);
+            int steps = plan_block(m, dt, left);
+            if (steps > 1) {
+                uint64_t start = m->sc.step;
+                if (run_block(m, dt, steps, &status)) {
+                    failed_end = start + (uint64_t)steps;
                     break;
-            }
-        } else {
-            while (status == QF_OK && m->sc.time < t_end) {
-                int steps = plan_block(m, dt, full_steps_before(m, dt, t_end));
-                if (steps > 1) {
-                    if ((failed = run_block(m, dt, steps, &status)) != 0)
-                        break;
-                    continue;
                 }
-                double left = t_end - m->sc.time;
-                double h = left <= dt * (1.0 + 1e-9) ? left : dt;
+            } else if (isnan(t_end)) {
+                status = step_once(m, dt);
+            } else {
+                double rest = t_end - m->sc.time;
+                double h = rest <= dt * (1.0 + 1e-9) ? rest : dt;
                 status = step_once(m, h);
-                if (h == left && status == QF_OK)
+                if (h == rest && status == QF_OK)
                     m->sc.time = t_end;
             }
         }
-        if (!failed)
+        if (!failed_end)
             break;
         m->fused_reruns++;
         status = restore_exactly(m, &drive);
         if (status != QF_OK)
             break;
-        m->replay = 1;
+        m->replay_until = ++failures > 1 ? UINT64_MAX : failed_end;
     }
+    m->replay_until = 0;
     m->core.busy = 0;
     qf_mca_measure_pairs(m);
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)

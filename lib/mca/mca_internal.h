@@ -165,7 +165,8 @@ struct qf_mca {
     int fuse_steps;        /* the most steps per fused sweep (1: none); sizes the ring */
     double fuse_margin;    /* plan_block's safety factor on the skin test (2; tests: 0 plans
                             * blocks that ignore the test, to exercise the reruns) */
-    int replay;            /* a fused block failed: the call runs again step by step */
+    uint64_t replay_until; /* after a failed fused block, single steps up to this step */
+    int ring_short;        /* the sweep's ring could not grow to the reach (out of memory) */
     uint64_t observed;     /* the last step the observer has seen in this call */
     uint64_t fused_reruns; /* calls run again step by step after a failed block (bench) */
     uint64_t fused_steps;  /* steps run in fused blocks (bench) */
@@ -260,8 +261,11 @@ void qf_mca_pair_stresses(qf_mca *m);
 /* Stores r, eps and u_t of every linked pair at the current positions (the same bits as the
  * sweep computed): what the observers read. */
 void qf_mca_measure_pairs(qf_mca *m);
-/* Sizes the ring of the sweep for the current pairs and reach (after the lists changed). */
+/* Sizes the ring of the sweep for the current pairs and reach (after the lists changed);
+ * without the memory for it, sets ring_short (no sweep runs until a later call succeeds). */
 qf_status qf_mca_size_ring(qf_mca *m);
+/* The index distance between consecutive steps of a fused sweep. */
+int64_t qf_mca_step_lag(const qf_mca *m);
 
 /* mca_stress.c: what the observers compute from the stored pair state.
  * Normal and shear stress of linked pair b at the last evaluation (from its eps, u_t and the

@@ -254,9 +254,9 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
 }
 
 /* [p, p + B) clipped to [0, n). */
-static void clip(long p, long n, size_t *lo, size_t *hi)
+static void clip(int64_t p, int64_t n, size_t *lo, size_t *hi)
 {
-    long a = p < 0 ? 0 : p, z = p + SWEEP_CHUNK;
+    int64_t a = p < 0 ? 0 : p, z = p + SWEEP_CHUNK;
     if (z > n)
         z = n;
     if (a > z)
@@ -273,10 +273,10 @@ static void clip(long p, long n, size_t *lo, size_t *hi)
  * of the earlier one, one chunk of rounding); its kinematics reach the pairs of the rigid
  * top row only after step t has ended, so after the top's opening update for step t + 1.
  */
-static long step_lag(const qf_mca *m)
+int64_t qf_mca_step_lag(const qf_mca *m)
 {
-    long top = m->co.friction ? (long)m->ntop : 0;
-    return 4 * (long)m->reach + SWEEP_CHUNK + top;
+    int64_t top = m->co.friction ? (int64_t)m->ntop : 0;
+    return 4 * (int64_t)m->reach + SWEEP_CHUNK + top;
 }
 
 /* Ends step t of a fused sweep (qf_mca_between_steps: the top's closing update, the lost
@@ -302,8 +302,8 @@ static int end_step(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int
  *
  * A fused sweep (how->fused) runs how->steps steps in the same pass, each step_lag behind
  * the one before: the automata between the first step's drift and the last step's gather
- * ((steps - 1) lags and four reaches: about 35 rows of a 400-wide block at four steps, some
- * 10 MB) stay in the last-level cache for every step of the block but the first, so that the
+ * ((steps - 1) lags and four reaches: about 43 rows of a 400-wide block at four steps, some
+ * 12 MB) stay in the last-level cache for every step of the block but the first, so that the
  * block streams the domain from memory once instead of once per step. Every automaton and pair
  * still sees the same operations in the same order as in one sweep per step. The sweep stops as
  * soon as a step needs what a block cannot give it (a contact rebuild, a blow-up, a lost automaton)
@@ -311,14 +311,18 @@ static int end_step(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int
  */
 int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
 {
-    long n = (long)m->n, R = (long)m->reach, lag = how->fused ? step_lag(m) : 0;
+    int64_t n = (int64_t)m->n, R = (int64_t)m->reach, lag = how->fused ? qf_mca_step_lag(m) : 0;
     int steps = how->fused ? how->steps : 1;
     size_t lo, hi;
+    if (m->ring_short) { /* stepping refuses to run (open_step); nothing is computed */
+        m->next_valid = 0;
+        return how->fused ? -1 : 0;
+    }
     for (int t = 0; t < steps; t++)
         tally[t] = (mca_tally){.ymax = -HUGE_VAL};
-    for (long p = 0; p - lag * (steps - 1) - 4 * R < n; p += SWEEP_CHUNK) {
+    for (int64_t p = 0; p - lag * (steps - 1) - 4 * R < n; p += SWEEP_CHUNK) {
         for (int t = 0; t < steps; t++) {
-            long q = p - lag * t;
+            int64_t q = p - lag * t;
             if (q + SWEEP_CHUNK <= 0)
                 break; /* this step and the later ones have not started */
             if (q - 4 * R >= n)
@@ -408,12 +412,13 @@ qf_status qf_mca_size_ring(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
     size_t steps = m->fuse_steps > 1 ? (size_t)m->fuse_steps : 1;
-    size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK + (steps - 1) * (size_t)step_lag(m);
+    size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK + (steps - 1) * (size_t)qf_mca_step_lag(m);
     size_t need = 1;
     /* A pair's r, eps and u_t are in the ring from stage 1 (at its i end) to stage 3 (at its
      * i end, with stage 2 at its later end in between), its forces from stage 3 to stage 4 at
      * its later end: in both rings, pairs whose i ends are less than 2R + B apart (B the
-     * chunk) are in flight together and must not share a slot. */
+     * chunk) are in flight together and must not share a slot; in a fused sweep, those of
+     * the steps (steps - 1) lags behind as well. */
     for (size_t k = 0; k < n; k++) {
         size_t z = k + w < n ? k + w : n;
         size_t c = (size_t)(bd->start[z] - bd->start[k]);
@@ -433,8 +438,10 @@ qf_status qf_mca_size_ring(qf_mca *m)
         for (int k = 0; k < 6; k++)
             total += len[k] + RING_STAGGER;
         double *block = calloc(total, sizeof(double));
-        if (!block)
+        if (!block) {
+            m->ring_short = 1; /* the old ring is too small for the reach: no sweep runs */
             return QF_ERR_OUT_OF_MEMORY;
+        }
         free(bd->fx); /* the block of the previous ring */
         double **to[6] = {&bd->fx, &bd->fy, &bd->tq, &bd->reps, &bd->rut, &bd->rr};
         double *at = block;
@@ -451,5 +458,6 @@ qf_status qf_mca_size_ring(qf_mca *m)
         size_t slot = b == m->nbonds ? mask + 1 : b & mask;
         bd->rinc[q] = (int32_t)(2 * slot + (e & 1));
     }
+    m->ring_short = 0;
     return QF_OK;
 }

@@ -84,7 +84,7 @@ static void assert_same(const qf_mca *a, const qf_mca *b)
  * step per call without fusion. With the margin, most steps are fused; without it, blocks
  * fail and are run again (the call then goes on step by step). */
 static void fused_against_single(const setup *u, int fuse, double margin, uint64_t steps,
-                                 uint64_t per_call)
+                                 uint64_t per_call, int overlap)
 {
     qf_mca *a = make(u, fuse, margin);
     qf_mca *b = make(u, 1, margin);
@@ -93,11 +93,14 @@ static void fused_against_single(const setup *u, int fuse, double margin, uint64
     for (uint64_t k = 0; k < steps; k++)
         assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
     print_message("# %s %dx%d rot %d visc %d fuse %d margin %g: %llu of %llu steps fused, "
-                  "%llu reruns, %llu rebuilds, reach %zu of %zu\n",
+                  "%llu reruns, %llu rebuilds, reach %zu, step lag %lld of %zu\n",
                   u->boundary, u->columns, u->rows, u->rotation, u->viscous, fuse, margin,
                   (unsigned long long)a->fused_steps, (unsigned long long)steps,
                   (unsigned long long)a->fused_reruns,
-                  (unsigned long long)stats_of(a).neighbour_rebuilds, a->reach, a->n);
+                  (unsigned long long)stats_of(a).neighbour_rebuilds, a->reach,
+                  (long long)qf_mca_step_lag(a), a->n);
+    if (overlap) /* the next step starts before the last one has ended */
+        assert_true(qf_mca_step_lag(a) < (int64_t)a->n);
     if (margin > 0)
         assert_true(a->fused_steps > steps / 2);
     else
@@ -119,14 +122,23 @@ static void test_fused_same_bits(void **state)
     const setup tall = {"friction", 12, 60, 1, 1, 10.0, 5.0, 0};
     const setup still = {"friction", 23, 17, 0, 0, 10.0, 5.0, 0};
     const setup block = {"periodic", 10, 8, 1, 1, 0.0, 5.0, 0};
-    fused_against_single(&narrow, 4, QF_MCA_FUSE_MARGIN, 2000, 2000);
-    fused_against_single(&narrow, 2, QF_MCA_FUSE_MARGIN, 600, 600);
-    fused_against_single(&narrow, 3, QF_MCA_FUSE_MARGIN, 600, 100);
-    fused_against_single(&narrow, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 600, 600);
-    fused_against_single(&wide, 4, QF_MCA_FUSE_MARGIN, 400, 400);
-    fused_against_single(&tall, 8, QF_MCA_FUSE_MARGIN, 400, 400);
-    fused_against_single(&still, 4, QF_MCA_FUSE_MARGIN, 600, 600);
-    fused_against_single(&block, 4, QF_MCA_FUSE_MARGIN, 400, 400);
+    fused_against_single(&narrow, 4, QF_MCA_FUSE_MARGIN, 2000, 2000, 0);
+    fused_against_single(&narrow, 2, QF_MCA_FUSE_MARGIN, 600, 600, 0);
+    fused_against_single(&narrow, 3, QF_MCA_FUSE_MARGIN, 600, 100, 0);
+    fused_against_single(&narrow, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 600, 600, 0);
+    fused_against_single(&wide, 4, QF_MCA_FUSE_MARGIN, 400, 400, 0);
+    fused_against_single(&tall, 8, QF_MCA_FUSE_MARGIN, 400, 400, 0);
+    fused_against_single(&still, 4, QF_MCA_FUSE_MARGIN, 600, 600, 0);
+    fused_against_single(&block, 4, QF_MCA_FUSE_MARGIN, 400, 400, 0);
+    /* Domains longer than the step lag, where the steps of a block overlap in the pass: a
+     * reach of a few chunks, a reach below one chunk, a reach beyond the chunk. */
+    const setup deep = {"friction", 30, 300, 1, 1, 10.0, 5.0, 0};
+    const setup thin = {"friction", 3, 2000, 1, 1, 10.0, 5.0, 0};
+    const setup broad = {"friction", 1500, 12, 1, 1, 10.0, 5.0, 0};
+    fused_against_single(&deep, 4, QF_MCA_FUSE_MARGIN, 400, 400, 1);
+    fused_against_single(&deep, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 200, 100, 1);
+    fused_against_single(&thin, 4, QF_MCA_FUSE_MARGIN, 300, 300, 1);
+    fused_against_single(&broad, 2, QF_MCA_FUSE_MARGIN, 60, 60, 1);
 }
 
 static void test_failed_blocks_rerun_same_bits(void **state)
@@ -135,8 +147,12 @@ static void test_failed_blocks_rerun_same_bits(void **state)
     /* A thin skin and fast, noisy automata: the contacts are rebuilt every few steps. Without
      * the margin most blocks cross a rebuild, fail and are run again. */
     const setup busy = {"friction", 16, 10, 1, 1, 200.0, 50.0, 0.02};
-    fused_against_single(&busy, QF_MCA_FUSE_MAX, 0.0, 300, 50);
-    fused_against_single(&busy, 4, QF_MCA_FUSE_MARGIN, 300, 300);
+    fused_against_single(&busy, QF_MCA_FUSE_MAX, 0.0, 300, 50, 0);
+    fused_against_single(&busy, 4, QF_MCA_FUSE_MARGIN, 300, 300, 0);
+    /* The same where the steps of a block overlap. */
+    const setup deep = {"friction", 30, 300, 1, 1, 200.0, 50.0, 0.02};
+    fused_against_single(&deep, 4, 0.0, 200, 200, 1);
+    fused_against_single(&deep, 4, QF_MCA_FUSE_MARGIN, 200, 200, 1);
 }
 
 typedef struct watch {
@@ -215,11 +231,10 @@ static void test_advance_same_bits(void **state)
     qf_mca_destroy(b);
 }
 
-/* One free automaton of the row under the top pulled down fast: its bonds stretch beyond
- * the blow-up strain some steps into the call. */
-static void throw_one(qf_mca *m)
+/* Free automaton k pulled down fast: its bonds stretch beyond the blow-up strain some steps
+ * into the call. */
+static void throw_one(qf_mca *m, size_t k)
 {
-    size_t k = m->free_hi - 3;
     m->vy[k] = -0.1 * m->co.d / m->dt;
     m->next_valid = 0;
 }
@@ -243,17 +258,23 @@ static qf_status fail_alike(qf_mca *a, qf_mca *b, uint64_t steps)
 static void test_errors_same_as_single(void **state)
 {
     (void)state;
-    /* Without the margin the blocks run on into the blow-up. */
+    /* Without the margin the blocks run on into the blow-up: under the top of a small block,
+     * and in the middle and near the start of a block where the steps overlap. */
     const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
-    qf_mca *a = make(&narrow, 8, 0.0);
-    qf_mca *b = make(&narrow, 1, 0.0);
-    assert_status(qf_mca_step(a, 50), QF_OK, qf_mca_last_error(a));
-    assert_status(qf_mca_step(b, 50), QF_OK, qf_mca_last_error(b));
-    throw_one(a);
-    throw_one(b);
-    assert_int_equal(fail_alike(a, b, 400), QF_ERR_UNSTABLE);
-    qf_mca_destroy(a);
-    qf_mca_destroy(b);
+    const setup deep = {"friction", 30, 300, 1, 1, 10.0, 5.0, 0};
+    const setup *where[3] = {&narrow, &deep, &deep};
+    for (int w = 0; w < 3; w++) {
+        qf_mca *a = make(where[w], 8, 0.0);
+        qf_mca *b = make(where[w], 1, 0.0);
+        size_t k = w == 0 ? a->free_hi - 3 : w == 1 ? a->n / 2 : a->free_lo + 40;
+        assert_status(qf_mca_step(a, 50), QF_OK, qf_mca_last_error(a));
+        assert_status(qf_mca_step(b, 50), QF_OK, qf_mca_last_error(b));
+        throw_one(a, k);
+        throw_one(b, k);
+        assert_int_equal(fail_alike(a, b, 400), QF_ERR_UNSTABLE);
+        qf_mca_destroy(a);
+        qf_mca_destroy(b);
+    }
 }
 
 static void test_lost_same_as_single(void **state)
