@@ -233,18 +233,11 @@ static qf_status step_once(qf_chain *c, double h)
     c->st.step++;
     c->stats.steps = c->st.step;
     qf_chain_ring_update(c);
-    if (c->core.observe_fn && c->st.step % c->core.observe_every == 0) {
-        qf_observation obs;
-        qf_chain_fill_observation(c, &obs);
-        int r = c->core.observe_fn(&obs, c->core.observe_user);
-        if (r > 0)
-            return QF_STOPPED;
-        if (r < 0)
-            return qf_handle_fail(&c->core, QF_ERR_ABORTED,
-                                  "observe callback returned %d after step %llu", r,
-                                  (unsigned long long)c->st.step);
-    }
-    return QF_OK;
+    if (!qf_handle_observer_due(&c->core, c->st.step))
+        return QF_OK;
+    qf_observation obs;
+    qf_chain_fill_observation(c, &obs);
+    return qf_handle_observe(&c->core, &obs, "step", c->st.step);
 }
 
 static void save(qf_chain *c, qf_drive *drive)

@@ -52,3 +52,20 @@ qf_status qf_handle_set_observer(qf_handle *h, qf_observe_fn fn, void *user, uin
     h->observe_every = every_n_steps;
     return QF_OK;
 }
+
+int qf_handle_observer_due(const qf_handle *h, uint64_t step)
+{
+    return h->observe_fn != NULL && step % h->observe_every == 0;
+}
+
+qf_status qf_handle_observe(qf_handle *h, const qf_observation *obs, const char *unit,
+                            uint64_t step)
+{
+    int r = h->observe_fn(obs, h->observe_user);
+    if (r > 0)
+        return QF_STOPPED;
+    if (r < 0)
+        return qf_handle_fail(h, QF_ERR_ABORTED, "observe callback returned %d after %s %llu", r,
+                              unit, (unsigned long long)step);
+    return QF_OK;
+}

@@ -36,4 +36,13 @@ qf_status qf_handle_set_drive(qf_handle *h, qf_drive_fn fn, void *user, const ch
 qf_status qf_handle_set_observer(qf_handle *h, qf_observe_fn fn, void *user, uint64_t every_n_steps,
                                  const char *what);
 
+/* 1 when an observer is set and due after step `step` (a multiple of its period). */
+int qf_handle_observer_due(const qf_handle *h, uint64_t step);
+
+/* Hands obs to the observer after `unit` (a "step", an "update") number `step`: QF_OK when it
+ * returns 0, QF_STOPPED when it returns > 0, QF_ERR_ABORTED with the message "observe
+ * callback returned <r> after <unit> <step>" when it returns < 0. */
+qf_status qf_handle_observe(qf_handle *h, const qf_observation *obs, const char *unit,
+                            uint64_t step);
+
 #endif

@@ -273,20 +273,13 @@ static void count_step(qf_mca *m, double h)
  * runs steps again after a failed fused block passes steps it has observed). */
 static qf_status observe(qf_mca *m)
 {
-    if (!m->core.observe_fn || m->sc.step % m->core.observe_every != 0 || m->sc.step <= m->observed)
+    if (!qf_handle_observer_due(&m->core, m->sc.step) || m->sc.step <= m->observed)
         return QF_OK;
     m->observed = m->sc.step;
     qf_mca_measure_pairs(m);
     qf_observation obs;
     qf_mca_fill_observation(m, &obs);
-    int r = m->core.observe_fn(&obs, m->core.observe_user);
-    if (r > 0)
-        return QF_STOPPED;
-    if (r < 0)
-        return qf_handle_fail(&m->core, QF_ERR_ABORTED,
-                              "observe callback returned %d after step %llu", r,
-                              (unsigned long long)m->sc.step);
-    return QF_OK;
+    return qf_handle_observe(&m->core, &obs, "step", m->sc.step);
 }
 
 /* The opening half of a step h: the top's update and, unless the previous sweep predicted

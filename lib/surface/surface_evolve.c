@@ -189,18 +189,11 @@ static qf_status step_once(qf_surface *s, double h)
     }
     s->time += h;
     s->step++;
-    if (s->core.observe_fn && s->step % s->core.observe_every == 0) {
-        qf_observation obs;
-        fill(s, &obs);
-        int r = s->core.observe_fn(&obs, s->core.observe_user);
-        if (r > 0)
-            return QF_STOPPED;
-        if (r < 0)
-            return qf_handle_fail(&s->core, QF_ERR_ABORTED,
-                                  "observe callback returned %d after step %llu", r,
-                                  (unsigned long long)s->step);
-    }
-    return QF_OK;
+    if (!qf_handle_observer_due(&s->core, s->step))
+        return QF_OK;
+    qf_observation obs;
+    fill(s, &obs);
+    return qf_handle_observe(&s->core, &obs, "step", s->step);
 }
 
 static qf_status run_steps(qf_surface *s, uint64_t count, double t_end)

@@ -182,20 +182,14 @@ static qf_status update_once(qf_wear *w, double v, double p, double h, double dt
     w->st.last.velocity = v;
     w->st.last.pressure = p;
     w->st.last.layer_depth = e.layer_depth;
-    if (w->core.observe_fn && w->st.step % w->core.observe_every == 0) {
-        qf_observation obs;
-        fill(w, &obs);
-        w->core.busy = 1;
-        int r = w->core.observe_fn(&obs, w->core.observe_user);
-        w->core.busy = 0;
-        if (r > 0)
-            return QF_STOPPED;
-        if (r < 0)
-            return qf_handle_fail(&w->core, QF_ERR_ABORTED,
-                                  "observe callback returned %d after update %llu", r,
-                                  (unsigned long long)w->st.step);
-    }
-    return QF_OK;
+    if (!qf_handle_observer_due(&w->core, w->st.step))
+        return QF_OK;
+    qf_observation obs;
+    fill(w, &obs);
+    w->core.busy = 1; /* an update is not a stepping call: busy only while observed */
+    status = qf_handle_observe(&w->core, &obs, "update", w->st.step);
+    w->core.busy = 0;
+    return status;
 }
 
 qf_status qf_wear_update_inputs(qf_wear *w, double velocity, double pressure,
