@@ -46,10 +46,7 @@ size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const in
     size_t slow = 0;
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
-        double dx = x[j] - x[i], dy = y[j] - y[i];
-        dx = dx - lx * nearbyint(dx / lx);
-        dy = dy - ly * nearbyint(dy / ly);
-        double r = sqrt(dx * dx + dy * dy);
+        double dx, dy, r = pair_separation(x, y, i, j, lx, ly, &dx, &dy);
         double n_x = dx / r, n_y = dy / r;
         double o_x = ox[b], o_y = oy[b];
         double cross = o_x * n_y - o_y * n_x, dot = o_x * n_x + o_y * n_y;
@@ -81,10 +78,7 @@ void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
-        double dx = x[j] - x[i], dy = y[j] - y[i];
-        dx = dx - lx * nearbyint(dx / lx);
-        dy = dy - ly * nearbyint(dy / ly);
-        double r = sqrt(dx * dx + dy * dy);
+        double dx, dy, r = pair_separation(x, y, i, j, lx, ly, &dx, &dy);
         double spin = keep_if(th[i] + th[j] - th0[b], rot);
         ut[b] = r0[b] * (phi[b] - 0.5 * spin);
         rr[b] = r;

@@ -32,6 +32,20 @@ static inline double keep_if(double v, int ok)
     return v;
 }
 
+/* The separation (dx, dy) from automaton i to j, by minimum image in both directions (ly =
+ * DBL_MAX when y is not periodic: then nearbyint(dy/ly) = 0), and its length: the one
+ * expression of the kinematics and of the measure of the stored pair values (same bits). */
+static inline double pair_separation(const double *x, const double *y, size_t i, size_t j,
+                                     double lx, double ly, double *dx, double *dy)
+{
+    double sx = x[j] - x[i], sy = y[j] - y[i];
+    sx = sx - lx * nearbyint(sx / lx);
+    sy = sy - ly * nearbyint(sy / ly);
+    *dx = sx;
+    *dy = sy;
+    return sqrt(sx * sx + sy * sy);
+}
+
 /* Linked-pair kernels over pairs [0, count) of the arrays given (see mca_kernels.c). */
 size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                               const double *restrict x, const double *restrict y,
