@@ -433,7 +433,7 @@ static int plan_block(const qf_mca *m, double h, uint64_t left)
 }
 
 /* A fused block of `steps` steps h (plan_block); 1 when it failed and the call must run
- * again step by step. */
+ * again from its start (run_steps). */
 static int run_block(qf_mca *m, double h, int steps, qf_status *status)
 {
     mca_sweep how;

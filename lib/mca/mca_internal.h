@@ -168,8 +168,8 @@ struct qf_mca {
     uint64_t replay_until; /* after a failed fused block, single steps up to this step */
     int ring_short;        /* the sweep's ring could not grow to the reach (out of memory) */
     uint64_t observed;     /* the last step the observer has seen in this call */
-    uint64_t fused_reruns; /* calls run again step by step after a failed block (bench) */
-    uint64_t fused_steps;  /* steps run in fused blocks (bench) */
+    uint64_t fused_reruns; /* calls run again after a failed block (bench, tests) */
+    uint64_t fused_steps;  /* steps run in fused blocks (bench, tests) */
     double dt, stable_dt;
     double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
                            * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */
