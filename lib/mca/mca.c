@@ -234,16 +234,28 @@ static void drift_all(qf_mca *m, double hm, double hj, double h)
     }
 }
 
-/* The top's opening update of a step h from sc.time: its x offset follows the drive, its y
- * state gets the half kick of the net normal force and the drift; the row is placed. */
-static void top_open(qf_mca *m, double h)
+/* The top's x shift over a step h from sc.time: the drive's velocity along its ramp. */
+static double top_shift(const qf_mca *m, double h)
 {
     double t0 = m->sc.time, t1 = t0 + h;
+    return m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
+}
+
+/* The top's y velocity after a half kick of a step h by the net normal force (the pair
+ * forces from the bodies against the load). */
+static double top_vy_kicked(const qf_mca *m, double h)
+{
     double fn = m->drive.pressure * m->sc.lx * m->co.tz;
-    double v = m->drive.velocity;
-    double x1 = m->sc.top_x + v * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
+    return m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
+}
+
+/* The top's opening update of a step h from sc.time: its x offset follows the drive, its y
+ * state gets the half kick and the drift; the row is placed. */
+static void top_open(qf_mca *m, double h)
+{
+    double x1 = m->sc.top_x + top_shift(m, h);
     double vhalf = (x1 - m->sc.top_x) / h;
-    m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
+    m->sc.top_vy = top_vy_kicked(m, h);
     m->sc.top_y += h * m->sc.top_vy;
     m->sc.top_x = x1;
     place_top(m, vhalf);
@@ -253,11 +265,9 @@ static void top_open(qf_mca *m, double h)
  * kick, the velocity at the end of the step. */
 static void top_close(qf_mca *m, double h)
 {
-    double t1 = m->sc.time + h;
-    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
     sum_top_forces(m);
-    m->sc.top_vy += 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
-    place_top(m, m->drive.velocity * qf_mca_ramp(m, t1));
+    m->sc.top_vy = top_vy_kicked(m, h);
+    place_top(m, m->drive.velocity * qf_mca_ramp(m, m->sc.time + h));
 }
 
 /* A completed step h. */
@@ -390,9 +400,7 @@ static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2
     *moved2 = *stride2 = 0.0;
     if (!m->co.friction)
         return;
-    double t0 = m->sc.time, t1 = t0 + h, fn = m->drive.pressure * m->sc.lx * m->co.tz;
-    double sx = m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
-    double sy = h * (m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass);
+    double sx = top_shift(m, h), sy = h * top_vy_kicked(m, h);
     size_t k = m->n - 1;
     double dx = m->x[k] + sx - m->xref[k], dy = m->y[k] + sy - m->yref[k];
     *moved2 = dx * dx + dy * dy;
