@@ -6,6 +6,7 @@
 
 #include "chain_internal.h"
 #include "core/hash.h"
+#include "core/sized.h"
 
 /* Net slip of interface i since the window opened (x_{N+1} = 0 is the base). */
 static double window_slip(const qf_chain *c, const double *x_then, size_t i)
@@ -76,14 +77,9 @@ qf_status qf_chain_observe(const qf_chain *c, qf_observation *obs)
 {
     if (c == NULL || obs == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = obs->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_observation))
-        return QF_ERR_ABI_MISMATCH;
     qf_observation full;
     fill(c, &full);
-    full.struct_size = size;
-    memcpy(obs, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(obs, &full, sizeof full);
 }
 
 qf_status qf_chain_copy_array(const qf_chain *c, int which, double *buffer, size_t capacity,
@@ -139,13 +135,7 @@ qf_status qf_chain_stats_get(const qf_chain *c, qf_chain_stats *stats)
 {
     if (c == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = stats->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_chain_stats))
-        return QF_ERR_ABI_MISMATCH;
-    qf_chain_stats full = c->stats;
-    full.struct_size = size;
-    memcpy(stats, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(stats, &c->stats, sizeof c->stats);
 }
 
 qf_status qf_chain_state_hash(const qf_chain *c, uint64_t *hash)

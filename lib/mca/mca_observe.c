@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/hash.h"
+#include "core/sized.h"
 #include "mca_internal.h"
 
 void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
@@ -40,14 +41,9 @@ qf_status qf_mca_observe(const qf_mca *m, qf_observation *obs)
 {
     if (m == NULL || obs == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = obs->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_observation))
-        return QF_ERR_ABI_MISMATCH;
     qf_observation full;
     qf_mca_fill_observation(m, &full);
-    full.struct_size = size;
-    memcpy(obs, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(obs, &full, sizeof full);
 }
 
 /* Mean vx per row-high bin of the current y (the buffer holds the sums, then the means). */
@@ -179,11 +175,7 @@ qf_status qf_mca_energy_get(const qf_mca *m, qf_mca_energy *e)
 {
     if (m == NULL || e == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = e->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_mca_energy))
-        return QF_ERR_ABI_MISMATCH;
     qf_mca_energy full;
-    full.struct_size = size;
     full.kinetic = qf_mca_kinetic_energy(m);
     full.elastic = qf_mca_elastic_energy(m);
     double px = 0, py = 0;
@@ -195,8 +187,7 @@ qf_status qf_mca_energy_get(const qf_mca *m, qf_mca_energy *e)
     }
     full.momentum_x = px;
     full.momentum_y = py;
-    memcpy(e, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(e, &full, sizeof full);
 }
 
 size_t qf_mca_stats_size(void) { return sizeof(qf_mca_stats); }
@@ -205,13 +196,7 @@ qf_status qf_mca_stats_get(const qf_mca *m, qf_mca_stats *stats)
 {
     if (m == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = stats->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_mca_stats))
-        return QF_ERR_ABI_MISMATCH;
-    qf_mca_stats full = m->stats;
-    full.struct_size = size;
-    memcpy(stats, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(stats, &m->stats, sizeof m->stats);
 }
 
 qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)

@@ -7,6 +7,7 @@
 
 #include "core/hash.h"
 #include "core/message.h"
+#include "core/sized.h"
 #include "surface_internal.h"
 
 void qf_surface_destroy(qf_surface *s)
@@ -229,15 +230,10 @@ qf_status qf_surface_stats_get(const qf_surface *s, qf_surface_stats *stats)
 {
     if (s == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = stats->struct_size;
-    if (size < sizeof(size_t) || size > sizeof *stats)
-        return QF_ERR_ABI_MISMATCH;
     qf_surface_sync_spec(mutable_cache(s));
     qf_surface_stats st;
     qf_surface_stats_from_spec(&s->fft, s->spec, &st);
-    st.struct_size = size;
-    memcpy(stats, &st, size);
-    return QF_OK;
+    return qf_sized_copy_out(stats, &st, sizeof st);
 }
 
 qf_status qf_surface_state_hash(const qf_surface *s, uint64_t *hash)

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/sized.h"
 #include "surface_internal.h"
 
 static double qf_surface_d_of(const qf_surface *s)
@@ -68,14 +69,9 @@ qf_status qf_surface_observe(const qf_surface *s, qf_observation *obs)
 {
     if (s == NULL || obs == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = obs->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_observation))
-        return QF_ERR_ABI_MISMATCH;
     qf_observation full;
     fill(s, &full);
-    full.struct_size = size;
-    memcpy(obs, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(obs, &full, sizeof full);
 }
 
 /* Per-mode decay and gain for (dt, D); recomputed only when either changes. */

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/hash.h"
+#include "core/sized.h"
 #include "wear_internal.h"
 
 size_t qf_wear_estimate_size(void) { return sizeof(qf_wear_estimate); }
@@ -79,17 +80,6 @@ qf_status qf_wear_get_config(const qf_wear *w, qf_wear_config *cfg)
     return qf_params_copy_out(&qf_wear_param_table, &w->cfg, cfg);
 }
 
-/* Copies the first struct_size bytes of `full` into a caller's record. */
-static qf_status copy_out(void *dst, const void *full, size_t full_size)
-{
-    size_t size;
-    memcpy(&size, dst, sizeof size);
-    if (size < sizeof(size_t) || size > full_size)
-        return QF_ERR_ABI_MISMATCH;
-    memcpy((char *)dst + sizeof size, (const char *)full + sizeof size, size - sizeof size);
-    return QF_OK;
-}
-
 qf_status qf_wear_evaluate(qf_wear *w, double velocity, double pressure, double layer_depth,
                            qf_wear_estimate *est)
 {
@@ -104,7 +94,7 @@ qf_status qf_wear_evaluate(qf_wear *w, double velocity, double pressure, double 
         qf_wear_closed_form(&w->cfg, w->prefactor, velocity, pressure, h, &full, msg, sizeof msg);
     if (status != QF_OK)
         return qf_handle_fail(&w->core, status, "%s", msg);
-    status = copy_out(est, &full, sizeof full);
+    status = qf_sized_copy_out(est, &full, sizeof full);
     if (status != QF_OK)
         return qf_handle_fail(&w->core, status, "qf_wear_estimate struct_size not supported");
     return QF_OK;
@@ -139,14 +129,9 @@ qf_status qf_wear_observe(const qf_wear *w, qf_observation *obs)
 {
     if (w == NULL || obs == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    size_t size = obs->struct_size;
-    if (size < sizeof(size_t) || size > sizeof(qf_observation))
-        return QF_ERR_ABI_MISMATCH;
     qf_observation full;
     fill(w, &full);
-    full.struct_size = size;
-    memcpy(obs, &full, size);
-    return QF_OK;
+    return qf_sized_copy_out(obs, &full, sizeof full);
 }
 
 /* One update: checks everything first, then commits and calls the observer. */

@@ -17,6 +17,7 @@
 
 #include <gsl/gsl_randist.h>
 
+#include "core/sized.h"
 #include "wear_internal.h"
 
 /* Largest mean of the Poisson draw; above it the Poisson noise (relative 1/sqrt(mean) <
@@ -247,12 +248,7 @@ qf_status qf_wear_mc_result_get(const qf_wear *w, qf_wear_mc_result *result)
         return QF_ERR_NULL_ARGUMENT;
     if (w->mc_last.struct_size == 0)
         return QF_ERR_INVALID_ARGUMENT;
-    size_t size = result->struct_size;
-    if (size < sizeof(size_t) || size > sizeof w->mc_last)
-        return QF_ERR_ABI_MISMATCH;
-    memcpy((char *)result + sizeof size, (const char *)&w->mc_last + sizeof size,
-           size - sizeof size);
-    return QF_OK;
+    return qf_sized_copy_out(result, &w->mc_last, sizeof w->mc_last);
 }
 
 qf_status qf_wear_mc_exit_times(const qf_wear *w, double *buffer, size_t capacity,
