@@ -320,10 +320,9 @@ qf_status qf_chain_advance(qf_chain *c, double duration)
     qf_status status = qf_handle_idle(&c->core, "qf_chain_advance");
     if (status != QF_OK)
         return status;
-    if (!isfinite(duration) || duration < 0)
-        return qf_handle_fail(&c->core, QF_ERR_OUT_OF_RANGE,
-                              "qf_chain_advance: duration = %g s: must be finite and >= 0",
-                              duration);
+    status = qf_handle_check_duration(&c->core, "qf_chain_advance", duration);
+    if (status != QF_OK)
+        return status;
     return run_steps(c, 0, c->st.time + duration);
 }
 

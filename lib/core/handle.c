@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "core/handle.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -67,5 +68,13 @@ qf_status qf_handle_observe(qf_handle *h, const qf_observation *obs, const char 
     if (r < 0)
         return qf_handle_fail(h, QF_ERR_ABORTED, "observe callback returned %d after %s %llu", r,
                               unit, (unsigned long long)step);
+    return QF_OK;
+}
+
+qf_status qf_handle_check_duration(qf_handle *h, const char *what, double duration)
+{
+    if (!isfinite(duration) || duration < 0)
+        return qf_handle_fail(h, QF_ERR_OUT_OF_RANGE,
+                              "%s: duration = %g s: must be finite and >= 0", what, duration);
     return QF_OK;
 }

@@ -36,6 +36,10 @@ qf_status qf_handle_set_drive(qf_handle *h, qf_drive_fn fn, void *user, const ch
 qf_status qf_handle_set_observer(qf_handle *h, qf_observe_fn fn, void *user, uint64_t every_n_steps,
                                  const char *what);
 
+/* QF_OK for a finite duration >= 0 s, else QF_ERR_OUT_OF_RANGE ("<what>: duration = <d> s: must
+ * be finite and >= 0"): the argument of every model's advance. */
+qf_status qf_handle_check_duration(qf_handle *h, const char *what, double duration);
+
 /* 1 when an observer is set and due after step `step` (a multiple of its period). */
 int qf_handle_observer_due(const qf_handle *h, uint64_t step);
 

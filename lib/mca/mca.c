@@ -612,9 +612,9 @@ qf_status qf_mca_advance(qf_mca *m, double duration)
     qf_status status = qf_handle_idle(&m->core, "qf_mca_advance");
     if (status != QF_OK)
         return status;
-    if (!isfinite(duration) || duration < 0)
-        return qf_handle_fail(&m->core, QF_ERR_OUT_OF_RANGE,
-                              "qf_mca_advance: duration = %g s: must be finite and >= 0", duration);
+    status = qf_handle_check_duration(&m->core, "qf_mca_advance", duration);
+    if (status != QF_OK)
+        return status;
     return run_steps(m, 0, m->sc.time + duration);
 }
 

@@ -228,13 +228,11 @@ qf_status qf_surface_advance(qf_surface *s, double duration)
 {
     if (s == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_status idle = qf_handle_idle(&s->core, "qf_surface_advance");
-    if (idle != QF_OK)
-        return idle;
-    if (!isfinite(duration) || duration < 0)
-        return qf_handle_fail(&s->core, QF_ERR_OUT_OF_RANGE,
-                              "qf_surface_advance: duration = %g s: must be finite and >= 0",
-                              duration);
+    qf_status status = qf_handle_idle(&s->core, "qf_surface_advance");
+    if (status == QF_OK)
+        status = qf_handle_check_duration(&s->core, "qf_surface_advance", duration);
+    if (status != QF_OK)
+        return status;
     return run_steps(s, 0, s->time + duration);
 }
 
