@@ -292,6 +292,9 @@ static qf_status observe(qf_mca *m)
     return qf_handle_observe(&m->core, &obs, "step", m->sc.step);
 }
 
+/* 1 when the last sweep predicted that the next step's drift needs a rebuild. */
+static int rebuild_predicted(const qf_mca *m) { return m->next.moved2 > qf_mca_skin_limit2(m); }
+
 /* The opening half of a step h: the top's update and, unless the previous sweep predicted
  * that the drift moves no free automaton beyond the skin test (then it joins the sweep,
  * how->drift) and the rigid ones have not moved beyond it either, the drift and the
@@ -307,7 +310,7 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
                        .steps = 1};
     if (co->friction)
         top_open(m, h);
-    how->drift = m->next_valid && m->next_h == h && !m->next_moved &&
+    how->drift = m->next.valid && m->next.h == h && !rebuild_predicted(m) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
     if (!how->drift) {
@@ -419,7 +422,7 @@ static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
     if (m->fuse_steps <= 1 || m->sc.step < m->replay_until || m->core.drive_fn || !m->free_range ||
-        !m->next_valid || m->next_h != h || left < 2)
+        !m->next.valid || m->next.h != h || left < 2)
         return 1;
     uint64_t steps = left < (uint64_t)m->fuse_steps ? left : (uint64_t)m->fuse_steps;
     if (m->core.observe_fn) {
@@ -428,9 +431,9 @@ static int plan_block(const qf_mca *m, double h, uint64_t left)
     }
     double top2, top_stride2, lim = sqrt(qf_mca_skin_limit2(m));
     top_ahead(m, h, &top2, &top_stride2);
-    double moved = sqrt(fmax(m->next_moved2, top2));
-    double stride = sqrt(fmax(m->next_stride2, top_stride2));
-    if (m->next_moved || moved > lim)
+    double moved = sqrt(fmax(m->next.moved2, top2));
+    double stride = sqrt(fmax(m->next.stride2, top_stride2));
+    if (rebuild_predicted(m) || moved > lim)
         moved = 0.0; /* the block's first drift rebuilds the contacts */
     if (stride > 0 && m->fuse_margin > 0) {
         double room = floor((lim - moved) / (m->fuse_margin * stride));
@@ -481,8 +484,7 @@ static void save(qf_mca *m, qf_drive *drive)
     m->backup_ncontacts = m->ncontacts;
     m->backup_sc = m->sc;
     m->backup_stats = m->stats;
-    m->backup_next =
-        (mca_prediction){m->next_valid, m->next_moved, m->next_h, m->next_moved2, m->next_stride2};
+    m->backup_next = m->next;
     *drive = m->drive;
 }
 
@@ -522,11 +524,7 @@ static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
         memcpy(m->contacts, m->backup_contacts, m->backup_ncontacts * sizeof *m->contacts);
     m->ncontacts = m->backup_ncontacts;
     m->stats = m->backup_stats;
-    m->next_valid = m->backup_next.valid;
-    m->next_moved = m->backup_next.moved;
-    m->next_h = m->backup_next.h;
-    m->next_moved2 = m->backup_next.moved2;
-    m->next_stride2 = m->backup_next.stride2;
+    m->next = m->backup_next;
     return qf_mca_index_contacts(m);
 }
 

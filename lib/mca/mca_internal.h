@@ -104,9 +104,12 @@ typedef struct mca_scalars {
 
 /* The dynamic arrays of n saved at the start of a call. */
 #define MCA_BACKUP_ARRAYS 11
-/* The next step's rebuild test as the last sweep predicted it (see qf_mca.next_valid). */
+/* The next step's rebuild test as the closing sweep of a step ran it on the free automata,
+ * at the positions the next drift will give for a step h: the largest squared displacement
+ * since the rebuild (moved2; beyond qf_mca_skin_limit2 the next step rebuilds) and of that
+ * drift (stride2). Valid until any other change of the state. */
 typedef struct mca_prediction {
-    int valid, moved;
+    int valid;
     double h, moved2, stride2;
 } mca_prediction;
 /* The most steps per fused sweep by default: enough for the cache to serve every step of a
@@ -156,12 +159,7 @@ struct qf_mca {
     mca_prediction backup_next;
     qf_drive drive;
     qf_handle core; /* callbacks, busy flag, last error */
-    /* The closing sweep of a step has run the next step's rebuild test on the free automata
-     * at the positions the next drift will give for a step next_h (next_moved: its result);
-     * any other change of the state clears next_valid. */
-    int next_valid, next_moved;
-    double next_h, next_moved2, next_stride2; /* the prediction's largest squared
-                                               * displacement since the rebuild and step */
+    mca_prediction next;   /* the next step's rebuild test, as the last sweep predicted it */
     int fuse_steps;        /* the most steps per fused sweep (1: none); sizes the ring */
     double fuse_margin;    /* plan_block's safety factor on the skin test (2; tests: 0 plans
                             * blocks that ignore the test, to exercise the reruns) */

@@ -315,7 +315,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
     int steps = how->fused ? how->steps : 1;
     size_t lo, hi;
     if (m->ring_short) { /* stepping refuses to run (open_step); nothing is computed */
-        m->next_valid = 0;
+        m->next.valid = 0;
         return how->fused ? -1 : 0;
     }
     for (int t = 0; t < steps; t++)
@@ -349,11 +349,10 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
     }
     int suspect = tally[steps - 1].suspect, beyond = tally[steps - 1].beyond;
     size_t active = tally[steps - 1].active;
-    m->next_valid = how->kick && m->free_range;
-    m->next_moved = tally[steps - 1].moved2 > qf_mca_skin_limit2(m);
-    m->next_h = how->h;
-    m->next_moved2 = tally[steps - 1].moved2;
-    m->next_stride2 = tally[steps - 1].stride2;
+    m->next = (mca_prediction){.valid = how->kick && m->free_range,
+                               .h = how->h,
+                               .moved2 = tally[steps - 1].moved2,
+                               .stride2 = tally[steps - 1].stride2};
     m->active_contacts = active;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);

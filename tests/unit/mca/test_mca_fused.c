@@ -236,7 +236,7 @@ static void test_advance_same_bits(void **state)
 static void throw_one(qf_mca *m, size_t k)
 {
     m->vy[k] = -0.1 * m->co.d / m->dt;
-    m->next_valid = 0;
+    m->next.valid = 0;
 }
 
 /* `steps` steps of a (fused) and b (single steps) from the same state end in the same error
@@ -291,9 +291,8 @@ static void test_lost_same_as_single(void **state)
         assert_status(qf_mca_step(m, 20), QF_OK, qf_mca_last_error(m));
         m->y[m->free_hi - 5] = m->co.ly + m->sc.top_y + 5.0 * m->co.d;
         qf_mca_forces(m); /* the pair state consistent with the poke */
-        m->next_valid = 1;
-        m->next_h = m->dt;
-        m->next_moved = 0;
+        m->next.valid = 1; /* qf_mca_forces left moved2 = 0: no rebuild predicted */
+        m->next.h = m->dt;
     }
     assert_int_equal(fail_alike(a, b, 100), QF_ERR_LOST);
     qf_mca_destroy(a);
