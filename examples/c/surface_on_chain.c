@@ -2,7 +2,7 @@
 /*
  * A host program coupling two handles: the sheet chain forms a quasi-fluid layer, and its
  * observed layer depth h and sliding velocity v drive the surface's stochastic transport
- * through the drive callback (transport = layer: D = h |v| / 2, physics.md §4.1 [P]). The
+ * through the drive callback (transport = layer: D = h |v| / 2, docs/physics-surface.md §4, a proposal). The
  * surface starts flat and roughens; the program prints h, D and h_rms as the run goes.
  * Reduced units as in the chain's defaults (m = f0 = k = a = 1).
  *

@@ -39,7 +39,7 @@ typedef enum qf_mca_boundary {
     QF_MCA_BOUNDARY_PERIODIC = 1  /**< "periodic": periodic in x and y (rows must be even) */
 } qf_mca_boundary;
 
-/** What an automaton belongs to (`body_id`, physics.md §1.2). */
+/** What an automaton belongs to (`body_id`, docs/physics-mca.md §5). */
 typedef enum qf_mca_body {
     QF_MCA_BODY_TOP = 0,   /**< rigid top row (friction boundary) */
     QF_MCA_BODY_UPPER = 1, /**< upper body (all automata of the periodic boundary) */
@@ -126,7 +126,7 @@ QF_API qf_status qf_mca_config_set_strength_grade(qf_mca_config *cfg, double sig
 /**
  * Stability limits of velocity Verlet for this config, s: `elastic` = 2/omega_max of the
  * periodic hexagonal lattice (largest eigenfrequency of its stiffness, rotations included
- * when enabled); `viscous` = 0.25 rho d^2/eta (physics.md §8.2; +Inf without viscous
+ * when enabled); `viscous` = 0.25 rho d^2/eta (docs/physics-mca.md §6; +Inf without viscous
  * forces). Either pointer may be NULL.
  */
 QF_API qf_status qf_mca_stable_dt(const qf_mca_config *cfg, double *elastic, double *viscous);

@@ -3,9 +3,9 @@
  * @file qf_surface.h
  * @brief Surface topography: self-affine rough profiles and maps by Fourier filtering, their
  *        power spectral analysis, and the stochastic transport model of Popov & Psakhie (2006)
- *        §6 (physics.md §4).
+ *        §6 (docs/physics-surface.md).
  *
- * Conventions (physics.md §4.2). A 1-D profile of length L has N points, dx = L/N, periodic.
+ * Conventions (docs/physics-surface.md §1). A 1-D profile of length L has N points, dx = L/N, periodic.
  * Its transform is zhat(q_k) = dx sum_j z_j exp(-i q_k x_j), q_k = 2 pi k / L, and its PSD is
  * C1D(q) = |zhat(q)|^2 / L (m^3), so that h_rms^2 = (1/pi) Int_0^inf C1D dq; on the grid
  * h_rms^2 = (1/L) sum_{k != 0} C1D(q_k) over positive and negative k (Parseval). A 2-D map of
@@ -18,7 +18,7 @@
  * expected h_rms over the grid's modes equals `rms_height` exactly (discrete sum, not the
  * continuum integral).
  *
- * Evolution (physics.md §4.1, a reconstruction [P]): dz/dt = -D (-Laplacian)^(order/2) z + xi,
+ * Evolution (docs/physics-surface.md §4, a reconstruction, our proposal): dz/dt = -D (-Laplacian)^(order/2) z + xi,
  * <xi(x,t) xi(x',t')> = Gamma delta(x-x') delta(t-t'). Each Fourier mode is an independent
  * Ornstein-Uhlenbeck process with rate lambda = D |q|^order; a step uses its exact transition
  * (decay exp(-lambda dt), added variance Gamma A (1-exp(-2 lambda dt))/(2 lambda)), so any dt

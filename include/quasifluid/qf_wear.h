@@ -4,7 +4,7 @@
  * @brief The wear estimator: wear as stochastic mass transport out of the friction zone,
  *        after Popov & Psakhie (2006) §5, up to the liner of a combustion engine.
  *
- * The paper's estimate (physics.md §3.1): particles of the quasi-fluid layer of depth h
+ * The paper's estimate (docs/physics-wear.md §1): particles of the quasi-fluid layer of depth h
  * detach and re-weld with jumps ~h every h/v, i.e. they diffuse with D = h v / 2; a zone of
  * size L is left after t = L^2/(h v), and in that time about one layer h is carried out:
  *
@@ -19,7 +19,7 @@
  *  - a Monte Carlo of the transport itself (qf_wear_monte_carlo): exit times, MSD, and the
  *    O(1) prefactor that the paper leaves open,
  *  - the engine duty cycle (qf_wear_engine): slider-crank kinematics, ring pressure plus gas
- *    pressure behind the ring, and the liner wear profile along the stroke (physics.md §9.1).
+ *    pressure behind the ring, and the liner wear profile along the stroke (docs/physics-wear.md §6).
  *
  * Units are SI (m, s, Pa, Pa*s, rad). A handle is used by one thread at a time.
  */
@@ -370,8 +370,8 @@ QF_API size_t qf_wear_engine_result_size(void);
 /**
  * Integrates the configured duty cycle over one cycle: the ring face wears at
  * v_wear(A) = |v| phi(|v|) c(P) (h/b)^2 with L = b = ring_width; a point y of the liner wears
- * at that rate while the ring face covers it, so per pass it loses phi c h^2 / b (physics.md
- * §9.1) and the profile is that integral per second. phi = boundary_fraction +
+ * at that rate while the ring face covers it, so per pass it loses phi c h^2 / b
+ * (docs/physics-wear.md §6) and the profile is that integral per second. phi = boundary_fraction +
  * (1 - boundary_fraction) exp(-|v|/film_velocity) models the film collapse at the reversals.
  */
 QF_API qf_status qf_wear_engine(qf_wear *wear, qf_wear_engine_result *result);

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The chain's parameter table: the one source of truth for names, SI units, defaults, bounds
- * and docs. The defaults are the reduced-unit set of physics.md §2.4 (m = f0 = k = a = 1 with
+ * and docs. The defaults are the reduced-unit reference case of docs/physics-chain.md §4 (m = f0 = k = a = 1 with
  * period 2*pi, gamma = 0.1, v = 50, N = 60), an underdamped chain that forms a layer.
  */
 #include <math.h>

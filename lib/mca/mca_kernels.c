@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Pair kinematics and the elastic many-body pair law (physics.md §1.3, §1.4, §1.7; the shear
- * factor deviates from §1.3, see docs/mca.md):
+ * Pair kinematics and the elastic many-body pair law (docs/physics-mca.md §3 and §4; why
+ * the shear factor is 2G u_t/r0: §3 there):
  *   eps_ij  = (r - r0)/r0,  theta_i = (2/N_i) sum_j eps_ij over linked and touching pairs,
  *   sigma_n = 2G eps_ij + lambda (theta_i + theta_j)/2,
  *   tau     = 2G u_t / r0,  u_t = r0 [phi_ij - (theta_i + theta_j - theta_0)/2],
@@ -9,7 +9,7 @@
  * v_t = (V_j - V_i).t - (r/2)(w_i + w_j). The tangential force is S tau r0/r, the torques
  * (r0/2) S tau, so that the law is the exact gradient of
  *   W = S r0 [G sum eps^2 + sum_i lambda N_i theta_i^2 / 8] + sum G S u_t^2 / r0
- * (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not, docs/mca.md),
+ * (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not, docs/physics-mca.md §3),
  * and whose Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly (check M1).
  * Unlinked pairs in contact: the same normal stress, clipped to compression, and with
  * viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point velocities.

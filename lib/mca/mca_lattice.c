@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The hexagonal packing of physics.md §1.2 and §1.9: rows parallel to x at pitch d*sqrt(3)/2,
+ * The hexagonal packing of docs/physics-mca.md §2 and §5: rows parallel to x at pitch d*sqrt(3)/2,
  * odd rows shifted by d/2; automaton k = row*columns + column. Friction boundary: row 0 is the
  * fixed base, the last row the rigid top, rows 1 .. rows/2-1 the lower body and the rest the
  * upper body; all nearest neighbours are linked except across the lower/upper interface

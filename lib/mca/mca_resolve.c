@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Whole-config validation, automatic values and the stability limits of velocity Verlet
- * (physics.md §8.2). The elastic limit is 2/omega_max with omega_max the largest
+ * (docs/physics-mca.md §6). The elastic limit is 2/omega_max with omega_max the largest
  * eigenfrequency of the linearised many-body pair law on a 6 x 6 periodic hexagonal block
  * (wave vectors at the M and K points of the Brillouin zone are on it), its stiffness built
  * column by column from the library's own force routine. The viscous limit is

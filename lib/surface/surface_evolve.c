@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The stochastic transport model (physics.md §4.1, a reconstruction [P]) stepped by the host:
+ * The stochastic transport model (docs/physics-surface.md §4, a reconstruction, our proposal) stepped by the host:
  * dz/dt = -D (-Laplacian)^(order/2) z + xi. Every Fourier mode is an independent
  * Ornstein-Uhlenbeck process with rate lambda = D |q|^order (the continuum symbol, so the
  * ensemble matches the closed form exactly); a step applies its exact transition

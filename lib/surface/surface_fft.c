@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * FFTs of periodic grids with GSL's mixed-radix routines, in the physics.md §4.2 convention
+ * FFTs of periodic grids with GSL's mixed-radix routines, in the convention of docs/physics-surface.md §1
  * zhat = dx sum z exp(-i q x). Sizes are validated before GSL is called (its default error
  * handler aborts): even sides >= 4 whose prime factors are 2, 3, 5, 7 (GSL's fast radices;
  * larger factors fall back to an O(n^2) generic pass, so they are refused).

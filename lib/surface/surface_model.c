@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The self-affine PSD model with roll-off and cut-offs (physics.md §4.2) and Fourier
+ * The self-affine PSD model with roll-off and cut-offs (docs/physics-surface.md §2 and §3) and Fourier
  * filtering. A realisation is a real white-noise field taken to Fourier space and filtered
  * there: the transform of real noise is Hermitian by construction (no symmetry to enforce by
  * hand), with <|what|^2> = cell * A, so what * sqrt(C/cell) has <|zhat|^2>/A = C (Gaussian

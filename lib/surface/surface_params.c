@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The surface's parameter table, the public config functions and whole-config validation.
- * Defaults: a 1 um profile of 1024 points with H = 0.8 and h_rms = 2 nm (the MCA roughness
- * of physics.md §4.2), and an evolution whose saturated roughness is of the order of nm.
+ * Defaults: a 1 um profile of 1024 points with H = 0.8 and h_rms = 2 nm (a nm roughness at
+ * the MCA scale, docs/physics-surface.md §2), and an evolution whose saturated roughness is of the order of nm.
  */
 #include <math.h>
 #include <stddef.h>

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The engine duty cycle (physics.md §9, §9.1). Slider-crank kinematics with crank radius
+ * The engine duty cycle (docs/physics-wear.md §5-§7). Slider-crank kinematics with crank radius
  * r = S/2, rod length l, lambda = r/l, omega = 2 pi n, crank angle A from firing TDC:
  *
  *     x(A) = r (1 - cos A) + l (1 - sqrt(1 - lambda^2 sin^2 A))     (0 at TDC, S at BDC)

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The closed form of physics.md §3.1 with every term, the logarithmic sensitivities and the
- * Archard comparison of §3.3. Inputs are checked here so that every entry point (handle,
+ * The closed form of docs/physics-wear.md §1 with every term, the logarithmic sensitivities
+ * and the Archard comparison of §3 there. Inputs are checked here so that every entry point (handle,
  * accumulation, engine) names the bad input the same way.
  */
 #include <math.h>

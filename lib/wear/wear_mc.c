@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Monte Carlo of the transport (physics.md §3.4): particles of size h on a lattice of
+ * Monte Carlo of the transport (docs/physics-wear.md §4): particles of size h on a lattice of
  * spacing h jump by one site every h/v of contact time, inside [0, L] (1D, sites 0..M with
  * M = round(L/h)) or [0, L]^2 (2D), and count as wear when they reach an edge site.
  *

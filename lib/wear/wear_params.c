@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The wear estimator's parameter table: the one source of truth for names, SI units,
- * defaults, bounds and docs. The defaults are the engine input set of physics.md §9/§9.1:
+ * defaults, bounds and docs. The defaults are the engine input set of docs/physics-wear.md §2 and §6:
  * grey-iron liner sigma_y = 250 MPa, h = 20 nm, P = 1 MPa, L = b = 1.5 mm ring face,
  * S = 86 mm, lambda = 0.3, 3000 rpm; ring tension 0.25 MPa, 6 MPa gas peak behind the ring,
  * half the load in boundary contact mid-stroke, the film collapsing below 2 m/s.

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * `quasifluid engine [name=value ...] [pressure_table=PATH]`: the liner wear of a piston
- * engine over its duty cycle (physics.md §9, §9.1): slider-crank kinematics, ring tension
+ * engine over its duty cycle (docs/physics-wear.md §5-§7): slider-crank kinematics, ring tension
  * plus the gas pressure behind the ring (built-in trace or a CSV of crank angle in degrees
  * and pressure in Pa), the ring face as the friction zone (L = ring_width), and the liner
  * wear profile along the stroke with its mean in nm/h.
@@ -30,7 +30,7 @@ CLI_MODEL_DEFINE(engine_model, wear);
 #define DEFAULT_SVG "engine.svg"
 
 static const char synopsis[] =
-    "Liner wear of a piston engine over its duty cycle (physics.md section 9): slider-crank\n"
+    "Liner wear of a piston engine over its duty cycle (docs/physics-wear.md): slider-crank\n"
     "kinematics (stroke, rod_length, rpm), ring-liner pressure = ring_pressure + gas pressure\n"
     "behind the ring (built-in gaussian peak, or pressure_table=PATH: CSV of crank angle in\n"
     "degrees from firing TDC and pressure in Pa over one cycle), the ring face of width\n"
@@ -242,7 +242,7 @@ int cmd_engine(int argc, char **argv)
         return r;
     if (cli_handle_help(&spec, &opt))
         return CLI_EXIT_OK;
-    /* L = b: the ring face is the friction zone (physics.md §9.1) */
+    /* L = b: the ring face is the friction zone (docs/physics-wear.md §6) */
     if (qf_wear_config_set(&cfg, "zone_length", cfg.ring_width) != QF_OK ||
         qf_wear_config_validate(&cfg) != QF_OK) {
         cli_error("engine", "%s", qf_wear_config_last_error(&cfg));

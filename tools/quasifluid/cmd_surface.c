@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * `quasifluid surface [name=value ...]`: generates a rough profile or map from the PSD model
- * (physics.md §4.2), optionally evolves it for `steps` steps of the stochastic transport model
+ * (docs/physics-surface.md §2-§3), optionally evolves it for `steps` steps of the stochastic transport model
  * (§4.1), and analyses it: h_rms, rms slope and curvature, the PSD, and a power-law fit of the
  * Hurst exponent over a band. Writes the heights as text, the PSD as CSV (q, psd, modes,
  * model) and a log-log plot of the PSD with the model line as SVG.
@@ -33,9 +33,10 @@ CLI_MODEL_DEFINE(surface_model, surface);
 static const char synopsis[] =
     "Generates a periodic rough profile (dimension=1) or square map (dimension=2) by Fourier\n"
     "filtering a self-affine PSD (Hurst exponent, roll-off, cut-offs, target rms height;\n"
-    "physics.md 4.2), optionally evolves it for `steps` exact Ornstein-Uhlenbeck steps of the\n"
-    "stochastic transport model dz/dt = -D (-d2/dx2)^(order/2) z + noise (4.1, a\n"
-    "reconstruction), and analyses it: rms height, slope and curvature, the PSD\n"
+    "docs/physics-surface.md section 3), optionally evolves it for `steps` exact\n"
+    "Ornstein-Uhlenbeck steps of the stochastic transport model\n"
+    "dz/dt = -D (-d2/dx2)^(order/2) z + noise (section 4 there, a reconstruction), and\n"
+    "analyses it: rms height, slope and curvature, the PSD\n"
     "C1D = |zhat|^2/L (C2D = |zhat|^2/A, radially averaged), and a least-squares fit of\n"
     "log C against log q over [fit_min, fit_max] giving the Hurst exponent and its error.\n"
     "Without --json it writes the heights to " DEFAULT_HEIGHTS ", the PSD to " DEFAULT_CSV "\n"

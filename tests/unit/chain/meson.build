@@ -1,4 +1,4 @@
-# Contract tests of the chain API and the core conventions it carries (issue 2).
+# Contract tests of the chain API and the core conventions it carries.
 chain_contract_tests = [
   'test_chain_param_table',
   'test_chain_bad_input',

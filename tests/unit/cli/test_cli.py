@@ -95,7 +95,7 @@ def json_contract():
     assert obj["time"] == 400 and obj["integrator"] == "verlet"
     assert obj["wear_velocity"] is None  # the chain cannot know it: NaN -> null
     assert len(obj["depth"]) == len(obj["mean_velocity"]) == 13
-    # Energy ledger W = D + K + U (physics.md check C7: within 1%).
+    # Energy ledger W = D + K + U (check C7, docs/physics-chain.md §5: within 1%).
     w = obj["input_work"]
     assert w > 0 and abs(w - obj["dissipated_energy"] - obj["kinetic_energy"]
                          - obj["potential_energy"]) <= 0.01 * w

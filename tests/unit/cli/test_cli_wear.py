@@ -6,7 +6,7 @@ Usage: test_cli_wear.py QUASIFLUID LIST_WEAR_PARAMS DOCS_WEAR_MD DUTY_CYCLE_CSV 
 
 The --json keys are read from the `wear-keys` and `engine-keys` blocks of docs/wear.md and the
 parameter names from the library (LIST_WEAR_PARAMS), so neither is copied here. The values are
-checked against the formulas of physics.md §3 and §9.1 for the inputs given on the command line.
+checked against the formulas of docs/physics-wear.md §1 and §6 for the inputs given on the command line.
 """
 import csv
 import json
@@ -62,7 +62,7 @@ def close(a, b, rel=1e-12):
 
 @case
 def wear_json_contract_and_formula():
-    # v = 8.6 m/s, P = 1 MPa, sigma_y = 250 MPa, L = 1.5 mm, h = 20 nm: 22 nm/h (physics.md §9)
+    # v = 8.6 m/s, P = 1 MPa, sigma_y = 250 MPa, L = 1.5 mm, h = 20 nm: 22 nm/h (docs/physics-wear.md §2)
     args = ["velocity=8.6", "pressure=1e6", "yield_stress=250e6", "zone_length=1.5e-3",
             "layer_depth=20e-9", "duration=7200"]
     r = run("wear", "--json", *args)

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The elastic medium (physics.md §1.11):
+ * The elastic medium (docs/physics-mca.md §3):
  * M1 homogenised Hooke's law on the hexagonal cell, exact: the library's pair law and
  *    Love-Weber average under the linearised kinematics of a homogeneous strain give
  *    sigma = 2G eps + lambda tr(eps) I to round-off, for any symmetric eps;
@@ -64,7 +64,7 @@ static void test_m1_exact_hooke(void **state)
     m1_case(m, 0, 0, 1e-3);
     m1_case(m, 3e-4, -7e-4, 2.5e-4);
     m1_case(m, -1e-3, -1e-3, 0);
-    /* The shear factor matters: with v_t/(2 r0) (physics.md §1.3 as written) the shear stress
+    /* The shear factor matters: with v_t/(2 r0) (the tensorial half, docs/physics-mca.md §3) the shear stress
      * of this law would be half of 2G eps_xy; check that ours is not. */
     m1_case(m, 0, 0, -4e-4);
     qf_mca_destroy(m);

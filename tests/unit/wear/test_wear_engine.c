@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Engine kinematics and the duty-cycle integral, unit level:
- *  - slider crank (physics.md §9): S = 86 mm, 3000 rpm, lambda = 0.3 give c_m = 2 S n =
+ *  - slider crank (docs/physics-wear.md §5): S = 86 mm, 3000 rpm, lambda = 0.3 give c_m = 2 S n =
  *    8.6 m/s and v_max = 14.1 m/s near A = 75 deg; x(0) = 0, x(pi) = S, v = 0 at both;
  *  - the per-pass law of §9.1: with constant pressure and boundary share, mid stroke loses
  *    c h^2 / b per pass, two passes per revolution, whatever the speed;
@@ -37,7 +37,7 @@ static void test_kinematics(void **state)
     assert_int_equal(qf_wear_engine_at(w, PI, &p), QF_OK);
     assert_close(p.position, 0.086, 0, 1e-12);
     assert_close(p.velocity, 0, 1e-9, 0);
-    /* the approximate form r w (sin A + lambda/2 sin 2A) of physics.md §9 to O(lambda^3) */
+    /* the approximate form r w (sin A + lambda/2 sin 2A) of docs/physics-wear.md §5 to O(lambda^3) */
     double r = 0.043, om = 2 * PI * 50, lam = 0.3;
     for (double a = 0.1; a < 2 * PI; a += 0.37) {
         assert_int_equal(qf_wear_engine_at(w, a, &p), QF_OK);
@@ -64,7 +64,7 @@ static void test_per_pass_law(void **state)
     qf_wear_config_set(&cfg, "gas_pressure_peak", 0);
     qf_wear_config_set(&cfg, "boundary_fraction", 1);
     qf_wear_config_set(&cfg, "film_velocity", 0);
-    qf_wear_config_set(&cfg, "ring_width", 1.5e-3); /* the worked example of physics.md §9.1 */
+    qf_wear_config_set(&cfg, "ring_width", 1.5e-3); /* the worked example of docs/physics-wear.md §6 */
     const double rpms[] = {1500, 3000, 6000};
     for (int k = 0; k < 3; k++) {
         qf_wear_config_set(&cfg, "rpm", rpms[k]);
@@ -74,7 +74,7 @@ static void test_per_pass_law(void **state)
         double dz = (1e6 / 250e6) * 20e-9 * 20e-9 / 1.5e-3; /* 1.07e-15 m per pass */
         assert_close(res.mid_stroke_wear_per_pass, dz, 0, 1e-4);
         assert_close(res.mid_stroke_wear_velocity, 2 * rpms[k] / 60 * dz, 0, 1e-4);
-        if (k == 1) /* physics.md §9.1: 0.38 nm/h at 3000 rpm */
+        if (k == 1) /* docs/physics-wear.md §6: 0.38 nm/h at 3000 rpm */
             assert_close(res.mid_stroke_wear_velocity * 1e9 * 3600, 0.38, 0.01, 0);
         /* the ring face wears at the time average of |v| c (h/b)^2 = c_m c (h/b)^2 */
         double ring = 2 * 0.086 * rpms[k] / 60 * (1e6 / 250e6) * pow(20e-9 / 1.5e-3, 2);

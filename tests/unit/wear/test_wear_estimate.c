@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The closed form of physics.md §3.1 against the formulas, term by term, to 1e-12 relative;
+ * The closed form of docs/physics-wear.md §1 against the formulas, term by term, to 1e-12 relative;
  * the logarithmic sensitivities against central finite differences of the library's own
  * wear velocity; the Archard comparison of §3.3; eq. (1) and the host's contact fraction.
  *
  * Inputs: v = 10 m/s, P = 1 MPa, sigma_y = 250 MPa, L = 1.5 mm (the friction-zone size, here
- * a ring face), h = 20 nm: physics.md §9.1 gives v_wear = 22 nm/h for the ring at 8.6 m/s.
+ * a ring face), h = 20 nm: docs/physics-wear.md §2 gives v_wear = 22 nm/h for the ring at 8.6 m/s.
  */
 #include <string.h>
 
@@ -46,7 +46,7 @@ static void test_closed_form_terms(void **state)
     assert_close(e.archard_equivalent_k, 3 * (h / L) * (h / L), 0, REL);
     assert_close(e.archard_wear_velocity, e.wear_velocity, 0, REL);
     assert_true(e.archard_equivalent_k > 1e-13 && e.archard_equivalent_k < 1e-8);
-    /* the worked number of physics.md §9.1: at the mean piston speed c_m = 8.6 m/s the ring
+    /* the worked number of docs/physics-wear.md §2: at the mean piston speed c_m = 8.6 m/s the ring
      * face loses 22 nm/h */
     qf_wear_estimate ring = {.struct_size = sizeof ring};
     assert_int_equal(qf_wear_evaluate(w, 8.6, 1e6, NAN, &ring), QF_OK);

@@ -1,4 +1,4 @@
-# Physics validation of the sheet chain (physics.md §2 and §8.1, issue 2); results and
+# Physics validation of the sheet chain (docs/physics-chain.md); results and
 # commands in docs/validation-chain.md. Each test takes 1-8 s alone on this machine and stays
 # under ~20 s when loaded; the timeouts leave a 3x margin on that.
 chain_validation_tests = {

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The chain of physics.md §2.4 (checks C5-C7): N = 60 sheets, reduced units m = f0 = k = a = 1,
+ * The chain of docs/physics-chain.md §4 (checks C5-C7): N = 60 sheets, reduced units m = f0 = k = a = 1,
  * velocity drive ramped over 3000, averages over the trailing window 3000 of a run of 6000,
  * unbreakable base spring with the matched dashpot gamma1 = 1.
  */
@@ -130,7 +130,7 @@ static void check_layer(double v, double dt)
     qf_chain_config cfg = layer_config(gamma, v, dt);
     cv_set(&cfg, "duration", 12000);
     layer_run r = run_layer(&cfg, 10);
-    double fr = 4.0 / CV_PI * gamma * 0.9975; /* retrapping force, physics.md §2.3 */
+    double fr = 4.0 / CV_PI * gamma * 0.9975; /* retrapping force, docs/physics-chain.md §3 */
     double lo = gamma * v, hi = gamma * v / fr;
     double mean = 0, dev = 0, sum = 0;
     for (size_t i = 0; i < r.top; i++)

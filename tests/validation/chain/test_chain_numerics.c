@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * C8 dimensionless scaling (physics.md §2.2) and the measured convergence order of the
+ * C8 dimensionless scaling (docs/physics-chain.md §2) and the measured convergence order of the
  * fixed-step integrators (§8.1).
  */
 #include "chain_validation.h"

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Single interface (physics.md §2.3, checks C1-C4): layers = 0 in the stress drive is one free
+ * Single interface (docs/physics-chain.md §3, checks C1-C4): layers = 0 in the stress drive is one free
  * sheet on a sinusoidal base with a dashpot alpha1 to ground, m x'' + alpha1 x' + f0 sin kx = F.
  * In reduced units m = f0 = k = 1 this is phi'' + gamma phi' + sin phi = f with gamma = alpha1,
  * the tilted washboard / RCSJ junction.
@@ -25,7 +25,7 @@ static qf_chain_config single(double gamma, double dt)
 /* ---- C1: static threshold ------------------------------------------------------------- */
 
 /*
- * f ramped slowly from 0 (a sudden f = 0.999 at phi = 0 overshoots the saddle, physics.md).
+ * f ramped slowly from 0 (a sudden f = 0.999 at phi = 0 overshoots the saddle, docs/physics-chain.md §3).
  * Ramp 20000: near the end the equilibrium moves at d(asin f)/dt = r/sqrt(1-f^2) = 1.1e-3,
  * kinetic energy 6e-7, against a barrier of (2 sqrt2/3)(1-f)^(3/2) = 3e-5 at f = 0.999, so
  * the adiabatic lag cannot carry it over (50x margin). dt = 0.02 (rk4, omega <= 1).
@@ -120,7 +120,7 @@ static double retrap(double gamma, double dt, double rate_factor)
 static void test_c2_retrapping(void **state)
 {
     (void)state;
-    /* physics.md §2.3: f_r / (4 gamma / pi) by an independent RK4 computation */
+    /* docs/physics-chain.md §3: f_r / (4 gamma / pi) by an independent RK4 computation */
     const double gammas[] = {0.01, 0.05, 0.1};
     const double ratio[] = {1.0000, 0.9994, 0.9975};
     for (int i = 0; i < 3; i++) {
@@ -137,7 +137,7 @@ static void test_c2_retrapping(void **state)
 
 /*
  * Running at f = 1.05, then f swept down to 1 - 1e-4 over 200 time units and held for 4000.
- * The running state survives iff f_r(gamma) < 1 - 1e-4: by physics.md f_r(1.18) = 0.99988,
+ * The running state survives iff f_r(gamma) < 1 - 1e-4: by docs/physics-chain.md §3 f_r(1.18) = 0.99988,
  * and no running state exists at f = 1- for gamma >= 1.19. Survival: no backward swing and
  * still advancing (> 2 periods) over the last 2000 time units.
  */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Numerical extremes of the chain (physics.md §8.1, issue 2): no damping, stiff damping,
+ * Numerical extremes of the chain (docs/physics-chain.md §6): no damping, stiff damping,
  * sliding velocities over six decades, N = 1 and N = 1e5, and forced blow-ups, which must be
  * reported with the step and roll the state back.
  */
@@ -110,7 +110,7 @@ static void test_stiff_damping(void **state)
     for (int j = 0; j < 2; j++) {
         qf_chain_config cfg = stiff_config(names[j], 1e-3);
         assert_status(qf_chain_stable_dt(&cfg, &limits[j]), QF_OK, "stable_dt");
-        /* damping, not stiffness, sets the step (physics.md §8.1): with the Gershgorin damping
+        /* damping, not stiffness, sets the step (docs/physics-chain.md §6): with the Gershgorin damping
          * rate c = 4 alpha/m = 4e4, rk4's real-axis bound is 2.785/c and verlet's predictor-
          * corrector kick (1-z)(1-z+z^2) = -1, z = hc/2, gives 3.087/c */
         double expect = (j == 0 ? 3.087 : 2.785) / 4e4;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Dynamics of the MCA domain (physics.md §1.11):
+ * Dynamics of the MCA domain (docs/physics-mca.md, docs/mca.md):
  * M5 energy and momentum of a free periodic elastic block (eta = 0, no switching) under
  *    velocity Verlet over 1e5 steps;
  * M8 viscous traction between two unlinked rows sheared at dv;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The computed stability limit of velocity Verlet (physics.md §8.2): at 0.9x it is stable
+ * The computed stability limit of velocity Verlet (docs/physics-mca.md §6): at 0.9x it is stable
  * over a long run, at 1.5x the run is reported as QF_ERR_UNSTABLE naming the step and the
  * automaton, the state of the start of the call comes back and no observable is NaN.
  * (The config refuses dt beyond the limit, so the 1.5x run sets the handle's step

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * M3 (physics.md §1.11): P- and S-pulse arrival across a periodic block. A Gaussian velocity
+ * M3 (docs/physics-mca.md §3): P- and S-pulse arrival across a periodic block. A Gaussian velocity
  * pulse (width 6 row pitches, plane in x) splits into two halves travelling at the wave speed;
  * the peak of the row-averaged velocity 80 rows away arrives after 80 pitch / c. Expected
  * c_p = sqrt((lambda + 2G)/rho) = 5962.6 m/s (vy pulse) and c_s = sqrt(G/rho) = 3187.1 m/s

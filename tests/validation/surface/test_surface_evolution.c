@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Checks T1-T3 of physics.md §4.1 for the stochastic transport model (a reconstruction).
+ * Checks T1-T3 of docs/physics-surface.md §4 for the stochastic transport model (a reconstruction).
  * From a flat start every mode is an Ornstein-Uhlenbeck process, so the ensemble PSD is
  *   C(q, t) = (Gamma / (2 lambda)) (1 - exp(-2 lambda t)),  lambda = D q^order,
  * for any dt (the step is the exact transition). Tolerances come from the sample: for each bin

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Checks T4-T6 of physics.md §4.2 for the Fourier-filter generator.
+ * Checks T4-T6 of docs/physics-surface.md §1-§3 for the Fourier-filter generator.
  * T4: the ensemble mean of |zhat_k|^2/L over 1000 realisations equals the model C(q_k).
  *   Gaussian amplitudes: |zhat_k|^2/L is exponential (relative std 1; the real Nyquist mode
  *   chi^2_1, relative std sqrt 2), so the mean of n = 1000 has relative std 1/sqrt(n) = 3.2 %

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Engine check of physics.md §9 and §9.1: the liner of a passenger-car engine.
+ * Engine check of docs/physics-wear.md §5-§7: the liner of a passenger-car engine.
  *
  * Every input (SI):
  *   stroke S = 0.086 m, rod length l = 0.14333 m (lambda = r/l = 0.3, r = S/2),

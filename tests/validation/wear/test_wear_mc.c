@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The Monte Carlo of the transport against the analytic laws (physics.md §3.4).
+ * The Monte Carlo of the transport against the analytic laws (docs/physics-wear.md §4).
  *
  * Model: particles of size h on a lattice of spacing h, one jump of +-h (1D) or to one of
  * the four neighbours (2D) per jump time h/v, made with probability c (the real-contact
