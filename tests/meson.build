@@ -1,4 +1,5 @@
-# Test suites: unit, validation, abi, python, fuzz; benchmarks under bench (meson benchmark).
+# Test suites: unit, validation, abi, python, fuzz (docs: tests of the user docs, in unit); benchmarks
+# under bench (meson benchmark).
 # Each model adds its own subdirectory; missing ones are skipped so that suites land alone.
 cmocka_dep = dependency('cmocka')
 test_include = include_directories('common')
@@ -8,7 +9,7 @@ test_env = environment()
 # reach it.
 test_env.set('CMOCKA_MESSAGE_OUTPUT', 'TAP')
 
-foreach suite : ['unit', 'validation', 'abi', 'fuzz', 'python', 'bench']
+foreach suite : ['unit', 'validation', 'abi', 'fuzz', 'python', 'bench', 'docs']
   if fs.is_dir(suite) and fs.exists(suite / 'meson.build')
     subdir(suite)
   endif

@@ -6,7 +6,16 @@
  * v = 20, hold, ramp to v = 50, hold, in the reduced units of the library's defaults:
  * m = f0 = k = a = 1, gamma = 0.1); the observer prints the time, the velocity, the layer
  * depth, the sliding interfaces and the friction coefficient every 500 s. At the end of each
- * plateau the layer has grown with the velocity (M ~ gamma v: about 3, then about 6).
+ * plateau the layer has grown with the velocity (M ~ gamma v + 0 to 2: 3 sliding interfaces
+ * at v = 20, 8 at v = 50). It prints, among its other lines:
+ *
+ * <!-- example-output c-chain-layer: chain_layer -->
+ *   time/s  V/(m/s)      depth/m         mu
+ *     5000    20.00            3     0.6670
+ *     ...
+ *     9000    50.00            8     0.6254
+ * final: 8 sliding interfaces (7 contiguous from the top), layer depth 8 m
+ * <!-- /example-output -->
  *
  * Build out of tree against an installed libquasifluid:
  *
