@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The user-facing text speaks to users and stands on its own.
 
-Scans docs/, README.md, the public headers, the Python package, the examples and the help of
-every `quasifluid` subcommand for references that only make sense inside the project's own
+Scans docs/, README.md, the public headers, the Python package, the examples, the sources of
+the library and of the program, and the help of every `quasifluid` subcommand for references that only make sense inside the project's own
 way of working: a physics.md that is not in the repository, issue numbers, "the card", "the
 brief", "the lead", sessions, absolute paths of a particular machine. Each finding is printed
 as FILE:LINE: the rule and the line. TAP output.
@@ -77,11 +77,14 @@ def self_test():
 
 
 def user_files(root):
-    """The files users read: docs, README, headers, the Python package, the examples."""
+    """The files users read: docs, README, headers, the Python package, the examples; and
+    the sources of the library and the program, whose comments and strings (parameter docs,
+    messages, help) reach users too."""
     pats = ["README.md", "docs/**/*.md", "docs/**/*.svg", "include/**/*.h", "include/**/*.h.in",
             "bindings/python/quasifluid/*.py", "bindings/python/*.toml", "bindings/python/*.md",
             "examples/**/*.c", "examples/**/*.py", "examples/**/*.md", "examples/**/Makefile",
-            "examples/**/*.csv"]
+            "examples/**/*.csv", "lib/**/*.c", "lib/**/*.h", "tools/**/*.c", "tools/**/*.h",
+            "tools/*.sh"]
     seen = []
     for p in pats:
         for f in sorted(root.glob(p)):

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """No handle leaks: create and destroy many chains under a memory bound.
 
-The issue asks for a million: the test does QF_LEAK_ITERATIONS chain round trips (default
+A million round trips: the test does QF_LEAK_ITERATIONS chain round trips (default
 1e6, ~11-40 s depending on the machine's load; one create/close costs ~11-35 us, mostly the
 library's own create: arrays, mt19937 seeding), and a tenth / a hundredth of that for the
 other models, whose creates cost more. Sanitizer builds set 2e4.
