@@ -24,8 +24,14 @@ quote or of the output, whichever is coarser), and every DOCFILE must equal its 
 IDs run are the ones named, or all. TAP output; exit 1 on any difference.
 --write: replace the quoted lines and the DOCFILEs by what the commands print today.
 --list: print the IDs found.
+--commands DOC ...: run every `quasifluid ...` line of the code blocks of DOC that no marker
+covers (examples of invocations without a quoted output) and fail on a non-zero exit status.
+--expect-ids LIST: fail unless the marker IDs, and the docs whose code blocks show commands,
+are exactly those LIST names (lines "ID" and "commands DOC").
 
 Usage: doc_examples.py --source ROOT --build BUILD [--write | --list] [ID ...]
+       doc_examples.py --source ROOT --build BUILD --commands DOC ...
+       doc_examples.py --source ROOT --build BUILD --expect-ids LIST
 """
 import argparse
 import os
@@ -269,6 +275,77 @@ def rewrite(ex, edits, whole, base):
     ex.path.write_text("".join(lines))
 
 
+def documented_commands(path, examples):
+    """(line number, command) of the `quasifluid` invocations shown in the code blocks
+    (fenced, or indented by 4) of a markdown file, outside the example-output markers."""
+    covered, quoted = set(), {e.command for e in examples if e.command}
+    for e in examples:
+        if e.path == path:
+            covered.update(range(e.start, e.end + 1))
+    out, fenced = [], False
+    for no, line in enumerate(path.read_text().splitlines()):
+        if line.strip().startswith("```"):
+            fenced = not fenced
+            continue
+        if no in covered or not (fenced or line.startswith("    ")):
+            continue
+        text = line.strip()
+        if text.startswith("$ "):
+            text = text[2:]
+        words = shlex.split(text, comments=True) if text.startswith("quasifluid") else []
+        if not words or words[0] != "quasifluid" or (len(words) > 1 and words[1].endswith(":")):
+            continue
+        if ">" in words:  # the shell's redirection is not part of the command
+            words = words[:words.index(">")]
+        if shlex.join(words) not in quoted:  # run by its example test already
+            out.append((no + 1, shlex.join(words)))
+    return out
+
+
+def run_commands(docs, source, build, examples):
+    checks = [(doc, no, cmd) for doc in docs
+              for no, cmd in documented_commands(source / doc, examples)]
+    print("1..%d" % len(checks))
+    failed = 0
+    for n, (doc, no, cmd) in enumerate(checks, 1):
+        with tempfile.TemporaryDirectory(prefix="qf-doc-command-") as tmp:
+            for entry in ("examples", "bindings"):
+                os.symlink(source / entry, pathlib.Path(tmp) / entry)
+            output, status = run(cmd, source, build, tmp)
+        if status == 0:
+            print("ok %d - %s:%d: %s" % (n, doc, no, cmd))
+        else:
+            failed += 1
+            print("not ok %d - %s:%d: %s (exit status %d)" % (n, doc, no, cmd, status))
+            for line in output.splitlines()[-10:]:
+                print("#   " + line)
+    return 1 if failed else 0
+
+
+def check_index(listing, source, examples):
+    entries = [l.split() for l in open(listing) if l.strip() and not l.startswith("#")]
+    listed_ids = sorted(e[0] for e in entries if e[0] != "commands")
+    listed_docs = sorted(e[1] for e in entries if e[0] == "commands")
+    found_ids = sorted(e.id for e in examples)
+    found_docs = sorted(str(p.relative_to(source)) for pattern in ("README.md", "docs/*.md")
+                        for p in sorted(source.glob(pattern))
+                        if documented_commands(p, examples))
+    print("1..2")
+    status = 0
+    for n, (what, listed, found) in enumerate([("quoted example outputs", listed_ids,
+                                                found_ids),
+                                               ("docs that show commands", listed_docs,
+                                                found_docs)], 1):
+        if listed == found:
+            print("ok %d - every one of the %s is registered" % (n, what))
+            continue
+        status = 1
+        print("not ok %d - the %s and %s differ" % (n, what, listing))
+        print("#   only in the docs: %s" % " ".join(sorted(set(found) - set(listed))))
+        print("#   only in the list: %s" % " ".join(sorted(set(listed) - set(found))))
+    return status
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--source", required=True, type=pathlib.Path)
@@ -276,8 +353,10 @@ def main():
     ap.add_argument("--write", action="store_true")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--expect-ids", metavar="FILE",
-                    help="fail unless the ids in the docs are exactly those listed in FILE")
-    ap.add_argument("ids", nargs="*")
+                    help="fail unless the ids and docs with commands are those FILE lists")
+    ap.add_argument("--commands", action="store_true",
+                    help="run the commands shown in the code blocks of the docs named")
+    ap.add_argument("ids", nargs="*", help="example ids (docs with --commands)")
     args = ap.parse_args()
     source, build = args.source.resolve(), args.build.resolve()
     examples = find_examples(source)
@@ -286,16 +365,9 @@ def main():
             print(e.id)
         return 0
     if args.expect_ids:
-        listed = [l.strip() for l in open(args.expect_ids) if l.strip() and l[0] != "#"]
-        found = [e.id for e in examples]
-        print("1..1")
-        if sorted(listed) == sorted(found):
-            print("ok 1 - every quoted example output is registered")
-            return 0
-        print("not ok 1 - the examples in the docs and %s differ" % args.expect_ids)
-        print("#   only in the docs: %s" % " ".join(sorted(set(found) - set(listed))))
-        print("#   only in the list: %s" % " ".join(sorted(set(listed) - set(found))))
-        return 1
+        return check_index(args.expect_ids, source, examples)
+    if args.commands:
+        return run_commands(args.ids, source, build, examples)
     chosen = [e for e in examples if not args.ids or e.id in args.ids]
     unknown = set(args.ids) - {e.id for e in examples}
     if unknown:

@@ -2,7 +2,8 @@
 # repository, issue numbers, the project's process or machine paths, in docs/, README, the
 # headers, the Python package, the examples and the CLI help), and their example outputs
 # (doc_examples.py: each quoted output of examples.list is rerun and compared, within the
-# printed precision; `doc_examples.py --source . --build build --write` refreshes them).
+# printed precision, and the commands the docs show are run; `doc_examples.py --source .
+# --build build --write` refreshes the quoted outputs).
 docs_python = find_program('/usr/bin/python3', 'python3', required: false)
 docs_root = meson.project_source_root()
 if docs_python.found()
@@ -19,11 +20,19 @@ if docs_python.found()
       args: [doc_examples, '--source', docs_root, '--build', meson.project_build_root(),
         '--expect-ids', files('examples.list')],
       suite: ['unit', 'docs'], protocol: 'tap', timeout: 30)
-    foreach id : fs.read('examples.list').strip().split('\n')
-      if id != '' and not id.startswith('#')
-        test('doc-example-' + id, docs_python,
+    foreach entry : fs.read('examples.list').strip().split('\n')
+      words = entry.strip().split(' ')
+      if entry.strip() == '' or entry.startswith('#')
+        continue
+      elif words[0] == 'commands'
+        test('doc-commands-' + fs.stem(words[1]), docs_python,
           args: [doc_examples, '--source', docs_root, '--build', meson.project_build_root(),
-            id],
+            '--commands', words[1]],
+          suite: ['unit', 'docs'], protocol: 'tap', timeout: 60)
+      else
+        test('doc-example-' + words[0], docs_python,
+          args: [doc_examples, '--source', docs_root, '--build', meson.project_build_root(),
+            words[0]],
           suite: ['unit', 'docs'], protocol: 'tap', timeout: 60)
       endif
     endforeach
