@@ -18,7 +18,7 @@ import sys
 # (name, pattern): a match is a finding. Case-insensitive.
 RULES = [
     ("a physics.md outside the repository", r"(?<![\w-])physics\.md"),
-    ("an issue number", r"\bissues?\s*#?\d+|(?<![\w&])#\d+\b(?!\s*[-:]?\s*\w+\s*\()"),
+    ("an issue number", r"\bissues?\s*#?\d+|(?:^|[\s(])#\d{1,5}\b"),
     ("the project's issues", r"\bthe issue(?:'s|s)?\b"),
     ("the card", r"\b(?:design\s+)?cards?\b(?:'s)?"),
     ("the brief", r"\b(?:the|task|our|a)\s+brief\b"),
@@ -44,6 +44,7 @@ MUST_CATCH = [
     ("a session", "the two runs of this session"),
     ("a machine path", "`/work/shared/design.md` calls its contents examples"),
     ("a machine path", "see /home/user/notes.txt"),
+    ("an issue number", "fixed in (#14)"),
 ]
 MUST_PASS = [
     " * @brief The multi-layer Tomlinson-sheet chain, eq. (2) of Popov & Psakhie (2006).",
@@ -52,6 +53,8 @@ MUST_PASS = [
     "docs/physics-wear.md §6",
     "installs into /usr/local/lib/python3/dist-packages",
     "the wildcard in `global:`",
+    '<polyline stroke="#333333" fill="#1f77b4"/>',
+    "#define QF_MAX 12",
 ]
 
 
