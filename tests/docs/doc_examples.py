@@ -38,7 +38,6 @@ import os
 import pathlib
 import re
 import shlex
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -99,8 +98,8 @@ def find_examples(root):
 
 
 def strip_lead(line, lead):
-    """The block line without the marker's comment leader (and, for a leader of blanks,
-    without at most that many blanks)."""
+    """The block line without the marker's comment leader (a line indented less than a
+    leader of blanks loses its blanks)."""
     if line.startswith(lead):
         return line[len(lead):]
     if line.strip() == lead.strip():
