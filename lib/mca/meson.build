@@ -6,6 +6,8 @@ lib_sources += files(
   'mca_kernels.c',
   'mca_sweep.c',
   'mca_stress.c',
+  'mca_hardening.c',
+  'mca_return.c',
   'mca.c',
   'mca_observe.c',
 )
