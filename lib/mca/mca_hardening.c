@@ -85,35 +85,13 @@ qf_status qf_mca_hardening_from_config(mca_hardening *curve, const qf_mca_config
                                  cfg->breaking_strain, message, message_size);
 }
 
-int qf_mca_hardening_segment(const mca_hardening *curve, double eps_p)
-{
-    if (eps_p < curve->plastic_strain[1])
-        return MCA_HARDENING_AB;
-    if (eps_p < curve->plastic_strain[2])
-        return MCA_HARDENING_BC;
-    return MCA_HARDENING_BEYOND_C;
-}
-
-static double stress_on(const mca_hardening *curve, int segment, double eps_p)
-{
-    return curve->yield_stress[segment] +
-           curve->modulus[segment] * (eps_p - curve->plastic_strain[segment]);
-}
-
-double qf_mca_hardening_stress(const mca_hardening *curve, double eps_p)
-{
-    if (isnan(eps_p))
-        return eps_p;
-    return stress_on(curve, qf_mca_hardening_segment(curve, eps_p), eps_p);
-}
-
 double qf_mca_hardening_increment(const mca_hardening *curve, double eps_p, double trial,
                                   double three_G)
 {
     if (isnan(eps_p) || isnan(trial) || isnan(three_G))
         return NAN;
     int k = qf_mca_hardening_segment(curve, eps_p);
-    double excess = trial - stress_on(curve, k, eps_p);
+    double excess = trial - qf_mca_hardening_stress_on(curve, k, eps_p);
     if (!(excess > 0))
         return 0;
     /* On segment k the equation is linear: excess at its start minus (3G + H_k) times the

@@ -54,11 +54,29 @@ qf_status qf_mca_hardening_init(mca_hardening *curve, double youngs_modulus,
 qf_status qf_mca_hardening_from_config(mca_hardening *curve, const qf_mca_config *cfg,
                                        char *message, size_t message_size);
 
-/* The segment (MCA_HARDENING_*) that eps_p (>= 0) lies on. */
-int qf_mca_hardening_segment(const mca_hardening *curve, double eps_p);
+/* The segment (MCA_HARDENING_*) that eps_p (>= 0) lies on. Inline: every automaton asks for
+ * its yield stress every step. */
+static inline int qf_mca_hardening_segment(const mca_hardening *curve, double eps_p)
+{
+    if (eps_p < curve->plastic_strain[1])
+        return MCA_HARDENING_AB;
+    if (eps_p < curve->plastic_strain[2])
+        return MCA_HARDENING_BC;
+    return MCA_HARDENING_BEYOND_C;
+}
 
-/* sigma_Y(eps_p) for eps_p >= 0, Pa (sigma_0 beyond C). */
-double qf_mca_hardening_stress(const mca_hardening *curve, double eps_p);
+/* sigma_Y on segment k at eps_p. */
+static inline double qf_mca_hardening_stress_on(const mca_hardening *curve, int k, double eps_p)
+{
+    return curve->yield_stress[k] + curve->modulus[k] * (eps_p - curve->plastic_strain[k]);
+}
+
+/* sigma_Y(eps_p) for eps_p >= 0, Pa (sigma_0 beyond C; NaN for NaN). */
+static inline double qf_mca_hardening_stress(const mca_hardening *curve, double eps_p)
+{
+    /* A NaN compares false everywhere: segment BEYOND_C, and 0 * NaN keeps it NaN. */
+    return qf_mca_hardening_stress_on(curve, qf_mca_hardening_segment(curve, eps_p), eps_p);
+}
 
 /*
  * The plastic increment of a radial return: the d >= 0 that solves

@@ -3,6 +3,10 @@ if get_option('benchmarks')
   bench_mca = executable('bench_mca', 'bench_mca.c', dependencies: test_deps)
   benchmark('bench_mca', bench_mca, suite: ['mca'], timeout: 600)
 
+  # ns per automaton of the plasticity (radial return, pair offsets).
+  bench_mca_return = executable('bench_mca_return', 'bench_mca_return.c', dependencies: test_deps)
+  benchmark('bench_mca_return', bench_mca_return, suite: ['mca'], timeout: 120, verbose: true)
+
   # Instructions and simulated memory traffic per automaton-step (cachegrind: repeatable on a
   # shared machine); exits 77 (skipped) without valgrind.
   memory_python = find_program('/usr/bin/python3', 'python3', required: false)

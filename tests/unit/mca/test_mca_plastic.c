@@ -197,6 +197,7 @@ static void test_increment_across_segments(void **state)
 
 /* The perfect cell: d, t_z = d, r0 = d, lever d/2, face S = t_z d/sqrt(3), volume
  * (sqrt(3)/2) d^2 t_z: the Love-Weber weight of every pair is q S/V = 1/3. */
+#define PI 3.14159265358979323846 /* M_PI is not ISO C */
 #define DIAMETER 2.5e-9
 static const double R0 = DIAMETER;
 static double face_area(void) { return DIAMETER * DIAMETER / sqrt(3.0); }
@@ -206,7 +207,7 @@ static double cell_weight(void) { return 0.5 * DIAMETER * face_area() / cell_vol
 /* An end along angle k * 60 degrees with weight w. */
 static mca_pair_end end_at(int k, double w, double sn, double tau)
 {
-    double a = M_PI / 3 * k;
+    double a = PI / 3 * k;
     mca_pair_end e = {cos(a), sin(a), w, w, sn, tau};
     return e;
 }
@@ -440,7 +441,7 @@ typedef struct strain {
 /* The pair strain n.eps.n and the shear strain t.eps.n (linearised kinematics). */
 static void pair_strains(strain e, int k, double *normal, double *shear)
 {
-    double a = M_PI / 3 * k, nx = cos(a), ny = sin(a);
+    double a = PI / 3 * k, nx = cos(a), ny = sin(a);
     double ex = e.xx * nx + e.xy * ny, ey = e.xy * nx + e.yy * ny;
     *normal = nx * ex + ny * ey;
     *shear = -ny * ex + nx * ey;
