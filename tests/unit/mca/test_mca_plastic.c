@@ -28,7 +28,7 @@
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
-/* The 480 MPa grade of Table 1 (the defaults) as physics.md §1.5 tabulates it. */
+/* The 480 MPa grade of Table 1 (the defaults) as docs/mca-plasticity.md tabulates it. */
 #define SPEC_ELASTIC_LIMIT 306e6
 #define SPEC_YIELD_STRESS 480e6
 #define SPEC_ULTIMATE 552e6
@@ -64,8 +64,8 @@ static void test_curve_points_and_moduli(void **state)
     material m = default_material();
     const mca_hardening *h = &m.curve;
     double E = m.E;
-    /* Points from their definition (uniaxial curve minus sigma/E) and as physics.md lists
-     * them (6 digits: 1e-5 relative). */
+    /* Points from their definition (uniaxial curve minus sigma/E) and as tabulated (five
+     * significant digits). */
     assert_close(h->plastic_strain[0], 0, 0, 0);
     assert_close(h->plastic_strain[1], 0.015 - 480e6 / E, 0, 1e-15);
     assert_close(h->plastic_strain[2], 0.04 - 552e6 / E, 0, 1e-15);
@@ -74,7 +74,7 @@ static void test_curve_points_and_moduli(void **state)
     assert_close(h->yield_stress[0], SPEC_ELASTIC_LIMIT, 0, 1e-15);
     assert_close(h->yield_stress[1], SPEC_YIELD_STRESS, 0, 1e-15);
     assert_close(h->yield_stress[2], SPEC_ULTIMATE, 0, 1e-15);
-    /* H: 13.7 GPa on A-B and 2.9 GPa on B-C for this grade (physics.md §1.5). */
+    /* H: 13.7 GPa on A-B and 2.9 GPa on B-C for this grade. */
     print_message("# H on A-B %.6g Pa, on B-C %.6g Pa\n", h->modulus[0], h->modulus[1]);
     assert_close(h->modulus[0], 13.7e9, 0, 0.005);
     assert_close(h->modulus[1], 2.9e9, 0, 0.01);
