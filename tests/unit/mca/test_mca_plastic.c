@@ -10,7 +10,8 @@
  *   coordination; at a free surface (fewer pairs) what happens with the cell's volume and
  *   with the volume the pairs enclose; the end a pair takes its correction from;
  * - the pair offsets reproduce the corrected stresses through the total law, and the stored
- *   elastic energy drops by exactly the plastic work;
+ *   elastic energy drops by exactly the plastic work, in the perfect cell and in a block whose
+ *   automata differ;
  * - M6: a perfect periodic hexagonal cell loaded in uniaxial in-plane stress (sigma_yy = 0
  *   solved at every increment) follows A -> B -> C in von Mises stress against eps_p;
  * - M7: unloading from B has the plane-strain uniaxial modulus E/(1 - nu^2), eps_p at B is
@@ -575,9 +576,151 @@ static void test_plastic_work_is_the_energy_drop(void **state)
                   "V mean(sigma_vM) d eps_p vs drop %.3g (max relative)\n",
                   plastic, worst_ledger, worst_tensor);
     assert_true(plastic > 300);
-    /* Round-off: the drop is a difference of energies ~(strain/plastic strain)^2 larger. */
-    assert_true(worst_ledger < 1e-9);
-    assert_true(worst_tensor < 1e-9);
+    /* Round-off: the drop is a difference of energies up to ~1e3 times larger than it. */
+    assert_true(worst_ledger < 1e-12);
+    assert_true(worst_tensor < 1e-12);
+}
+
+/* A periodic 4 x 4 block with its own displacement at every automaton, so that neighbours
+ * differ in pressure and in M and each pair takes one end's correction: the plastic work of
+ * all corrections is the drop of the block's stored energy. Linearised kinematics without
+ * rotations: eps_ij = n.(u_j - u_i)/r0, u_t = t.(u_j - u_i). */
+#define BLOCK 4
+#define BLOCK_N (BLOCK * BLOCK)
+#define BLOCK_PAIRS (3 * BLOCK_N)
+
+typedef struct block {
+    int i[BLOCK_PAIRS], j[BLOCK_PAIRS];
+    double nx[BLOCK_PAIRS], ny[BLOCK_PAIRS];
+    double eps_p[BLOCK_PAIRS], u_p[BLOCK_PAIRS]; /* offsets */
+    double eq[BLOCK_N], zz[BLOCK_N];             /* eps_p and eps_p,zz of the automata */
+} block;
+
+static void block_build(block *b)
+{
+    memset(b, 0, sizeof *b);
+    int n = 0;
+    for (int r = 0; r < BLOCK; r++)
+        for (int c = 0; c < BLOCK; c++) {
+            /* Three of the six neighbours (the others own the pair): +x, and the two above. */
+            int up_left = r % 2 == 0 ? c - 1 : c, up_right = up_left + 1;
+            const int to[3][2] = {{r, c + 1}, {r + 1, up_right}, {r + 1, up_left}};
+            const int angle[3] = {0, 1, 2};
+            for (int k = 0; k < 3; k++) {
+                int rr = (to[k][0] + BLOCK) % BLOCK, cc = (to[k][1] + BLOCK) % BLOCK;
+                b->i[n] = r * BLOCK + c;
+                b->j[n] = rr * BLOCK + cc;
+                b->nx[n] = cos(PI / 3 * angle[k]);
+                b->ny[n] = sin(PI / 3 * angle[k]);
+                n++;
+            }
+        }
+}
+
+/* Pair strains and theta of the displacements u (x, y per automaton). */
+static void block_strains(const block *b, const double *u, double *eps, double *ut,
+                          double *theta)
+{
+    memset(theta, 0, BLOCK_N * sizeof *theta);
+    for (int p = 0; p < BLOCK_PAIRS; p++) {
+        double dx = u[2 * b->j[p]] - u[2 * b->i[p]], dy = u[2 * b->j[p] + 1] - u[2 * b->i[p] + 1];
+        eps[p] = (b->nx[p] * dx + b->ny[p] * dy) / R0;
+        ut[p] = -b->ny[p] * dx + b->nx[p] * dy;
+        theta[b->i[p]] += eps[p] / 3; /* (2/N) sum, N = 6 */
+        theta[b->j[p]] += eps[p] / 3;
+    }
+}
+
+static double block_energy(const material *m, const block *b, const double *u)
+{
+    double eps[BLOCK_PAIRS], ut[BLOCK_PAIRS], theta[BLOCK_N], S = face_area(), w = 0;
+    block_strains(b, u, eps, ut, theta);
+    for (int p = 0; p < BLOCK_PAIRS; p++) {
+        double e = eps[p] - b->eps_p[p], g = (ut[p] - b->u_p[p]) / R0;
+        w += S * R0 * m->G * (e * e + g * g);
+    }
+    for (int i = 0; i < BLOCK_N; i++)
+        w += m->lambda * 6 * theta[i] * theta[i] * S * R0 / 8 +
+             cell_volume() * m->G * b->zz[i] * b->zz[i];
+    return w;
+}
+
+/* One return of every automaton and the correction of every pair; the plastic work. */
+static double block_return(const material *m, block *b, const double *u, int *plastic)
+{
+    double eps[BLOCK_PAIRS], ut[BLOCK_PAIRS], theta[BLOCK_N], sn[BLOCK_PAIRS], tau[BLOCK_PAIRS];
+    block_strains(b, u, eps, ut, theta);
+    mca_pair_end ends[BLOCK_N][6];
+    size_t count[BLOCK_N] = {0};
+    for (int p = 0; p < BLOCK_PAIRS; p++) {
+        int i = b->i[p], j = b->j[p];
+        sn[p] = 2 * m->G * (eps[p] - b->eps_p[p]) + m->lambda * 0.5 * (theta[i] + theta[j]);
+        tau[p] = 2 * m->G * (ut[p] - b->u_p[p]) / R0;
+        double w = cell_weight();
+        ends[i][count[i]++] = (mca_pair_end){b->nx[p], b->ny[p], w, w, sn[p], tau[p]};
+        ends[j][count[j]++] = (mca_pair_end){-b->nx[p], -b->ny[p], w, w, sn[p], tau[p]};
+    }
+    mca_return r[BLOCK_N];
+    double work = 0;
+    *plastic = 0;
+    for (int i = 0; i < BLOCK_N; i++) {
+        assert_int_equal(count[i], 6);
+        double szz = m->lambda * theta[i] - 2 * m->G * b->zz[i];
+        qf_mca_radial_return(&m->curve, m->G, b->eq[i], szz, 6, ends[i], &r[i]);
+        *plastic += r[i].scale < 1;
+        work += qf_mca_zz_plastic_work(m->G, cell_volume(), -2 * m->G * b->zz[i],
+                                       r[i].zz_plastic_increment);
+    }
+    for (int p = 0; p < BLOCK_PAIRS; p++) {
+        int i = b->i[p], j = b->j[p];
+        double de, du;
+        qf_mca_pair_plastic_offsets(qf_mca_pair_yielding_end(&r[i], &r[j]), m->G, R0, sn[p],
+                                    tau[p], &de, &du);
+        double sn_elastic = sn[p] - m->lambda * 0.5 * (theta[i] + theta[j]);
+        work += qf_mca_pair_plastic_work(m->G, face_area(), R0, sn_elastic, tau[p], de, du);
+        b->eps_p[p] += de;
+        b->u_p[p] += du;
+    }
+    for (int i = 0; i < BLOCK_N; i++) {
+        b->eq[i] += r[i].plastic_increment;
+        b->zz[i] += r[i].zz_plastic_increment;
+    }
+    return work;
+}
+
+static void test_plastic_work_in_a_block(void **state)
+{
+    (void)state;
+    material m = default_material();
+    static block b;
+    block_build(&b);
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 3);
+    double u[2 * BLOCK_N], worst = 0, total = 0;
+    int returns = 0;
+    /* A growing shear plus random displacements (a few 1e-3 of d): a history of returns at
+     * states where neighbours differ. */
+    for (int step = 1; step <= 40; step++) {
+        for (int i = 0; i < BLOCK_N; i++) {
+            double y = (i / BLOCK) * R0 * sqrt(3.0) / 2;
+            u[2 * i] = 2e-4 * step * y + uniform(rng, -4e-3, 4e-3) * R0;
+            u[2 * i + 1] = uniform(rng, -4e-3, 4e-3) * R0;
+        }
+        double before = block_energy(&m, &b, u);
+        int plastic;
+        double work = block_return(&m, &b, u, &plastic);
+        double drop = before - block_energy(&m, &b, u);
+        returns += plastic;
+        total += work;
+        if (plastic > 0)
+            worst = fmax(worst, fabs(work - drop) / drop);
+    }
+    gsl_rng_free(rng);
+    print_message("# block of %d automata, %d returns in 40 steps: plastic work %.4g J, max "
+                  "relative difference to the energy drop %.3g\n",
+                  BLOCK_N, returns, total, worst);
+    assert_true(returns > 100);
+    assert_true(worst < 1e-12);
 }
 
 /* ----------------------------------------------------------------------------------------- */
@@ -816,6 +959,7 @@ int main(void)
         cmocka_unit_test(test_pair_takes_the_more_yielded_end),
         cmocka_unit_test(test_offsets_reproduce_the_corrected_stresses),
         cmocka_unit_test(test_plastic_work_is_the_energy_drop),
+        cmocka_unit_test(test_plastic_work_in_a_block),
         cmocka_unit_test(test_m6_hardening_path),
         cmocka_unit_test(test_m7_unloading_from_b),
         cmocka_unit_test(test_non_finite_is_not_hidden),
