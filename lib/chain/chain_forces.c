@@ -104,15 +104,23 @@ double qf_chain_accelerations_from(const qf_chain *c, double t, double x0_now, c
     return tau_top;
 }
 
+/* (f0/k)(1 - cos k dx) as (2 f0/k) sin^2(k dx / 2): the same value without the cancellation
+ * of 1 - cos, which near dx = 0 loses all digits (cos(1e-8) rounds to 1), so that at small
+ * amplitudes the potential energy and the ledger residual keep full relative precision. */
+static inline double interaction_energy(const chain_coeffs *co, double dx)
+{
+    double s = sin(0.5 * co->k * dx);
+    return 2.0 * (co->f0 / co->k) * (s * s);
+}
+
 double qf_chain_potential(const qf_chain *c, const double *x)
 {
     const chain_coeffs *co = &c->co;
     double pe = 0.0;
     for (size_t i = 0; i < co->n; i++)
-        pe += (co->f0 / co->k) * (1.0 - cos(co->k * (x[i] - x[i + 1])));
+        pe += interaction_energy(co, x[i] - x[i + 1]);
     double xn = x[co->n];
-    pe += co->bottom_spring ? 0.5 * co->f0 * co->k * xn * xn
-                            : (co->f0 / co->k) * (1.0 - cos(co->k * xn));
+    pe += co->bottom_spring ? 0.5 * co->f0 * co->k * xn * xn : interaction_energy(co, xn);
     return pe;
 }
 

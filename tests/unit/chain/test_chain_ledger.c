@@ -8,6 +8,7 @@
  * Case: N = 10, reduced units (m = f0 = k = 1), gamma = 0.1, V0 = 5 ramped over 5 s, 20 s:
  * the top interfaces slide, so all ledger terms are of order 1 to 100.
  */
+#include <float.h>
 #include <stdio.h>
 
 #include "chain_contract.h"
@@ -98,6 +99,60 @@ static void test_adaptive_ledger_within_tolerance(void **state)
     }
 }
 
+/* Relative ledger residual (W - D - K - U) / W of the ledger case at drive velocity V, with
+ * the adaptive schemes held by rtol alone (atol far below every amplitude here). */
+static double relative_residual_at(const char *integrator, double velocity)
+{
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 5), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "velocity", velocity), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "average_time", 5), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "duration", 20), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "dt", 0.01), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "rtol", 1e-10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "atol", 1e-30), QF_OK);
+    assert_int_equal(qf_chain_config_set_string(&cfg, "integrator", integrator), QF_OK);
+    qf_chain *c = make_chain(&cfg);
+    assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    qf_observation o = observe(c);
+    qf_chain_destroy(c);
+    assert_true(o.input_work > 0.0 && o.potential_energy > 0.0);
+    return (o.input_work - (o.dissipated_energy + o.kinetic_energy + o.potential_energy)) /
+           o.input_work;
+}
+
+/* At small amplitudes the chain is linear, and a linear system's relative ledger residual
+ * does not depend on the amplitude: it is the integrator's error, the same at V = 1e-9 and
+ * 1e-6 as at V = 1e-3 (where the top moves 0.015 m against the period 6.28 m, so the
+ * interaction's nonlinearity changes the residual by about 1e-6 of itself). Allowed: 5 % of
+ * that reference (the adaptive schemes choose their steps from rounded error estimates) plus
+ * the round-off of accumulating 2000 steps, 2000 x DBL_EPSILON. An energy of the form
+ * 1 - cos(k dx) fails this by orders of magnitude: cos rounds to 1 below k dx ~ 1e-8, so at
+ * V = 1e-9 the potential energy vanishes and the residual is most of the input. */
+static void test_ledger_at_small_amplitudes(void **state)
+{
+    (void)state;
+    const char *schemes[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
+    const double velocities[] = {1e-9, 1e-6};
+    const double floor_ = 2000 * DBL_EPSILON;
+    for (size_t k = 0; k < sizeof schemes / sizeof *schemes; k++) {
+        double ref = relative_residual_at(schemes[k], 1e-3);
+        for (size_t j = 0; j < 2; j++) {
+            double r = relative_residual_at(schemes[k], velocities[j]);
+            double allowed = 0.05 * fabs(ref) + floor_;
+            printf("# %s: V %g residual %.3e, at V 1e-3 %.3e\n", schemes[k], velocities[j], r,
+                   ref);
+            if (!(fabs(r - ref) <= allowed)) {
+                print_error("%s at V = %g: relative residual %.3e, expected %.3e +- %.2e\n",
+                            schemes[k], velocities[j], r, ref, allowed);
+                fail();
+            }
+        }
+    }
+}
+
 /* layer_depth = spacing x total sliding interfaces; the arrays and counts agree. */
 static void test_layer_depth(void **state)
 {
@@ -155,6 +210,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fixed_step_ledger_converges),
         cmocka_unit_test(test_adaptive_ledger_within_tolerance),
+        cmocka_unit_test(test_ledger_at_small_amplitudes),
         cmocka_unit_test(test_layer_depth),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
