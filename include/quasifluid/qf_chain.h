@@ -187,6 +187,31 @@ QF_API qf_status qf_chain_copy_array(const qf_chain *chain, int which, double *b
 QF_API qf_status qf_chain_sliding_interfaces(const qf_chain *chain, uint64_t *total,
                                              uint64_t *top_contiguous);
 
+/**
+ * Where the chain slides, over the averaging window: three measures of the layer, each named
+ * for what it is (docs/chain.md, "Where the sliding interfaces sit"). They agree when the
+ * sliding interfaces form one block at the surface; a deep slip plane (an interface far
+ * below the others that keeps sliding after the start) counts in `layer_depth` and sets
+ * `moving_depth`, but not `surface_layer_depth`.
+ */
+typedef struct qf_chain_layer {
+    size_t struct_size;              /**< caller sets sizeof(qf_chain_layer) */
+    uint64_t sliding_interfaces;     /**< interfaces that slid over the window, anywhere */
+    uint64_t top_sliding_interfaces; /**< of them, the block contiguous from the top */
+    double layer_depth;         /**< spacing x sliding_interfaces, m: eq. (1)'s eta V0/sigma0
+                                     (= qf_observation.layer_depth) */
+    double surface_layer_depth; /**< spacing x top_sliding_interfaces, m: the sliding layer
+                                     at the surface */
+    double moving_depth;        /**< depth n x spacing of the first sheet n of the resting
+                                     bulk, read from the window-averaged velocity profile
+                                     (sheets n and deeper moved by less than one period), m */
+} qf_chain_layer;
+
+/** Copies the three layer measures (set layer->struct_size first). */
+QF_API qf_status qf_chain_layer_get(const qf_chain *chain, qf_chain_layer *layer);
+/** sizeof(qf_chain_layer) as compiled into the library. */
+QF_API size_t qf_chain_layer_size(void);
+
 /** Work counters of the integrator. */
 typedef struct qf_chain_stats {
     size_t struct_size;            /**< caller sets sizeof(qf_chain_stats) */

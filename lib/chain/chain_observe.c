@@ -129,6 +129,35 @@ qf_status qf_chain_sliding_interfaces(const qf_chain *c, uint64_t *total,
     return QF_OK;
 }
 
+/* Depth of the resting bulk from the window-averaged profile: 1 + the deepest sheet whose
+ * net displacement over the window exceeds one period (the sliding criterion applied to the
+ * sheet against the base), 0 when no sheet moved. */
+static uint64_t first_resting_sheet(const qf_chain *c)
+{
+    double span;
+    const double *then = window_start(c, &span);
+    for (size_t n = c->co.n + 1; n-- > 0;)
+        if (fabs(c->x[n] - then[n]) > c->cfg.period)
+            return (uint64_t)n + 1;
+    return 0;
+}
+
+size_t qf_chain_layer_size(void) { return sizeof(qf_chain_layer); }
+
+qf_status qf_chain_layer_get(const qf_chain *c, qf_chain_layer *layer)
+{
+    if (c == NULL || layer == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_chain_layer full;
+    full.struct_size = sizeof full;
+    count_sliding(c, &full.sliding_interfaces, &full.top_sliding_interfaces);
+    double a = c->cfg.spacing;
+    full.layer_depth = a * (double)full.sliding_interfaces;
+    full.surface_layer_depth = a * (double)full.top_sliding_interfaces;
+    full.moving_depth = a * (double)first_resting_sheet(c);
+    return qf_sized_copy_out(layer, &full, sizeof full);
+}
+
 size_t qf_chain_stats_size(void) { return sizeof(qf_chain_stats); }
 
 qf_status qf_chain_stats_get(const qf_chain *c, qf_chain_stats *stats)

@@ -64,11 +64,12 @@ typedef struct summary {
     qf_observation obs;
     qf_chain_stats stats;
     qf_chain_config eff; /* effective config: automatic values resolved */
+    qf_chain_layer layer;
     uint64_t sliding, top_sliding;
     char integrator[32];
     double residual; /* (W - D - K - U) / W */
     size_t n1;
-    double *depth, *mean_velocity;
+    double *depth, *mean_velocity, *sliding_flags;
 } summary;
 
 static int gather(qf_chain *chain, summary *s)
@@ -77,7 +78,9 @@ static int gather(qf_chain *chain, summary *s)
     s->obs.struct_size = sizeof s->obs;
     s->stats.struct_size = sizeof s->stats;
     s->eff.struct_size = sizeof s->eff;
+    s->layer.struct_size = sizeof s->layer;
     if (qf_chain_observe(chain, &s->obs) != QF_OK ||
+        qf_chain_layer_get(chain, &s->layer) != QF_OK ||
         qf_chain_stats_get(chain, &s->stats) != QF_OK ||
         qf_chain_get_config(chain, &s->eff) != QF_OK ||
         qf_chain_sliding_interfaces(chain, &s->sliding, &s->top_sliding) != QF_OK ||
@@ -87,11 +90,13 @@ static int gather(qf_chain *chain, summary *s)
         return 1;
     s->depth = malloc(s->n1 * sizeof *s->depth);
     s->mean_velocity = malloc(s->n1 * sizeof *s->mean_velocity);
-    if (s->depth == NULL || s->mean_velocity == NULL)
+    s->sliding_flags = malloc(s->n1 * sizeof *s->sliding_flags);
+    if (s->depth == NULL || s->mean_velocity == NULL || s->sliding_flags == NULL)
         return 1;
     size_t count = 0;
     if (qf_chain_copy_array(chain, QF_CHAIN_MEAN_VELOCITIES, s->mean_velocity, s->n1, &count) !=
-        QF_OK)
+            QF_OK ||
+        qf_chain_copy_array(chain, QF_CHAIN_SLIDING, s->sliding_flags, s->n1, &count) != QF_OK)
         return 1;
     for (size_t n = 0; n < s->n1; n++)
         s->depth[n] = (double)n * s->eff.spacing;
@@ -109,6 +114,8 @@ static void print_json(const summary *s)
     cli_observation_json(&j, &s->obs);
     cli_json_uint(&j, "sliding_interfaces", s->sliding);
     cli_json_uint(&j, "top_sliding_interfaces", s->top_sliding);
+    cli_json_number(&j, "surface_layer_depth", s->layer.surface_layer_depth);
+    cli_json_number(&j, "moving_depth", s->layer.moving_depth);
     cli_json_int(&j, "layers", s->eff.layers);
     cli_json_string(&j, "integrator", s->integrator);
     cli_json_uint(&j, "steps", s->stats.steps);
@@ -131,6 +138,33 @@ static void print_json(const summary *s)
     cli_json_end_object(&j);
 }
 
+/* The sliding interfaces below the block at the surface, under locked interfaces: slip planes
+ * that the layer depth counts but that are no part of a surface layer. */
+static void print_deep_planes(const summary *s)
+{
+    uint64_t deep = s->sliding - s->top_sliding;
+    if (deep == 0)
+        return;
+    printf("  deep slip planes    %" PRIu64 " (interface", deep);
+    const char *sep = deep > 1 ? "s " : " ";
+    int listed = 0;
+    for (size_t i = (size_t)s->top_sliding; i < s->n1; i++) {
+        if (s->sliding_flags[i] == 0.0)
+            continue;
+        if (listed == 8) {
+            printf(", ...");
+            break;
+        }
+        printf("%s%zu", sep, i);
+        sep = ", ";
+        listed++;
+    }
+    if (s->top_sliding == 0)
+        printf(") under locked interfaces; no surface layer: the sheets above move rigidly\n");
+    else
+        printf(") under locked interfaces, not part of the surface layer\n");
+}
+
 static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
                           const char *svg_path)
 {
@@ -141,8 +175,15 @@ static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
     printf("  sliding interfaces  %" PRIu64 " in all, %" PRIu64
            " contiguous from the top (over the last %.6g s)\n",
            s->sliding, s->top_sliding, s->eff.average_time);
-    printf("  layer depth         %.6g m  (= spacing %.6g m x %" PRIu64 ")\n", o->layer_depth,
-           s->eff.spacing, s->sliding);
+    printf("  layer depth         %.6g m  (= spacing %.6g m x %" PRIu64
+           ", the sliding interfaces in all: eq. (1)'s thickness)\n",
+           o->layer_depth, s->eff.spacing, s->sliding);
+    printf("  surface layer       %.6g m  (= spacing x %" PRIu64 ", the block contiguous from the "
+           "top)\n",
+           s->layer.surface_layer_depth, s->top_sliding);
+    printf("  moving depth        %.6g m  (mean velocity profile: at rest from there down)\n",
+           s->layer.moving_depth);
+    print_deep_planes(s);
     printf("  friction            shear stress %.6g Pa, mu = %.6g  (P = %.6g Pa, V = %.6g m/s)\n",
            o->shear_stress, o->friction_coefficient, o->normal_stress, o->sliding_velocity);
     printf("  energy, J/m^2       input %.6g = dissipated %.6g + kinetic %.6g + potential "
@@ -269,6 +310,7 @@ int cmd_chain(int argc, char **argv)
     if (status == QF_OK) {
         free(s.depth);
         free(s.mean_velocity);
+        free(s.sliding_flags);
     }
     qf_chain_destroy(chain);
     return exit_code;

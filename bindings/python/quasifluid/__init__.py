@@ -15,7 +15,7 @@ from ._api import text as _text
 from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
-from ._structs import (ChainStats, EnginePoint, EngineResult, MCAEnergy, MCAStats,
+from ._structs import (ChainLayer, ChainStats, EnginePoint, EngineResult, MCAEnergy, MCAStats,
                        Observation, SurfaceFit, SurfaceStats, WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
@@ -34,7 +34,7 @@ LIBRARY_VERSION = _text(_library.qf_version_string())
 LIBRARY_ABI = _library.qf_abi_version()
 
 __all__ = [
-    "Chain", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
+    "Chain", "ChainLayer", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
     "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
     "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",

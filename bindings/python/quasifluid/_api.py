@@ -86,6 +86,8 @@ _CHAIN = {
     "qf_chain_sliding_interfaces": (status, [c_void_p, _U64_P, _U64_P]),
     "qf_chain_stats_get": (status, [c_void_p, POINTER(s.ChainStatsStruct)]),
     "qf_chain_stats_size": (c_size_t, []),
+    "qf_chain_layer_get": (status, [c_void_p, POINTER(s.ChainLayerStruct)]),
+    "qf_chain_layer_size": (c_size_t, []),
 }
 
 _WEAR = {

@@ -108,6 +108,19 @@ CHAIN_STATS_ROWS = [
 ChainStatsStruct = _structure("ChainStatsStruct", CHAIN_STATS_ROWS, "qf_chain_stats")
 ChainStats = _record("ChainStats", CHAIN_STATS_ROWS, "Work counters of a chain's integrator.")
 
+# -- qf_chain_layer ------------------------------------------------------------------------
+CHAIN_LAYER_ROWS = [
+    ("sliding_interfaces", c_uint64, "1", "interfaces that slid over the window, anywhere"),
+    ("top_sliding_interfaces", c_uint64, "1", "of them, the block contiguous from the top"),
+    ("layer_depth", c_double, "m", "spacing x sliding_interfaces: eq. (1)'s eta V0/sigma0"),
+    ("surface_layer_depth", c_double, "m", "spacing x top_sliding_interfaces: the surface layer"),
+    ("moving_depth", c_double, "m",
+     "depth of the first sheet of the resting bulk, from the mean velocity profile"),
+]
+ChainLayerStruct = _structure("ChainLayerStruct", CHAIN_LAYER_ROWS, "qf_chain_layer")
+ChainLayer = _record("ChainLayer", CHAIN_LAYER_ROWS,
+                     "Where a chain slides over its averaging window (qf_chain_layer).")
+
 # -- qf_wear (qf_wear.h) -------------------------------------------------------------------
 WEAR_ESTIMATE_ROWS = [
     ("velocity", c_double, "m/s", "v used (magnitude)"),
@@ -282,6 +295,7 @@ STRUCT_MIRRORS = {
     "qf_observation_size": ObservationStruct,
     "qf_drive_size": DriveStruct,
     "qf_chain_stats_size": ChainStatsStruct,
+    "qf_chain_layer_size": ChainLayerStruct,
     "qf_wear_estimate_size": WearEstimateStruct,
     "qf_wear_mc_result_size": WearMCResultStruct,
     "qf_wear_engine_point_size": EnginePointStruct,

@@ -87,6 +87,14 @@ class Chain(SteppingHandle):
         self._call("sliding_interfaces", ctypes.byref(total), ctypes.byref(top))
         return SlidingInterfaces(total.value, top.value)
 
+    def layer(self):
+        """Where the chain slides, as a frozen :class:`quasifluid.ChainLayer`: the sliding
+        interfaces in all and from the top, and the layer depth, the surface layer depth and
+        the moving depth (m) that they and the mean velocity profile give."""
+        struct = s.ChainLayerStruct(struct_size=ctypes.sizeof(s.ChainLayerStruct))
+        self._call("layer_get", ctypes.byref(struct))
+        return s.record_from(s.ChainLayer, struct)
+
     def stats(self):
         """Work counters of the integrator as a frozen :class:`quasifluid.ChainStats`."""
         struct = s.ChainStatsStruct(struct_size=ctypes.sizeof(s.ChainStatsStruct))

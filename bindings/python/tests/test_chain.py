@@ -97,6 +97,21 @@ def test_stats_and_sliding_interfaces(chain):
     assert chain.observe().layer_depth == pytest.approx(chain.config()["spacing"] * total)
 
 
+def test_layer_measures_with_a_deep_slip_plane():
+    # N = 10, V0 = 10 ramped over 20 s: interfaces 0 and 4 slide at the end, a block of one at
+    # the surface and a deep plane under three locked interfaces (the C test's case A).
+    with quasifluid.Chain(layers=10, velocity=10, ramp_time=20, duration=220,
+                          average_time=100, spacing=0.25) as c:
+        c.run()
+        layer = c.layer()
+        assert isinstance(layer, quasifluid.ChainLayer)
+        assert (layer.sliding_interfaces, layer.top_sliding_interfaces) == tuple(
+            c.sliding_interfaces()) == (2, 1)
+        assert layer.layer_depth == c.observe().layer_depth == 0.5
+        assert layer.surface_layer_depth == 0.25
+        assert layer.moving_depth == 1.25  # sheets 5..10 at rest
+
+
 def test_stable_dt_classmethod():
     limit = quasifluid.Chain.stable_dt(layers=10)
     assert 0 < limit < math.inf

@@ -205,6 +205,87 @@ static void test_layer_depth(void **state)
     }
 }
 
+/* The three layer measures of qf_chain_layer_get. Case A (N = 10, V0 = 10 ramped over 20 s,
+ * 220 s) ends with interfaces 0 and 4 sliding: a surface block of one and a deep slip plane
+ * under three locked interfaces, so the measures differ; case B (the same at V0 = 50)
+ * slides in one block of six from the top, where all three agree. Both average over
+ * 100 s. The moving depth is checked on the mean velocity profile itself: every sheet above
+ * it moves (the slowest at a sliding interface's slip rate, V0 / 2 or more here: above
+ * V0 / 10), every sheet from it down moved by less than one period 2 pi over the window (at
+ * least 100 s long): a mean speed below 2 pi / 100 m/s. */
+static void check_layer(qf_chain *c, double spacing, double velocity, uint64_t want_total,
+                        uint64_t want_top, uint64_t want_resting)
+{
+    qf_chain_layer layer;
+    layer.struct_size = sizeof layer;
+    assert_int_equal(qf_chain_layer_get(c, &layer), QF_OK);
+    printf("# layer: %llu sliding, %llu from the top; depths %g, %g, moving %g\n",
+           (unsigned long long)layer.sliding_interfaces,
+           (unsigned long long)layer.top_sliding_interfaces, layer.layer_depth,
+           layer.surface_layer_depth, layer.moving_depth);
+    assert_int_equal(layer.sliding_interfaces, want_total);
+    assert_int_equal(layer.top_sliding_interfaces, want_top);
+    qf_observation o = observe(c);
+    assert_true(layer.layer_depth == o.layer_depth);
+    assert_true(layer.layer_depth == spacing * (double)want_total);
+    assert_true(layer.surface_layer_depth == spacing * (double)want_top);
+    assert_true(layer.moving_depth == spacing * (double)want_resting);
+    double mean[11];
+    size_t n;
+    assert_int_equal(qf_chain_copy_array(c, QF_CHAIN_MEAN_VELOCITIES, mean, 11, &n), QF_OK);
+    for (size_t i = 0; i < n; i++) {
+        if (i < want_resting)
+            assert_true(mean[i] > 0.1 * velocity);
+        else
+            assert_true(fabs(mean[i]) < 2 * QF_PI / 100);
+    }
+}
+
+static void test_layer_measures(void **state)
+{
+    (void)state;
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "velocity", 10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 20), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "duration", 220), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "average_time", 100), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "spacing", 0.25), QF_OK);
+    qf_chain *c = make_chain(&cfg);
+    assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    double flags[11];
+    size_t n;
+    assert_int_equal(qf_chain_copy_array(c, QF_CHAIN_SLIDING, flags, 11, &n), QF_OK);
+    for (size_t i = 0; i < n; i++)
+        assert_true(flags[i] == (i == 0 || i == 4 ? 1.0 : 0.0));
+    check_layer(c, 0.25, 10, 2, 1, 5);
+    /* a struct from an older build (only the counts) gets the counts; a zero size nothing */
+    qf_chain_layer old;
+    memset(&old, 0xff, sizeof old);
+    old.struct_size = offsetof(qf_chain_layer, layer_depth);
+    assert_int_equal(qf_chain_layer_get(c, &old), QF_OK);
+    assert_int_equal(old.sliding_interfaces, 2);
+    assert_true(isnan(old.layer_depth)); /* 0xff bytes untouched: a NaN pattern */
+    old.struct_size = 0;
+    assert_int_equal(qf_chain_layer_get(c, &old), QF_ERR_ABI_MISMATCH);
+    assert_int_equal(qf_chain_layer_get(c, NULL), QF_ERR_NULL_ARGUMENT);
+    assert_int_equal(qf_chain_layer_size(), sizeof(qf_chain_layer));
+    qf_chain_destroy(c);
+
+    qf_chain_config_init(&cfg);
+    assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "velocity", 50), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 20), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "duration", 220), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "average_time", 100), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "spacing", 0.5), QF_OK);
+    c = make_chain(&cfg);
+    assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    check_layer(c, 0.5, 50, 6, 6, 6);
+    qf_chain_destroy(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -212,6 +293,7 @@ int main(void)
         cmocka_unit_test(test_adaptive_ledger_within_tolerance),
         cmocka_unit_test(test_ledger_at_small_amplitudes),
         cmocka_unit_test(test_layer_depth),
+        cmocka_unit_test(test_layer_measures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -90,6 +90,8 @@ def json_contract():
     assert obj["layers"] == 12 and obj["steps"] == obj["step"] > 0
     assert 0 <= obj["top_sliding_interfaces"] <= obj["sliding_interfaces"] <= obj["layers"] + 1
     assert obj["layer_depth"] == obj["spacing"] * obj["sliding_interfaces"]
+    assert obj["surface_layer_depth"] == obj["spacing"] * obj["top_sliding_interfaces"]
+    assert obj["surface_layer_depth"] <= obj["moving_depth"] <= obj["spacing"] * 13
     assert abs(obj["friction_coefficient"] * obj["normal_stress"] - obj["shear_stress"]) <= \
         1e-12 * abs(obj["shear_stress"])
     assert obj["time"] == 400 and obj["integrator"] == "verlet"
@@ -99,6 +101,21 @@ def json_contract():
     w = obj["input_work"]
     assert w > 0 and abs(w - obj["dissipated_energy"] - obj["kinetic_energy"]
                          - obj["potential_energy"]) <= 0.01 * w
+
+
+@case
+def deep_slip_plane_is_not_a_surface_layer():
+    # N = 10, V0 = 10 ramped over 20 s: interfaces 0 and 4 slide (docs/chain.md, "Where the
+    # sliding interfaces sit"); the JSON names the three measures, the summary the deep plane.
+    args = ("layers=10", "velocity=10", "ramp_time=20", "duration=220", "average_time=100")
+    obj = json.loads(run("chain", "--json", *args).stdout)
+    assert (obj["sliding_interfaces"], obj["top_sliding_interfaces"]) == (2, 1)
+    assert (obj["layer_depth"], obj["surface_layer_depth"], obj["moving_depth"]) == (2, 1, 5)
+    r = run("chain", "--no-files", *args)
+    assert r.returncode == 0, r.stderr
+    assert "deep slip planes    1 (interface 4) under locked interfaces, not part of the " \
+        "surface layer" in r.stdout
+    assert "surface layer       1 m" in r.stdout
 
 
 @case
