@@ -68,6 +68,7 @@ typedef struct summary {
     uint64_t sliding, top_sliding;
     char integrator[32];
     double residual; /* (W - D - K - U) / W */
+    double gamma, v_star, reduced_velocity; /* docs/chain.md: gamma, V* = omega0/k, V0/V* */
     size_t n1;
     double *depth, *mean_velocity, *sliding_flags;
 } summary;
@@ -103,6 +104,12 @@ static int gather(qf_chain *chain, summary *s)
     const qf_observation *o = &s->obs;
     double rest = o->input_work - o->dissipated_energy - o->kinetic_energy - o->potential_energy;
     s->residual = o->input_work != 0 ? rest / o->input_work : NAN;
+    /* The groups that alone set the dimensionless solution (with gamma1 and N). */
+    double k = 2 * 3.14159265358979323846 / s->eff.period;
+    double omega0 = sqrt(s->eff.amplitude * k / s->eff.sheet_mass);
+    s->gamma = s->eff.damping / (s->eff.sheet_mass * omega0);
+    s->v_star = omega0 / k;
+    s->reduced_velocity = s->eff.velocity / s->v_star;
     return 0;
 }
 
@@ -116,6 +123,8 @@ static void print_json(const summary *s)
     cli_json_uint(&j, "top_sliding_interfaces", s->top_sliding);
     cli_json_number(&j, "surface_layer_depth", s->layer.surface_layer_depth);
     cli_json_number(&j, "moving_depth", s->layer.moving_depth);
+    cli_json_number(&j, "gamma", s->gamma);
+    cli_json_number(&j, "reduced_velocity", s->reduced_velocity);
     cli_json_int(&j, "layers", s->eff.layers);
     cli_json_string(&j, "integrator", s->integrator);
     cli_json_uint(&j, "steps", s->stats.steps);
@@ -184,6 +193,12 @@ static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
     printf("  moving depth        %.6g m  (mean velocity profile: at rest from there down)\n",
            s->layer.moving_depth);
     print_deep_planes(s);
+    /* 1.19: the edge of the interface law's bistability (docs/chain.md) */
+    printf("  dimensionless       gamma = %.4g, v = V/V* = %.4g (V* = omega0/k = %.4g m/s), "
+           "gamma v = %.4g: %s\n",
+           s->gamma, s->reduced_velocity, s->v_star, s->gamma * s->reduced_velocity,
+           s->gamma < 1.19 ? "eq. (1) expects about gamma v sliding interfaces"
+                           : "overdamped (gamma >= 1.19), not bistable: no layer expected");
     printf("  friction            shear stress %.6g Pa, mu = %.6g  (P = %.6g Pa, V = %.6g m/s)\n",
            o->shear_stress, o->friction_coefficient, o->normal_stress, o->sliding_velocity);
     printf("  energy, J/m^2       input %.6g = dissipated %.6g + kinetic %.6g + potential "

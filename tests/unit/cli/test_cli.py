@@ -92,6 +92,8 @@ def json_contract():
     assert obj["layer_depth"] == obj["spacing"] * obj["sliding_interfaces"]
     assert obj["surface_layer_depth"] == obj["spacing"] * obj["top_sliding_interfaces"]
     assert obj["surface_layer_depth"] <= obj["moving_depth"] <= obj["spacing"] * 13
+    # reduced-unit defaults (m = f0 = k = 1): gamma = damping, v = velocity, exactly
+    assert obj["gamma"] == 0.1 and obj["reduced_velocity"] == 50
     assert abs(obj["friction_coefficient"] * obj["normal_stress"] - obj["shear_stress"]) <= \
         1e-12 * abs(obj["shear_stress"])
     assert obj["time"] == 400 and obj["integrator"] == "verlet"
@@ -125,6 +127,13 @@ def json_follows_parameters():
     obj = json.loads(r.stdout)
     assert obj["integrator"] == "rk4" and obj["layers"] == 5 and obj["spacing"] == 2.5
     assert obj["layer_depth"] == 2.5 * obj["sliding_interfaces"]
+    # the groups follow docs/chain.md: gamma = alpha/(m omega0), v = k V0/omega0
+    r = run("chain", "--json", *SMALL, "sheet_mass=4", "amplitude=9", "period=3.14159265358979",
+            "damping=0.3", "velocity=6")
+    obj = json.loads(r.stdout)
+    omega0 = math.sqrt(9 * 2 / 4)
+    assert math.isclose(obj["gamma"], 0.3 / (4 * omega0), rel_tol=1e-12)
+    assert math.isclose(obj["reduced_velocity"], 2 * 6 / omega0, rel_tol=1e-12)
 
 
 @case
