@@ -4,9 +4,12 @@
 wear estimator (v_wear = v c (h/L)^2, Popov & Psakhie 2006), host-connected as the design
 says (models never call each other).
 
-The chain is set up in SI units with the dimensionless numbers of the reference case
-(gamma = alpha/(m omega0) = 0.1, v = k V0/omega0 = 20): sheets a = 5 nm apart, interaction
-period a, interface strength f0 = 1 MPa, V0 = 10 m/s, P = 1 MPa. Its observer hands every
+The chain is a steel of the paper's Table 1 mapped onto sheets (docs/chain.md, "Material
+units"): slabs d = 20 nm thick (sheet_mass = rho d with rho = 7800 kg/m^3), interface
+strength sigma0 = 552 MPa, damping eta / d with eta = 0.41 Pa s, and the interface stiffness
+of the slab's shear modulus G = 79.2 GPa (period 2 pi sigma0 d / G = 0.88 nm), sliding at
+V0 = 50 m/s under P = 382.5 MPa. Then gamma = 0.82 (thinner sheets would be overdamped:
+gamma = 1.65 at 10 nm) and gamma v = eta V0 / (sigma0 d) = 1.9. Its observer hands every
 observation to ``WearEstimator.update(obs, dt)`` with layer_depth_source = observed. Writes
 CSV (time, layer depth, wear velocity, worn depth) to stdout and a summary to stderr.
 
@@ -20,12 +23,14 @@ import sys
 import quasifluid
 
 
-def chain_params(velocity, spacing, amplitude, pressure, gamma=0.1, v_reduced=20.0):
-    k = 2 * math.pi / spacing  # the interaction period equals the sheet spacing
-    omega0 = k * velocity / v_reduced
-    mass = amplitude * k / omega0 ** 2
-    return dict(velocity=velocity, spacing=spacing, period=spacing, amplitude=amplitude,
-                sheet_mass=mass, damping=gamma * mass * omega0, pressure=pressure,
+def chain_params(velocity, pressure, cell_size=20e-9, density=7800.0, shear_modulus=79.2e9,
+                 strength=552e6, viscosity=0.41):
+    """The chain parameters of a material: sheets of thickness d = cell_size."""
+    d = cell_size
+    k = shear_modulus / (strength * d)  # f0 k = G / d: the slab's shear stiffness
+    omega0 = math.sqrt(shear_modulus / density) / d  # shear-wave speed over d
+    return dict(velocity=velocity, spacing=d, period=2 * math.pi / k, amplitude=strength,
+                sheet_mass=density * d, damping=viscosity / d, pressure=pressure,
                 ramp_time=3000 / omega0, duration=6000 / omega0, average_time=1500 / omega0)
 
 
@@ -34,12 +39,13 @@ def main(argv=None):
     parser.add_argument("--every", type=int, default=2000, help="steps between observations")
     parser.add_argument("--quick", action="store_true", help="a short smoke run (tests)")
     args = parser.parse_args(argv)
-    params = chain_params(velocity=10.0, spacing=5e-9, amplitude=1e6, pressure=1e6)
+    params = chain_params(velocity=50.0, pressure=382.5e6)
     if args.quick:
         params.update(layers=20, duration=params["duration"] / 10)
     rows = []
     with quasifluid.Chain(**params) as chain, \
             quasifluid.WearEstimator(velocity=params["velocity"], pressure=params["pressure"],
+                                     yield_stress=480e6,  # Table 1's upper sigma_y2
                                      layer_depth_source="observed") as wear:
         interval = args.every * chain.config()["dt"]
 
