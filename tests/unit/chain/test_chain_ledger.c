@@ -241,19 +241,26 @@ static void check_layer(qf_chain *c, double spacing, double velocity, uint64_t w
     }
 }
 
-static void test_layer_measures(void **state)
+/* The cases A and B: N = 10, V0 ramped over 20 s, 220 s, window 100 s. */
+static qf_chain *layer_case(double velocity, double spacing)
 {
-    (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
     assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "velocity", 10), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "velocity", velocity), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 20), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "duration", 220), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "average_time", 100), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "spacing", 0.25), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "spacing", spacing), QF_OK);
     qf_chain *c = make_chain(&cfg);
     assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    return c;
+}
+
+static void test_layer_measures(void **state)
+{
+    (void)state;
+    qf_chain *c = layer_case(10, 0.25);
     double flags[11];
     size_t n;
     assert_int_equal(qf_chain_copy_array(c, QF_CHAIN_SLIDING, flags, 11, &n), QF_OK);
@@ -273,15 +280,7 @@ static void test_layer_measures(void **state)
     assert_int_equal(qf_chain_layer_size(), sizeof(qf_chain_layer));
     qf_chain_destroy(c);
 
-    qf_chain_config_init(&cfg);
-    assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "velocity", 50), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 20), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "duration", 220), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "average_time", 100), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "spacing", 0.5), QF_OK);
-    c = make_chain(&cfg);
-    assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    c = layer_case(50, 0.5);
     check_layer(c, 0.5, 50, 6, 6, 6);
     qf_chain_destroy(c);
 }
