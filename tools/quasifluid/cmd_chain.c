@@ -194,11 +194,16 @@ static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
            s->layer.moving_depth);
     print_deep_planes(s);
     /* 1.19: the edge of the interface law's bistability (docs/chain.md) */
-    printf("  dimensionless       gamma = %.4g, v = V/V* = %.4g (V* = omega0/k = %.4g m/s), "
-           "gamma v = %.4g: %s\n",
-           s->gamma, s->reduced_velocity, s->v_star, s->gamma * s->reduced_velocity,
-           s->gamma < 1.19 ? "eq. (1) expects about gamma v sliding interfaces"
-                           : "overdamped (gamma >= 1.19), not bistable: no layer expected");
+    const char *regime = s->gamma < 1.19
+                             ? "eq. (1) expects about gamma v sliding interfaces"
+                             : "overdamped (gamma >= 1.19), not bistable: no layer expected";
+    if (s->eff.drive == QF_CHAIN_DRIVE_VELOCITY)
+        printf("  dimensionless       gamma = %.4g, v = V/V* = %.4g (V* = omega0/k = %.4g m/s), "
+               "gamma v = %.4g: %s\n",
+               s->gamma, s->reduced_velocity, s->v_star, s->gamma * s->reduced_velocity, regime);
+    else
+        printf("  dimensionless       gamma = %.4g%s\n", s->gamma,
+               s->gamma < 1.19 ? "" : ": overdamped (gamma >= 1.19), not bistable");
     printf("  friction            shear stress %.6g Pa, mu = %.6g  (P = %.6g Pa, V = %.6g m/s)\n",
            o->shear_stress, o->friction_coefficient, o->normal_stress, o->sliding_velocity);
     printf("  energy, J/m^2       input %.6g = dissipated %.6g + kinetic %.6g + potential "

@@ -118,6 +118,8 @@ def deep_slip_plane_is_not_a_surface_layer():
     assert "deep slip planes    1 (interface 4) under locked interfaces, not part of the " \
         "surface layer" in r.stdout
     assert "surface layer       1 m" in r.stdout
+    assert "dimensionless       gamma = 0.1, v = V/V* = 10 (V* = omega0/k = 1 m/s), " \
+        "gamma v = 1: eq. (1) expects" in r.stdout
 
 
 @case
