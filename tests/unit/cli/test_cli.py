@@ -90,6 +90,10 @@ def json_contract():
     assert obj["layers"] == 12 and obj["steps"] == obj["step"] > 0
     assert 0 <= obj["top_sliding_interfaces"] <= obj["sliding_interfaces"] <= obj["layers"] + 1
     assert obj["layer_depth"] == obj["spacing"] * obj["sliding_interfaces"]
+    assert obj["surface_layer_depth"] == obj["spacing"] * obj["top_sliding_interfaces"]
+    assert obj["surface_layer_depth"] <= obj["moving_depth"] <= obj["spacing"] * 13
+    # reduced-unit defaults (m = f0 = k = 1): gamma = damping, v = velocity, exactly
+    assert obj["gamma"] == 0.1 and obj["reduced_velocity"] == 50
     assert abs(obj["friction_coefficient"] * obj["normal_stress"] - obj["shear_stress"]) <= \
         1e-12 * abs(obj["shear_stress"])
     assert obj["time"] == 400 and obj["integrator"] == "verlet"
@@ -102,12 +106,36 @@ def json_contract():
 
 
 @case
+def deep_slip_plane_is_not_a_surface_layer():
+    # N = 10, V0 = 10 ramped over 20 s: interfaces 0 and 4 slide (docs/chain.md, "Where the
+    # sliding interfaces sit"); the JSON names the three measures, the summary the deep plane.
+    args = ("layers=10", "velocity=10", "ramp_time=20", "duration=220", "average_time=100")
+    obj = json.loads(run("chain", "--json", *args).stdout)
+    assert (obj["sliding_interfaces"], obj["top_sliding_interfaces"]) == (2, 1)
+    assert (obj["layer_depth"], obj["surface_layer_depth"], obj["moving_depth"]) == (2, 1, 5)
+    r = run("chain", "--no-files", *args)
+    assert r.returncode == 0, r.stderr
+    assert "deep slip planes    1 (interface 4) under locked interfaces, not part of the " \
+        "surface layer" in r.stdout
+    assert "surface layer       1 m" in r.stdout
+    assert "dimensionless       gamma = 0.1, v = V/V* = 10 (V* = omega0/k = 1 m/s), " \
+        "gamma v = 1: eq. (1) expects" in r.stdout
+
+
+@case
 def json_follows_parameters():
     r = run("chain", "--json", *SMALL, "integrator=rk4", "spacing=2.5", "layers=5")
     assert r.returncode == 0, r.stderr
     obj = json.loads(r.stdout)
     assert obj["integrator"] == "rk4" and obj["layers"] == 5 and obj["spacing"] == 2.5
     assert obj["layer_depth"] == 2.5 * obj["sliding_interfaces"]
+    # the groups follow docs/chain.md: gamma = alpha/(m omega0), v = k V0/omega0
+    r = run("chain", "--json", *SMALL, "sheet_mass=4", "amplitude=9", "period=3.14159265358979",
+            "damping=0.3", "velocity=6")
+    obj = json.loads(r.stdout)
+    omega0 = math.sqrt(9 * 2 / 4)
+    assert math.isclose(obj["gamma"], 0.3 / (4 * omega0), rel_tol=1e-12)
+    assert math.isclose(obj["reduced_velocity"], 2 * 6 / omega0, rel_tol=1e-12)
 
 
 @case
