@@ -4,7 +4,9 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
@@ -126,27 +128,211 @@ static void draw_axes(FILE *f, const frame *fr, const cli_svg_plot *p)
     fputs("</text>\n", f);
 }
 
-static void draw_series(FILE *f, const frame *fr, const cli_svg_series *s, const char *color)
+/* A line point per pixel column is all the eye can see: of a run of points that fall in the
+ * same column, the first, the lowest, the highest and the last draw the same pixels as all of
+ * them (the line is continuous through the column), so only those four are written. */
+typedef struct column {
+    long index; /* pixel column of the run */
+    double first[2], low[2], high[2], last[2];
+    size_t count;
+} column;
+
+static void emit(FILE *f, int *pen, const double p[2])
+{
+    fprintf(f, "%c%.2f %.2f ", *pen ? 'L' : 'M', p[0], p[1]);
+    *pen = 1;
+}
+
+static void flush_column(FILE *f, column *c, int *pen)
+{
+    if (c->count == 0)
+        return;
+    emit(f, pen, c->first);
+    /* the extremes in the order the line passes them */
+    int low_first = c->low[0] <= c->high[0];
+    const double *a = low_first ? c->low : c->high, *b = low_first ? c->high : c->low;
+    if (c->count > 2) {
+        emit(f, pen, a);
+        emit(f, pen, b);
+    }
+    if (c->count > 1)
+        emit(f, pen, c->last);
+    c->count = 0;
+}
+
+static void add_to_column(FILE *f, column *c, int *pen, double x, double y)
+{
+    long index = (long)floor(x);
+    if (c->count > 0 && index != c->index)
+        flush_column(f, c, pen);
+    double p[2] = {x, y};
+    if (c->count == 0) {
+        c->index = index;
+        memcpy(c->first, p, sizeof p);
+        memcpy(c->low, p, sizeof p);
+        memcpy(c->high, p, sizeof p);
+    }
+    /* SVG y grows downwards: the highest point has the smallest y */
+    if (y > c->low[1])
+        memcpy(c->low, p, sizeof p);
+    if (y < c->high[1])
+        memcpy(c->high, p, sizeof p);
+    memcpy(c->last, p, sizeof p);
+    c->count++;
+}
+
+static void draw_line(FILE *f, const frame *fr, const cli_svg_series *s, const char *color)
+{
+    fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" d=\"", color);
+    int pen = 0;
+    column c = {.count = 0};
+    for (size_t i = 0; i < s->n; i++) {
+        if (!usable(s->x[i], fr->x.log) || !usable(s->y[i], fr->y.log)) {
+            flush_column(f, &c, &pen);
+            pen = 0;
+            continue;
+        }
+        /* columns of the positions as written (2 decimals) */
+        add_to_column(f, &c, &pen, round(px(fr, s->x[i]) * 100) / 100,
+                      round(py(fr, s->y[i]) * 100) / 100);
+    }
+    flush_column(f, &c, &pen);
+    fputs("\"/>\n", f);
+}
+
+/* The most pixels a marker disc can touch: its bounding square, one pixel wider each way. */
+#define DISC_MAX_PIXELS 64
+
+/* The pixels (indices into a w x h picture) whose centres lie inside the marker disc at
+ * (x, y): the pixels a renderer paints. Returns their count. */
+static size_t disc_pixels(size_t w, size_t h, double x, double y, size_t *out)
+{
+    const double r = CLI_SVG_MARKER_RADIUS;
+    size_t n = 0;
+    for (long j = (long)floor(y - r); j <= (long)floor(y + r); j++)
+        for (long i = (long)floor(x - r); i <= (long)floor(x + r); i++) {
+            double dx = (double)i + 0.5 - x, dy = (double)j + 0.5 - y;
+            if (i >= 0 && j >= 0 && (size_t)i < w && (size_t)j < h && dx * dx + dy * dy <= r * r &&
+                n < DISC_MAX_PIXELS)
+                out[n++] = (size_t)j * w + (size_t)i;
+        }
+    return n;
+}
+
+/* Where marker i of the series is drawn, rounded as written; 0 if it is not drawn. */
+static int marker_at(const frame *fr, const cli_svg_series *s, size_t i, double *x, double *y)
+{
+    if (!usable(s->x[i], fr->x.log) || !usable(s->y[i], fr->y.log))
+        return 0;
+    *x = round(px(fr, s->x[i]) * 100) / 100;
+    *y = round(py(fr, s->y[i]) * 100) / 100;
+    return 1;
+}
+
+/* Markers of one colour paint the union of their discs; a marker whose every pixel another
+ * drawn marker paints too changes nothing the eye can see. Each pixel counts the discs on it,
+ * and a marker whose pixels all count two or more is left out (its counts removed), so a
+ * dense cloud costs about its outline, not its point count, and paints the same pixels.
+ * Returns the flags of the markers to draw (NULL without memory: draw them all). */
+static unsigned char *needed_markers(const frame *fr, const cli_svg_series *s, size_t w,
+                                     size_t h)
+{
+    uint32_t *count = calloc(w * h, sizeof *count);
+    unsigned char *keep = malloc(s->n ? s->n : 1);
+    if (count == NULL || keep == NULL) {
+        free(count);
+        free(keep);
+        return NULL;
+    }
+    size_t pixels[DISC_MAX_PIXELS];
+    double x, y;
+    for (size_t i = 0; i < s->n; i++) {
+        keep[i] = (unsigned char)marker_at(fr, s, i, &x, &y);
+        if (keep[i])
+            for (size_t k = 0, n = disc_pixels(w, h, x, y, pixels); k < n; k++)
+                count[pixels[k]]++;
+    }
+    for (size_t i = 0; i < s->n; i++) {
+        if (!keep[i])
+            continue;
+        marker_at(fr, s, i, &x, &y);
+        size_t n = disc_pixels(w, h, x, y, pixels), k = 0;
+        while (k < n && count[pixels[k]] >= 2)
+            k++;
+        if (k < n)
+            continue; /* the only marker on one of its pixels */
+        for (k = 0; k < n; k++)
+            count[pixels[k]]--;
+        keep[i] = 0;
+    }
+    free(count);
+    return keep;
+}
+
+static void draw_markers(FILE *f, const frame *fr, const cli_svg_series *s, const char *color,
+                         size_t width, size_t height)
+{
+    unsigned char *keep = needed_markers(fr, s, width, height);
+    double x, y;
+    for (size_t i = 0; i < s->n; i++)
+        if ((keep == NULL || keep[i]) && marker_at(fr, s, i, &x, &y))
+            fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%g\" fill=\"%s\"/>\n", x, y,
+                    CLI_SVG_MARKER_RADIUS, color);
+    free(keep);
+}
+
+static void draw_series(FILE *f, const frame *fr, const cli_svg_series *s, const char *color,
+                        size_t width, size_t height)
 {
     int style = s->style ? s->style : CLI_SVG_LINE;
-    if (style & CLI_SVG_LINE) {
-        fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" d=\"", color);
-        int pen = 0;
-        for (size_t i = 0; i < s->n; i++) {
-            if (!usable(s->x[i], fr->x.log) || !usable(s->y[i], fr->y.log)) {
-                pen = 0;
-                continue;
-            }
-            fprintf(f, "%c%.2f %.2f ", pen ? 'L' : 'M', px(fr, s->x[i]), py(fr, s->y[i]));
-            pen = 1;
-        }
-        fputs("\"/>\n", f);
-    }
+    if (style & CLI_SVG_LINE)
+        draw_line(f, fr, s, color);
     if (style & CLI_SVG_MARKERS)
-        for (size_t i = 0; i < s->n; i++)
-            if (usable(s->x[i], fr->x.log) && usable(s->y[i], fr->y.log))
-                fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"2.5\" fill=\"%s\"/>\n",
-                        px(fr, s->x[i]), py(fr, s->y[i]), color);
+        draw_markers(f, fr, s, color, width, height);
+}
+
+static const char *series_color(const cli_svg_plot *p, size_t k)
+{
+    const char *color = p->series[k].color;
+    return color ? color : palette[k % (sizeof palette / sizeof *palette)];
+}
+
+/* Width of a label in px at font-size 12: sans-serif glyphs average about 0.6 em, so 7.2 px
+ * a character is a safe upper estimate for the box that has to hold it. */
+static double label_width(const char *text) { return 7.2 * (double)strlen(text); }
+
+/* The legend in a white box in the top right corner of the plot area, as wide as its longest
+ * label, so that no label runs past the frame (or the picture's edge). */
+static void draw_legend(FILE *f, const frame *fr, const cli_svg_plot *p)
+{
+    double text_width = 0;
+    size_t rows = 0;
+    for (size_t k = 0; k < p->series_count; k++)
+        if (p->series[k].label) {
+            text_width = fmax(text_width, label_width(p->series[k].label));
+            rows++;
+        }
+    if (rows == 0)
+        return;
+    const double pad = 6, swatch = 20, gap = 6, row_height = 16;
+    double box_width = pad + swatch + gap + text_width + pad;
+    double x0 = fmax(fr->left + 1, fr->right - 4 - box_width), y0 = fr->top + 4;
+    fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"white\" "
+               "fill-opacity=\"0.85\" stroke=\"#999\"/>\n",
+            x0, y0, box_width, pad + row_height * (double)rows);
+    double y = y0 + pad + 10;
+    for (size_t k = 0; k < p->series_count; k++) {
+        const cli_svg_series *s = &p->series[k];
+        if (!s->label)
+            continue;
+        fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" "
+                   "stroke-width=\"2\"/>\n<text x=\"%.2f\" y=\"%.2f\">",
+                x0 + pad, y - 4, x0 + pad + swatch, y - 4, series_color(p, k),
+                x0 + pad + swatch + gap, y);
+        escape(f, s->label);
+        fputs("</text>\n", f);
+        y += row_height;
+    }
 }
 
 static int data_range(const cli_svg_plot *p, frame *fr)
@@ -196,20 +382,9 @@ int cli_svg_write(const char *path, const cli_svg_plot *p, char *message, size_t
                "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
             w, h, w, h);
     draw_axes(f, &fr, p);
-    double ly = fr.top + 16;
-    for (size_t k = 0; k < p->series_count; k++) {
-        const cli_svg_series *s = &p->series[k];
-        const char *color = s->color ? s->color : palette[k % (sizeof palette / sizeof *palette)];
-        draw_series(f, &fr, s, color);
-        if (s->label) {
-            fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" "
-                       "stroke-width=\"2\"/>\n<text x=\"%.2f\" y=\"%.2f\">",
-                    fr.right - 170, ly - 4, fr.right - 150, ly - 4, color, fr.right - 144, ly);
-            escape(f, s->label);
-            fputs("</text>\n", f);
-            ly += 16;
-        }
-    }
+    for (size_t k = 0; k < p->series_count; k++)
+        draw_series(f, &fr, &p->series[k], series_color(p, k), (size_t)w, (size_t)h);
+    draw_legend(f, &fr, p);
     fputs("</svg>\n", f);
     int bad = ferror(f);
     bad = fclose(f) != 0 || bad;

@@ -2,7 +2,10 @@
 /*
  * A minimal SVG plot writer: one panel with axes, ticks, tick labels, axis labels, a title,
  * a legend, and several series drawn as lines and/or markers; optional log axes. Non-finite
- * points (and non-positive ones on a log axis) are skipped and break a line.
+ * points (and non-positive ones on a log axis) are skipped and break a line. Dense series
+ * are thinned to what the picture can show: a line keeps the first, lowest, highest and last
+ * of its points in each pixel column, and a marker that falls on pixels the series' earlier
+ * markers already cover is left out.
  * Used for the chain's velocity-against-depth profile (Fig. 4 of the paper) and meant for
  * PSDs and wear profiles too.
  */
@@ -10,6 +13,9 @@
 #define QF_CLI_SVG_H
 
 #include <stddef.h>
+
+/** Radius of a marker, px. */
+#define CLI_SVG_MARKER_RADIUS 2.5
 
 /** How a series is drawn (bitwise or). */
 enum cli_svg_style { CLI_SVG_LINE = 1, CLI_SVG_MARKERS = 2 };

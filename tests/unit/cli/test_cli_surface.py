@@ -49,6 +49,8 @@ def check_type(key, kind, value):
         assert math.isfinite(value), (key, value)
     elif kind == "nullable":
         assert value is None or isinstance(value, (int, float)), (key, value)
+    elif kind == "string":
+        assert isinstance(value, str) and value, (key, value)
     else:
         raise AssertionError(f"docs/cli.md: unknown type {kind} for {key}")
 
@@ -119,7 +121,8 @@ def files_csv_svg_heights():
         root = ET.parse(os.path.join(d, "surface_psd.svg")).getroot()
         ns = "{http://www.w3.org/2000/svg}"
         assert root.tag == ns + "svg"
-        assert len(root.findall(ns + "circle")) == 1024  # one marker per mode
+        # a marker per mode, less those whose pixels other markers paint (test_cli_writers)
+        assert 100 < len(root.findall(ns + "circle")) <= 1024
         texts = " ".join(t.text or "" for t in root.iter(ns + "text"))
         assert "model" in texts and "wave vector" in texts
     with tempfile.TemporaryDirectory() as d:
