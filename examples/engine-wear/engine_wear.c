@@ -116,6 +116,15 @@ static int write_profile_csv(const char *path, const double *y, const double *z,
     return fclose(f) != 0;
 }
 
+/* A tick spacing of 1, 2 or 5 times a power of ten that cuts `span` into 4 to 10 intervals:
+ * few enough labels to read, round enough to interpolate between. */
+static double nice_step(double span)
+{
+    double magnitude = pow(10, floor(log10(span / 5)));
+    double fraction = span / 5 / magnitude; /* in [1, 10) */
+    return (fraction < 1.5 ? 1 : fraction < 3.5 ? 2 : fraction < 7.5 ? 5 : 10) * magnitude;
+}
+
 /* A line plot of nm/h against position in mm, with axes, ticks and the reversals marked. */
 static int write_profile_svg(const char *path, const double *y, const double *z, size_t n,
                              double stroke, double mean_nm_h)
@@ -131,8 +140,8 @@ static int write_profile_svg(const char *path, const double *y, const double *z,
         zmax = fmax(zmax, z[i] * NM_PER_H);
     if (!(zmax > 0))
         zmax = 1;
-    double step = pow(10, floor(log10(zmax / 4)));
-    double ztop = ceil(zmax / step) * step;
+    double step = nice_step(zmax), ztop = ceil(zmax / step) * step;
+    double xstep = nice_step(xmax - xmin);
 #define PX(v) (left + ((v) - xmin) / (xmax - xmin) * (W - left - right))
 #define PY(v) (H - bottom - (v) / ztop * (H - top - bottom))
     fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
@@ -144,13 +153,15 @@ static int write_profile_svg(const char *path, const double *y, const double *z,
             H - bottom, W - right, H - bottom);
     fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n", left, top,
             left, H - bottom);
-    for (double t = 0; t <= ztop * (1 + 1e-9); t += step) {
+    for (int k = 0; k * step <= ztop * (1 + 1e-9); k++) {
+        double t = k * step;
         fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"#ddd\"/>\n", left,
                 PY(t), W - right, PY(t));
         fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%g</text>\n", left - 6,
                 PY(t) + 4, t);
     }
-    for (double t = 0; t <= xmax; t += 10) {
+    for (double k = ceil(xmin / xstep); k * xstep <= xmax; k++) {
+        double t = k * xstep + 0.0; /* + 0.0: no "-0" label */
         fprintf(f, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n", PX(t),
                 H - bottom, PX(t), H - bottom + 5);
         fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%g</text>\n", PX(t),
