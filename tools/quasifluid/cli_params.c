@@ -28,28 +28,119 @@ cli_extra *cli_find_extra(const cli_spec *spec, const char *name)
     return NULL;
 }
 
-/* Matches "--flag=VALUE" or "--flag VALUE" (consuming the next argument). */
-static int flag_value(const char *flag, int argc, char **argv, int *i, const char **value)
+const cli_unused *cli_find_unused(const cli_spec *spec, const char *name)
+{
+    for (size_t i = 0; i < spec->unused_count; i++)
+        if (strcmp(spec->unused[i].name, name) == 0)
+            return &spec->unused[i];
+    return NULL;
+}
+
+const char *cli_plural(uint64_t count) { return count == 1 ? "" : "s"; }
+
+/* Edit distance of a and b (each shorter than 128 bytes) counting an insertion, a deletion,
+ * a substitution and a swap of neighbouring letters as one edit each (optimal string
+ * alignment): the usual typos are one edit away from the name meant. */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t na = strlen(a), nb = strlen(b);
+    if (na >= 128 || nb >= 128)
+        return (size_t)-1;
+    size_t rows[3][128], *before = rows[0], *previous = rows[1], *current = rows[2];
+    for (size_t j = 0; j <= nb; j++)
+        previous[j] = j;
+    for (size_t i = 1; i <= na; i++) {
+        current[0] = i;
+        for (size_t j = 1; j <= nb; j++) {
+            size_t best = previous[j - 1] + (a[i - 1] != b[j - 1]);
+            if (previous[j] + 1 < best)
+                best = previous[j] + 1;
+            if (current[j - 1] + 1 < best)
+                best = current[j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                before[j - 2] + 1 < best)
+                best = before[j - 2] + 1;
+            current[j] = best;
+        }
+        size_t *spare = before;
+        before = previous;
+        previous = current;
+        current = spare;
+    }
+    return previous[nb];
+}
+
+static int row(const cli_spec *spec, size_t i, qf_param_info *info)
+{
+    memset(info, 0, sizeof *info);
+    info->struct_size = sizeof *info;
+    return spec->model->param_info(i, info) == QF_OK;
+}
+
+/* Whether row i of the table is one of this command's parameters (and is filled in). */
+static int used_row(const cli_spec *spec, size_t i, qf_param_info *info)
+{
+    return row(spec, i, info) && cli_find_unused(spec, info->name) == NULL;
+}
+
+/* Keeps `candidate` when it is nearer to `name` than the best so far. */
+static void consider(const char *name, const char *candidate, const char **best,
+                     size_t *best_distance)
+{
+    size_t d = edit_distance(name, candidate);
+    if (d < *best_distance) {
+        *best = candidate;
+        *best_distance = d;
+    }
+}
+
+const char *cli_nearest_name(const cli_spec *spec, const char *name)
+{
+    const char *best = NULL;
+    size_t best_distance = (size_t)-1;
+    size_t n = spec->model->param_count();
+    for (size_t i = 0; i < n; i++) {
+        qf_param_info info;
+        if (used_row(spec, i, &info))
+            consider(name, info.name, &best, &best_distance);
+    }
+    for (size_t i = 0; i < spec->extra_count; i++)
+        consider(name, spec->extras[i].name, &best, &best_distance);
+    /* A typo changes a few letters: up to a third of the name, at least two. */
+    size_t limit = strlen(name) / 3 > 2 ? strlen(name) / 3 : 2;
+    return best_distance <= limit ? best : NULL;
+}
+
+/* Matches "--flag=VALUE" or "--flag VALUE" (consuming the next argument unless it is another
+ * option: `--csv --no-files` must not write a file named --no-files). Returns 1 on a match,
+ * 0 when arg is not this flag, -1 (message printed) when the flag has no value. */
+static int flag_value(const char *command, const char *flag, int argc, char **argv, int *i,
+                      const char **value)
 {
     size_t n = strlen(flag);
     const char *arg = argv[*i];
-    if (strncmp(arg, flag, n) != 0)
+    if (strncmp(arg, flag, n) != 0 || (arg[n] != '=' && arg[n] != '\0'))
         return 0;
-    if (arg[n] == '=') {
+    if (arg[n] == '=')
         *value = arg + n + 1;
-        return 1;
-    }
-    if (arg[n] == '\0' && *i + 1 < argc) {
+    else if (*i + 1 < argc && (argv[*i + 1][0] != '-' || strcmp(argv[*i + 1], "-") == 0))
         *value = argv[++*i];
-        return 1;
+    else {
+        cli_error(command, "option '%s' needs a PATH (%s=PATH)", flag, flag);
+        return -1;
     }
-    return 0;
+    if (**value == '\0') {
+        cli_error(command, "option '%s' needs a non-empty PATH", flag);
+        return -1;
+    }
+    return 1;
 }
 
 static int parse_flag(const cli_spec *spec, int argc, char **argv, int *i, cli_options *opt)
 {
     const char *arg = argv[*i];
     const char *value = NULL;
+    int m;
     if (strcmp(arg, "--json") == 0)
         opt->json = 1;
     else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)
@@ -58,23 +149,45 @@ static int parse_flag(const cli_spec *spec, int argc, char **argv, int *i, cli_o
         opt->help_markdown = 1;
     else if (strcmp(arg, "--quiet") == 0 || strcmp(arg, "-q") == 0)
         opt->quiet = 1;
-    else if (spec->default_files != NULL && strcmp(arg, "--no-files") == 0)
-        opt->no_files = 1;
-    else if (flag_value("--csv", argc, argv, i, &value))
+    else if (strcmp(arg, "--no-files") == 0)
+        opt->no_files = 1; /* accepted everywhere, so that scripts can always pass it */
+    else if ((m = flag_value(spec->command, "--csv", argc, argv, i, &value)) != 0) {
+        if (m < 0)
+            return CLI_EXIT_USAGE;
         opt->csv_path = value;
-    else if (flag_value("--svg", argc, argv, i, &value) ||
-             flag_value("--plot", argc, argv, i, &value))
+    } else if ((m = flag_value(spec->command, "--svg", argc, argv, i, &value)) != 0 ||
+               (m = flag_value(spec->command, "--plot", argc, argv, i, &value)) != 0) {
+        if (m < 0)
+            return CLI_EXIT_USAGE;
         opt->svg_path = value;
-    else {
+    } else {
         cli_error(spec->command, "unknown option '%s' (see quasifluid %s --help)", arg,
                   spec->command);
         return CLI_EXIT_USAGE;
     }
-    if (value != NULL && value[0] == '\0') {
-        cli_error(spec->command, "option '%s' needs a non-empty PATH", arg);
+    return 0;
+}
+
+/* Applies one name=value through the model, or refuses it with the nearest name. */
+static int set_parameter(const cli_spec *spec, void *cfg, const char *name, const char *value)
+{
+    const cli_unused *unused = cli_find_unused(spec, name);
+    if (unused != NULL) {
+        cli_error(spec->command, "%s is not used by this command: %s", name, unused->reason);
         return CLI_EXIT_USAGE;
     }
-    return 0;
+    qf_status status = spec->model->config_set_string(cfg, name, value);
+    if (status == QF_OK)
+        return 0;
+    const char *msg = spec->model->config_last_error(cfg);
+    const char *nearest =
+        status == QF_ERR_UNKNOWN_PARAMETER ? cli_nearest_name(spec, name) : NULL;
+    if (nearest != NULL)
+        cli_error(spec->command, "unknown parameter '%s': did you mean '%s'? (see quasifluid "
+                  "%s --help)", name, nearest, spec->command);
+    else
+        cli_error(spec->command, "%s", msg && msg[0] ? msg : qf_status_string(status));
+    return CLI_EXIT_USAGE;
 }
 
 int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_options *opt)
@@ -116,12 +229,9 @@ int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_option
             extra->value = eq + 1;
             continue;
         }
-        qf_status status = spec->model->config_set_string(cfg, name, eq + 1);
-        if (status != QF_OK) {
-            const char *msg = spec->model->config_last_error(cfg);
-            cli_error(spec->command, "%s", msg && msg[0] ? msg : qf_status_string(status));
-            return CLI_EXIT_USAGE;
-        }
+        int r = set_parameter(spec, cfg, name, eq + 1);
+        if (r != 0)
+            return r;
     }
     return 0;
 }
@@ -176,17 +286,26 @@ void cli_format_default(const qf_param_info *info, char *buffer, size_t size)
         format_number(info->default_value, buffer, size);
 }
 
-static int row(const cli_spec *spec, size_t i, qf_param_info *info)
+/* Width of the name column: the longest name, so that every row lines up. */
+static int name_width(const cli_spec *spec)
 {
-    memset(info, 0, sizeof *info);
-    info->struct_size = sizeof *info;
-    return spec->model->param_info(i, info) == QF_OK;
+    size_t width = 4;
+    size_t n = spec->model->param_count();
+    for (size_t i = 0; i < n; i++) {
+        qf_param_info info;
+        if (used_row(spec, i, &info) && strlen(info.name) > width)
+            width = strlen(info.name);
+    }
+    for (size_t i = 0; i < spec->extra_count; i++)
+        if (strlen(spec->extras[i].name) > width)
+            width = strlen(spec->extras[i].name);
+    return (int)width;
 }
 
 void cli_print_help(const cli_spec *spec, FILE *out)
 {
     fprintf(out, "usage: quasifluid %s [name=value ...] [--json] [--csv=PATH] [--svg=PATH]\n"
-                 "       [--quiet] [--help] [--help-markdown]\n\n",
+                 "       [--no-files] [--quiet] [--help] [--help-markdown]\n\n",
             spec->command);
     if (spec->synopsis)
         fprintf(out, "%s\n\n", spec->synopsis);
@@ -199,27 +318,35 @@ void cli_print_help(const cli_spec *spec, FILE *out)
     if (spec->default_files != NULL)
         fprintf(out, "  --no-files       write none of the default files (%s)\n",
                 spec->default_files);
+    else
+        fprintf(out, "  --no-files       accepted; this command writes no file unless asked\n");
     fprintf(out, "\n");
+    int w = name_width(spec);
     fprintf(out, "parameters of the %s model (name=value; SI units):\n", spec->model->name);
-    fprintf(out, "  %-18s %-8s %-10s %-24s %s\n", "name", "unit", "default", "bounds", "doc");
+    fprintf(out, "  %-*s %-8s %-10s %-24s %s\n", w, "name", "unit", "default", "bounds", "doc");
     size_t n = spec->model->param_count();
     for (size_t i = 0; i < n; i++) {
         qf_param_info info;
-        if (!row(spec, i, &info))
+        if (!used_row(spec, i, &info))
             continue;
         char def[64], bounds[96];
         cli_format_default(&info, def, sizeof def);
         cli_format_bounds(&info, bounds, sizeof bounds);
-        fprintf(out, "  %-18s %-8s %-10s %-24s %s\n", info.name,
+        fprintf(out, "  %-*s %-8s %-10s %-24s %s\n", w, info.name,
                 info.unit[0] ? info.unit : "-", def, bounds, info.doc);
     }
     if (spec->extra_count > 0) {
         fprintf(out, "\nparameters of the command:\n");
         for (size_t i = 0; i < spec->extra_count; i++) {
             const cli_extra *e = &spec->extras[i];
-            fprintf(out, "  %-18s %-8s %-10s %-24s %s\n", e->name, e->unit[0] ? e->unit : "-",
+            fprintf(out, "  %-*s %-8s %-10s %-24s %s\n", w, e->name, e->unit[0] ? e->unit : "-",
                     e->default_text, "", e->doc);
         }
+    }
+    if (spec->unused_count > 0) {
+        fprintf(out, "\nnot used by this command (refused):\n");
+        for (size_t i = 0; i < spec->unused_count; i++)
+            fprintf(out, "  %-*s %s\n", w, spec->unused[i].name, spec->unused[i].reason);
     }
 }
 

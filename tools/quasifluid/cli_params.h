@@ -64,6 +64,13 @@ typedef struct cli_options {
     int no_files;          /**< --no-files: none of the command's default files */
 } cli_options;
 
+/** A name of the model's table that a command does not use: refused with `reason` and left
+ * out of its help, so that a value given to it cannot be silently ignored. */
+typedef struct cli_unused {
+    const char *name;   /**< the table's name */
+    const char *reason; /**< why, and what to set instead */
+} cli_unused;
+
 /** Describes a subcommand for the help text. */
 typedef struct cli_spec {
     const char *command;     /**< "chain" */
@@ -71,8 +78,10 @@ typedef struct cli_spec {
     const cli_model *model;  /**< the parameter table */
     cli_extra *extras;       /**< subcommand names, or NULL */
     size_t extra_count;
-    const char *default_files; /**< what the command writes by default (enables --no-files),
-                                    or NULL when it writes nothing unless asked */
+    const char *default_files; /**< what the command writes by default, or NULL when it
+                                    writes nothing unless asked (--no-files is then a no-op) */
+    const cli_unused *unused;  /**< names of the table this command refuses, or NULL */
+    size_t unused_count;
 } cli_spec;
 
 /**
@@ -86,7 +95,8 @@ int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_option
 
 /** Prints the usage line, the synopsis, the common flags and the parameter table. */
 void cli_print_help(const cli_spec *spec, FILE *out);
-/** Prints the parameter table (and extras) as a markdown table. */
+/** Prints the model's whole parameter table (and the extras) as a markdown table: the
+ * reference of the model, including names this command does not use. */
 void cli_print_markdown(const cli_spec *spec, FILE *out);
 
 /** Prints --help or --help-markdown to stdout when asked; returns 1 if it did (the command
@@ -108,8 +118,20 @@ int cli_parse_uint(const char *command, const cli_extra *extra, uint64_t lower, 
 /** As cli_parse_uint for a finite real in [lower, upper]. */
 int cli_parse_real(const char *command, const cli_extra *extra, double lower, double upper,
                    double *value);
+/** Finds an unused name (NULL if the command uses it). */
+const cli_unused *cli_find_unused(const cli_spec *spec, const char *name);
 /** Finds an extra by name (NULL if none). */
 cli_extra *cli_find_extra(const cli_spec *spec, const char *name);
+
+/**
+ * The name of the command's parameters (the model's table without its unused names, and the
+ * extras) nearest to the unknown `name` by edit distance, or NULL when none is near enough to
+ * be a typo of it.
+ */
+const char *cli_nearest_name(const cli_spec *spec, const char *name);
+
+/** "s" unless count is 1: "1 sliding interface", "2 sliding interfaces". */
+const char *cli_plural(uint64_t count);
 
 /** Prints "quasifluid <command>: <message>" to stderr. */
 void cli_error(const char *command, const char *format, ...)

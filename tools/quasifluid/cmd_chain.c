@@ -163,7 +163,7 @@ static int write_svg(const summary *s, const char *path)
 {
     char title[128], message[256];
     snprintf(title, sizeof title, "Velocity profile: %" PRId64 " layers, %" PRIu64
-             " sliding interfaces", s->eff.layers, s->sliding);
+             " sliding interface%s", s->eff.layers, s->sliding, cli_plural(s->sliding));
     cli_svg_series series = {"mean velocity of sheet n", s->depth, s->mean_velocity, s->n1,
                              CLI_SVG_LINE | CLI_SVG_MARKERS, NULL};
     cli_svg_plot plot = {title, "depth n*spacing, m", "window-averaged velocity, m/s", 0, 0,
@@ -185,7 +185,8 @@ int cmd_chain(int argc, char **argv)
          "steps between observations (CSV rows); auto = about " "1000 rows over the run",
          NULL},
     };
-    cli_spec spec = {"chain", synopsis, &chain_model, extras, EXTRA_COUNT, "the CSV and the SVG"};
+    cli_spec spec = {"chain", synopsis, &chain_model, extras, EXTRA_COUNT, "the CSV and the SVG",
+                     NULL, 0};
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
 

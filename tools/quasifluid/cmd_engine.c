@@ -227,15 +227,16 @@ int cmd_engine(int argc, char **argv)
         {"pressure_table", "", "built-in",
          "CSV of crank angle (deg from firing TDC) and gas pressure behind the ring (Pa)", NULL},
     };
-    cli_spec spec = {"engine", synopsis, &engine_model, extras, EXTRA_COUNT, "the CSV and the SVG"};
+    static const cli_unused unused[] = {
+        {"velocity", "the sliding velocity is the piston's, from stroke, rod_length and rpm"},
+        {"pressure", "the contact pressure is ring_pressure plus the gas pressure behind the "
+                     "ring (gas_pressure_peak or pressure_table)"},
+        {"zone_length", "the friction zone of ring and liner is the ring face: set ring_width"},
+    };
+    cli_spec spec = {"engine", synopsis, &engine_model, extras, EXTRA_COUNT,
+                     "the CSV and the SVG", unused, sizeof unused / sizeof unused[0]};
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
-    for (int i = 1; i < argc; i++)
-        if (strncmp(argv[i], "zone_length=", 12) == 0) {
-            cli_error("engine", "zone_length is not used here: the friction zone of ring and "
-                                "liner is the ring face, set ring_width");
-            return CLI_EXIT_USAGE;
-        }
     cli_options opt;
     int r = cli_parse(&spec, &cfg, argc, argv, &opt);
     if (r != 0)

@@ -100,9 +100,10 @@ int cmd_mca(int argc, char **argv)
 {
     cli_extra extras[EXTRA_COUNT] = {
         {"strain", "1", "1e-4", "uniaxial strain eps_xx of the quasi-static loading", NULL},
-        {"steps", "1", "1000", "Verlet steps of the loaded block (timing, equilibrium)", NULL},
+        {"steps", "1", "1000", "Verlet steps of the loaded block (timing, equilibrium; 0: none)",
+         NULL},
     };
-    cli_spec spec = {"mca", synopsis, &mca_model, extras, EXTRA_COUNT, NULL};
+    cli_spec spec = {"mca", synopsis, &mca_model, extras, EXTRA_COUNT, NULL, NULL, 0};
     qf_mca_config cfg;
     qf_mca_config_init(&cfg);
     qf_mca_config_set_string(&cfg, "boundary", "periodic");
@@ -155,7 +156,8 @@ int cmd_mca(int argc, char **argv)
         cli_json_uint(&j, "steps", res.steps);
         cli_json_number(&j, "dt", res.dt);
         cli_json_number(&j, "stable_dt", res.stable_dt);
-        cli_json_number(&j, "automaton_steps_per_second", res.rate);
+        if (steps > 0) /* no steps, nothing timed: no key rather than a null */
+            cli_json_number(&j, "automaton_steps_per_second", res.rate);
         cli_json_end_object(&j);
     } else if (!opt.quiet) {
         printf("quasifluid mca: periodic block of %llu automata, uniaxial strain %g\n",
@@ -166,8 +168,12 @@ int cmd_mca(int argc, char **argv)
                nu / (1 - nu));
         printf("  stress         sxx = %.6g Pa, syy = %.3g Pa; after %llu steps %.6g, %.3g Pa\n",
                res.sxx, res.syy, (unsigned long long)res.steps, res.sxx_after, res.syy_after);
-        printf("  speed          %.3g automaton-steps/s (dt = %.4g s, limit %.4g s)\n", res.rate,
-               res.dt, res.stable_dt);
+        if (steps > 0)
+            printf("  speed          %.3g automaton-steps/s (dt = %.4g s, limit %.4g s)\n",
+                   res.rate, res.dt, res.stable_dt);
+        else
+            printf("  speed          not measured (steps = 0); dt = %.4g s, limit %.4g s\n",
+                   res.dt, res.stable_dt);
     }
     return CLI_EXIT_OK;
 }

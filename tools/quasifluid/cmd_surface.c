@@ -127,6 +127,9 @@ static void print_json(const result *r)
     cli_json_int(&j, "dimension", r->eff.dimension);
     cli_json_int(&j, "points", r->eff.points);
     cli_json_number(&j, "length", r->eff.length);
+    char initial[32] = "";
+    qf_surface_config_get_string(&r->eff, "initial", initial, sizeof initial);
+    cli_json_string(&j, "initial", initial);
     cli_json_number(&j, "hurst", r->eff.hurst);
     cli_json_number(&j, "target_rms_height", r->eff.rms_height);
     cli_json_int(&j, "seed", r->eff.seed);
@@ -153,17 +156,27 @@ static void print_json(const result *r)
 static void print_summary(const result *r, const char *heights, const char *csv,
                           const char *svg)
 {
-    printf("quasifluid surface: %s of %" PRId64 "%s points, L = %.6g m, H = %.4g, seed %" PRId64
+    /* A flat start has no generator: its H and target height would describe nothing. */
+    int flat = r->eff.initial == QF_SURFACE_INITIAL_FLAT;
+    char start[64];
+    if (flat)
+        snprintf(start, sizeof start, "flat start");
+    else
+        snprintf(start, sizeof start, "H = %.4g", r->eff.hurst);
+    printf("quasifluid surface: %s of %" PRId64 "%s points, L = %.6g m, %s, seed %" PRId64
            "%s\n",
            r->eff.dimension == 1 ? "profile" : "map", r->eff.points,
-           r->eff.dimension == 2 ? "^2" : "", r->eff.length, r->eff.hurst, r->eff.seed,
+           r->eff.dimension == 2 ? "^2" : "", r->eff.length, start, r->eff.seed,
            r->steps ? ", evolved" : "");
     if (r->steps)
         printf("  evolution           %" PRIu64 " steps, t = %.6g s, D = %.6g, order %" PRId64
                "\n",
                r->steps, r->obs.time, r->d, r->eff.smoothing_order);
-    printf("  rms height          %.6g m (target %.6g m)\n", r->stats.rms_height,
-           r->eff.rms_height);
+    if (flat)
+        printf("  rms height          %.6g m\n", r->stats.rms_height);
+    else
+        printf("  rms height          %.6g m (target %.6g m)\n", r->stats.rms_height,
+               r->eff.rms_height);
     printf("  rms slope           %.6g\n", r->stats.rms_slope);
     printf("  rms curvature       %.6g 1/m\n", r->stats.rms_curvature);
     printf("  PSD fit             slope %.4f +- %.4f over %zu points in [%.4g, %.4g] 1/m\n",
@@ -238,7 +251,8 @@ int cmd_surface(int argc, char **argv)
         {"heights", "", DEFAULT_HEIGHTS, "path of the heights file (x z lines, or a matrix)",
          NULL},
     };
-    cli_spec spec = {"surface", synopsis, &surface_model, extras, EXTRA_COUNT, "heights, CSV and SVG"};
+    cli_spec spec = {"surface", synopsis, &surface_model, extras, EXTRA_COUNT,
+                     "heights, CSV and SVG", NULL, 0};
     qf_surface_config cfg;
     qf_surface_config_init(&cfg);
     cli_options opt;

@@ -143,7 +143,20 @@ int cmd_wear(int argc, char **argv)
     cli_extra extras[EXTRA_COUNT] = {
         {"duration", "s", "3600", "time over which the worn depth is accumulated", NULL},
     };
-    cli_spec spec = {"wear", synopsis, &wear_model, extras, EXTRA_COUNT, NULL};
+    /* The engine's names: only `quasifluid engine` reads them. */
+#define ENGINE_ONLY "a parameter of the engine study (quasifluid engine)"
+    static const cli_unused unused[] = {
+        {"stroke", ENGINE_ONLY},           {"rod_length", ENGINE_ONLY},
+        {"rpm", ENGINE_ONLY},              {"cycle", ENGINE_ONLY},
+        {"ring_pressure", ENGINE_ONLY},    {"ring_width", ENGINE_ONLY},
+        {"gas_pressure_peak", ENGINE_ONLY}, {"gas_peak_angle", ENGINE_ONLY},
+        {"gas_peak_width", ENGINE_ONLY},   {"boundary_fraction", ENGINE_ONLY},
+        {"film_velocity", ENGINE_ONLY},    {"crank_steps", ENGINE_ONLY},
+        {"profile_points", ENGINE_ONLY},
+    };
+#undef ENGINE_ONLY
+    cli_spec spec = {"wear", synopsis, &wear_model, extras, EXTRA_COUNT, NULL,
+                     unused, sizeof unused / sizeof unused[0]};
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
     cli_options opt;

@@ -39,3 +39,15 @@ if is_variable('quasifluid_exe') and python3_prog.found() and fs.exists(
       meson.project_source_root() / 'examples' / 'engine-wear' / 'duty_cycle.csv'],
     suite: ['unit', 'cli', 'wear'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# The flags every subcommand shares, refused and misspelt names, and the plots' legibility
+# (with the engine-wear example's own plot when the examples are built).
+if is_variable('quasifluid_exe') and python3_prog.found()
+  options_args = [files('test_cli_options.py'), quasifluid_exe]
+  if is_variable('engine_wear_exe')
+    options_args += [engine_wear_exe,
+      meson.project_source_root() / 'examples' / 'engine-wear' / 'duty_cycle.csv']
+  endif
+  test('cli_options', python3_prog, args: options_args,
+    suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
+endif
