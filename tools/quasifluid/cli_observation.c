@@ -38,13 +38,29 @@ double cli_observation_value(const qf_observation *obs, const cli_observation_fi
     return v;
 }
 
-void cli_observation_json(cli_json *j, const qf_observation *obs)
+static int listed(const char *name, const char *const *names)
+{
+    for (; names != NULL && *names != NULL; names++)
+        if (strcmp(name, *names) == 0)
+            return 1;
+    return 0;
+}
+
+void cli_observation_json_except(cli_json *j, const qf_observation *obs,
+                                 const char *const *omit)
 {
     for (size_t i = 0; i < cli_observation_field_count; i++) {
         const cli_observation_field *f = &cli_observation_fields[i];
+        if (listed(f->name, omit))
+            continue;
         if (f->is_step)
             cli_json_uint(j, f->name, obs->step);
         else
             cli_json_number(j, f->name, cli_observation_value(obs, f));
     }
+}
+
+void cli_observation_json(cli_json *j, const qf_observation *obs)
+{
+    cli_observation_json_except(j, obs, NULL);
 }

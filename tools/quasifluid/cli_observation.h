@@ -26,5 +26,11 @@ extern const size_t cli_observation_field_count;
 double cli_observation_value(const qf_observation *obs, const cli_observation_field *f);
 /** Writes every field as a key of the current JSON object. */
 void cli_observation_json(cli_json *j, const qf_observation *obs);
+/**
+ * As cli_observation_json, leaving out the fields named in `omit` (NULL-terminated): those a
+ * model never computes, so that its JSON holds no key that is null by construction.
+ */
+void cli_observation_json_except(cli_json *j, const qf_observation *obs,
+                                 const char *const *omit);
 
 #endif

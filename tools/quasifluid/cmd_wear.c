@@ -41,7 +41,11 @@ static void print_json(const qf_observation *o, const qf_wear_estimate *e,
     cli_json j;
     cli_json_init(&j, stdout);
     cli_json_begin_object(&j, NULL);
-    cli_observation_json(&j, o);
+    /* the sheet chain's fields: the wear model has no shear stress or energies */
+    static const char *const not_computed[] = {"shear_stress", "friction_coefficient",
+                                               "kinetic_energy", "potential_energy",
+                                               "input_work", "dissipated_energy", NULL};
+    cli_observation_json_except(&j, o, not_computed);
     cli_json_number(&j, "duration", duration);
     cli_json_number(&j, "wear_rate_nm_per_hour", e->wear_velocity * NM_PER_H);
     cli_json_number(&j, "velocity", e->velocity);

@@ -80,7 +80,8 @@ def wear_json_contract_and_formula():
     assert close(obj["worn_depth"], obj["wear_velocity"] * 7200)
     assert abs(obj["wear_rate_nm_per_hour"] - 22.0) < 0.05
     assert obj["sensitivity"]["zone_length"] == -2 and obj["sensitivity"]["layer_depth"] == 2
-    assert obj["shear_stress"] is None  # the wear model cannot know it
+    for key in ["shear_stress", "friction_coefficient", "kinetic_energy", "input_work"]:
+        assert key not in obj, key  # the wear model does not compute them: no null keys
 
 
 @case
