@@ -298,7 +298,10 @@ int cmd_surface(int argc, char **argv)
         status = qf_surface_fit_psd(r.q, r.c, r.count, r.fit_min, r.fit_max,
                                     (int)r.eff.dimension, &r.fit, message, sizeof message);
         if (status != QF_OK) {
-            cli_error("surface", "fit: %s", message);
+            /* name the band's ends: given ones are the user's to change */
+            cli_error("surface", "fit band fit_min = %g (%s) to fit_max = %g 1/m (%s): %s",
+                      r.fit_min, extras[EXTRA_FIT_MIN].value ? "given" : "auto", r.fit_max,
+                      extras[EXTRA_FIT_MAX].value ? "given" : "auto", message);
             exit_code = CLI_EXIT_USAGE; /* the band or the parameters leave too few points */
         } else {
             if (heights && qf_surface_write_file(s, heights) != QF_OK) {
