@@ -23,6 +23,26 @@ python_package_sources = files(
   'quasifluid/wear.py',
 )
 if py3_inst.found()
-  py3_inst.install_sources(python_package_sources, subdir: 'quasifluid', pure: true)
-  python_install_dir = py3_inst.get_install_dir(pure: true)
+  # Where this interpreter imports from under the prefix: the first of its site directories
+  # inside the prefix (Debian's python3: /usr/local/lib/python3.X/dist-packages for
+  # /usr/local, /usr/lib/python3/dist-packages for /usr). meson's own choice for Debian,
+  # lib/python3/dist-packages, is not searched under /usr/local. A prefix the interpreter does
+  # not search gets its purelib scheme (lib/python3.X/site-packages), for PYTHONPATH.
+  site_query = run_command(py3_inst, '-c', '''
+import site, sys, sysconfig
+prefix = sys.argv[1].rstrip("/")
+for d in site.getsitepackages():
+    if d.startswith(prefix + "/"):
+        print(d, "searched")
+        break
+else:
+    print(sysconfig.get_path("purelib", "posix_prefix", vars={"base": prefix}), "not-searched")
+''', get_option('prefix'), check: true).stdout().strip().split(' ')
+  python_install_dir = site_query[0]
+  python_dir_searched = site_query[1] == 'searched'
+  if not python_dir_searched
+    message('the Python package goes to @0@, which @1@ does not search: add it to PYTHONPATH'
+      .format(python_install_dir, py3_inst.full_path()))
+  endif
+  install_data(python_package_sources, install_dir: python_install_dir / 'quasifluid')
 endif

@@ -3,7 +3,7 @@
 package's quick tests there: `import quasifluid` from the installed site directory against
 the installed library (exit 77 = skip when pytest is missing).
 
-    installed.py BUILD_ROOT PYTHON_INSTALL_DIR LIBDIR TESTS_DIR
+    installed.py BUILD_ROOT PYTHON_INSTALL_DIR LIBDIR TESTS_DIR [searched|not-searched]
 """
 import importlib.util
 import os
@@ -12,6 +12,8 @@ import sys
 import tempfile
 
 build_root, py_dir, libdir, tests_dir = sys.argv[1:5]
+# "searched": the build found py_dir on the interpreter's path (a standard prefix)
+searched_expected = len(sys.argv) > 5 and sys.argv[5] == "searched"
 if importlib.util.find_spec("pytest") is None:
     print("pytest is not installed for %s: skipping" % sys.executable)
     sys.exit(77)
@@ -26,6 +28,23 @@ with tempfile.TemporaryDirectory(prefix="qf-installed-") as dest:
             sys.exit("not installed: %s" % path)
     env = dict(os.environ, PYTHONPATH=site, QUASIFLUID_LIBRARY=library,
                PYTHONDONTWRITEBYTECODE="1")
+    # The package must land where this interpreter looks without PYTHONPATH: py_dir is on
+    # its own sys.path (unless the prefix is one it does not search), and the DESTDIR copy
+    # imports when that one entry of sys.path is pointed into the scratch tree.
+    plain = {k: v for k, v in env.items() if k != "PYTHONPATH"}
+    searched = subprocess.run([sys.executable, "-c", "import sys; print(%r in sys.path)" % py_dir],
+                              env=plain, capture_output=True, text=True, check=True).stdout.strip()
+    if searched != "True" and searched_expected:
+        sys.exit("%s installs to %s, which it does not search (sys.path)" % (sys.executable,
+                                                                             py_dir))
+    if searched == "True":
+        subprocess.run([sys.executable, "-c",
+                        "import sys\n"
+                        "sys.path[sys.path.index(%r)] = %r\n"
+                        "import quasifluid\n"
+                        "assert quasifluid.__file__.startswith(%r), quasifluid.__file__\n"
+                        "print('imported without PYTHONPATH from', quasifluid.__file__)\n"
+                        % (py_dir, site, site)], env=plain, check=True, cwd=dest)
     # the smoke check first: the installed package and library are the ones imported
     subprocess.run([sys.executable, "-c",
                     "import quasifluid, sys\n"

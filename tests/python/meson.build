@@ -47,7 +47,8 @@ test('pytest-empty-selection-fails', py3_test,
 if is_variable('python_install_dir')
   test('installed', py3_test,
     args: [files('installed.py'), meson.project_build_root(), python_install_dir,
-           get_option('prefix') / get_option('libdir'), python_tests_dir],
+           get_option('prefix') / get_option('libdir'), python_tests_dir,
+           python_dir_searched ? 'searched' : 'not-searched'],
     env: sanitizer_env + {'PYTHONDONTWRITEBYTECODE': '1', 'QF_HASH_REF': hash_ref.full_path(),
           'QF_SOURCE_ROOT': meson.project_source_root()} +
          (is_variable('quasifluid_exe') ? {'QF_CLI': quasifluid_exe.full_path()} : {}),
