@@ -55,12 +55,27 @@ quasifluid_internal_dep = declare_dependency(link_with: libquasifluid_static,
   sources: version_h,
   dependencies: [gsl_dep, m_dep])
 
-pkg = import('pkgconfig')
-pkg.generate(libquasifluid_shared,
-  name: 'libquasifluid',
-  description: 'Dynamic surface layers in friction: MCA domain, sheet chain, wear estimator',
-  # -I${includedir} for <quasifluid/quasifluid.h> (the documented form), and
-  # -I${includedir}/quasifluid so that <quasifluid.h> works as it does in the tree.
-  subdirs: ['.', 'quasifluid'],
-  requires_private: ['gsl'],
-  libraries_private: ['-lm'])
+# The pkg-config file, written from lib/libquasifluid.pc.in rather than by meson's pkgconfig
+# module: that one derives libdir and includedir from ${prefix}, which `pkg-config
+# --define-prefix` recomputes wrongly under a multiarch libdir (lib/x86_64-linux-gnu). Paths
+# relative to the file (${pcfiledir}) hold wherever the tree is installed or moved.
+pc_dir = get_option('libdir') / 'pkgconfig'
+# From the .pc file's directory up to the prefix: one '..' per component of libdir/pkgconfig.
+pc_to_prefix = []
+foreach part : pc_dir.split('/')
+  if part != ''
+    pc_to_prefix += '..'
+  endif
+endforeach
+pc_to_prefix = '/'.join(pc_to_prefix)
+if pc_dir.startswith('/') or get_option('includedir').startswith('/')
+  error('libdir and includedir must be relative to the prefix for the pkg-config file')
+endif
+configure_file(input: 'libquasifluid.pc.in', output: 'libquasifluid.pc',
+  configuration: {
+    'prefix': get_option('prefix'),
+    'pc_to_libdir': '..',
+    'pc_to_includedir': pc_to_prefix / get_option('includedir'),
+    'version': meson.project_version(),
+  },
+  install_dir: pc_dir)
