@@ -33,6 +33,18 @@ endif
 if get_option('examples')
   subdir('examples')
 endif
+
+# Under share/: the manual page, the documentation and the examples (sources, as a user builds
+# them out of tree: see examples/engine-wear/Makefile).
+doc_dir = get_option('datadir') / 'doc' / meson.project_name()
+if get_option('tools')
+  install_man('docs/man/quasifluid.1')
+endif
+install_data('README.md', 'LICENSE', install_dir: doc_dir)
+install_subdir('docs', install_dir: doc_dir, exclude_directories: ['man'])
+install_subdir('examples', install_dir: doc_dir,
+  exclude_files: ['meson.build', 'c/meson.build', 'engine-wear/meson.build'])
+
 if get_option('tests')
   subdir('tests')
 endif
