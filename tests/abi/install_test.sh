@@ -48,8 +48,25 @@ fi
 ok "libquasifluid.pc installed ($(echo "${pcs#"$dest"}"))"
 export PKG_CONFIG_PATH=$(dirname "$pcs")
 export PKG_CONFIG_SYSROOT_DIR=$dest
-libdir=$dest$(pkg-config --variable=libdir libquasifluid | sed "s|^$dest||")
-incdir=$dest$(pkg-config --variable=includedir libquasifluid | sed "s|^$dest||")
+libdir=$(realpath "$dest$(pkg-config --variable=libdir libquasifluid | sed "s|^$dest||")")
+incdir=$(realpath "$dest$(pkg-config --variable=includedir libquasifluid | sed "s|^$dest||")")
+
+# --define-prefix (no sysroot): the paths follow the .pc file wherever the tree lies, also
+# under a multiarch libdir (lib/<triplet>/pkgconfig is three levels below the prefix).
+defined=$(env -u PKG_CONFIG_SYSROOT_DIR pkg-config --define-prefix --cflags --libs libquasifluid)
+bad=()
+for f in $defined; do
+    case $f in
+    -I*) [ -f "${f#-I}/quasifluid/quasifluid.h" ] || [ -f "${f#-I}/quasifluid.h" ] || bad+=("$f") ;;
+    -L*) [ -e "${f#-L}/libquasifluid.so" ] || bad+=("$f") ;;
+    esac
+done
+echo "pkg-config --define-prefix: $defined; wrong: ${bad[*]}" >"$tmp/log"
+if [ ${#bad[@]} -eq 0 ] && [[ $defined == *-I* ]]; then
+    ok "pkg-config --define-prefix gives the installed include and library directories"
+else
+    not_ok "pkg-config --define-prefix gives the installed include and library directories"
+fi
 abi=$(sed -n 's/^#define QF_ABI_VERSION \([0-9]*\)$/\1/p' "$incdir/quasifluid/qf_version.h")
 
 # What must and must not be installed.
@@ -95,15 +112,48 @@ if [ -x "$tmp/outside_static" ]; then
         env LD_LIBRARY_PATH= "$tmp/outside_static"
 fi
 
-# The public headers also work from C++ (extern "C" guards, no C-only syntax).
+# A C++ host (extern "C" guards, no C-only syntax in the headers) builds and runs.
 if command -v c++ >/dev/null; then
-    echo '#include <quasifluid/quasifluid.h>' >"$tmp/cxx.cc"
-    check "the public headers compile as C++11 (-Wall -Wextra -Werror)" \
-        c++ -std=c++11 -Wall -Wextra -Werror -fsyntax-only $(pkg-config --cflags libquasifluid) \
-        "$tmp/cxx.cc"
+    check "outside.cc builds as C++11 with pkg-config (-Wall -Wextra -Wpedantic -Werror)" \
+        c++ -std=c++11 -Wall -Wextra -Wpedantic -Werror "$srcdir/tests/abi/outside.cc" \
+        -o "$tmp/outside_cxx" "${flags[@]}"
+    [ -x "$tmp/outside_cxx" ] && check "the C++ host runs against the installed library" \
+        "$tmp/outside_cxx"
 else
-    skip "the public headers compile as C++11" "no c++ compiler"
+    skip "a C++ host builds and runs" "no c++ compiler"
 fi
+
+# A CMake project finds the library with pkg_check_modules(... IMPORTED_TARGET libquasifluid).
+# Without the sysroot: the .pc locates itself, and a sysroot would also move the system
+# libraries' paths (gsl's /usr/include), which CMake checks exist.
+if command -v cmake >/dev/null && command -v c++ >/dev/null; then
+    check "a CMake project with pkg_check_modules configures and builds" \
+        env -u PKG_CONFIG_SYSROOT_DIR sh -c "cmake -S '$srcdir/tests/abi/cmake-user' -B '$tmp/cmake' -DCMAKE_BUILD_TYPE=Release \
+               && cmake --build '$tmp/cmake'"
+    for prog in outside_c outside_cxx; do
+        [ -x "$tmp/cmake/$prog" ] && check "the CMake-built $prog runs against the installed library" \
+            "$tmp/cmake/$prog"
+    done
+else
+    skip "a CMake project with pkg_check_modules builds" "no cmake or c++"
+fi
+
+# Under share/: the manual page (well-formed roff), the documentation and the examples.
+prefix=$(pkg-config --variable=prefix libquasifluid | sed "s|^$dest||")
+man=$dest$prefix/share/man/man1/quasifluid.1
+if [ -x "$dest$prefix/bin/quasifluid" ]; then
+    check "the manual page quasifluid(1) is installed and renders without warnings" \
+        sh -c "test -f '$man' && ! groff -man -ww -Tutf8 '$man' 2>&1 >/dev/null | grep ."
+fi
+docdir=$dest$prefix/share/doc/libquasifluid
+missing=()
+for f in README.md LICENSE docs/api.md docs/cli.md examples/engine-wear/engine_wear.c \
+    examples/engine-wear/Makefile examples/engine-wear/duty_cycle.csv; do
+    [ -f "$docdir/$f" ] || missing+=("$f")
+done
+echo "missing under share/doc/libquasifluid: ${missing[*]}" >"$tmp/log"
+if [ ${#missing[@]} -eq 0 ]; then ok "documentation and examples installed under share/doc"
+else not_ok "documentation and examples installed under share/doc"; fi
 
 # The C examples build out of tree exactly like a user's program.
 shopt -s nullglob
