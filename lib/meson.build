@@ -10,7 +10,16 @@ lib_c_args = ['-DQF_BUILDING_LIBRARY']
 if get_option('vector_sin')
   lib_c_args += '-DQF_USE_VECTOR_SIN'
 endif
-if get_option('multiversion') and host_machine.cpu_family() == 'x86_64' and cc.compiles('''
+# The clones are chosen by IFUNC resolvers that the dynamic loader runs while it relocates the
+# library, before any sanitizer runtime is initialised; instrumented, they crash the program at
+# load (a -Db_sanitize=thread build segfaults in _dl_relocate_object). Sanitized builds
+# therefore compile one baseline copy of each kernel (docs/performance.md).
+multiversion = get_option('multiversion') and get_option('b_sanitize') == 'none'
+if get_option('multiversion') and not multiversion
+  message('multiversion off: IFUNC resolvers cannot run under -Db_sanitize=' +
+    get_option('b_sanitize'))
+endif
+if multiversion and host_machine.cpu_family() == 'x86_64' and cc.compiles('''
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
     int f(int x) { return x + 1; }
     int main(void) { return f(0) - 1; }''', name: 'target_clones with x86-64 levels')
