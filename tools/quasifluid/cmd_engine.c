@@ -246,7 +246,13 @@ int cmd_engine(int argc, char **argv)
     /* L = b: the ring face is the friction zone (physics.md §9.1) */
     if (qf_wear_config_set(&cfg, "zone_length", cfg.ring_width) != QF_OK ||
         qf_wear_config_validate(&cfg) != QF_OK) {
-        cli_error("engine", "%s", qf_wear_config_last_error(&cfg));
+        /* zone_length is refused on this command line: a message about it is about ring_width */
+        const char *msg = qf_wear_config_last_error(&cfg);
+        if (strstr(msg, "zone_length") != NULL)
+            cli_error("engine", "ring_width = %g m (the friction zone, zone_length = ring_width): "
+                      "%s", cfg.ring_width, msg);
+        else
+            cli_error("engine", "%s", msg);
         return CLI_EXIT_USAGE;
     }
     const char *csv_path = opt.csv_path, *svg_path = opt.svg_path;
