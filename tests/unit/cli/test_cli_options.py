@@ -19,6 +19,8 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+from tap import case, run_cases
+
 QF = os.path.abspath(sys.argv[1])
 ENGINE_WEAR, DUTY = (os.path.abspath(p) for p in sys.argv[2:4]) if len(sys.argv) > 3 else (None,
                                                                                       None)
@@ -31,14 +33,6 @@ SMALL = {
     "surface": ["points=64"],
     "mca": ["steps=1"],
 }
-
-results = []
-
-
-def case(fn):
-    results.append(fn)
-    return fn
-
 
 def run(*args, cwd=None):
     return subprocess.run([QF, *args], capture_output=True, text=True, cwd=cwd, timeout=60)
@@ -221,20 +215,5 @@ def dense_psd_plot_is_small():
         assert len(root.findall(SVG + "circle")) > 200
 
 
-def main():
-    print(f"1..{len(results)}")
-    failed = 0
-    for i, fn in enumerate(results, 1):
-        try:
-            fn()
-            print(f"ok {i} - {fn.__name__}")
-        except Exception as e:
-            failed += 1
-            print(f"not ok {i} - {fn.__name__}")
-            for line in repr(e).splitlines():
-                print(f"# {line}")
-    return 1 if failed else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    run_cases()

@@ -24,6 +24,20 @@ static char *slurp(FILE *f)
     return text;
 }
 
+/* Writes the plot to `path` and returns the file's text (the file removed). */
+static char *plot_text(const cli_svg_plot *plot, const char *path)
+{
+    char msg[256] = "";
+    assert_int_equal(cli_svg_write(path, plot, msg, sizeof msg), 0);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    char *text = slurp(f);
+    fclose(f);
+    remove(path);
+    return text;
+}
+
 static void test_json_exact(void **state)
 {
     (void)state;
@@ -85,13 +99,7 @@ static void test_svg_log_axes(void **state)
     cli_svg_plot plot = {"t<&>", "q", "C", 1, 1, &s, 1, 0, 0};
     char path[] = "test_cli_writers.svg";
     char msg[256] = "";
-    assert_int_equal(cli_svg_write(path, &plot, msg, sizeof msg), 0);
-    FILE *f = fopen(path, "r");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    char *text = slurp(f);
-    fclose(f);
-    remove(path);
+    char *text = plot_text(&plot, path);
     assert_int_equal(count(text, "<circle"), 4); /* the 3 unusable points are skipped */
     assert_non_null(strstr(text, ">1000</text>"));  /* decade ticks on x: 1 ... 1000 */
     assert_non_null(strstr(text, ">0.001</text>")); /* and on y: 0.001 ... 1 */
@@ -141,15 +149,7 @@ static void test_svg_dense_series_decimated(void **state)
     cli_svg_series s[2] = {{"line", x, y, N, CLI_SVG_LINE, NULL},
                            {"markers", x, y, N, CLI_SVG_MARKERS, NULL}};
     cli_svg_plot plot = {"dense", "x", "y", 0, 0, s, 2, 0, 0};
-    char path[] = "test_cli_writers_dense.svg";
-    char msg[256] = "";
-    assert_int_equal(cli_svg_write(path, &plot, msg, sizeof msg), 0);
-    FILE *f = fopen(path, "r");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    char *text = slurp(f);
-    fclose(f);
-    remove(path);
+    char *text = plot_text(&plot, "test_cli_writers_dense.svg");
     /* Small: a few points per column for the line, a marker per pixel at most. */
     assert_true(strlen(text) < 200000); /* undecimated: about 4 MB */
 
@@ -217,15 +217,7 @@ static void test_svg_legend_fits(void **state)
     cli_svg_series s[2] = {{"mean velocity of sheet n (window-averaged)", x, y, 2, 0, NULL},
                            {"b", x, y, 2, 0, NULL}};
     cli_svg_plot plot = {"t", "x", "y", 0, 0, s, 2, 0, 0};
-    char path[] = "test_cli_writers_legend.svg";
-    char msg[256] = "";
-    assert_int_equal(cli_svg_write(path, &plot, msg, sizeof msg), 0);
-    FILE *f = fopen(path, "r");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    char *text = slurp(f);
-    fclose(f);
-    remove(path);
+    char *text = plot_text(&plot, "test_cli_writers_legend.svg");
     const char *box = strstr(text, "fill-opacity");
     assert_non_null(box);
     const char *rect = box;
