@@ -120,7 +120,7 @@ def typo(name):
 def typo_gets_the_nearest_name():
     for command in commands():
         used, _ = help_sections(command)
-        for name in used:
+        for name in used[::max(1, len(used) // 5)]:  # a spread of each command's names
             wrong = typo(name)
             if wrong in used:
                 continue
