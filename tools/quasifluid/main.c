@@ -10,7 +10,7 @@ static void usage(FILE *out)
 {
     fprintf(out,
             "usage: quasifluid <command> [name=value ...] [--json] [--csv=PATH] [--svg=PATH]\n"
-            "                  [--quiet] [--help]\n"
+            "                  [--no-files] [--quiet] [--help]\n"
             "       quasifluid --help | --version\n\ncommands:\n");
     for (size_t i = 0; i < cli_command_count; i++)
         fprintf(out, "  %-10s %s\n", cli_commands[i].name, cli_commands[i].summary);
