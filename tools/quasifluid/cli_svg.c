@@ -148,7 +148,7 @@ static void flush_column(FILE *f, column *c, int *pen)
     if (c->count == 0)
         return;
     emit(f, pen, c->first);
-    /* the extremes in the order the line passes them */
+    /* the extremes left to right: within one pixel column either order paints the same */
     int low_first = c->low[0] <= c->high[0];
     const double *a = low_first ? c->low : c->high, *b = low_first ? c->high : c->low;
     if (c->count > 2) {
