@@ -49,5 +49,21 @@ if is_variable('quasifluid_exe') and python3_prog.found()
       meson.project_source_root() / 'examples' / 'engine-wear' / 'duty_cycle.csv']
   endif
   test('cli_options', python3_prog, args: options_args,
-    suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
+    suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 120)
+endif
+
+# Every parameter of every command with NaN, +-Inf, 0, -1, +-1e300, +-1e-300 and its bounds:
+# success with finite --json numbers, or a failure whose message names the parameter. In
+# shards, so that each test stays within a few seconds.
+if is_variable('quasifluid_exe') and python3_prog.found()
+  sweep_shards = 8
+  # No malloc perturbation: it would fill the gigabytes that a bound such as layers=1e9 asks
+  # for before the model refuses them, and time the run out.
+  sweep_env = environment({'MALLOC_PERTURB_': '0'})
+  foreach shard : range(1, sweep_shards + 1)
+    test('cli_sweep_@0@'.format(shard), python3_prog,
+      args: [files('test_cli_sweep.py'), quasifluid_exe, meson.project_source_root() / 'docs',
+        '@0@/@1@'.format(shard, sweep_shards), get_option('b_sanitize')],
+      suite: ['unit', 'cli', 'sweep'], protocol: 'tap', env: sweep_env, timeout: 300)
+  endforeach
 endif

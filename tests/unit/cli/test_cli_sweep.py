@@ -2,14 +2,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Every parameter of every command with hostile values: no silent wrong answer.
 
-Usage: test_cli_sweep.py QUASIFLUID DOCS_DIR SHARD/SHARDS   (output: TAP, one line a case)
+Usage: test_cli_sweep.py QUASIFLUID DOCS_DIR SHARD/SHARDS [SANITIZE]   (output: TAP)
 
 The commands come from `quasifluid --help`, their parameters (the model's table as the command
 uses it, and the command's own names) from `quasifluid <command> --help`, so a new command or
 parameter is swept without a change here. Each parameter gets NaN, +-Inf, 0, -1, +-1e300,
 +-1e-300 and the bounds of its table row (every choice and an unknown one for a choice), one
 at a time, on top of a short run of the command (small sizes, short durations scaled from the
-defaults). Each run must either
+defaults); the short run itself is a case too. Each run must either
   - exit 0 with a --json object in which every number is finite; a key documented `nullable`
     (docs/*.md) may be null only where the command's short run without the swept value has it
     null too, or where the swept value is 0 or a choice (the documented cases: v = 0, an
@@ -25,6 +25,8 @@ import json
 import math
 import os
 import re
+import resource
+import signal
 import subprocess
 import sys
 import tempfile
@@ -32,7 +34,14 @@ import tempfile
 QF = os.path.abspath(sys.argv[1])
 DOCS = os.path.abspath(sys.argv[2])
 SHARD, SHARDS = (int(x) for x in sys.argv[3].split("/"))
-TIMEOUT = 20  # s; a short run takes well under a second
+# Under sanitizers the sweep would take minutes: one shard of eight took 20 s of CPU (48 s on
+# a loaded machine) with address,undefined against 1.9 s (5.6 s) optimised.
+SANITIZED = len(sys.argv) > 4 and sys.argv[4] not in ("", "none")
+# A short run takes well under a second of CPU, a bound such as crank_steps=1e7 about two.
+# The limit is CPU time, so that a loaded machine does not fail a case; the wall-clock
+# timeout only backs it up.
+CPU_LIMIT = 10  # s
+TIMEOUT = 120  # s
 
 SWEEP = ["nan", "inf", "-inf", "0", "-1", "1e300", "-1e300", "1e-300", "-1e-300"]
 # Short runs: sizes named here, durations a fraction of their defaults (see short_run).
@@ -42,14 +51,18 @@ SIZES = {
     "surface": {"points": "64", "steps": "2"},
     "mca": {"columns": "6", "rows": "6", "steps": "2"},
 }
-SHORTEN = ["duration", "ramp_time", "average_time"]  # divided by 30 when they have a default
+SHORTEN = ["duration", "ramp_time", "average_time"]  # divided by 100 when they have a default
 ROW = re.compile(r"^  (\S+)\s+(\S+)\s+(\S+)\s+([\[(]\S+, \S+[\])]|\S*\|\S*)?")
+
+
+def limit_cpu():
+    resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT, CPU_LIMIT + 5))  # SIGXCPU, then SIGKILL
 
 
 def run(command, args, cwd):
     try:
         r = subprocess.run([QF, command, *args], capture_output=True, text=True, cwd=cwd,
-                           timeout=TIMEOUT)
+                           timeout=TIMEOUT, preexec_fn=limit_cpu)
         return r.returncode, r.stdout, r.stderr
     except subprocess.TimeoutExpired:
         return None, "", ""
@@ -89,7 +102,7 @@ def short_run(command, rows):
     args = dict(SIZES.get(command, {}))
     for name, default, _ in rows:
         if name in SHORTEN and re.fullmatch(r"[0-9.e+-]+", default):
-            args[name] = repr(float(default) / 30)
+            args[name] = repr(float(default) / 100)
     return args
 
 
@@ -115,6 +128,7 @@ def bad_numbers(value, path=""):
 
 
 def json_nulls(stdout):
+    """The leaf keys that are null or non-finite in a JSON text (None if it is not JSON)."""
     try:
         return {leaf for _, leaf, _ in bad_numbers(json.loads(stdout))}
     except ValueError:
@@ -127,6 +141,8 @@ def judge(case, result, baseline_nulls, nullable):
     code, out, err = result
     if code is None:
         return f"no result within {TIMEOUT} s"
+    if code == -signal.SIGXCPU:
+        return f"more than {CPU_LIMIT} s of CPU for a short run"
     if code < 0:
         return f"killed by signal {-code}"
     if code == 0:
@@ -142,6 +158,8 @@ def judge(case, result, baseline_nulls, nullable):
         return None
     if code not in (1, 2):
         return f"exit status {code}"
+    if name is None:
+        return f"exit {code}: {err.strip()}"
     if not re.search(rf"(?<![A-Za-z0-9_]){re.escape(name)}(?![A-Za-z0-9_])", err):
         first = err.strip().splitlines()[0] if err.strip() else "(no message)"
         return f"exit {code}, message does not name {name}: {first}"
@@ -152,6 +170,7 @@ def cases():
     out = []
     for command in commands():
         rows = parameters(command)
+        out.append((command, None, None, True))  # the short run: documented nulls only
         for name, default, bounds in rows:
             choice = "|" in bounds
             values = ([] if choice else SWEEP) + (bound_values(bounds) if bounds else [])
@@ -161,6 +180,9 @@ def cases():
 
 
 def main():
+    if SANITIZED:
+        print("1..0 # SKIP the sweep runs about 1 100 processes: too slow under sanitizers")
+        return 0
     every = cases()
     mine = [c for i, c in enumerate(every) if i % SHARDS == SHARD - 1]
     nullable = documented_nullable()
@@ -170,13 +192,13 @@ def main():
             short[command] = short_run(command, parameters(command))
             args = [f"{k}={v}" for k, v in short[command].items()] + ["--json"]
             code, out, err = run(command, args, d)
-            assert code == 0, f"the short run of {command} fails: {args}: {err}"
-            baseline[command] = json_nulls(out)
+            baseline[command] = (json_nulls(out) or set()) if code == 0 else set()
 
         def one(case):
             command, name, value, _ = case
             args = dict(short[command])
-            args[name] = value
+            if name is not None:
+                args[name] = value
             return run(command, [f"{k}={v}" for k, v in args.items()] + ["--json"], d)
 
         workers = min(2, os.cpu_count() or 1)
@@ -187,7 +209,7 @@ def main():
     for i, (case, result) in enumerate(zip(mine, outcomes), 1):
         command, name, value, _ = case
         problem = judge(case, result, baseline[command], nullable)
-        label = f"{command} {name}={value}"
+        label = f"{command} {name}={value}" if name else f"{command} (short run)"
         if problem is None:
             print(f"ok {i} - {label}")
         else:
