@@ -10,7 +10,16 @@ lib_c_args = ['-DQF_BUILDING_LIBRARY']
 if get_option('vector_sin')
   lib_c_args += '-DQF_USE_VECTOR_SIN'
 endif
-if get_option('multiversion') and host_machine.cpu_family() == 'x86_64' and cc.compiles('''
+# The clones are chosen by IFUNC resolvers that the dynamic loader runs while it relocates the
+# library, before any sanitizer runtime is initialised; instrumented, they crash the program at
+# load (a -Db_sanitize=thread build segfaults in _dl_relocate_object). Sanitized builds
+# therefore compile one baseline copy of each kernel (docs/performance.md).
+multiversion = get_option('multiversion') and get_option('b_sanitize') == 'none'
+if get_option('multiversion') and not multiversion
+  message('multiversion off: IFUNC resolvers cannot run under -Db_sanitize=' +
+    get_option('b_sanitize'))
+endif
+if multiversion and host_machine.cpu_family() == 'x86_64' and cc.compiles('''
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
     int f(int x) { return x + 1; }
     int main(void) { return f(0) - 1; }''', name: 'target_clones with x86-64 levels')
@@ -55,12 +64,27 @@ quasifluid_internal_dep = declare_dependency(link_with: libquasifluid_static,
   sources: version_h,
   dependencies: [gsl_dep, m_dep])
 
-pkg = import('pkgconfig')
-pkg.generate(libquasifluid_shared,
-  name: 'libquasifluid',
-  description: 'Dynamic surface layers in friction: MCA domain, sheet chain, wear estimator',
-  # -I${includedir} for <quasifluid/quasifluid.h> (the documented form), and
-  # -I${includedir}/quasifluid so that <quasifluid.h> works as it does in the tree.
-  subdirs: ['.', 'quasifluid'],
-  requires_private: ['gsl'],
-  libraries_private: ['-lm'])
+# The pkg-config file, written from lib/libquasifluid.pc.in rather than by meson's pkgconfig
+# module: that one derives libdir and includedir from ${prefix}, which `pkg-config
+# --define-prefix` recomputes wrongly under a multiarch libdir (lib/x86_64-linux-gnu). Paths
+# relative to the file (${pcfiledir}) hold wherever the tree is installed or moved.
+pc_dir = get_option('libdir') / 'pkgconfig'
+# From the .pc file's directory up to the prefix: one '..' per component of libdir/pkgconfig.
+pc_to_prefix = []
+foreach part : pc_dir.split('/')
+  if part != ''
+    pc_to_prefix += '..'
+  endif
+endforeach
+pc_to_prefix = '/'.join(pc_to_prefix)
+if pc_dir.startswith('/') or get_option('includedir').startswith('/')
+  error('libdir and includedir must be relative to the prefix for the pkg-config file')
+endif
+configure_file(input: 'libquasifluid.pc.in', output: 'libquasifluid.pc',
+  configuration: {
+    'prefix': get_option('prefix'),
+    'pc_to_libdir': '..',
+    'pc_to_includedir': pc_to_prefix / get_option('includedir'),
+    'version': meson.project_version(),
+  },
+  install_dir: pc_dir)

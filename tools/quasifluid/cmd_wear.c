@@ -41,7 +41,11 @@ static void print_json(const qf_observation *o, const qf_wear_estimate *e,
     cli_json j;
     cli_json_init(&j, stdout);
     cli_json_begin_object(&j, NULL);
-    cli_observation_json(&j, o);
+    /* the sheet chain's fields: the wear model has no shear stress or energies */
+    static const char *const not_computed[] = {"shear_stress", "friction_coefficient",
+                                               "kinetic_energy", "potential_energy",
+                                               "input_work", "dissipated_energy", NULL};
+    cli_observation_json_except(&j, o, not_computed);
     cli_json_number(&j, "duration", duration);
     cli_json_number(&j, "wear_rate_nm_per_hour", e->wear_velocity * NM_PER_H);
     cli_json_number(&j, "velocity", e->velocity);
@@ -143,7 +147,20 @@ int cmd_wear(int argc, char **argv)
     cli_extra extras[EXTRA_COUNT] = {
         {"duration", "s", "3600", "time over which the worn depth is accumulated", NULL},
     };
-    cli_spec spec = {"wear", synopsis, &wear_model, extras, EXTRA_COUNT, NULL};
+    /* The engine's names: only `quasifluid engine` reads them. */
+#define ENGINE_ONLY "a parameter of the engine study (quasifluid engine)"
+    static const cli_unused unused[] = {
+        {"stroke", ENGINE_ONLY},           {"rod_length", ENGINE_ONLY},
+        {"rpm", ENGINE_ONLY},              {"cycle", ENGINE_ONLY},
+        {"ring_pressure", ENGINE_ONLY},    {"ring_width", ENGINE_ONLY},
+        {"gas_pressure_peak", ENGINE_ONLY}, {"gas_peak_angle", ENGINE_ONLY},
+        {"gas_peak_width", ENGINE_ONLY},   {"boundary_fraction", ENGINE_ONLY},
+        {"film_velocity", ENGINE_ONLY},    {"crank_steps", ENGINE_ONLY},
+        {"profile_points", ENGINE_ONLY},
+    };
+#undef ENGINE_ONLY
+    cli_spec spec = {"wear", synopsis, &wear_model, extras, EXTRA_COUNT, NULL,
+                     unused, sizeof unused / sizeof unused[0]};
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
     cli_options opt;
