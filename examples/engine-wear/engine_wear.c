@@ -4,9 +4,9 @@
  *
  *     engine-wear [DUTY_CYCLE.csv [PROFILE.csv [PROFILE.svg]]] [name=value ...]
  *
- * Reads a duty cycle (CSV: crank angle in degrees from firing TDC, gas pressure behind the
- * ring in Pa; '#' comments and a header line are skipped; one four-stroke cycle 0-720 deg),
- * hands it to the estimator as the gas-pressure table, integrates the cycle, prints the
+ * Reads a duty cycle with qf_wear_read_pressure_table (CSV: crank angle in degrees from
+ * firing TDC, gas pressure behind the ring in Pa; '#' comments and a header line are
+ * skipped; one four-stroke cycle 0-720 deg) as the gas-pressure table, integrates the cycle, prints the
  * liner's mean wear rate in nm/h and writes the wear profile along the stroke as CSV and as
  * an SVG plot. Any parameter of the wear table can be set as name=value (e.g.
  * layer_depth=40e-9 ring_width=1.2e-3 rpm=2000). Uses only the public API; builds in-tree
@@ -24,84 +24,6 @@
 
 #define PI 3.14159265358979323846
 #define NM_PER_H (1e9 * 3600.0) /* m/s -> nm/h */
-
-typedef struct table {
-    double *angle, *pressure; /* rad, Pa */
-    size_t count, capacity;
-} table;
-
-static int push(table *t, double a, double p)
-{
-    if (t->count == t->capacity) {
-        size_t cap = t->capacity ? 2 * t->capacity : 256;
-        double *na = realloc(t->angle, cap * sizeof *na);
-        if (na == NULL)
-            return 1;
-        t->angle = na;
-        double *np = realloc(t->pressure, cap * sizeof *np);
-        if (np == NULL)
-            return 1;
-        t->pressure = np;
-        t->capacity = cap;
-    }
-    t->angle[t->count] = a;
-    t->pressure[t->count] = p;
-    t->count++;
-    return 0;
-}
-
-/* Reads "deg,Pa" rows; returns 0, or 1 after printing where it went wrong. */
-static int read_duty_cycle(const char *path, table *t)
-{
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
-        fprintf(stderr, "engine-wear: cannot open %s: %s\n", path, strerror(errno));
-        return 1;
-    }
-    char line[512];
-    int lineno = 0, header_seen = 0;
-    while (fgets(line, sizeof line, f)) {
-        lineno++;
-        char *p = line;
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (*p == '#' || *p == '\n' || *p == '\r' || *p == '\0')
-            continue;
-        char *end;
-        double deg = strtod(p, &end);
-        if (end == p) {
-            if (!header_seen) { /* the column names */
-                header_seen = 1;
-                continue;
-            }
-            fprintf(stderr, "engine-wear: %s:%d: not a number: %s", path, lineno, line);
-            fclose(f);
-            return 1;
-        }
-        while (*end == ' ' || *end == '\t')
-            end++;
-        if (*end != ',' && *end != ';') {
-            fprintf(stderr, "engine-wear: %s:%d: expected 'crank_angle_deg,gas_pressure_pa'\n",
-                    path, lineno);
-            fclose(f);
-            return 1;
-        }
-        char *q = end + 1, *end2;
-        double pa = strtod(q, &end2);
-        if (end2 == q) {
-            fprintf(stderr, "engine-wear: %s:%d: the pressure is not a number\n", path, lineno);
-            fclose(f);
-            return 1;
-        }
-        if (push(t, deg * PI / 180.0, pa) != 0) {
-            fprintf(stderr, "engine-wear: out of memory\n");
-            fclose(f);
-            return 1;
-        }
-    }
-    fclose(f);
-    return 0;
-}
 
 static int write_profile_csv(const char *path, const double *y, const double *z, size_t n)
 {
@@ -206,14 +128,9 @@ int main(int argc, char **argv)
         return 2;
     }
     int status = 0;
-    table t = {0};
-    if (files[0]) {
-        if (read_duty_cycle(files[0], &t) != 0) {
-            status = 1;
-        } else if (qf_wear_set_pressure_table(w, t.angle, t.pressure, t.count) != QF_OK) {
-            fprintf(stderr, "engine-wear: %s: %s\n", files[0], qf_wear_last_error(w));
-            status = 1;
-        }
+    if (files[0] && qf_wear_read_pressure_table(w, files[0]) != QF_OK) {
+        fprintf(stderr, "engine-wear: %s\n", qf_wear_last_error(w));
+        status = 1;
     }
     qf_wear_engine_result r = {.struct_size = sizeof r};
     if (status == 0 && qf_wear_engine(w, &r) != QF_OK) {
@@ -228,8 +145,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "engine-wear: out of memory\n");
             status = 1;
         } else {
-            printf("duty cycle      %s (%zu points)\n", files[0] ? files[0] : "built-in",
-                   files[0] ? t.count : (size_t)0);
+            printf("duty cycle      %s\n", files[0] ? files[0] : "built-in");
             printf("engine          S = %.4g m, lambda = %.3g, %.0f rpm, c_m = %.3g m/s, "
                    "v_max = %.3g m/s\n",
                    cfg.stroke, r.rod_ratio, cfg.rpm, r.mean_piston_speed, r.max_piston_speed);
@@ -253,8 +169,6 @@ int main(int argc, char **argv)
         free(y);
         free(z);
     }
-    free(t.angle);
-    free(t.pressure);
     qf_wear_destroy(w);
     return status;
 }

@@ -100,6 +100,9 @@ typedef struct qf_wear_config {
     int64_t crank_steps;        /**< crank-angle steps per revolution of the cycle integral */
     int64_t profile_points;     /**< points of the liner wear profile */
     char last_error[QF_ERROR_MESSAGE_SIZE]; /**< message of the last failed config call */
+    /* Appended after the first fields (an older, shorter struct gets the defaults): */
+    double prefactor; /**< O(1) factor on the paper's estimate, 1; NaN = per model (1 for
+                           analytic, measured by the Monte Carlo for montecarlo) */
 } qf_wear_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */
@@ -320,6 +323,24 @@ QF_API qf_status qf_wear_mc_msd(qf_wear *wear, uint64_t jumps, uint64_t walkers,
  */
 QF_API qf_status qf_wear_set_pressure_table(qf_wear *wear, const double *crank_angle,
                                             const double *gas_pressure, size_t count);
+
+/**
+ * Reads a gas-pressure table from text into the handle (then as qf_wear_set_pressure_table).
+ * The format: lines of two fields, crank angle in degrees from firing TDC and gas pressure
+ * behind the ring in Pa, separated by one ',' or one ';' (blanks around it allowed) or by
+ * blanks alone; blank lines and lines starting with '#' are skipped at any length; the first
+ * other line may be a header whose first field is not a number. At least 2 and at most
+ * 1 000 000 rows, every field a whole finite number, angles strictly increasing from 0 to the
+ * cycle length (720 or 360 deg). Anything else (an empty, header-only or binary text, a third
+ * field, a control byte) is ::QF_ERR_FORMAT with the line and field; the old trace stays.
+ */
+QF_API qf_status qf_wear_parse_pressure_table(qf_wear *wear, const char *text, size_t size);
+
+/**
+ * qf_wear_parse_pressure_table() on the contents of the file `path` (::QF_ERR_IO if it cannot
+ * be read; a file over 64 MiB or with a NUL byte is refused as soon as that is seen).
+ */
+QF_API qf_status qf_wear_read_pressure_table(qf_wear *wear, const char *path);
 
 /** The state of the ring at one crank angle. */
 typedef struct qf_wear_engine_point {

@@ -4,4 +4,5 @@ lib_sources += files(
   'wear.c',
   'wear_mc.c',
   'wear_engine.c',
+  'wear_table.c',
 )

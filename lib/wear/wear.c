@@ -14,6 +14,39 @@ size_t qf_wear_mc_result_size(void) { return sizeof(qf_wear_mc_result); }
 size_t qf_wear_engine_point_size(void) { return sizeof(qf_wear_engine_point); }
 size_t qf_wear_engine_result_size(void) { return sizeof(qf_wear_engine_result); }
 
+/*
+ * The closed form at one set of inputs, as every entry point uses it: h NaN = per
+ * layer_depth_source; `zero_ok`: an observed depth of 0 (no sliding layer) wears nothing.
+ */
+static qf_status rate_at(const qf_wear *w, double v, double p, double h, int zero_ok,
+                         qf_wear_estimate *e, char *msg, size_t msg_size)
+{
+    double depth = isnan(h) ? qf_wear_depth_for(&w->cfg, fabs(v), w->observed_depth) : h;
+    if (!(zero_ok && depth == 0))
+        return qf_wear_closed_form(&w->cfg, w->prefactor, v, p, depth, e, msg, msg_size);
+    qf_status status =
+        qf_wear_closed_form(&w->cfg, w->prefactor, v, p, w->cfg.layer_depth, e, msg, msg_size);
+    e->layer_depth = 0;
+    e->wear_velocity = 0;
+    e->paper_wear_velocity = 0;
+    return status;
+}
+
+/* The rate and inputs of the state at the handle's current inputs (creation, reset). */
+static qf_status current_rate(qf_wear *w, char *msg, size_t msg_size)
+{
+    qf_wear_estimate e;
+    qf_status status = rate_at(w, w->in.velocity, w->in.pressure, w->in.layer_depth,
+                               w->in.layer_depth == 0, &e, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    w->st.wear_velocity = e.wear_velocity;
+    w->st.last.velocity = w->in.velocity;
+    w->st.last.pressure = w->in.pressure;
+    w->st.last.layer_depth = e.layer_depth;
+    return QF_OK;
+}
+
 void qf_wear_destroy(qf_wear *w)
 {
     if (w == NULL || w->core.busy)
@@ -44,12 +77,8 @@ qf_status qf_wear_create(const qf_wear_config *cfg, qf_wear **out, char *msg, si
     w->in.pressure = full.pressure;
     w->in.layer_depth = NAN;
     w->observed_depth = NAN;
-    w->prefactor = 1.0;
+    w->prefactor = isnan(full.prefactor) ? 1.0 : full.prefactor;
     qf_handle_init(&w->core, "wear estimator");
-    w->st.wear_velocity = NAN;
-    w->st.last.velocity = NAN;
-    w->st.last.pressure = NAN;
-    w->st.last.layer_depth = NAN;
     w->rng = gsl_rng_alloc(gsl_rng_mt19937);
     if (w->rng == NULL || qf_wear_engine_init(w) != QF_OK) {
         qf_wear_destroy(w);
@@ -66,6 +95,12 @@ qf_status qf_wear_create(const qf_wear_config *cfg, qf_wear **out, char *msg, si
             return status;
         }
         w->prefactor = res.prefactor;
+    }
+    /* The rate at the starting inputs is known before any update: observe() reports it. */
+    status = current_rate(w, msg, msg_size);
+    if (status != QF_OK) {
+        qf_wear_destroy(w);
+        return status;
     }
     *out = w;
     return QF_OK;
@@ -87,11 +122,10 @@ qf_status qf_wear_evaluate(qf_wear *w, double velocity, double pressure, double 
         return QF_ERR_NULL_ARGUMENT;
     qf_wear_estimate full;
     full.struct_size = sizeof full;
-    double h = isnan(layer_depth) ? qf_wear_depth_for(&w->cfg, fabs(velocity), w->observed_depth)
-                                  : layer_depth;
     char msg[QF_ERROR_MESSAGE_SIZE];
+    int zero_ok = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED && layer_depth == 0;
     qf_status status =
-        qf_wear_closed_form(&w->cfg, w->prefactor, velocity, pressure, h, &full, msg, sizeof msg);
+        rate_at(w, velocity, pressure, layer_depth, zero_ok, &full, msg, sizeof msg);
     if (status != QF_OK)
         return qf_handle_fail(&w->core, status, "%s", msg);
     status = qf_sized_copy_out(est, &full, sizeof full);
@@ -104,7 +138,8 @@ qf_status qf_wear_estimate_get(qf_wear *w, qf_wear_estimate *est)
 {
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    return qf_wear_evaluate(w, w->cfg.velocity, w->cfg.pressure, NAN, est);
+    /* the inputs of the last update (the config's before any): the rate observe() reports */
+    return qf_wear_evaluate(w, w->in.velocity, w->in.pressure, w->in.layer_depth, est);
 }
 
 static void fill(const qf_wear *w, qf_observation *o)
@@ -142,26 +177,27 @@ static qf_status update_once(qf_wear *w, double v, double p, double h, double dt
                               "wear input 'dt' = %g s is out of range: must be finite and >= 0",
                               dt);
     int observed = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED;
-    double depth = isnan(h) ? qf_wear_depth_for(&w->cfg, fabs(v), w->observed_depth) : h;
     qf_wear_estimate e;
     char msg[QF_ERROR_MESSAGE_SIZE];
-    qf_status status;
-    if (zero_ok && depth == 0) {
-        /* an observed run without a sliding layer: nothing is carried out */
-        status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, w->cfg.layer_depth, &e, msg,
-                                     sizeof msg);
-        e.layer_depth = 0;
-        e.wear_velocity = 0;
-    } else {
-        status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, depth, &e, msg, sizeof msg);
-    }
+    qf_status status = rate_at(w, v, p, h, zero_ok, &e, msg, sizeof msg);
     if (status != QF_OK)
         return qf_handle_fail(&w->core, status, "qf_wear_update at step %llu: %s",
                               (unsigned long long)w->st.step, msg);
+    double worn = w->st.worn_depth + e.wear_velocity * dt, time = w->st.time + dt;
+    if (!isfinite(worn) || !isfinite(time))
+        return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
+                              "qf_wear_update at step %llu: the worn depth overflows: %.6g m + "
+                              "wear_velocity %.6g m/s * dt %.6g s (time %.6g s) is not a finite "
+                              "number",
+                              (unsigned long long)w->st.step, w->st.worn_depth, e.wear_velocity,
+                              dt, w->st.time);
     if (observed && h > 0)
         w->observed_depth = h;
-    w->st.worn_depth += e.wear_velocity * dt;
-    w->st.time += dt;
+    w->in.velocity = v; /* one set of inputs: estimate() and later steps use these */
+    w->in.pressure = p;
+    w->in.layer_depth = h;
+    w->st.worn_depth = worn;
+    w->st.time = time;
     w->st.step++;
     w->st.wear_velocity = e.wear_velocity;
     w->st.last.velocity = v;
@@ -202,7 +238,17 @@ qf_status qf_wear_update(qf_wear *w, const qf_observation *obs, double dt)
                               obs->struct_size);
     double v = isnan(obs->sliding_velocity) ? w->cfg.velocity : obs->sliding_velocity;
     double p = isnan(obs->normal_stress) ? w->cfg.pressure : obs->normal_stress;
-    double h = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED ? obs->layer_depth : NAN;
+    double h = NAN;
+    if (w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED) {
+        h = obs->layer_depth;
+        if (isnan(h)) /* the one input this source exists for: no silent fallback */
+            return qf_handle_fail(&w->core, QF_ERR_INVALID_ARGUMENT,
+                                  "qf_wear_update at step %llu: the observation's layer_depth "
+                                  "is NaN (not measured), but layer_depth_source = observed "
+                                  "needs it; pass layer_depth_source = given or eq1 to use "
+                                  "another depth",
+                                  (unsigned long long)w->st.step);
+    }
     return update_once(w, v, p, h, dt, h == 0);
 }
 
@@ -248,13 +294,15 @@ qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
                                       "%llu",
                                       r, (unsigned long long)w->st.step);
             /* Checked by the update; the inputs are taken only when it succeeds. */
-            status = update_once(w, d.velocity, d.pressure, NAN, dt, 0);
+            status = update_once(w, d.velocity, d.pressure, w->in.layer_depth, dt,
+                                 w->in.layer_depth == 0);
             if (status == QF_OK || status == QF_STOPPED) {
                 w->in.velocity = d.velocity;
                 w->in.pressure = d.pressure;
             }
         } else {
-            status = update_once(w, w->in.velocity, w->in.pressure, NAN, dt, 0);
+            status = update_once(w, w->in.velocity, w->in.pressure, w->in.layer_depth, dt,
+                                 w->in.layer_depth == 0);
         }
     }
     return status;
@@ -269,11 +317,7 @@ qf_status qf_wear_reset(qf_wear *w)
         return status;
     w->st.time = 0;
     w->st.step = 0;
-    w->st.worn_depth = 0;
-    w->st.wear_velocity = NAN;
-    w->st.last.velocity = NAN;
-    w->st.last.pressure = NAN;
-    w->st.last.layer_depth = NAN;
+    w->st.worn_depth = 0; /* the inputs stay, and with them the rate observe() reports */
     return QF_OK;
 }
 

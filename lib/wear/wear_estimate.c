@@ -21,6 +21,35 @@ double qf_wear_depth_for(const qf_wear_config *cfg, double speed, double observe
     }
 }
 
+/* A term that cannot be represented is an error naming it and the inputs, never a result:
+ * only the escape and jump times at v = 0 (no sliding) are infinite by definition. */
+static qf_status check_finite(const qf_wear_estimate *e, char *msg, size_t n)
+{
+    int still = !(e->velocity > 0) || !(e->layer_depth > 0);
+    const struct {
+        const char *name;
+        double value;
+    } terms[] = {
+        {"step_time", still ? 0.0 : e->step_time},
+        {"diffusion_coefficient", e->diffusion_coefficient},
+        {"escape_time", still ? 0.0 : e->escape_time},
+        {"paper_wear_velocity", e->paper_wear_velocity},
+        {"wear_velocity", e->wear_velocity},
+        {"archard_equivalent_k", isnan(e->archard_equivalent_k) ? 0.0 : e->archard_equivalent_k},
+        {"archard_wear_velocity",
+         isnan(e->archard_wear_velocity) ? 0.0 : e->archard_wear_velocity},
+    };
+    for (size_t i = 0; i < sizeof terms / sizeof terms[0]; i++)
+        if (!isfinite(terms[i].value))
+            return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
+                                  "wear: %s overflows (not a finite number) at velocity = "
+                                  "%.6g m/s, pressure = %.6g Pa, layer_depth = %.6g m, "
+                                  "zone_length = %.6g m, prefactor = %.6g",
+                                  terms[i].name, e->velocity, e->pressure, e->layer_depth,
+                                  e->zone_length, e->prefactor);
+    return QF_OK;
+}
+
 qf_status qf_wear_closed_form(const qf_wear_config *cfg, double prefactor, double velocity,
                               double pressure, double layer_depth, qf_wear_estimate *e,
                               char *msg, size_t n)
@@ -61,7 +90,7 @@ qf_status qf_wear_closed_form(const qf_wear_config *cfg, double prefactor, doubl
     e->contact_fraction = c;
     e->step_time = v > 0 ? h / v : HUGE_VAL;
     e->diffusion_coefficient = 0.5 * h * v;
-    e->escape_time = (h * v > 0) ? L * L / (h * v) : HUGE_VAL;
+    e->escape_time = (h > 0 && v > 0) ? (L / h) * (L / v) : HUGE_VAL;
     e->prefactor = prefactor;
     e->paper_wear_velocity = paper;
     e->wear_velocity = prefactor * paper;
@@ -80,5 +109,6 @@ qf_status qf_wear_closed_form(const qf_wear_config *cfg, double prefactor, doubl
     e->sensitivity_viscosity = eq1 ? 2.0 : 0.0;
     e->sensitivity_ultimate_strength = eq1 ? -2.0 : 0.0;
     e->sensitivity_contact_fraction = auto_c ? 0.0 : 1.0;
+    return check_finite(e, msg, n);
     return QF_OK;
 }

@@ -16,7 +16,11 @@ extern const qf_param_table qf_wear_param_table;
 /* Sampling of the built-in gas-pressure trace (points per cycle, ends included). */
 #define QF_WEAR_BUILTIN_TABLE_POINTS 721
 
-/* The current inputs of the accumulation. */
+/* Limits of a pressure table read from text (wear_table.c): rows and bytes. */
+#define QF_WEAR_TABLE_MAX_ROWS 1000000
+#define QF_WEAR_TABLE_MAX_BYTES (64 << 20)
+
+/* The current inputs of the accumulation and the estimate (layer_depth NaN = per source). */
 typedef struct wear_inputs {
     double velocity, pressure, layer_depth;
 } wear_inputs;

@@ -153,10 +153,11 @@ qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t n
     double expected = (double)cfg->particles * per_particle;
     if (!(expected <= cfg->max_particle_steps))
         return qf_message_set(msg, n, QF_ERR_NOT_SUPPORTED,
-                              "wear Monte Carlo: particles = %lld on M = zone_length/layer_depth "
-                              "= %.0f cells needs about %.3g jumps, above max_particle_steps = "
-                              "%.3g; use fewer particles or a smaller zone (the prefactor does "
-                              "not depend on M for M >> 1)",
+                              "wear Monte Carlo: particles = %lld, M = zone_length/layer_depth "
+                              "= %.0f cells: about %.3g jumps, above max_particle_steps = %.3g; "
+                              "use fewer particles, or measure the prefactor on a smaller "
+                              "zone_length (it does not depend on M >> 1) and apply it with "
+                              "prefactor=<value>",
                               (long long)cfg->particles, cells, expected,
                               cfg->max_particle_steps);
     size_t count = (size_t)cfg->particles;

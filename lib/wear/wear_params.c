@@ -1,10 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The wear estimator's parameter table: the one source of truth for names, SI units,
- * defaults, bounds and docs. The defaults are the engine input set of physics.md §9/§9.1:
- * grey-iron liner sigma_y = 250 MPa, h = 20 nm, P = 1 MPa, L = b = 1.5 mm ring face,
- * S = 86 mm, lambda = 0.3, 3000 rpm; ring tension 0.25 MPa, 6 MPa gas peak behind the ring,
- * half the load in boundary contact mid-stroke, the film collapsing below 2 m/s.
+ * defaults, bounds and docs. The material is the one the MCA domain and eq. (1) default to,
+ * the steel grade of the paper's Table 1 (sigma_y = sigma_y2 = 480 MPa, sigma_0 = 552 MPa,
+ * eta = 0.41 Pa s), so that an MCA observation at its default pressure (382.5 MPa, the
+ * paper's Fig. 2) is a valid input (P < sigma_y); a grey-iron liner is yield_stress = 250 MPa.
+ * The rest is the engine input set: h = 20 nm, P = 1 MPa, L = 1.5 mm, S = 86 mm,
+ * lambda = 0.3, 3000 rpm; ring tension 0.25 MPa, 6 MPa gas peak behind the ring, a 0.4 mm
+ * loaded band of the ring face, half the load in boundary contact mid-stroke, the film
+ * collapsing below 2 m/s.
  */
 #include <math.h>
 #include <stddef.h>
@@ -27,8 +31,9 @@ static const qf_param_def wear_params[] = {
         "sliding velocity v of the two bodies"),
     ROW(pressure, "Pa", QF_PARAM_REAL, QF_GT, 1e6, 0, QF_INF, NULL,
         "nominal normal pressure P (must stay below yield_stress)"),
-    ROW(yield_stress, "Pa", QF_PARAM_REAL, QF_GT, 250e6, 0, QF_INF, NULL,
-        "yield stress sigma_y of the softer body (grey cast iron: 250 MPa)"),
+    ROW(yield_stress, "Pa", QF_PARAM_REAL, QF_GT, 480e6, 0, QF_INF, NULL,
+        "yield stress sigma_y of the softer body (default: the MCA's Table 1 steel grade; grey "
+        "cast iron: 250 MPa)"),
     ROW(zone_length, "m", QF_PARAM_REAL, QF_GT, 1.5e-3, 0, QF_INF, NULL,
         "size L of the friction zone along the sliding direction (must exceed the layer depth)"),
     ROW(layer_depth, "m", QF_PARAM_REAL, QF_GT, 20e-9, 0, QF_INF, NULL,
@@ -83,6 +88,9 @@ static const qf_param_def wear_params[] = {
         "crank-angle steps per revolution in the engine cycle integral"),
     ROW(profile_points, "1", QF_PARAM_INTEGER, QF_GE_LE, 401, 3, 1e6, NULL,
         "points of the liner wear profile from -b/2 to S + b/2"),
+    ROW(prefactor, "1", QF_PARAM_REAL, QF_GT | AUTO, NAN, 0, QF_INF, NULL,
+        "O(1) factor on the paper's estimate; auto = 1 (analytic) or the Monte Carlo's "
+        "(montecarlo); a value (e.g. measured on a small zone) is applied as given"),
 };
 
 const qf_param_table qf_wear_param_table = {
@@ -90,7 +98,7 @@ const qf_param_table qf_wear_param_table = {
     wear_params,
     sizeof wear_params / sizeof wear_params[0],
     sizeof(qf_wear_config),
-    sizeof(qf_wear_config), /* the first release's struct: nothing older exists */
+    offsetof(qf_wear_config, prefactor), /* the first fields, up to last_error */
     offsetof(qf_wear_config, last_error),
 };
 
@@ -104,6 +112,13 @@ static qf_status check_combinations(const qf_wear_config *c, char *msg, size_t n
                               "wear parameter 'pressure' = %.9g Pa is out of range: must be < "
                               "yield_stress = %.9g Pa (the contact would be fully plastic)",
                               c->pressure, c->yield_stress);
+    /* ring_width first: the engine sets zone_length = ring_width, and names the one the
+     * user gave */
+    if (c->layer_depth_source != QF_WEAR_LAYER_EQ1 && !(c->ring_width > c->layer_depth))
+        return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
+                              "wear parameter 'ring_width' = %.9g m is out of range: must be > "
+                              "layer_depth = %.9g m",
+                              c->ring_width, c->layer_depth);
     if (c->layer_depth_source == QF_WEAR_LAYER_EQ1) {
         double h = c->viscosity * c->velocity / c->ultimate_strength;
         if (!(h < c->zone_length) || !(h > 0) || !isfinite(h))
@@ -124,17 +139,18 @@ static qf_status check_combinations(const qf_wear_config *c, char *msg, size_t n
                               "wear parameter 'rod_length' = %.9g m is out of range: must be > "
                               "stroke/2 = %.9g m (lambda = r/l < 1)",
                               c->rod_length, 0.5 * c->stroke);
-    if (c->layer_depth_source != QF_WEAR_LAYER_EQ1 && !(c->ring_width > c->layer_depth))
-        return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
-                              "wear parameter 'ring_width' = %.9g m is out of range: must be > "
-                              "layer_depth = %.9g m",
-                              c->ring_width, c->layer_depth);
     if (!(c->ring_pressure + c->gas_pressure_peak < c->yield_stress))
         return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
                               "wear parameter 'gas_pressure_peak' = %.9g Pa is out of range: "
                               "ring_pressure + gas_pressure_peak must be < yield_stress = %.9g "
                               "Pa",
                               c->gas_pressure_peak, c->yield_stress);
+    if (c->model == QF_WEAR_MONTECARLO && !isnan(c->prefactor))
+        return qf_message_set(msg, n, QF_ERR_NOT_SUPPORTED,
+                              "wear parameter 'prefactor' = %.9g with model = montecarlo: the "
+                              "Monte Carlo measures the prefactor; give it with model = "
+                              "analytic, or leave it auto",
+                              c->prefactor);
     return QF_OK;
 }
 

@@ -9,7 +9,6 @@
  * Files: without --json the profile goes to engine.csv and its plot to engine.svg unless
  * --csv/--svg name other paths or --no-files is given; with --json only the files asked for.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +17,7 @@
 #include "cli_csv.h"
 #include "cli_json.h"
 #include "cli_params.h"
+#include "cli_prefactor.h"
 #include "cli_svg.h"
 #include "commands.h"
 #include "quasifluid/qf_wear.h"
@@ -25,7 +25,6 @@
 CLI_MODEL_DEFINE(engine_model, wear);
 
 #define NM_PER_H (1e9 * 3600.0)
-#define PI 3.14159265358979323846
 #define DEFAULT_CSV "engine.csv"
 #define DEFAULT_SVG "engine.svg"
 
@@ -42,74 +41,6 @@ static const char synopsis[] =
     "the files asked for).";
 
 enum { EXTRA_TABLE, EXTRA_COUNT };
-
-/* Reads "deg,Pa" rows ('#' comments and one header line skipped). 0 or 1 (message printed). */
-static int read_table(const char *path, double **angle, double **pressure, size_t *count)
-{
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
-        cli_error("engine", "pressure_table = %s: cannot open: %s", path, strerror(errno));
-        return 1;
-    }
-    size_t n = 0, cap = 0;
-    double *a = NULL, *p = NULL;
-    char line[512];
-    int lineno = 0, header = 0, bad = 0;
-    while (!bad && fgets(line, sizeof line, f)) {
-        lineno++;
-        char *s = line;
-        while (*s == ' ' || *s == '\t')
-            s++;
-        if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0')
-            continue;
-        char *end;
-        double deg = strtod(s, &end);
-        if (end == s && !header) {
-            header = 1;
-            continue;
-        }
-        char *q = end;
-        while (*q == ' ' || *q == '\t')
-            q++;
-        double pa = 0;
-        char *end2 = q;
-        if (end != s && (*q == ',' || *q == ';'))
-            pa = strtod(q + 1, &end2);
-        if (end == s || end2 == q || end2 == q + 1) {
-            cli_error("engine", "pressure_table = %s, line %d: expected 'crank_angle_deg,"
-                      "gas_pressure_pa'", path, lineno);
-            bad = 1;
-            break;
-        }
-        if (n == cap) {
-            cap = cap ? 2 * cap : 256;
-            double *na = realloc(a, cap * sizeof *na);
-            double *np = na ? realloc(p, cap * sizeof *np) : NULL;
-            if (na)
-                a = na;
-            if (np)
-                p = np;
-            if (!na || !np) {
-                cli_error("engine", "out of memory");
-                bad = 1;
-                break;
-            }
-        }
-        a[n] = deg * PI / 180.0;
-        p[n] = pa;
-        n++;
-    }
-    fclose(f);
-    if (bad) {
-        free(a);
-        free(p);
-        return 1;
-    }
-    *angle = a;
-    *pressure = p;
-    *count = n;
-    return 0;
-}
 
 typedef struct engine_out {
     qf_wear_engine_result r;
@@ -147,6 +78,8 @@ static void print_json(const engine_out *o)
     cli_json_number(&j, "escape_time", o->ring.escape_time);
     cli_json_number(&j, "contact_fraction", o->ring.contact_fraction);
     cli_json_number(&j, "layer_depth", o->ring.layer_depth);
+    cli_json_number(&j, "prefactor", o->ring.prefactor);
+    cli_json_string(&j, "prefactor_source", cli_prefactor_source(&o->cfg));
     cli_json_begin_array(&j, "profile");
     for (size_t i = 0; i < o->n; i++) {
         cli_json_begin_object(&j, NULL);
@@ -165,8 +98,9 @@ static void print_summary(const engine_out *o, const char *csv, const char *svg)
            "%.4g m/s, mean P = %.4g Pa\n",
            o->cfg.stroke, r->rod_ratio, o->cfg.rpm, r->mean_piston_speed, r->max_piston_speed,
            r->mean_pressure);
-    printf("  zone                L = ring_width = %.6g m, h = %.6g m\n", o->cfg.ring_width,
-           o->ring.layer_depth);
+    printf("  zone                L = ring_width = %.6g m, h = %.6g m, prefactor %.6g (%s)\n",
+           o->cfg.ring_width, o->ring.layer_depth, o->ring.prefactor,
+           cli_prefactor_source(&o->cfg));
     printf("  liner, mean         %.6g nm/h (%.6g m/s)\n", r->mean_liner_wear_nm_per_hour,
            r->mean_liner_wear_velocity);
     printf("  liner, mid stroke   %.6g nm/h (%.4g m per pass)\n",
@@ -256,26 +190,16 @@ int cmd_engine(int argc, char **argv)
     char message[QF_ERROR_MESSAGE_SIZE] = "";
     qf_wear *w = NULL;
     qf_status status = qf_wear_create(&cfg, &w, message, sizeof message);
-    if (status != QF_OK) {
-        cli_error("engine", "%s", message[0] ? message : qf_status_string(status));
+    if (status != QF_OK) { /* the wear estimator's zone is the ring face */
+        cli_error("engine", "%s (engine: zone_length = ring_width)",
+                  message[0] ? message : qf_status_string(status));
         return status == QF_ERR_OUT_OF_MEMORY ? CLI_EXIT_RUNTIME : CLI_EXIT_USAGE;
     }
     const char *table_path = extras[EXTRA_TABLE].value;
-    if (table_path) {
-        double *a = NULL, *p = NULL;
-        size_t n = 0;
-        if (read_table(table_path, &a, &p, &n) != 0) {
-            qf_wear_destroy(w);
-            return CLI_EXIT_USAGE;
-        }
-        status = qf_wear_set_pressure_table(w, a, p, n);
-        free(a);
-        free(p);
-        if (status != QF_OK) {
-            cli_error("engine", "pressure_table = %s: %s", table_path, qf_wear_last_error(w));
-            qf_wear_destroy(w);
-            return CLI_EXIT_USAGE;
-        }
+    if (table_path && qf_wear_read_pressure_table(w, table_path) != QF_OK) {
+        cli_error("engine", "%s", qf_wear_last_error(w));
+        qf_wear_destroy(w);
+        return CLI_EXIT_USAGE;
     }
     engine_out o;
     memset(&o, 0, sizeof o);

@@ -16,6 +16,7 @@
 #include "cli_json.h"
 #include "cli_observation.h"
 #include "cli_params.h"
+#include "cli_prefactor.h"
 #include "commands.h"
 #include "quasifluid/qf_wear.h"
 
@@ -31,12 +32,13 @@ static const char synopsis[] =
     "the real friction zone along the sliding direction (a ring face: its width). Prints every\n"
     "term, the sensitivities d ln v_wear / d ln x, Archard's equivalent K, and the worn depth\n"
     "after `duration`. With model=montecarlo the zone is simulated (keep zone_length/layer_depth\n"
-    "small, e.g. 64) and --csv=PATH writes the particles' exit times.";
+    "small, e.g. 64) and --csv=PATH writes the particles' exit times; its prefactor does not\n"
+    "depend on the zone size, so a real zone takes it as prefactor=<value> (model=analytic).";
 
 enum { EXTRA_DURATION, EXTRA_COUNT };
 
 static void print_json(const qf_observation *o, const qf_wear_estimate *e,
-                       const qf_wear_mc_result *mc, double duration)
+                       const qf_wear_mc_result *mc, double duration, const char *source)
 {
     cli_json j;
     cli_json_init(&j, stdout);
@@ -53,6 +55,7 @@ static void print_json(const qf_observation *o, const qf_wear_estimate *e,
     cli_json_number(&j, "diffusion_coefficient", e->diffusion_coefficient);
     cli_json_number(&j, "escape_time", e->escape_time);
     cli_json_number(&j, "prefactor", e->prefactor);
+    cli_json_string(&j, "prefactor_source", source);
     cli_json_number(&j, "paper_wear_velocity", e->paper_wear_velocity);
     cli_json_number(&j, "hardness", e->hardness);
     cli_json_number(&j, "archard_equivalent_k", e->archard_equivalent_k);
@@ -90,7 +93,7 @@ static void print_json(const qf_observation *o, const qf_wear_estimate *e,
 }
 
 static void print_summary(const qf_observation *o, const qf_wear_estimate *e,
-                          const qf_wear_mc_result *mc, double duration)
+                          const qf_wear_mc_result *mc, double duration, const char *source)
 {
     printf("quasifluid wear: v = %.6g m/s, P = %.6g Pa, sigma_y = %.6g Pa, L = %.6g m, "
            "h = %.6g m\n",
@@ -99,8 +102,8 @@ static void print_summary(const qf_observation *o, const qf_wear_estimate *e,
     printf("  diffusion           D = h v/2 = %.6g m^2/s, jump time h/v = %.6g s\n",
            e->diffusion_coefficient, e->step_time);
     printf("  escape time         L^2/(h v) = %.6g s\n", e->escape_time);
-    printf("  wear velocity       %.6g m/s = %.6g nm/h (prefactor %.6g)\n", e->wear_velocity,
-           e->wear_velocity * NM_PER_H, e->prefactor);
+    printf("  wear velocity       %.6g m/s = %.6g nm/h (prefactor %.6g, %s)\n", e->wear_velocity,
+           e->wear_velocity * NM_PER_H, e->prefactor, source);
     printf("  sensitivities       d ln v_wear/d ln: v %g, P %g, sigma_y %g, L %g, h %g, "
            "eta %g, sigma_0 %g, c %g\n",
            e->sensitivity_velocity, e->sensitivity_pressure, e->sensitivity_yield_stress,
@@ -187,9 +190,9 @@ int cmd_wear(int argc, char **argv)
         if (opt.csv_path && write_exit_times(w, opt.csv_path) != 0)
             code = CLI_EXIT_RUNTIME;
         if (opt.json)
-            print_json(&o, &e, have_mc ? &mc : NULL, duration);
+            print_json(&o, &e, have_mc ? &mc : NULL, duration, cli_prefactor_source(&cfg));
         else if (!opt.quiet)
-            print_summary(&o, &e, have_mc ? &mc : NULL, duration);
+            print_summary(&o, &e, have_mc ? &mc : NULL, duration, cli_prefactor_source(&cfg));
     }
     qf_wear_destroy(w);
     return code;

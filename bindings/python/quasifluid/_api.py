@@ -103,6 +103,8 @@ _WEAR = {
     "qf_wear_mc_exit_times": (status, [c_void_p, _DOUBLE_P, c_size_t, _SIZE_P]),
     "qf_wear_mc_msd": (status, [c_void_p, c_uint64, c_uint64, _DOUBLE_P, _DOUBLE_P]),
     "qf_wear_set_pressure_table": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P, c_size_t]),
+    "qf_wear_parse_pressure_table": (status, [c_void_p, c_char_p, c_size_t]),
+    "qf_wear_read_pressure_table": (status, [c_void_p, c_char_p]),
     "qf_wear_engine_point_size": (c_size_t, []),
     "qf_wear_engine_at": (status, [c_void_p, c_double, POINTER(s.EnginePointStruct)]),
     "qf_wear_engine_result_size": (c_size_t, []),

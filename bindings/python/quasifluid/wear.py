@@ -5,6 +5,7 @@ engine duty cycle."""
 import collections
 import ctypes
 import dataclasses
+import os
 
 from . import _arrays
 from . import _structs as s
@@ -115,6 +116,19 @@ class WearEstimator(Handle):
         if n_a != n_p:
             raise ValueError("crank_angle has %d values, gas_pressure %d" % (n_a, n_p))
         return self._call("set_pressure_table", angles, press, n_a)
+
+    def parse_pressure_table(self, text_value):
+        """Sets the gas-pressure table from text: rows of crank angle (deg) and gas pressure
+        (Pa), the format of docs/wear.md (str or bytes). A text with no rows is an error."""
+        raw = text_value.encode("utf-8") if isinstance(text_value, str) else bytes(text_value)
+        return self._call("parse_pressure_table", raw, len(raw))
+
+    def read_pressure_table(self, path):
+        """Sets the gas-pressure table from a text file (see :meth:`parse_pressure_table`)."""
+        raw = os.fsencode(path)
+        if b"\0" in raw:
+            raise ValueError("read_pressure_table: the path contains a NUL character")
+        return self._call("read_pressure_table", raw)
 
     def engine_at(self, crank_angle):
         """The ring-liner contact at one crank angle, rad (:class:`EnginePoint`)."""

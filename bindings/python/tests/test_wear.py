@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The WearEstimator: closed form, host-driven accumulation (fed from a chain), stepping
 with callbacks, Monte Carlo and engine duty cycle, through the bindings."""
+import dataclasses
 import math
 
 import pytest
@@ -114,3 +115,67 @@ def test_engine_cycle(wear):
     assert isinstance(point, quasifluid.EnginePoint) and point.crank_angle == math.pi / 2
     with pytest.raises(ValueError):
         wear.set_pressure_table([0.0, 1.0], [1e5])
+
+
+def test_one_rate_from_one_set_of_inputs():
+    # observe() and estimate() report the rate of the same inputs: the last update's
+    with quasifluid.WearEstimator(layer_depth_source="observed") as w:
+        fresh = w.observe()  # known before any update: the config's inputs
+        assert fresh.wear_velocity == pytest.approx(w.estimate().wear_velocity, rel=1e-15)
+        assert math.isfinite(fresh.wear_velocity) and fresh.wear_velocity > 0
+        w.update_inputs(20.0, 1e6, 25e-9, 1.0)
+        observed, est = w.observe().wear_velocity, w.estimate()
+        assert (est.velocity, est.pressure, est.layer_depth) == (20.0, 1e6, 25e-9)
+        assert observed == est.wear_velocity
+        assert observed == pytest.approx(
+            20.0 * (1e6 / w.config()["yield_stress"]) * (25e-9 / 1.5e-3) ** 2, rel=1e-12)
+        w.step(1, 1.0)  # continues from the same inputs
+        assert w.observe().wear_velocity == observed
+        w.reset()  # keeps the inputs and their rate
+        assert w.observe().wear_velocity == observed and w.observe().worn_depth == 0
+
+
+def test_missing_observed_depth_is_an_error():
+    with quasifluid.WearEstimator(layer_depth_source="observed") as w:
+        obs = w.observe()
+        fed = dataclasses.replace(obs, sliding_velocity=5.0, normal_stress=1e6,
+                                  layer_depth=math.nan)
+        with pytest.raises(errors.Error) as info:
+            w.update(fed, 1.0)
+        assert "layer_depth" in info.value.message and "NaN" in info.value.message
+        assert w.observe().step == 0  # nothing changed
+
+
+def test_mca_defaults_feed_a_default_estimator():
+    # the two defaults describe one material: the MCA's pressure is below sigma_y
+    with quasifluid.MCADomain() as mca, quasifluid.WearEstimator() as w:
+        assert w.config()["yield_stress"] == mca.config()["yield_stress"]
+        obs = w.observe()
+        fed = dataclasses.replace(obs, sliding_velocity=5.0,
+                                  normal_stress=mca.config()["pressure"])
+        w.update(fed, 1e-9)
+        assert w.observe().step == 1
+
+
+def test_prefactor_parameter_and_overflow():
+    with quasifluid.WearEstimator(prefactor=5.9) as w:
+        assert w.estimate().prefactor == 5.9
+    with quasifluid.WearEstimator() as w:
+        with pytest.raises(errors.OutOfRangeError) as info:
+            w.update_inputs(1e300, 1e6, math.nan, 1e300)
+        assert "overflows" in info.value.message
+        assert w.observe().step == 0 and w.observe().worn_depth == 0
+        w.step(1, 1.0)  # still usable, and finite
+        assert math.isfinite(w.observe().worn_depth)
+
+
+def test_pressure_table_text():
+    with quasifluid.WearEstimator() as w:
+        w.parse_pressure_table("crank_angle_deg;gas_pressure_pa\n0;0\n360;2e6\n720;0\n")
+        assert w.engine_at(math.pi).gas_pressure == pytest.approx(1e6, rel=1e-12)
+        for bad in ["", "angle,Pa\n", "0,0\n15,1,2\n720,0\n", b"\x00\x01"]:
+            with pytest.raises(errors.Error):
+                w.parse_pressure_table(bad)
+        assert w.engine_at(math.pi).gas_pressure == pytest.approx(1e6, rel=1e-12)  # kept
+        with pytest.raises(ValueError):
+            w.read_pressure_table("table\0.csv")

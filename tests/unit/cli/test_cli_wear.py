@@ -46,6 +46,8 @@ def check_type(key, kind, value):
         assert math.isfinite(value), (key, value)
     elif kind == "nullable":
         assert value is None or isinstance(value, (int, float)), (key, value)
+    elif kind == "string":
+        assert isinstance(value, str) and value, (key, value)
     elif kind == "integer":
         assert isinstance(value, int) and value >= 0, (key, value)
     elif kind == "array":
@@ -106,7 +108,7 @@ def wear_eq1_and_montecarlo():
 @case
 def wear_bad_values_exit_2_with_library_message():
     for arg, name in [("velocity=0", "velocity"), ("velocity=-3", "velocity"),
-                      ("pressure=nan", "pressure"), ("pressure=3e8", "pressure"),
+                      ("pressure=nan", "pressure"), ("pressure=5e8", "pressure"),
                       ("zone_length=1e-9", "zone_length"), ("layer_depth=inf", "layer_depth"),
                       ("model=exact", "model"), ("contact_fraction=2", "contact_fraction"),
                       ("no_such=1", "no_such")]:
@@ -142,7 +144,8 @@ def engine_json_contract_and_profile():
 def engine_per_pass_law():
     # constant pressure 1 MPa, all boundary contact: mid stroke loses c h^2/b per pass (§9.1)
     r = run("engine", "--json", "ring_pressure=1e6", "gas_pressure_peak=0",
-            "boundary_fraction=1", "film_velocity=0", "layer_depth=20e-9", "ring_width=1.5e-3")
+            "boundary_fraction=1", "film_velocity=0", "layer_depth=20e-9", "ring_width=1.5e-3",
+            "yield_stress=250e6")  # the grey-iron liner of the worked example
     obj = json.loads(r.stdout)
     dz = (1e6 / 250e6) * (20e-9) ** 2 / 1.5e-3
     assert close(obj["mid_stroke_wear_per_pass"], dz, 1e-4), obj["mid_stroke_wear_per_pass"]
@@ -176,6 +179,99 @@ def engine_table_files_and_errors():
         assert r.stderr.startswith("quasifluid engine: ") and name in r.stderr, (arg, r.stderr)
     r = run("engine", "--json", "--csv=/nonexistent-dir/x.csv")
     assert r.returncode == 1 and "/nonexistent-dir/x.csv" in r.stderr
+
+
+@case
+def results_that_cannot_be_finite_are_errors():
+    # never exit 0 with a null in the JSON: the overflow is named instead
+    for cmd, args, named in [
+            ("wear", ["velocity=1e300", "duration=1e300"], "worn depth overflows"),
+            ("wear", ["zone_length=1e300"], "escape_time overflows"),
+            ("engine", ["ring_width=1e300"], "escape_time overflows"),
+            ("wear", ["velocity=1e-320"], "step_time overflows")]:
+        r = run(cmd, "--json", *args)
+        assert r.returncode != 0 and r.stdout == "", (cmd, args, r.returncode, r.stdout)
+        assert named in r.stderr, (cmd, args, r.stderr)
+    r = run("engine", "--json", "ring_width=1e-300")  # names what the engine user set
+    assert r.returncode == 2 and "'ring_width' = 1e-300" in r.stderr, r.stderr
+
+
+@case
+def prefactor_given_and_reported():
+    base = ["velocity=8.6", "zone_length=1.5e-3", "layer_depth=20e-9"]
+    one = json.loads(run("wear", "--json", *base).stdout)
+    assert one["prefactor"] == 1 and one["prefactor_source"] == "analytic"
+    r = run("wear", "--json", *base, "prefactor=5.9")
+    assert r.returncode == 0, r.stderr
+    six = json.loads(r.stdout)
+    assert six["prefactor"] == 5.9 and six["prefactor_source"] == "given"
+    assert close(six["wear_velocity"], 5.9 * one["wear_velocity"])
+    assert close(six["paper_wear_velocity"], one["paper_wear_velocity"])
+    r = run("wear", "model=montecarlo", "prefactor=5.9")
+    assert r.returncode == 2 and "'prefactor' = 5.9" in r.stderr, r.stderr
+    # the Monte Carlo's advice for a real zone names the parameter that carries its result
+    r = run("engine", "model=montecarlo")
+    assert r.returncode == 2 and "prefactor=" in r.stderr, r.stderr
+    eng = json.loads(run("engine", "--json", "prefactor=5.9").stdout)
+    ref = json.loads(run("engine", "--json").stdout)
+    assert eng["prefactor_source"] == "given" and ref["prefactor_source"] == "analytic"
+    assert close(eng["mean_wear_velocity"], 5.9 * ref["mean_wear_velocity"], 1e-9)
+    assert "prefactor 5.9 (given)" in run("engine", "--no-files", "prefactor=5.9").stdout
+
+
+def engine_with_table(d, name, content):
+    path = os.path.join(d, name)
+    with open(path, "wb") as f:
+        f.write(content)
+    return run("engine", "--json", "--no-files", f"pressure_table={path}")
+
+
+@case
+def pressure_tables_that_say_nothing_or_too_much_are_refused():
+    with tempfile.TemporaryDirectory() as d:
+        for name, content, named in [
+                ("empty.csv", b"", "0 data rows"),
+                ("header.csv", b"crank_angle_deg,gas_pressure_pa\n", "a header and comments"),
+                ("comments.csv", b"# nothing\n\n   \n", "0 data rows"),
+                ("one.csv", b"0,1e6\n", "1 data row"),
+                ("binary.bin", bytes(range(256)) * 4, "NUL byte"),
+                ("control.csv", b"0,1e6\n\x01\x02,3\n720,1e6\n", "byte 0x01"),
+                ("three.csv", b"0,1e6\n15,1,2\n720,1e6\n", "line 2: more than 2 fields"),
+                ("empty_field.csv", b"0,1e6\n15,\n720,1e6\n", "line 2: an empty field"),
+                ("junk.csv", b"0,1e6\n15,2e6x\n720,1e6\n", "line 2, field 2"),
+                ("inf.csv", b"0,1e6\n15,inf\n720,1e6\n", "not a finite number"),
+                ("huge.csv", b"0,1e6\n15,1e999\n720,1e6\n", "overflows"),
+                ("tiny.csv", b"0,1e6\n15,1e-999\n720,1e6\n", "underflows"),
+                ("second_header.csv", b"a,b\n0,1e6\nc,d\n720,1e6\n", "line 3, field 1"),
+                ("down.csv", b"0,1e6\n360,1e6\n200,1e6\n720,1e6\n", "strictly increasing"),
+                ("span.csv", b"0,1e6\n700,1e6\n", "span")]:
+            r = engine_with_table(d, name, content)
+            assert r.returncode == 2 and r.stdout == "", (name, r.returncode, r.stdout[:80])
+            assert named in r.stderr and name in r.stderr, (name, r.stderr)
+
+
+@case
+def pressure_table_separators_and_long_comments():
+    # the accepted separators give the same table; a comment of any length stays a comment
+    with tempfile.TemporaryDirectory() as d:
+        ref = None
+        for name, sep in [("comma.csv", ","), ("semicolon.csv", ";"), ("space.txt", " "),
+                          ("tab.tsv", "\t"), ("spaced.csv", " , ")]:
+            rows = ["angle%sPa" % sep, "0%s0" % sep, "360%s2e6" % sep, "720%s0" % sep]
+            r = engine_with_table(d, name, ("\r\n".join(rows) + "\r\n").encode())
+            assert r.returncode == 0, (name, r.stderr)
+            obj = json.loads(r.stdout)
+            ref = ref or obj["mean_pressure"]
+            assert obj["mean_pressure"] == ref, (name, obj["mean_pressure"], ref)
+        # gas 0 throughout: the mean is the ring pressure (0.25 MPa) however long the comment,
+        # even when its tail looks like a row
+        comment = b"# " + b"x" * 600 + b" 360,5e6\n"
+        r = engine_with_table(d, "long.csv", comment + b"0,0\n" + comment + b"720,0\n")
+        assert r.returncode == 0, r.stderr
+        assert close(json.loads(r.stdout)["mean_pressure"], 250000, 1e-12)
+        # a subnormal is a number
+        r = engine_with_table(d, "subnormal.csv", b"0,4e-320\n720,0\n")
+        assert r.returncode == 0, r.stderr
 
 
 @case

@@ -65,6 +65,7 @@ static void test_per_pass_law(void **state)
     qf_wear_config_set(&cfg, "boundary_fraction", 1);
     qf_wear_config_set(&cfg, "film_velocity", 0);
     qf_wear_config_set(&cfg, "ring_width", 1.5e-3); /* the worked example of physics.md §9.1 */
+    qf_wear_config_set(&cfg, "yield_stress", 250e6); /* its grey-iron liner */
     const double rpms[] = {1500, 3000, 6000};
     for (int k = 0; k < 3; k++) {
         qf_wear_config_set(&cfg, "rpm", rpms[k]);
@@ -110,7 +111,7 @@ static void test_pressure_table(void **state)
     assert_int_equal(qf_wear_engine_at(w, 0.5 * PI, &pt), QF_OK);
     assert_close(pt.gas_pressure, 2.5e6, 0, 1e-12);
     assert_close(pt.pressure, cfg.ring_pressure + 2.5e6, 0, 1e-12);
-    assert_close(pt.contact_fraction, (cfg.ring_pressure + 2.5e6) / 250e6, 0, 1e-12);
+    assert_close(pt.contact_fraction, (cfg.ring_pressure + 2.5e6) / cfg.yield_stress, 0, 1e-12);
     assert_int_equal(qf_wear_engine_at(w, 4 * PI + 0.5 * PI, &pt), QF_OK); /* wraps */
     assert_close(pt.gas_pressure, 2.5e6, 0, 1e-9);
     assert_int_equal(qf_wear_engine_at(w, -3.5 * PI, &pt), QF_OK);
@@ -123,7 +124,7 @@ static void test_pressure_table(void **state)
     double a_nan[] = {0, NAN, 2 * PI, 3 * PI, 4 * PI};
     double p_neg[] = {4e6, -1, 0, 0, 4e6};
     double p_inf[] = {4e6, HUGE_VAL, 0, 0, 4e6};
-    double p_big[] = {4e6, 300e6, 0, 0, 4e6};
+    double p_big[] = {4e6, 500e6, 0, 0, 4e6};
     struct {
         const double *a, *p;
         size_t n;

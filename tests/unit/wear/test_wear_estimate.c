@@ -29,6 +29,7 @@ static void test_closed_form_terms(void **state)
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
     const double v = 10, P = 1e6, sy = 250e6, L = 1.5e-3, h = 20e-9;
+    qf_wear_config_set(&cfg, "yield_stress", sy); /* the grey-iron liner of physics.md §9 */
     qf_wear *w = make(&cfg);
     qf_wear_estimate e = {.struct_size = sizeof e};
     assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
@@ -86,7 +87,7 @@ static void test_eq1_and_host_fraction(void **state)
     assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
     double h = 0.41 * 5.0 / 552e6; /* eq. (1) with Table 1 values: 3.7 nm */
     assert_close(e.layer_depth, h, 0, REL);
-    assert_close(e.wear_velocity, 5.0 * (1e6 / 250e6) * (h / 1.5e-3) * (h / 1.5e-3), 0, REL);
+    assert_close(e.wear_velocity, 5.0 * (1e6 / 480e6) * (h / 1.5e-3) * (h / 1.5e-3), 0, REL);
     assert_close(e.sensitivity_velocity, 3, 0, 0);
     assert_close(e.sensitivity_layer_depth, 0, 0, 0);
     qf_wear_destroy(w);

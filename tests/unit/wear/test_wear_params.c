@@ -21,9 +21,9 @@ static int by_offset(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* struct_size + one 8-byte field per row + last_error tile the struct: no gap, no overlap,
- * and every row's kind matches its field (REAL = double, others int64_t: NaN-is-auto only
- * on real rows). */
+/* struct_size + one 8-byte field per row + last_error + the rows appended after it tile the
+ * struct: no gap, no overlap, and every row's kind matches its field (REAL = double, others
+ * int64_t: NaN-is-auto only on real rows). */
 static void test_rows_tile_the_struct(void **state)
 {
     (void)state;
@@ -40,12 +40,16 @@ static void test_rows_tile_the_struct(void **state)
     qsort(sorted, t->count, sizeof sorted[0], by_offset);
     size_t next = sizeof(size_t);
     for (size_t i = 0; i < t->count; i++) {
+        if (next == offsetof(qf_wear_config, last_error))
+            next += QF_ERROR_MESSAGE_SIZE; /* the appended fields follow the message */
         if (sorted[i]->offset != next)
             fail_msg("row '%s' at offset %zu, expected %zu", sorted[i]->name,
                      sorted[i]->offset, next);
         next += 8;
     }
-    assert_int_equal(next, offsetof(qf_wear_config, last_error));
+    assert_int_equal(next, sizeof(qf_wear_config));
+    /* the first fields are the smallest struct accepted */
+    assert_int_equal(t->min_size, offsetof(qf_wear_config, prefactor));
     /* defaults lie within the bounds */
     qf_wear_config cfg;
     qf_wear_config_init(&cfg);
@@ -60,8 +64,8 @@ static void test_rows_tile_the_struct(void **state)
 static void test_table_covers_config(void **state)
 {
     (void)state;
-    /* Every 8-byte field between struct_size and last_error has one row. */
-    size_t fields = (offsetof(qf_wear_config, last_error) - sizeof(size_t)) / 8;
+    /* Every 8-byte field but last_error has one row. */
+    size_t fields = (sizeof(qf_wear_config) - sizeof(size_t) - QF_ERROR_MESSAGE_SIZE) / 8;
     assert_int_equal(qf_wear_param_count(), fields);
     assert_int_equal(qf_wear_config_size(), sizeof(qf_wear_config));
     for (size_t i = 0; i < qf_wear_param_count(); i++) {
@@ -188,13 +192,83 @@ static void expect_combination(const char *name, double value, const char *named
 static void test_combinations(void **state)
 {
     (void)state;
-    expect_combination("pressure", 250e6, "pressure");     /* P = sigma_y */
-    expect_combination("pressure", 300e6, "yield_stress"); /* P > sigma_y */
+    expect_combination("pressure", 480e6, "pressure");     /* P = sigma_y */
+    expect_combination("pressure", 500e6, "yield_stress"); /* P > sigma_y */
     expect_combination("zone_length", 20e-9, "zone_length"); /* L = h */
     expect_combination("zone_length", 1e-9, "layer_depth");  /* L < h */
     expect_combination("rod_length", 0.043, "rod_length");   /* lambda = 1 */
     expect_combination("ring_width", 1e-8, "ring_width");    /* b < h */
-    expect_combination("gas_pressure_peak", 260e6, "gas_pressure_peak");
+    expect_combination("gas_pressure_peak", 480e6, "gas_pressure_peak");
+    /* the engine's zone is its ring face (zone_length = ring_width): the message names the
+     * ring width, not the zone length the engine user never set */
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    assert_int_equal(qf_wear_config_set(&cfg, "ring_width", 1e-300), QF_OK);
+    assert_int_equal(qf_wear_config_set(&cfg, "zone_length", 1e-300), QF_OK);
+    assert_int_equal(qf_wear_config_validate(&cfg), QF_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(qf_wear_config_last_error(&cfg), "'ring_width' = 1e-300"));
+}
+
+/* The defaults fit together: an MCA observation at the MCA's default pressure is a valid
+ * input of a default wear estimator (the same material: sigma_y = the MCA's sigma_y2). */
+static void test_defaults_fit_the_mca(void **state)
+{
+    (void)state;
+    qf_mca_config mc;
+    qf_wear_config wc;
+    qf_mca_config_init(&mc);
+    qf_wear_config_init(&wc);
+    double p, sy2, sy, s0m, s0w;
+    assert_int_equal(qf_mca_config_get(&mc, "pressure", &p), QF_OK);
+    assert_int_equal(qf_mca_config_get(&mc, "yield_stress", &sy2), QF_OK);
+    assert_int_equal(qf_mca_config_get(&mc, "ultimate_strength", &s0m), QF_OK);
+    assert_int_equal(qf_wear_config_get(&wc, "yield_stress", &sy), QF_OK);
+    assert_int_equal(qf_wear_config_get(&wc, "ultimate_strength", &s0w), QF_OK);
+    assert_true(sy == sy2 && s0w == s0m);
+    qf_wear *w = NULL;
+    assert_int_equal(qf_wear_create(&wc, &w, NULL, 0), QF_OK);
+    qf_observation o = {.struct_size = sizeof o};
+    assert_int_equal(qf_wear_observe(w, &o), QF_OK);
+    o.sliding_velocity = 5.0;
+    o.normal_stress = p;
+    assert_status(qf_wear_update(w, &o, 1e-9), QF_OK, qf_wear_last_error(w));
+    qf_wear_destroy(w);
+}
+
+/* A given prefactor is applied and reported; with the Monte Carlo (which measures it) it is
+ * refused; an older, shorter config (without the field) gets the automatic value. */
+static void test_prefactor(void **state)
+{
+    (void)state;
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    qf_wear *w = NULL;
+    qf_wear_estimate a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    assert_int_equal(qf_wear_create(&cfg, &w, NULL, 0), QF_OK);
+    assert_int_equal(qf_wear_estimate_get(w, &a), QF_OK);
+    qf_wear_destroy(w);
+    assert_true(a.prefactor == 1.0);
+    assert_int_equal(qf_wear_config_set(&cfg, "prefactor", 5.5), QF_OK);
+    assert_int_equal(qf_wear_create(&cfg, &w, NULL, 0), QF_OK);
+    assert_int_equal(qf_wear_estimate_get(w, &b), QF_OK);
+    assert_true(b.prefactor == 5.5);
+    assert_close(b.wear_velocity, 5.5 * a.wear_velocity, 0, 1e-15);
+    assert_true(b.paper_wear_velocity == a.paper_wear_velocity);
+    qf_wear_destroy(w);
+    assert_int_equal(qf_wear_config_set_string(&cfg, "model", "montecarlo"), QF_OK);
+    assert_int_equal(qf_wear_config_validate(&cfg), QF_ERR_NOT_SUPPORTED);
+    assert_non_null(strstr(qf_wear_config_last_error(&cfg), "'prefactor' = 5.5"));
+    /* the struct of the first release ends with last_error */
+    size_t old = offsetof(qf_wear_config, prefactor);
+    qf_wear_config *small = calloc(1, sizeof *small);
+    assert_int_equal(qf_wear_config_init_sized(small, old), QF_OK);
+    assert_int_equal(qf_wear_create(small, &w, NULL, 0), QF_OK);
+    assert_int_equal(qf_wear_estimate_get(w, &b), QF_OK);
+    assert_true(b.prefactor == 1.0);
+    double value;
+    assert_int_equal(qf_wear_config_get(small, "prefactor", &value), QF_ERR_ABI_MISMATCH);
+    qf_wear_destroy(w);
+    free(small);
 }
 
 static void test_handle_survives_bad_inputs(void **state)
@@ -212,7 +286,7 @@ static void test_handle_survives_bad_inputs(void **state)
         {NAN, 1e6, 20e-9, "velocity"},      {HUGE_VAL, 1e6, 20e-9, "velocity"},
         {-HUGE_VAL, 1e6, 20e-9, "velocity"}, {10, NAN, 20e-9, "pressure"},
         {10, -1, 20e-9, "pressure"},        {10, HUGE_VAL, 20e-9, "pressure"},
-        {10, 250e6, 20e-9, "pressure"},     {10, 1e6, 0, "layer_depth"},
+        {10, 480e6, 20e-9, "pressure"},     {10, 1e6, 0, "layer_depth"},
         {10, 1e6, -1e-9, "layer_depth"},    {10, 1e6, HUGE_VAL, "layer_depth"},
         {10, 1e6, 1.5e-3, "layer_depth"},   {10, 1e6, 2e-3, "zone_length"},
     };
@@ -288,6 +362,8 @@ int main(void)
         cmocka_unit_test(test_bad_values_named),
         cmocka_unit_test(test_choices_by_name),
         cmocka_unit_test(test_combinations),
+        cmocka_unit_test(test_defaults_fit_the_mca),
+        cmocka_unit_test(test_prefactor),
         cmocka_unit_test(test_handle_survives_bad_inputs),
         cmocka_unit_test(test_null_and_abi),
     };

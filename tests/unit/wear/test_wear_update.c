@@ -23,7 +23,7 @@ static qf_wear *make(qf_wear_config *cfg)
 static double paper(double v, double P, double h)
 {
     double r = h / 1.5e-3; /* L = zone_length default, 1.5 mm */
-    return fabs(v) * (P / 250e6) * r * r;
+    return fabs(v) * (P / 480e6) * r * r; /* sigma_y = yield_stress default, 480 MPa */
 }
 
 static void test_accumulates_integral(void **state)

@@ -175,7 +175,7 @@ static void test_w3_linear_in_pressure(void **state)
         run(w, &r);
         rate[i] = r.wear_velocity;
         se[i] = r.wear_velocity_stderr;
-        assert_close(r.contact_fraction, P[i] / 250e6, 0, 1e-12);
+        assert_close(r.contact_fraction, P[i] / cfg.yield_stress, 0, 1e-12);
         /* the rate per unit contact fraction is the c = 1 renewal rate 6M/(M+1) v (h/L)^2 */
         double per_c = 6 * M / (M + 1) * V / (M * M);
         assert_close(rate[i] / r.contact_fraction, per_c, 4 * se[i] / r.contact_fraction, 0);
