@@ -2,7 +2,10 @@
 # supports -fsanitize=fuzzer a libFuzzer target is built too (run it by hand).
 # Each entry lists the library sources it exercises: the libFuzzer build compiles them with
 # coverage instrumentation (the static library itself is not instrumented).
-fuzz_entries = {'fuzz_surface_text': ['../../lib/surface/surface_io.c']}
+fuzz_entries = {
+  'fuzz_surface_text': ['../../lib/surface/surface_io.c', '../../lib/core/number.c'],
+  'fuzz_pressure_table': ['../../lib/wear/wear_table.c', '../../lib/core/number.c'],
+}
 foreach f, sources : fuzz_entries
   test(f, executable(f, f + '.c', dependencies: test_deps, include_directories: test_include),
     suite: ['fuzz'], protocol: 'tap', env: test_env)
