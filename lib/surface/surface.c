@@ -195,6 +195,18 @@ qf_status qf_surface_set_heights(qf_surface *s, const double *heights, size_t co
     return QF_OK;
 }
 
+/* The PSD of a spectrum of the handle's heights; a failure is the handle's last error. */
+static qf_status psd_of(qf_surface *m, double *spec, double *q, double *c, double *modes,
+                        size_t capacity, size_t *count)
+{
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    surface_scale physical = {0, 0};
+    qf_status status = qf_surface_psd_from_spec(&m->fft, spec, physical,
+                                                (size_t)m->cfg.psd_bins, q, c, modes, capacity,
+                                                count, msg, sizeof msg);
+    return status == QF_OK ? status : qf_handle_fail(&m->core, status, "%s", msg);
+}
+
 qf_status qf_surface_copy_psd(const qf_surface *s, double *q, double *c, double *modes,
                               size_t capacity, size_t *count)
 {
@@ -207,6 +219,7 @@ qf_status qf_surface_copy_psd(const qf_surface *s, double *q, double *c, double 
         double *buf = malloc((s->fft.n + qf_surface_spec_len(&s->fft)) * sizeof *buf);
         if (buf == NULL)
             return QF_ERR_OUT_OF_MEMORY;
+        qf_status status;
         double mean = 0;
         for (size_t i = 0; i < s->fft.n; i++)
             mean += s->z[i];
@@ -216,23 +229,27 @@ qf_status qf_surface_copy_psd(const qf_surface *s, double *q, double *c, double 
         qf_surface_apply_hann(&s->fft, buf);
         spec = buf + s->fft.n;
         qf_surface_fft_forward(&s->fft, buf, spec);
-        qf_status status = qf_surface_psd_from_spec(&s->fft, spec, (size_t)s->cfg.psd_bins, q,
-                                                    c, modes, capacity, count);
+        status = psd_of(m, spec, q, c, modes, capacity, count);
         free(buf);
         return status;
     }
     qf_surface_sync_spec(m);
-    return qf_surface_psd_from_spec(&s->fft, s->spec, (size_t)s->cfg.psd_bins, q, c, modes,
-                                    capacity, count);
+    return psd_of(m, m->spec, q, c, modes, capacity, count);
 }
 
 qf_status qf_surface_stats_get(const qf_surface *s, qf_surface_stats *stats)
 {
     if (s == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    qf_surface_sync_spec(mutable_cache(s));
+    qf_surface *m = mutable_cache(s);
+    qf_surface_sync_spec(m);
     qf_surface_stats st;
-    qf_surface_stats_from_spec(&s->fft, s->spec, &st);
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    surface_scale physical = {0, 0};
+    qf_status status = qf_surface_stats_from_spec(&s->fft, s->spec, physical, &st, msg,
+                                                  sizeof msg);
+    if (status != QF_OK)
+        return qf_handle_fail(&m->core, status, "%s", msg);
     return qf_sized_copy_out(stats, &st, sizeof st);
 }
 

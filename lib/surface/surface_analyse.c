@@ -29,24 +29,72 @@ static double q_step(const surface_fft *f)
     return 2.0 * QF_PI / l;
 }
 
-qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, size_t bins, double *q,
-                                   double *c, double *modes, size_t capacity, size_t *count)
+/* The largest |entry| of a spectrum as a power of two (its exponent), so that squares of the
+ * scaled modes cannot overflow; QF_ERR_OUT_OF_RANGE if an entry is not finite. */
+static qf_status spectrum_exponent(const surface_fft *f, const double *spec, int *e, char *msg,
+                                   size_t msg_size)
 {
+    double a = 0;
+    size_t len = qf_surface_spec_len(f);
+    for (size_t i = 0; i < len; i++)
+        a = fmax(a, fabs(spec[i]));
+    int nonfinite = 0;
+    for (size_t i = 0; i < len && !nonfinite; i++)
+        nonfinite = !isfinite(spec[i]);
+    if (nonfinite)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "surface: the spectrum of the heights overflows (not finite): "
+                              "the heights are too large to transform");
+    *e = a > 0 ? ilogb(a) : 0;
+    return QF_OK;
+}
+
+/* |zhat_m|^2 of the spectrum scaled by 2^-e (exact). */
+static double mode_power(const surface_fft *f, double *spec, size_t m, int e)
+{
+    double *re, *im;
+    qf_surface_mode_ptr(f, spec, m, &re, &im);
+    double r = ldexp(*re, -e), i = im ? ldexp(*im, -e) : 0.0;
+    return r * r + i * i;
+}
+
+static qf_status overflow(const char *what, double value, char *msg, size_t msg_size)
+{
+    return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                          "surface: %s overflows (%g): the heights or lengths are too extreme "
+                          "for it to be a finite number",
+                          what, value);
+}
+
+qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, surface_scale sc,
+                                   size_t bins, double *q, double *c, double *modes,
+                                   size_t capacity, size_t *count, char *msg, size_t msg_size)
+{
+    int ea;
+    qf_status status = spectrum_exponent(f, spec, &ea, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    /* C = |zhat|^2 / area: physical = scaled * 2^(2 (ea + z_exp) + dim l_exp); q / 2^l_exp */
+    int ec = 2 * (ea + sc.z_exp) + f->dim * sc.l_exp;
     size_t mcount = qf_surface_mode_count(f);
     if (bins == 0 && f->dim == 1) { /* per mode: no accumulator (and no allocation) */
         *count = f->n / 2;
         if (q == NULL)
             return QF_OK;
         if (capacity < *count)
-            return QF_ERR_BUFFER_TOO_SMALL;
+            return qf_message_set(msg, msg_size, QF_ERR_BUFFER_TOO_SMALL,
+                                  "surface PSD: capacity %zu < %zu PSD points", capacity,
+                                  *count);
         for (size_t m = 1; m <= f->n / 2; m++) {
-            double *re, *im;
-            qf_surface_mode_ptr(f, spec, m, &re, &im);
-            q[m - 1] = qf_surface_mode_q(f, m, NULL);
+            q[m - 1] = ldexp(qf_surface_mode_q(f, m, NULL), -sc.l_exp);
             if (c)
-                c[m - 1] = (*re * *re + (im ? *im * *im : 0.0)) / f->lx;
+                c[m - 1] = ldexp(mode_power(f, spec, m, ea) / f->lx, ec);
             if (modes)
                 modes[m - 1] = 1.0;
+            if (!isfinite(q[m - 1]))
+                return overflow("the wave vector q", q[m - 1], msg, msg_size);
+            if (c && !isfinite(c[m - 1]))
+                return overflow("the PSD C(q)", c[m - 1], msg, msg_size);
         }
         return QF_OK;
     }
@@ -62,14 +110,12 @@ qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, size_t bi
         nb = (size_t)floor(q_limit(f) / dq_ring + 0.5);
     double *acc = calloc(3 * (nb + 1), sizeof *acc);
     if (acc == NULL)
-        return QF_ERR_OUT_OF_MEMORY;
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "surface PSD: out of memory");
     for (size_t m = 1; m < mcount; m++) {
         double qm = qf_surface_mode_q(f, m, NULL);
         if (qm > qmax || qm <= 0)
             continue;
-        double *re, *im;
-        qf_surface_mode_ptr(f, spec, m, &re, &im);
-        double p = (*re * *re + (im ? *im * *im : 0.0)) / area;
+        double p = mode_power(f, spec, m, ea) / area;
         size_t b;
         if (bins > 0) {
             double x = (double)bins * log(qm / qlo) / log_span;
@@ -94,19 +140,25 @@ qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, size_t bi
     for (size_t b = 0; b < nb; b++)
         used += acc[3 * b + 2] > 0;
     *count = used;
-    qf_status status = QF_OK;
     if (q != NULL) {
         if (capacity < used) {
-            status = QF_ERR_BUFFER_TOO_SMALL;
+            status = qf_message_set(msg, msg_size, QF_ERR_BUFFER_TOO_SMALL,
+                                    "surface PSD: capacity %zu < %zu PSD points", capacity,
+                                    used);
         } else {
             size_t j = 0;
-            for (size_t b = 0; b < nb; b++) {
+            for (size_t b = 0; b < nb && status == QF_OK; b++) {
                 double k = acc[3 * b + 2];
                 if (!(k > 0))
                     continue;
-                q[j] = acc[3 * b] / k;
-                if (c)
-                    c[j] = acc[3 * b + 1] / k;
+                q[j] = ldexp(acc[3 * b] / k, -sc.l_exp);
+                if (!isfinite(q[j]))
+                    status = overflow("the wave vector q", q[j], msg, msg_size);
+                if (c) {
+                    c[j] = ldexp(acc[3 * b + 1] / k, ec);
+                    if (status == QF_OK && !isfinite(c[j]))
+                        status = overflow("the PSD C(q)", c[j], msg, msg_size);
+                }
                 if (modes)
                     modes[j] = k;
                 j++;
@@ -117,26 +169,43 @@ qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, size_t bi
     return status;
 }
 
-void qf_surface_stats_from_spec(const surface_fft *f, double *spec, qf_surface_stats *st)
+qf_status qf_surface_stats_from_spec(const surface_fft *f, double *spec, surface_scale sc,
+                                     qf_surface_stats *st, char *msg, size_t msg_size)
 {
-    double area = f->lx * f->ly, h2 = 0, s2 = 0, c2 = 0;
+    int ea;
+    qf_status status = spectrum_exponent(f, spec, &ea, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    /* q scaled by 2^-eq (the largest |q|, a power of two) so that q^4 cannot overflow */
     size_t mcount = qf_surface_mode_count(f);
+    double qtop = 0;
+    for (size_t m = 1; m < mcount; m++)
+        qtop = fmax(qtop, qf_surface_mode_q(f, m, NULL));
+    int eq = qtop > 0 ? ilogb(qtop) : 0;
+    double area = f->lx * f->ly, h2 = 0, s2 = 0, c2 = 0;
     for (size_t m = 1; m < mcount; m++) {
-        double w, qm = qf_surface_mode_q(f, m, &w);
-        double *re, *im;
-        qf_surface_mode_ptr(f, spec, m, &re, &im);
-        double p = w * (*re * *re + (im ? *im * *im : 0.0));
+        double w, qm = ldexp(qf_surface_mode_q(f, m, &w), -eq);
+        double p = w * mode_power(f, spec, m, ea);
         double q2 = qm * qm;
         h2 += p;
         s2 += p * q2;
         c2 += p * q2 * q2;
     }
-    double norm = 1.0 / (area * area);
-    st->mean_height = spec[0] / area;
-    st->rms_height = sqrt(h2 * norm);
-    st->rms_slope = sqrt(s2 * norm);
+    /* zhat/area does not depend on the length unit: heights scale by 2^(ea + z_exp), each
+     * derivative adds 2^(eq - l_exp) */
+    int eh = ea + sc.z_exp, es = eh + eq - sc.l_exp, ek = es + eq - sc.l_exp;
+    st->mean_height = ldexp(ldexp(spec[0], -ea) / area, eh);
+    st->rms_height = ldexp(sqrt(h2) / area, eh);
+    st->rms_slope = ldexp(sqrt(s2) / area, es);
     /* 1-D: z''; 2-D: mean curvature (1/2) Laplacian z. */
-    st->rms_curvature = sqrt(c2 * norm) * (f->dim == 2 ? 0.5 : 1.0);
+    st->rms_curvature = ldexp(sqrt(c2) / area * (f->dim == 2 ? 0.5 : 1.0), ek);
+    if (!isfinite(st->rms_height))
+        return overflow("rms_height", st->rms_height, msg, msg_size);
+    if (!isfinite(st->rms_slope))
+        return overflow("rms_slope", st->rms_slope, msg, msg_size);
+    if (!isfinite(st->rms_curvature))
+        return overflow("rms_curvature", st->rms_curvature, msg, msg_size);
+    return QF_OK;
 }
 
 /* Hann window w = 0.5 (1 - cos 2 pi j/n) has mean w^2 = 3/8; sqrt(8/3) restores the power. */
@@ -154,9 +223,16 @@ void qf_surface_apply_hann(const surface_fft *f, double *z)
     }
 }
 
-/* Checks the arguments of the analysis functions and copies z with the mean removed. */
+/*
+ * Checks the arguments of the analysis functions and copies z with the mean removed, scaled
+ * exactly: heights by 2^-z_exp (the largest |z| to [1, 2)) and lengths by 2^-l_exp (lx to
+ * [1, 2)), so that heights up to the largest double and lengths from the smallest to the
+ * largest transform without overflow; the results are scaled back, and what cannot be
+ * represented then is an error. `mean` is the mean height.
+ */
 static qf_status prepare(const double *z, size_t nx, size_t ny, double lx, double ly,
-                         surface_fft *f, double **copy, char *msg, size_t msg_size)
+                         surface_fft *f, double **copy, surface_scale *sc, double *mean,
+                         char *msg, size_t msg_size)
 {
     if (z == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
@@ -171,30 +247,44 @@ static qf_status prepare(const double *z, size_t nx, size_t ny, double lx, doubl
                                        QF_SURFACE_MAX_POINTS_2D, msg, msg_size);
     if (status != QF_OK)
         return status;
-    if (!(lx > 0) || !isfinite(lx) || !isfinite(lx / (double)nx) || !(lx / (double)nx > 0))
+    if (!(lx > 0) || !isfinite(lx))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "surface analysis: length lx = %g m: must be finite and > 0", lx);
-    if (dim == 2 && (!(ly > 0) || !isfinite(ly) || !(ly / (double)ny > 0)))
+    if (dim == 2 && (!(ly > 0) || !isfinite(ly)))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "surface analysis: length ly = %g m: must be finite and > 0", ly);
+    sc->l_exp = ilogb(lx);
+    double lx1 = ldexp(lx, -sc->l_exp), ly1 = dim == 2 ? ldexp(ly, -sc->l_exp) : 1.0;
+    if (!isfinite(ly1) || !(ly1 / (double)ny > 0))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "surface analysis: lengths lx = %g m, ly = %g m: their ratio is "
+                              "beyond the range of a double",
+                              lx, ly);
     size_t n = nx * ny;
-    double mean = 0;
+    double top = 0;
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(z[i]))
             return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                                   "surface analysis: height %zu (ix = %zu, iy = %zu) = %g: "
                                   "must be finite",
                                   i, i % nx, i / nx, z[i]);
-        mean += z[i];
+        top = fmax(top, fabs(z[i]));
     }
-    mean /= (double)n;
+    sc->z_exp = top > 0 ? ilogb(top) : 0;
     *copy = malloc(2 * n * sizeof **copy);
     if (*copy == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
                               "surface analysis: out of memory for %zu points", n);
+    double m = 0;
+    for (size_t i = 0; i < n; i++) {
+        (*copy)[i] = ldexp(z[i], -sc->z_exp);
+        m += (*copy)[i];
+    }
+    m /= (double)n;
     for (size_t i = 0; i < n; i++)
-        (*copy)[i] = z[i] - mean;
-    if (qf_surface_fft_init(f, dim, nx, ny, lx, ly, 0) != QF_OK) {
+        (*copy)[i] -= m;
+    *mean = ldexp(m, sc->z_exp);
+    if (qf_surface_fft_init(f, dim, nx, ny, lx1, ly1, 0) != QF_OK) {
         free(*copy);
         *copy = NULL;
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
@@ -219,8 +309,9 @@ qf_status qf_surface_analyse_psd(const double *z, size_t nx, size_t ny, double l
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "qf_surface_analyse_psd: bins = %zu: must be <= 100000", bins);
     surface_fft f;
-    double *buf;
-    qf_status status = prepare(z, nx, ny, lx, ly, &f, &buf, msg, msg_size);
+    double *buf, mean;
+    surface_scale sc;
+    qf_status status = prepare(z, nx, ny, lx, ly, &f, &buf, &sc, &mean, msg, msg_size);
     if (status != QF_OK)
         return status;
     /* 1-D: the halfcomplex spectrum fits in the second half of the copy */
@@ -233,13 +324,8 @@ qf_status qf_surface_analyse_psd(const double *z, size_t nx, size_t ny, double l
         if (window == QF_SURFACE_WINDOW_HANN)
             qf_surface_apply_hann(&f, buf);
         qf_surface_fft_forward(&f, buf, spec);
-        status = qf_surface_psd_from_spec(&f, spec, bins, q, c, modes, capacity, count);
-        if (status == QF_ERR_BUFFER_TOO_SMALL)
-            qf_message_set(msg, msg_size, status,
-                           "qf_surface_analyse_psd: capacity %zu < %zu PSD points", capacity,
-                           *count);
-        else if (status == QF_ERR_OUT_OF_MEMORY)
-            qf_message_set(msg, msg_size, status, "qf_surface_analyse_psd: out of memory");
+        status = qf_surface_psd_from_spec(&f, spec, sc, bins, q, c, modes, capacity, count,
+                                          msg, msg_size);
     }
     free(own);
     free(buf);
@@ -259,14 +345,11 @@ qf_status qf_surface_analyse_stats(const double *z, size_t nx, size_t ny, double
                               "sizeof(qf_surface_stats) = %zu",
                               stats->struct_size, sizeof *stats);
     surface_fft f;
-    double *buf;
-    qf_status status = prepare(z, nx, ny, lx, ly, &f, &buf, msg, msg_size);
+    double *buf, mean;
+    surface_scale sc;
+    qf_status status = prepare(z, nx, ny, lx, ly, &f, &buf, &sc, &mean, msg, msg_size);
     if (status != QF_OK)
         return status;
-    double mean = 0;
-    for (size_t i = 0; i < f.n; i++)
-        mean += z[i];
-    mean /= (double)f.n;
     double *spec = buf + f.n; /* room for 1-D halfcomplex; 2-D needs 2n */
     double *spec2 = f.dim == 2 ? malloc(2 * f.n * sizeof *spec2) : NULL;
     if (f.dim == 2 && spec2 == NULL) {
@@ -279,14 +362,16 @@ qf_status qf_surface_analyse_stats(const double *z, size_t nx, size_t ny, double
         spec = spec2;
     qf_surface_fft_forward(&f, buf, spec);
     qf_surface_stats st;
-    qf_surface_stats_from_spec(&f, spec, &st);
+    status = qf_surface_stats_from_spec(&f, spec, sc, &st, msg, msg_size);
     st.mean_height = mean;
-    size_t size = stats->struct_size;
-    st.struct_size = size;
-    memcpy(stats, &st, size);
     free(spec2);
     free(buf);
     qf_surface_fft_free(&f);
+    if (status != QF_OK)
+        return status;
+    size_t size = stats->struct_size;
+    st.struct_size = size;
+    memcpy(stats, &st, size);
     return QF_OK;
 }
 

@@ -67,11 +67,22 @@ qf_status qf_surface_model_from(const qf_surface_config *cfg, surface_model *m, 
 qf_status qf_surface_resolve(const qf_surface_config *cfg, qf_surface_config *full,
                              char *msg, size_t msg_size);
 
-/* Per-mode spectrum to a PSD: spec -> (q, C, modes) arrays per mode or binned. */
-qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, size_t bins, double *q,
-                                   double *c, double *modes, size_t capacity, size_t *count);
-/* Statistics from a spectrum (mean from the q = 0 mode). */
-void qf_surface_stats_from_spec(const surface_fft *f, double *spec, qf_surface_stats *st);
+/* A spectrum computed from heights z / 2^z_exp on a grid of lengths L / 2^l_exp (exact
+ * power-of-two scaling, so that extreme heights and lengths neither overflow the transform nor
+ * lose precision); {0, 0} for a spectrum of the physical heights. */
+typedef struct surface_scale {
+    int z_exp, l_exp;
+} surface_scale;
+
+/* Per-mode spectrum to a PSD: spec -> (q, C, modes) arrays per mode or binned, physical units;
+ * QF_ERR_OUT_OF_RANGE (message) if a q or C overflows, QF_ERR_BUFFER_TOO_SMALL. */
+qf_status qf_surface_psd_from_spec(const surface_fft *f, double *spec, surface_scale sc,
+                                   size_t bins, double *q, double *c, double *modes,
+                                   size_t capacity, size_t *count, char *msg, size_t msg_size);
+/* Statistics from a spectrum (mean from the q = 0 mode); QF_ERR_OUT_OF_RANGE (message) if
+ * one overflows. */
+qf_status qf_surface_stats_from_spec(const surface_fft *f, double *spec, surface_scale sc,
+                                     qf_surface_stats *st, char *msg, size_t msg_size);
 /* Multiplies z by the separable normalised Hann window (mean of w^2 = 1). */
 void qf_surface_apply_hann(const surface_fft *f, double *z);
 

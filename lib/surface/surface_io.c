@@ -6,15 +6,21 @@
  * longer than 63 characters, no more points than the FFT limits, no NUL bytes.
  */
 #include <errno.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/message.h"
+#include "core/number.h"
 #include "surface_internal.h"
 
-#define TOKEN_MAX 64
+/* Longest line accepted (bytes, comments included): a 2-D row of the largest width with
+ * 17-digit heights takes about 200 KiB. */
+#define LINE_MAX_BYTES (4u << 20)
+/* Largest input read from a file (streamed, never held whole). */
+#define FILE_MAX_BYTES ((uint64_t)4 << 30)
 
 typedef struct growable {
     double *v;
@@ -36,23 +42,6 @@ static int push(growable *g, double x, size_t limit)
         g->cap = cap;
     }
     g->v[g->n++] = x;
-    return 1;
-}
-
-/* Parses one whole token as a finite double; 0 if it is not one. */
-static int parse_token(const char *p, size_t len, double *out)
-{
-    if (len == 0 || len >= TOKEN_MAX)
-        return 0;
-    char buf[TOKEN_MAX];
-    memcpy(buf, p, len);
-    buf[len] = '\0';
-    char *end;
-    errno = 0;
-    double v = strtod(buf, &end);
-    if (end != buf + len || !isfinite(v) || errno == ERANGE)
-        return 0;
-    *out = v;
     return 1;
 }
 
@@ -78,8 +67,9 @@ static qf_status parse_header(const char *p, const char *end, size_t line, doubl
     const char *f = e;
     while (f < end && is_space(*f))
         f++;
-    if (!parse_token(a, (size_t)(b - a), lx) || (size_t)(end - c) < sizeof ky - 1 ||
-        memcmp(c, ky, sizeof ky - 1) != 0 || !parse_token(d, (size_t)(e - d), ly) || f != end ||
+    if (qf_number_parse(a, (size_t)(b - a), lx) != QF_NUMBER_OK ||
+        (size_t)(end - c) < sizeof ky - 1 || memcmp(c, ky, sizeof ky - 1) != 0 ||
+        qf_number_parse(d, (size_t)(e - d), ly) != QF_NUMBER_OK || f != end ||
         !(*lx > 0) || !(*ly > 0))
         return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
                               "surface text line %zu: malformed header: expected "
@@ -88,147 +78,199 @@ static qf_status parse_header(const char *p, const char *end, size_t line, doubl
     return QF_OK;
 }
 
-qf_status qf_surface_parse_text(const char *text, size_t size, int dimension,
-                                qf_surface_data *data, char *msg, size_t msg_size)
+/* The reader's state between lines, so that a file is parsed as it streams in. */
+typedef struct text_parser {
+    int dimension;
+    size_t limit; /* points */
+    growable xs, zs;
+    size_t line, rows, width, data_lines;
+    double lx, ly;
+    char *msg;
+    size_t msg_size;
+} text_parser;
+
+static void parser_init(text_parser *t, int dimension, char *msg, size_t msg_size)
 {
-    if (data == NULL || (text == NULL && size > 0))
-        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
-                              "qf_surface_parse_text: text and data must not be NULL");
-    if (data->struct_size < sizeof(size_t) || data->struct_size > sizeof *data)
-        return qf_message_set(msg, msg_size, QF_ERR_ABI_MISMATCH,
-                              "qf_surface_parse_text: data->struct_size = %zu: set it to "
-                              "sizeof(qf_surface_data) = %zu",
-                              data->struct_size, sizeof *data);
-    if (dimension != 1 && dimension != 2)
-        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                              "qf_surface_parse_text: dimension = %d: must be 1 or 2",
-                              dimension);
-    size_t limit = dimension == 1 ? QF_SURFACE_MAX_POINTS_1D
-                                  : (size_t)QF_SURFACE_MAX_POINTS_2D * QF_SURFACE_MAX_POINTS_2D;
-    growable xs = {0}, zs = {0};
-    size_t line = 0, rows = 0, width = 0, data_lines = 0;
-    double lx = NAN, ly = NAN;
-    qf_status status = QF_OK;
-    const char *p = text, *stop = text + size;
-    while (status == QF_OK && p < stop) {
-        const char *eol = memchr(p, '\n', (size_t)(stop - p));
-        const char *end = eol ? eol : stop;
-        line++;
-        if (memchr(p, '\0', (size_t)(end - p)) != NULL) {
-            status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                    "surface text line %zu: contains a NUL byte", line);
-            break;
-        }
-        const char *s = p;
+    memset(t, 0, sizeof *t);
+    t->dimension = dimension;
+    t->limit = dimension == 1 ? QF_SURFACE_MAX_POINTS_1D
+                              : (size_t)QF_SURFACE_MAX_POINTS_2D * QF_SURFACE_MAX_POINTS_2D;
+    t->lx = t->ly = NAN;
+    t->msg = msg;
+    t->msg_size = msg_size;
+}
+
+static void parser_free(text_parser *t)
+{
+    free(t->xs.v);
+    free(t->zs.v);
+    t->xs.v = t->zs.v = NULL;
+}
+
+/* One line p[0..end) without its newline. */
+static qf_status parse_line(text_parser *t, const char *p, const char *end)
+{
+    char *msg = t->msg;
+    size_t msg_size = t->msg_size, line = ++t->line;
+    int dimension = t->dimension;
+    if ((size_t)(end - p) > LINE_MAX_BYTES)
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "surface text line %zu: longer than %u MiB", line,
+                              LINE_MAX_BYTES >> 20);
+    if (memchr(p, '\0', (size_t)(end - p)) != NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "surface text line %zu: contains a NUL byte", line);
+    const char *s = p;
+    while (s < end && is_space(*s))
+        s++;
+    if (s < end && *s == '#')
+        return dimension == 2 && t->data_lines == 0
+                   ? parse_header(s, end, line, &t->lx, &t->ly, msg, msg_size)
+                   : QF_OK;
+    if (s == end)
+        return QF_OK;
+    size_t tokens = 0;
+    while (s < end) {
+        const char *b = s;
+        while (s < end && !is_space(*s))
+            s++;
+        double v;
+        qf_number_result nr = qf_number_parse(b, (size_t)(s - b), &v);
+        if (nr != QF_NUMBER_OK)
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text line %zu, field %zu: '%.*s' %s", line,
+                                  tokens + 1, (int)((s - b) > 40 ? 40 : (s - b)), b,
+                                  qf_number_problem(nr));
+        if (dimension == 1 && tokens >= 2)
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text line %zu: a profile line has two fields 'x z', "
+                                  "found more",
+                                  line);
+        int r = (dimension == 1 && tokens == 0) ? push(&t->xs, v, t->limit)
+                                                : push(&t->zs, v, t->limit);
+        if (r == 1 && dimension == 2 && t->rows == 0 && t->zs.n > QF_SURFACE_MAX_POINTS_2D)
+            r = 0;
+        if (r < 0)
+            return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                                  "surface text line %zu: out of memory", line);
+        if (r == 0)
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text line %zu: too many values (limit %zu points, "
+                                  "%u per row)",
+                                  line, t->limit, QF_SURFACE_MAX_POINTS_2D);
+        tokens++;
         while (s < end && is_space(*s))
             s++;
-        if (s < end && *s == '#') {
-            if (dimension == 2 && data_lines == 0)
-                status = parse_header(s, end, line, &lx, &ly, msg, msg_size);
-        } else if (s < end) {
-            size_t tokens = 0;
-            while (status == QF_OK && s < end) {
-                const char *t = s;
-                while (s < end && !is_space(*s))
-                    s++;
-                double v;
-                if (!parse_token(t, (size_t)(s - t), &v)) {
-                    status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                            "surface text line %zu, field %zu: '%.*s' is not a "
-                                            "finite number",
-                                            line, tokens + 1, (int)((s - t) > 40 ? 40 : (s - t)),
-                                            t);
-                    break;
-                }
-                int r = (dimension == 1 && tokens == 0) ? push(&xs, v, limit)
-                                                        : push(&zs, v, limit);
-                if (dimension == 1 && tokens >= 2)
-                    r = 2;
-                if (r == 1 && dimension == 2 && rows == 0 && zs.n > QF_SURFACE_MAX_POINTS_2D)
-                    r = 0;
-                if (r != 1) {
-                    status = r < 0 ? qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
-                                                    "surface text line %zu: out of memory",
-                                                    line)
-                           : r == 2 ? qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                                     "surface text line %zu: a profile line "
-                                                     "has two fields 'x z', found more",
-                                                     line)
-                                    : qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                                     "surface text line %zu: too many values "
-                                                     "(limit %zu points, %u per row)",
-                                                     line, limit, QF_SURFACE_MAX_POINTS_2D);
-                    break;
-                }
-                tokens++;
-                while (s < end && is_space(*s))
-                    s++;
-            }
-            if (status != QF_OK)
-                break;
-            data_lines++;
-            if (dimension == 1 && tokens != 2) {
-                status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                        "surface text line %zu: a profile line has two fields "
-                                        "'x z', found %zu",
-                                        line, tokens);
-            } else if (dimension == 2) {
-                if (rows == 0)
-                    width = tokens;
-                else if (tokens != width)
-                    status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                            "surface text line %zu: row has %zu heights, the "
-                                            "first row has %zu",
-                                            line, tokens, width);
-                rows++;
-                if (status == QF_OK && rows > QF_SURFACE_MAX_POINTS_2D)
-                    status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                            "surface text line %zu: more than %u rows", line,
-                                            QF_SURFACE_MAX_POINTS_2D);
-            }
-        }
-        p = eol ? eol + 1 : stop;
     }
-    size_t n = zs.n;
-    if (status == QF_OK && n < 2)
-        status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                "surface text: %zu data points after %zu lines: need at least 2",
-                                n, line);
-    if (status == QF_OK && dimension == 1) {
-        double dx = (xs.v[n - 1] - xs.v[0]) / (double)(n - 1);
-        if (!(dx > 0) || !isfinite(dx))
-            status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                    "surface text: x must increase (x first = %g, last = %g m)",
-                                    xs.v[0], xs.v[n - 1]);
-        for (size_t i = 1; status == QF_OK && i < n; i++)
-            if (!(fabs(xs.v[i] - xs.v[i - 1] - dx) <= 1e-6 * dx))
-                status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                        "surface text: data point %zu: x = %.9g m breaks the "
-                                        "uniform spacing %.9g m (relative tolerance 1e-6)",
-                                        i + 1, xs.v[i], dx);
-        lx = dx * (double)n;
-        ly = NAN;
-        width = n;
-        rows = 1;
+    t->data_lines++;
+    if (dimension == 1 && tokens != 2)
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "surface text line %zu: a profile line has two fields 'x z', "
+                              "found %zu",
+                              line, tokens);
+    if (dimension == 2) {
+        if (t->rows == 0)
+            t->width = tokens;
+        else if (tokens != t->width)
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text line %zu: row has %zu heights, the first row "
+                                  "has %zu",
+                                  line, tokens, t->width);
+        t->rows++;
+        if (t->rows > QF_SURFACE_MAX_POINTS_2D)
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text line %zu: more than %u rows", line,
+                                  QF_SURFACE_MAX_POINTS_2D);
     }
-    free(xs.v);
-    if (status != QF_OK) {
-        free(zs.v);
-        return status;
+    return QF_OK;
+}
+
+/* After the last line: the checks on the whole, then the heights go to `data`. */
+static qf_status parser_finish(text_parser *t, qf_surface_data *data)
+{
+    char *msg = t->msg;
+    size_t msg_size = t->msg_size, n = t->zs.n;
+    if (n < 2)
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "surface text: %zu data points after %zu lines: need at least 2",
+                              n, t->line);
+    if (t->dimension == 1) {
+        const double *x = t->xs.v;
+        /* the spacing from the two ends divided first: no overflow for |x| up to DBL_MAX */
+        double dx = x[n - 1] / (double)(n - 1) - x[0] / (double)(n - 1);
+        if (!(dx > 0))
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text: x must increase (x first = %g, last = %g m)",
+                                  x[0], x[n - 1]);
+        t->lx = dx * (double)n; /* periodic: n spacings */
+        if (!isfinite(t->lx))
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "surface text: the profile's length %zu x spacing %.9g m "
+                                  "overflows (x from %g to %g m)",
+                                  n, dx, x[0], x[n - 1]);
+        for (size_t i = 1; i < n; i++)
+            if (!(fabs((x[i] - x[i - 1]) - dx) <= 1e-6 * dx))
+                return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                      "surface text: data point %zu: x = %.9g m breaks the "
+                                      "uniform spacing %.9g m (relative tolerance 1e-6)",
+                                      i + 1, x[i], dx);
+        t->ly = NAN;
+        t->width = n;
+        t->rows = 1;
     }
     qf_surface_data out;
     memset(&out, 0, sizeof out);
-    out.nx = width;
-    out.ny = rows;
-    out.length_x = lx;
-    out.length_y = ly;
-    out.heights = zs.v;
+    out.nx = t->width;
+    out.ny = t->rows;
+    out.length_x = t->lx;
+    out.length_y = t->ly;
+    out.heights = t->zs.v;
+    t->zs.v = NULL; /* now the caller's */
     size_t sz = data->struct_size;
     out.struct_size = sz;
     memcpy(data, &out, sz);
     if (sz < offsetof(qf_surface_data, heights) + sizeof out.heights)
-        free(zs.v); /* an old struct without the heights field (not yet possible) */
+        free(out.heights); /* an old struct without the heights field (not yet possible) */
     return QF_OK;
+}
+
+static qf_status check_arguments(const void *source, int dimension, qf_surface_data *data,
+                                 const char *fn, char *msg, size_t msg_size)
+{
+    if (data == NULL || source == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
+                              "%s: the input and data must not be NULL", fn);
+    if (data->struct_size < sizeof(size_t) || data->struct_size > sizeof *data)
+        return qf_message_set(msg, msg_size, QF_ERR_ABI_MISMATCH,
+                              "%s: data->struct_size = %zu: set it to sizeof(qf_surface_data) "
+                              "= %zu",
+                              fn, data->struct_size, sizeof *data);
+    if (dimension != 1 && dimension != 2)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "%s: dimension = %d: must be 1 or 2", fn, dimension);
+    return QF_OK;
+}
+
+qf_status qf_surface_parse_text(const char *text, size_t size, int dimension,
+                                qf_surface_data *data, char *msg, size_t msg_size)
+{
+    qf_status status = check_arguments(text || size == 0 ? (const void *)data : NULL,
+                                       dimension, data, "qf_surface_parse_text", msg,
+                                       msg_size);
+    if (status != QF_OK)
+        return status;
+    text_parser t;
+    parser_init(&t, dimension, msg, msg_size);
+    const char *p = text, *stop = text + size;
+    while (status == QF_OK && p < stop) {
+        const char *eol = memchr(p, '\n', (size_t)(stop - p));
+        status = parse_line(&t, p, eol ? eol : stop);
+        p = eol ? eol + 1 : stop;
+    }
+    if (status == QF_OK)
+        status = parser_finish(&t, data);
+    parser_free(&t);
+    return status;
 }
 
 void qf_surface_data_free(qf_surface_data *data)
@@ -244,45 +286,77 @@ void qf_surface_data_free(qf_surface_data *data)
 qf_status qf_surface_read_file(const char *path, int dimension, qf_surface_data *data,
                                char *msg, size_t msg_size)
 {
-    if (path == NULL || data == NULL)
-        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
-                              "qf_surface_read_file: path and data must not be NULL");
+    qf_status status =
+        check_arguments(path, dimension, data, "qf_surface_read_file", msg, msg_size);
+    if (status != QF_OK)
+        return status;
     FILE *fp = fopen(path, "rb");
     if (fp == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_IO, "cannot open '%s' for reading: %s",
                               path, strerror(errno));
-    size_t cap = 1 << 16, len = 0;
+    /* Streamed line by line: memory holds the heights and one line, and an input that
+     * breaks a rule (a NUL byte, too many values, a line or a file too long) is refused when
+     * the rule breaks, not after it has been read whole. */
+    text_parser t;
+    parser_init(&t, dimension, msg, msg_size);
+    size_t cap = 1 << 16, len = 0; /* bytes of the unfinished line at the front of buf */
     char *buf = malloc(cap);
-    qf_status status = buf ? QF_OK : QF_ERR_OUT_OF_MEMORY;
+    uint64_t total = 0;
+    if (buf == NULL)
+        status = qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                                "out of memory reading '%s'", path);
     while (status == QF_OK) {
-        if (len == cap) {
-            if (cap > ((size_t)1 << 32)) {
+        if (len == cap) { /* one line fills the buffer: grow it up to the line limit */
+            if (cap > LINE_MAX_BYTES) {
                 status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                                        "'%s' is larger than 4 GiB", path);
+                                        "'%s' line %zu: longer than %u MiB", path, t.line + 1,
+                                        LINE_MAX_BYTES >> 20);
                 break;
             }
             char *b = realloc(buf, 2 * cap);
             if (b == NULL) {
-                status = QF_ERR_OUT_OF_MEMORY;
+                status = qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
+                                        "out of memory reading '%s'", path);
                 break;
             }
             buf = b;
             cap *= 2;
         }
         size_t got = fread(buf + len, 1, cap - len, fp);
-        len += got;
         if (got == 0) {
             if (ferror(fp))
                 status = qf_message_set(msg, msg_size, QF_ERR_IO, "error reading '%s'", path);
+            else if (len > 0)
+                status = parse_line(&t, buf, buf + len); /* the last line, no newline */
             break;
         }
+        total += got;
+        if (total > FILE_MAX_BYTES) {
+            status = qf_message_set(msg, msg_size, QF_ERR_FORMAT, "'%s' is larger than 4 GiB",
+                                    path);
+            break;
+        }
+        size_t scan = len;
+        len += got;
+        const char *p = buf;
+        const char *eol;
+        while (status == QF_OK &&
+               (eol = memchr(buf + scan, '\n', len - scan)) != NULL) {
+            status = parse_line(&t, p, eol);
+            p = eol + 1;
+            scan = (size_t)(p - buf);
+        }
+        if (status == QF_OK && memchr(p, '\0', (size_t)(buf + len - p)) != NULL)
+            status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                    "surface text line %zu: contains a NUL byte", t.line + 1);
+        len = (size_t)(buf + len - p);
+        memmove(buf, p, len);
     }
     fclose(fp);
-    if (status == QF_ERR_OUT_OF_MEMORY)
-        qf_message_set(msg, msg_size, status, "out of memory reading '%s'", path);
-    if (status == QF_OK)
-        status = qf_surface_parse_text(buf, len, dimension, data, msg, msg_size);
     free(buf);
+    if (status == QF_OK)
+        status = parser_finish(&t, data);
+    parser_free(&t);
     return status;
 }
 

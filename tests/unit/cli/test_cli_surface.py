@@ -138,6 +138,16 @@ def evolution_from_flat():
 
 
 @case
+def large_results_are_finite_or_errors():
+    # strong noise: heights of 1e152 have a finite slope and curvature (no null in the JSON)
+    r = run("--json", "steps=10", "noise_strength=1e300")
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)
+    for key in ["rms_height", "rms_slope", "rms_curvature", "mean_height"]:
+        assert isinstance(obj[key], float) and math.isfinite(obj[key]), (key, obj[key])
+
+
+@case
 def help_lists_the_table():
     r = run("--help")
     assert r.returncode == 0

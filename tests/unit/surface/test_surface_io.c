@@ -122,6 +122,71 @@ static void test_malformed(void **state)
     assert_status(parse("1 2\n", 3, &d, msg, sizeof msg), QF_ERR_OUT_OF_RANGE, msg);
 }
 
+/* Numbers the reader must keep (subnormals), refuse with the right reason (underflow to 0,
+ * overflow), and lengths that would overflow. */
+static void test_extreme_numbers(void **state)
+{
+    (void)state;
+    qf_surface_data d;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(parse("0 4e-320\n1 -4e-320\n", 1, &d, msg, sizeof msg), QF_OK, msg);
+    assert_true(d.heights[0] == 4e-320 && d.heights[1] == -4e-320);
+    qf_surface_data_free(&d);
+    assert_status(parse("0 1\n1 1e-400\n", 1, &d, msg, sizeof msg), QF_ERR_FORMAT, msg);
+    assert_non_null(strstr(msg, "underflows"));
+    assert_status(parse("0 1\n1 1e400\n", 1, &d, msg, sizeof msg), QF_ERR_FORMAT, msg);
+    assert_non_null(strstr(msg, "overflows"));
+    assert_status(parse("0 1\n1 nan\n", 1, &d, msg, sizeof msg), QF_ERR_FORMAT, msg);
+    assert_non_null(strstr(msg, "not a finite number"));
+    /* x from 0 to 1.5e308 in 3 points: the spacing 7.5e307 is finite, the periodic length
+     * 3 x 7.5e307 is not */
+    assert_status(parse("0 1\n7.5e307 2\n1.5e308 3\n", 1, &d, msg, sizeof msg), QF_ERR_FORMAT,
+                  msg);
+    assert_non_null(strstr(msg, "overflows"));
+    assert_null(d.heights);
+    /* x across the whole range: the spacing is computed without overflow */
+    assert_status(parse("-8e307 1\n0 2\n8e307 3\n", 1, &d, msg, sizeof msg), QF_ERR_FORMAT,
+                  msg);
+    assert_non_null(strstr(msg, "overflows"));
+    assert_status(parse("-8e307 1\n-4e307 2\n0 3\n4e307 4\n", 1, &d, msg, sizeof msg), QF_OK,
+                  msg);
+    assert_close(d.length_x, 1.6e308, 0, 1e-15); /* 4 x 4e307 */
+    qf_surface_data_free(&d);
+}
+
+/* A file is streamed: an endless binary input is refused at its first chunk, and a file of
+ * endless data lines at the point limit, not after buffering it. */
+static void test_read_file_refuses_early(void **state)
+{
+    (void)state;
+    qf_surface_data d = {.struct_size = sizeof d};
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_surface_read_file("/dev/zero", 1, &d, msg, sizeof msg), QF_ERR_FORMAT,
+                  msg);
+    assert_non_null(strstr(msg, "NUL byte"));
+    assert_null(d.heights);
+    const char *path = "qf_test_surface_io_long_line.txt";
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs("0 1\n1 2\n# ", f);
+    static char xs[1 << 16];
+    memset(xs, 'x', sizeof xs);
+    for (int i = 0; i < 65; i++) /* a comment line of 4 MiB + 64 KiB */
+        fwrite(xs, 1, sizeof xs, f);
+    fclose(f);
+    assert_status(qf_surface_read_file(path, 1, &d, msg, sizeof msg), QF_ERR_FORMAT, msg);
+    assert_non_null(strstr(msg, "line 3: longer than 4 MiB"));
+    /* the same rules as the text parser: a file without a final newline, CRLF */
+    f = fopen(path, "wb");
+    fputs("# profile\r\n0 1\r\n1 2\r\n2 3", f);
+    fclose(f);
+    assert_status(qf_surface_read_file(path, 1, &d, msg, sizeof msg), QF_OK, msg);
+    assert_int_equal(d.nx, 3);
+    assert_close(d.heights[2], 3, 0, 0);
+    qf_surface_data_free(&d);
+    remove(path);
+}
+
 /* Seeded xorshift: the fuzz is reproducible and needs no library generator. */
 static uint64_t next(uint64_t *x)
 {
@@ -184,6 +249,8 @@ int main(void)
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_fuzz),
+        cmocka_unit_test(test_extreme_numbers),
+        cmocka_unit_test(test_read_file_refuses_early),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
