@@ -45,7 +45,8 @@ typedef enum qf_wear_layer_source {
 
 /** Which wear velocity the accumulation and the engine use ("model"). */
 typedef enum qf_wear_model {
-    QF_WEAR_ANALYTIC = 0,  /**< "analytic": the paper's estimate, prefactor 1 */
+    QF_WEAR_ANALYTIC = 0,  /**< "analytic": the paper's estimate times the parameter prefactor
+                                (1 when auto) */
     QF_WEAR_MONTECARLO = 1 /**< "montecarlo": the paper's form times the prefactor measured by
                                 a Monte Carlo of the zone at creation */
 } qf_wear_model;
@@ -188,15 +189,19 @@ typedef struct qf_wear_estimate {
 QF_API size_t qf_wear_estimate_size(void);
 
 /**
- * The closed form at the handle's current inputs: the config's velocity and pressure, and
- * h per layer_depth_source (for "observed": the last observed depth). Set est->struct_size.
+ * The closed form at the handle's current inputs: those of the last successful update
+ * (qf_wear_update, qf_wear_update_inputs, a drive callback), before any the config's velocity
+ * and pressure with h per layer_depth_source (for "observed": the last observed depth). Its
+ * wear_velocity is the one qf_wear_observe() reports. Set est->struct_size.
  */
 QF_API qf_status qf_wear_estimate_get(qf_wear *wear, qf_wear_estimate *est);
 
 /**
  * The closed form at explicit inputs (velocity: m/s, its magnitude is used; pressure: Pa;
- * layer_depth: m, NaN = per layer_depth_source; with "eq1" h always comes from eq. (1)). Bad inputs give ::QF_ERR_OUT_OF_RANGE with
- * a message naming the input; the handle is unchanged.
+ * layer_depth: m, NaN = per layer_depth_source; with "eq1" h always comes from eq. (1); with
+ * "observed" 0 means no sliding layer and wears nothing). Bad inputs, and a term that
+ * overflows (is not a finite number), give ::QF_ERR_OUT_OF_RANGE with a message naming the
+ * input or the term; the handle is unchanged.
  */
 QF_API qf_status qf_wear_evaluate(qf_wear *wear, double velocity, double pressure,
                                   double layer_depth, qf_wear_estimate *est);
@@ -208,9 +213,11 @@ QF_API qf_status qf_wear_evaluate(qf_wear *wear, double velocity, double pressur
 /**
  * Integrates the worn depth over `dt` seconds at the inputs of an observation (e.g. one from
  * qf_chain_observe): |sliding_velocity|, normal_stress and, for layer_depth_source =
- * observed, layer_depth (an observed depth of 0, no sliding layer, wears nothing). A NaN
- * field falls back to the config's value. v = 0 is allowed
- * and wears nothing. Calls the observe callback. On error the state is unchanged.
+ * observed, layer_depth (an observed depth of 0, no sliding layer, wears nothing; a NaN one,
+ * not measured, is ::QF_ERR_INVALID_ARGUMENT). A NaN sliding_velocity or normal_stress falls
+ * back to the config's value. v = 0 is allowed and wears nothing. A worn depth that would
+ * overflow is ::QF_ERR_OUT_OF_RANGE. The inputs become the handle's current inputs. Calls the
+ * observe callback. On error the state is unchanged.
  */
 QF_API qf_status qf_wear_update(qf_wear *wear, const qf_observation *obs, double dt);
 
@@ -223,8 +230,8 @@ QF_API qf_status qf_wear_update_inputs(qf_wear *wear, double velocity, double pr
 
 /**
  * Takes `n` updates of `dt` at the current inputs (initially the config's velocity and
- * pressure); the drive callback, when set, is called before each and may change velocity
- * and pressure.
+ * pressure, then those of the last update); the drive callback, when set, is called before
+ * each and may change velocity and pressure.
  */
 QF_API qf_status qf_wear_step(qf_wear *wear, uint64_t n, double dt);
 
@@ -235,11 +242,12 @@ QF_API qf_status qf_wear_set_observer(qf_wear *wear, qf_observe_fn fn, void *use
                                       uint64_t every_n_steps);
 /**
  * Pull form of the observation: time, step, sliding_velocity, normal_stress, layer_depth,
- * wear_velocity and worn_depth (= removed volume per unit area) of the last update; the
+ * wear_velocity and worn_depth (= removed volume per unit area) at the current inputs (from
+ * creation on: the rate is known before any update); the
  * fields the wear model cannot know (stresses, friction, energies) are NaN.
  */
 QF_API qf_status qf_wear_observe(const qf_wear *wear, qf_observation *obs);
-/** Sets time, step and worn depth back to zero (callbacks and inputs stay). */
+/** Sets time, step and worn depth back to zero (callbacks, inputs and their rate stay). */
 QF_API qf_status qf_wear_reset(qf_wear *wear);
 
 /**

@@ -122,3 +122,20 @@ def test_same_seed_same_bits():
             s.step(20)
             return s.state_hash()
     assert run(3) == run(3) != run(4)
+
+
+def test_extreme_numbers_read_and_analysed():
+    data = quasifluid.Surface.parse_text("0 4e-320\n1 -4e-320\n", dimension=1, numpy=False)
+    assert data.heights == [4e-320, -4e-320]  # subnormals are numbers
+    for text, reason in [("0 1\n1 1e-400\n", "underflows"), ("0 1\n1 1e400\n", "overflows"),
+                         ("0 1\n7.5e307 2\n1.5e308 3\n", "overflows")]:
+        with pytest.raises(errors.FormatError) as info:
+            quasifluid.Surface.parse_text(text, dimension=1)
+        assert reason in info.value.message
+    # heights of 1e308: finite statistics where they are representable, an error where not
+    big = [1e308, -1e308, 1e308, -1e308]
+    assert quasifluid.Surface.analyse_stats(big, 4e10).rms_height == pytest.approx(1e308,
+                                                                                  rel=1e-15)
+    with pytest.raises(errors.OutOfRangeError) as info:
+        quasifluid.Surface.analyse_stats(big, 4.0)
+    assert "rms_slope overflows" in info.value.message
