@@ -261,7 +261,7 @@ qf_status qf_surface_parse_text(const char *text, size_t size, int dimension,
         return status;
     text_parser t;
     parser_init(&t, dimension, msg, msg_size);
-    const char *p = text, *stop = text + size;
+    const char *p = text ? text : "", *stop = p + size;
     while (status == QF_OK && p < stop) {
         const char *eol = memchr(p, '\n', (size_t)(stop - p));
         status = parse_line(&t, p, eol ? eol : stop);

@@ -156,7 +156,7 @@ qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t n
                               "wear Monte Carlo: particles = %lld, M = zone_length/layer_depth "
                               "= %.0f cells: about %.3g jumps, above max_particle_steps = %.3g; "
                               "use fewer particles, or measure the prefactor on a smaller "
-                              "zone_length (it does not depend on M >> 1) and apply it with "
+                              "zone_length (it is independent of M >> 1) and apply it with "
                               "prefactor=<value>",
                               (long long)cfg->particles, cells, expected,
                               cfg->max_particle_steps);

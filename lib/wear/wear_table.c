@@ -165,7 +165,7 @@ static qf_status install(qf_wear *w, const char *text, size_t size, const char *
     table_text t;
     memset(&t, 0, sizeof t);
     char msg[QF_ERROR_MESSAGE_SIZE];
-    qf_status status = parse(&t, text, size, msg, sizeof msg);
+    qf_status status = parse(&t, text ? text : "", size, msg, sizeof msg);
     if (status == QF_OK) {
         status = qf_wear_set_pressure_table(w, t.angle, t.pressure, t.count);
         if (status != QF_OK) /* the handle's message names the row: prefix the source */

@@ -159,7 +159,8 @@ int cmd_engine(int argc, char **argv)
 {
     cli_extra extras[EXTRA_COUNT] = {
         {"pressure_table", "", "built-in",
-         "CSV of crank angle (deg from firing TDC) and gas pressure behind the ring (Pa)", NULL},
+         "table of crank angle (deg from firing TDC) and gas pressure behind the ring (Pa): two "
+         "fields a row by ',' ';' or blanks, '#' comments, one optional header", NULL},
     };
     cli_spec spec = {"engine", synopsis, &engine_model, extras, EXTRA_COUNT, "the CSV and the SVG"};
     qf_wear_config cfg;
