@@ -207,10 +207,55 @@ static void test_bad_drive_refused(void **state)
     qf_wear_destroy(w);
 }
 
+/* A worn depth that cannot be finite is an error and leaves the state as it was; one handle
+ * gives one rate, known from creation; a missing observed depth is an error. */
+static void test_overflow_one_rate_missing_depth(void **state)
+{
+    (void)state;
+    qf_wear_config cfg;
+    qf_wear_config_init(&cfg);
+    qf_wear_config_set_string(&cfg, "layer_depth_source", "observed");
+    qf_wear *w = make(&cfg);
+    qf_observation o = {.struct_size = sizeof o};
+    qf_wear_estimate e = {.struct_size = sizeof e};
+    assert_int_equal(qf_wear_observe(w, &o), QF_OK);
+    assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
+    assert_close(o.wear_velocity, paper(10, 1e6, 20e-9), 0, 1e-12); /* before any update */
+    assert_true(o.wear_velocity == e.wear_velocity);
+    /* 1e300 m/s for 1e300 s: the rate is finite, the worn depth is not */
+    assert_int_equal(qf_wear_update_inputs(w, 1e300, 1e6, NAN, 1e300), QF_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(qf_wear_last_error(w), "worn depth overflows"));
+    assert_int_equal(qf_wear_observe(w, &o), QF_OK);
+    assert_true(o.step == 0 && o.worn_depth == 0 && o.time == 0);
+    assert_int_equal(qf_wear_step(w, 3, 1.0), QF_OK); /* later steps: finite and honest */
+    assert_int_equal(qf_wear_observe(w, &o), QF_OK);
+    assert_close(o.worn_depth, 3 * paper(10, 1e6, 20e-9), 0, 1e-12);
+    /* the explicit inputs become the current ones: observe and estimate agree */
+    assert_int_equal(qf_wear_update_inputs(w, 20.0, 1e6, 25e-9, 1.0), QF_OK);
+    assert_int_equal(qf_wear_observe(w, &o), QF_OK);
+    assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
+    assert_close(o.wear_velocity, paper(20, 1e6, 25e-9), 0, 1e-12);
+    assert_true(e.wear_velocity == o.wear_velocity && e.velocity == 20.0 &&
+                e.layer_depth == 25e-9);
+    /* an observation without a layer depth, fed to the observed source */
+    o.sliding_velocity = 5.0;
+    o.normal_stress = 1e6;
+    o.layer_depth = NAN;
+    uint64_t before;
+    assert_int_equal(qf_wear_state_hash(w, &before), QF_OK);
+    assert_int_equal(qf_wear_update(w, &o, 1.0), QF_ERR_INVALID_ARGUMENT);
+    assert_non_null(strstr(qf_wear_last_error(w), "layer_depth is NaN"));
+    uint64_t after;
+    assert_int_equal(qf_wear_state_hash(w, &after), QF_OK);
+    assert_true(before == after);
+    qf_wear_destroy(w);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_accumulates_integral),
+        cmocka_unit_test(test_overflow_one_rate_missing_depth),
         cmocka_unit_test(test_chain_observation),
         cmocka_unit_test(test_callbacks),
         cmocka_unit_test(test_bad_drive_refused),
