@@ -63,6 +63,9 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     if (c == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for a chain");
     c->cfg = full;
+    double asked_dt = NAN;
+    qf_chain_config_get(cfg, "dt", &asked_dt);
+    c->dt_auto = isnan(asked_dt);
     /* the caller's config may carry the message of an earlier failed set; the effective
      * config handed back by qf_chain_get_config must not */
     c->cfg.last_error[0] = '\0';
@@ -142,37 +145,51 @@ qf_status qf_chain_set_observer(qf_chain *c, qf_observe_fn fn, void *user,
     return qf_handle_set_observer(&c->core, fn, user, every_n_steps, "qf_chain_set_observer");
 }
 
+/* The step after the drive set the top's velocity v. An automatic dt is derived again when v
+ * leaves its validity (the same rule as at creation: it only shrinks); a fixed dt is the
+ * host's and the drive may not make it coarser than the configuration did: k |v| dt up to
+ * 0.25 rad or the configured velocity's, whichever is larger. */
+static qf_status follow_velocity(qf_chain *c, const qf_drive *d)
+{
+    if (!c->co.velocity_drive)
+        return QF_OK;
+    double dt = c->cfg.dt, speed = fabs(d->velocity);
+    if (c->dt_auto) {
+        double derived = qf_chain_auto_dt(&c->co, c->stats.stable_dt, d->velocity);
+        if (derived < dt)
+            c->cfg.dt = c->stats.dt = derived;
+        return QF_OK;
+    }
+    double limit = fmax(fabs(c->cfg.velocity), 0.25 / (c->co.k * dt));
+    if (speed <= limit)
+        return QF_OK;
+    return qf_handle_drive_refuse(&c->core, d, "velocity", d->velocity, "m/s",
+                                  "with the fixed dt = %g s the top crosses k |velocity| dt = "
+                                  "%g rad of the interaction per step: |velocity| must be <= "
+                                  "%g m/s (0.25 rad per step or the configured velocity); use "
+                                  "a smaller dt or dt = auto",
+                                  dt, c->co.k * speed * dt, limit);
+}
+
 /* Calls the drive callback and takes what it set, after checking it. */
 static qf_status apply_drive(qf_chain *c)
 {
     qf_drive d = c->drive;
-    d.struct_size = sizeof d;
-    d.step = c->st.step;
-    d.time = c->st.time;
-    int r = c->core.drive_fn(&d, c->core.drive_user);
-    if (r > 0)
-        return QF_STOPPED;
-    if (r < 0)
-        return qf_handle_fail(&c->core, QF_ERR_ABORTED,
-                              "drive callback returned %d before step %llu", r,
-                              (unsigned long long)c->st.step);
+    qf_status status = qf_handle_drive(&c->core, &d, "step", c->st.step, c->st.time);
+    if (status != QF_OK)
+        return status;
     /* One message per field, so that the host learns which value was bad. */
     if (!isfinite(d.velocity))
-        return qf_handle_fail(
-            &c->core, QF_ERR_INVALID_ARGUMENT,
-            "drive callback set velocity = %g m/s before step %llu: must be finite", d.velocity,
-            (unsigned long long)c->st.step);
+        return qf_handle_drive_refuse(&c->core, &d, "velocity", d.velocity, "m/s",
+                                      "must be finite");
     if (!isfinite(d.shear_stress))
-        return qf_handle_fail(
-            &c->core, QF_ERR_INVALID_ARGUMENT,
-            "drive callback set shear_stress = %g Pa before step %llu: must be finite",
-            d.shear_stress, (unsigned long long)c->st.step);
+        return qf_handle_drive_refuse(&c->core, &d, "shear_stress", d.shear_stress, "Pa",
+                                      "must be finite");
     if (!(d.pressure > 0) || !isfinite(d.pressure))
-        return qf_handle_fail(
-            &c->core, QF_ERR_INVALID_ARGUMENT,
-            "drive callback set pressure = %g Pa before step %llu: must be finite "
-            "and > 0",
-            d.pressure, (unsigned long long)c->st.step);
+        return qf_handle_drive_refuse(&c->core, &d, "pressure", d.pressure, "Pa",
+                                      "must be finite and > 0");
+    if (d.velocity != c->drive.velocity && (status = follow_velocity(c, &d)) != QF_OK)
+        return status;
     int changed = d.velocity != c->drive.velocity || d.shear_stress != c->drive.shear_stress;
     c->drive.velocity = d.velocity;
     c->drive.shear_stress = d.shear_stress;
@@ -186,13 +203,9 @@ static qf_status apply_drive(qf_chain *c)
     return QF_OK;
 }
 
+/* One step of length h (after the drive, which may have changed dt). */
 static qf_status step_once(qf_chain *c, double h)
 {
-    if (c->core.drive_fn) {
-        qf_status status = apply_drive(c);
-        if (status != QF_OK)
-            return status;
-    }
     double t1 = c->st.time + h;
     c->st.x0_ref = c->x[0];
     qf_status status = QF_OK;
@@ -217,10 +230,11 @@ static qf_status step_once(qf_chain *c, double h)
     if (status == QF_ERR_UNSTABLE)
         return qf_handle_fail(
             &c->core, status,
-            "chain state became non-finite in step %llu (t = %.6g s), integrator "
-            "'%s', dt = %.6g s (stable limit %.6g s); the state of the start of the "
-            "call is restored",
-            (unsigned long long)c->st.step, c->st.time, integrator_name(c), h, c->stats.stable_dt);
+            "chain state became non-finite in step %llu (t = %.6g s, a step of %.6g s), "
+            "integrator '%s', %s dt = %.6g s (stable limit %.6g s); the state of the "
+            "start of the call is restored",
+            (unsigned long long)c->st.step, c->st.time, h, integrator_name(c),
+            c->dt_auto ? "automatic" : "fixed", c->cfg.dt, c->stats.stable_dt);
     if (status == QF_ERR_SOLVER)
         return qf_handle_fail(
             &c->core, status,
@@ -268,36 +282,45 @@ static void restore(qf_chain *c, const qf_drive *drive)
     c->tau_top = c->backup[3 * n1 + 2];
     c->st = c->backup_st;
     c->drive = *drive;
+    if (c->dt_auto) /* as it was for the restored drive */
+        c->cfg.dt = c->stats.dt = qf_chain_auto_dt(&c->co, c->stats.stable_dt, c->drive.velocity);
     c->stats.steps = c->st.step;
     qf_chain_gsl_reset(c);
     qf_chain_ring_rollback(c);
 }
 
-/* Runs steps of dt until `t_end` (or `count` steps when t_end is NaN). */
-static qf_status run_steps(qf_chain *c, uint64_t count, double t_end)
+/* Runs `count` steps, or (t_end not NaN) steps of dt up to t_end, the last one landing on it;
+ * a drive that derives dt again recounts the rest. */
+static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char *what)
 {
+    int until = !isnan(t_end);
+    uint64_t steps = count;
+    qf_status status = until ? qf_handle_count_steps(&c->core, what, c->st.time, t_end,
+                                                     c->cfg.dt, &steps)
+                             : qf_handle_check_steps(&c->core, what, c->st.time, count,
+                                                     c->cfg.dt);
+    if (status != QF_OK)
+        return status;
     qf_drive drive;
-    c->core.last_error[0] = '\0';
     save(c, &drive);
     c->core.busy = 1;
-    qf_status status = QF_OK;
-    double dt = c->cfg.dt;
-    if (isnan(t_end)) {
-        for (uint64_t i = 0; i < count && status == QF_OK; i++)
-            status = step_once(c, dt);
-    } else {
-        /* Count the steps up front: summed step times drift by rounding, and a tolerance on
-         * the remainder would add a spurious sliver step. The last step lands on t_end. */
-        double span = t_end - c->st.time;
-        uint64_t steps = span > 0 ? (uint64_t)ceil(span / dt - 1e-6) : 0;
-        if (span > 0 && steps == 0)
-            steps = 1;
-        for (uint64_t k = 1; k <= steps && status == QF_OK; k++) {
-            double h = k == steps ? t_end - c->st.time : dt;
-            status = step_once(c, h);
-            if (k == steps && status == QF_OK)
-                c->st.time = t_end;
+    for (uint64_t k = 1; k <= steps && status == QF_OK; k++) {
+        double dt = c->cfg.dt;
+        if (c->core.drive_fn && (status = apply_drive(c)) != QF_OK)
+            break;
+        if (c->cfg.dt != dt) {
+            uint64_t rest = steps - k + 1;
+            status = until ? qf_handle_count_steps(&c->core, what, c->st.time, t_end,
+                                                   c->cfg.dt, &rest)
+                           : qf_handle_check_steps(&c->core, what, c->st.time, rest, c->cfg.dt);
+            if (status != QF_OK)
+                break;
+            steps = k - 1 + rest;
         }
+        int last = until && k == steps;
+        status = step_once(c, last ? t_end - c->st.time : c->cfg.dt);
+        if (last && status == QF_OK)
+            c->st.time = t_end;
     }
     c->core.busy = 0;
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_SOLVER)
@@ -310,7 +333,7 @@ qf_status qf_chain_step(qf_chain *c, uint64_t n)
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_status status = qf_handle_idle(&c->core, "qf_chain_step");
-    return status != QF_OK ? status : run_steps(c, n, NAN);
+    return status != QF_OK ? status : run_steps(c, n, NAN, "qf_chain_step");
 }
 
 qf_status qf_chain_advance(qf_chain *c, double duration)
@@ -323,7 +346,7 @@ qf_status qf_chain_advance(qf_chain *c, double duration)
     status = qf_handle_check_duration(&c->core, "qf_chain_advance", duration);
     if (status != QF_OK)
         return status;
-    return run_steps(c, 0, c->st.time + duration);
+    return run_steps(c, 0, c->st.time + duration, "qf_chain_advance");
 }
 
 qf_status qf_chain_run(qf_chain *c)
@@ -335,5 +358,5 @@ qf_status qf_chain_run(qf_chain *c)
         return status;
     if (c->st.time >= c->cfg.duration)
         return QF_OK;
-    return run_steps(c, 0, c->cfg.duration);
+    return run_steps(c, 0, c->cfg.duration, "qf_chain_run");
 }

@@ -63,6 +63,7 @@ struct qf_chain {
     double pe0; /* potential energy at creation */
     double p_in, p_diss, tau_top; /* rates at the current state */
     qf_drive drive;           /* boundary conditions of the current step */
+    int dt_auto;              /* dt was automatic: it follows the drive's velocity */
     qf_handle core;           /* callbacks, busy flag, last error */
     chain_ring ring;
     gsl_rng *rng;
@@ -76,6 +77,8 @@ qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, ch
                            size_t msg_size);
 void qf_chain_coeffs_from(const qf_chain_config *cfg, chain_coeffs *co);
 double qf_chain_stable_dt_of(const qf_chain_config *cfg);
+/* The automatic dt at a top velocity (the velocity drive), for a stability limit. */
+double qf_chain_auto_dt(const chain_coeffs *co, double limit, double velocity);
 
 /* chain_forces.c */
 double qf_chain_ramp(const chain_coeffs *co, double t);

@@ -113,6 +113,19 @@ double qf_chain_stable_dt_of(const qf_chain_config *cfg)
     return lo;
 }
 
+double qf_chain_auto_dt(const chain_coeffs *co, double limit, double velocity)
+{
+    /* The fastest of: the sheet oscillation (0.02 rad per step at omega0), the top dragged
+     * across the washboard (0.25 rad of k*V*dt per step) and the stability limit (half of
+     * it). */
+    double dt = 0.02 / sqrt(co->f0 * co->k * co->inv_m);
+    if (co->velocity_drive && velocity != 0.0)
+        dt = fmin(dt, 0.25 / (co->k * fabs(velocity)));
+    if (isfinite(limit) && 0.5 * limit < dt)
+        dt = 0.5 * limit;
+    return dt;
+}
+
 qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
                            size_t msg_size)
 {
@@ -138,14 +151,7 @@ qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, ch
     double omega0 = sqrt(co.f0 * co.k * co.inv_m);
     double limit = qf_chain_stable_dt_of(full);
     if (isnan(full->dt)) {
-        /* Resolve the fastest of: the sheet oscillation (0.02 rad per step at omega0), the
-         * top dragged across the washboard (0.25 rad of k*V*dt per step) and the stability
-         * limit (half of it). */
-        full->dt = 0.02 / omega0;
-        if (full->drive == QF_CHAIN_DRIVE_VELOCITY && full->velocity != 0.0)
-            full->dt = fmin(full->dt, 0.25 / (co.k * fabs(full->velocity)));
-        if (isfinite(limit) && 0.5 * limit < full->dt)
-            full->dt = 0.5 * limit;
+        full->dt = qf_chain_auto_dt(&co, limit, full->velocity);
     } else if (full->dt > limit) {
         char name[16];
         qf_chain_config_get_string(full, "integrator", name, sizeof name);

@@ -4,23 +4,26 @@
  * the state the call started from: the same hash, the same observation, and (for the
  * fixed-step schemes, whose whole state the handle holds) the same bits afterwards as a
  * chain that never attempted the failed call. The blow-up is provoked through the drive: a
- * finite but huge top velocity makes the dissipation rate overflow.
+ * finite but huge top velocity makes the dissipation rate overflow. A drive may not make a
+ * fixed dt coarser than the configuration did, so the chains are configured at that velocity
+ * and the drive holds the top at 50 m/s until the bomb.
  */
 #include <stdio.h>
 
 #include "chain_contract.h"
 
 typedef struct bomb {
-    uint64_t at_step; /* drive velocity 1e200 from this step on */
+    uint64_t at_step; /* drive velocity 1e200 from this step on, 50 m/s before */
 } bomb;
 
 static int bomb_drive(qf_drive *d, void *user)
 {
     const bomb *b = user;
-    if (d->step >= b->at_step)
-        d->velocity = 1e200;
+    d->velocity = d->step >= b->at_step ? 1e200 : 50.0;
     return 0;
 }
+
+static const bomb never = {UINT64_MAX};
 
 static qf_chain *rollback_chain(const char *integrator)
 {
@@ -30,7 +33,10 @@ static qf_chain *rollback_chain(const char *integrator)
     assert_int_equal(qf_chain_config_set(&cfg, "dt", 0.05), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "average_time", 1.0), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "initial_noise", 0.2), QF_OK);
-    return make_chain(&cfg);
+    assert_int_equal(qf_chain_config_set(&cfg, "velocity", 1e200), QF_OK);
+    qf_chain *c = make_chain(&cfg);
+    assert_int_equal(qf_chain_set_drive(c, bomb_drive, (void *)&never), QF_OK);
+    return c;
 }
 
 static void rollback_case(const char *integrator, uint64_t warm, int exact_after)
@@ -67,7 +73,7 @@ static void rollback_case(const char *integrator, uint64_t warm, int exact_after
     assert_true(st.steps == warm);
 
     /* and it continues like a chain that never failed */
-    assert_int_equal(qf_chain_set_drive(c, NULL, NULL), QF_OK);
+    assert_int_equal(qf_chain_set_drive(c, NULL, NULL), QF_OK); /* the restored 50 m/s stays */
     assert_int_equal(qf_chain_step(c, 30), QF_OK);
     assert_int_equal(qf_chain_step(ref, 30), QF_OK);
     if (exact_after) {

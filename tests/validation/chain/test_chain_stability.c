@@ -272,15 +272,15 @@ typedef struct blowup {
     long nonfinite_seen;
 } blowup;
 
+/* A drive may not make a fixed dt coarser than the configuration did: the velocity case is
+ * configured at 1e300 m/s, which the drive holds at 50 m/s until the blow-up. */
 static int blowup_drive(qf_drive *d, void *user)
 {
     blowup *b = user;
-    if (d->step >= b->from_step) {
-        if (b->stress)
-            d->shear_stress = 1e300;
-        else
-            d->velocity = 1e300;
-    }
+    if (b->stress)
+        d->shear_stress = d->step >= b->from_step ? 1e300 : d->shear_stress;
+    else
+        d->velocity = d->step >= b->from_step ? 1e300 : 50.0;
     return 0;
 }
 
@@ -302,13 +302,17 @@ static void check_blowup(const char *integrator, const char *drive, double avera
     cv_set(&cfg, "dt", 0.02);
     cv_set(&cfg, "average_time", average_time);
     cv_set_s(&cfg, "integrator", integrator);
+    int stress = strcmp(drive, "stress") == 0;
+    if (!stress)
+        cv_set(&cfg, "velocity", 1e300);
     qf_chain *c = cv_create(&cfg), *twin = cv_create(&cfg);
-    blowup b = {150, strcmp(drive, "stress") == 0, 0};
+    blowup b = {150, stress, 0}, b_twin = {UINT64_MAX, stress, 0};
+    assert_status(qf_chain_set_drive(c, blowup_drive, &b), QF_OK, "set_drive");
+    assert_status(qf_chain_set_drive(twin, blowup_drive, &b_twin), QF_OK, "set_drive");
     cv_step(c, 100);
     cv_step(twin, 100);
     uint64_t before = cv_hash(c);
     qf_observation o_before = cv_observe(c);
-    assert_status(qf_chain_set_drive(c, blowup_drive, &b), QF_OK, "set_drive");
     assert_status(qf_chain_set_observer(c, blowup_observe, &b, 1), QF_OK, "set_observer");
     qf_status s = qf_chain_step(c, 100);
     const char *msg = qf_chain_last_error(c);
