@@ -55,7 +55,7 @@ static void fill(const qf_chain *c, qf_observation *o)
     uint64_t total, top;
     count_sliding(c, &total, &top);
     double shear = span > 0 ? (c->st.tau_int - c->ring.tau[oldest]) / span : c->tau_top;
-    o->struct_size = sizeof *o;
+    qf_handle_blank_observation(o); /* NaN for the wear, which the chain does not know */
     o->step = c->st.step;
     o->time = c->st.time;
     o->sliding_velocity = c->v[0];
@@ -63,8 +63,6 @@ static void fill(const qf_chain *c, qf_observation *o)
     o->shear_stress = shear;
     o->friction_coefficient = shear / c->drive.pressure;
     o->layer_depth = c->cfg.spacing * (double)total;
-    o->wear_velocity = NAN;
-    o->worn_depth = NAN;
     o->kinetic_energy = qf_chain_kinetic(c, c->v);
     o->potential_energy = qf_chain_potential(c, c->x) - c->pe0;
     o->input_work = c->st.w_in;

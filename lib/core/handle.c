@@ -23,19 +23,26 @@ qf_status qf_handle_fail(qf_handle *h, qf_status status, const char *format, ...
     return status;
 }
 
-qf_status qf_handle_idle(qf_handle *h, const char *what)
+static qf_status refuse_busy(qf_handle *h, const char *what)
 {
     if (h->busy)
         return qf_handle_fail(h, QF_ERR_BUSY,
                               "%s: the %s is busy (called from a callback during a step)", what,
                               h->noun);
-    h->last_error[0] = '\0';
     return QF_OK;
+}
+
+qf_status qf_handle_idle(qf_handle *h, const char *what)
+{
+    qf_status status = refuse_busy(h, what);
+    if (status == QF_OK)
+        h->last_error[0] = '\0';
+    return status;
 }
 
 qf_status qf_handle_set_drive(qf_handle *h, qf_drive_fn fn, void *user, const char *what)
 {
-    qf_status status = qf_handle_idle(h, what);
+    qf_status status = refuse_busy(h, what);
     if (status != QF_OK)
         return status;
     h->drive_fn = fn;
@@ -46,7 +53,7 @@ qf_status qf_handle_set_drive(qf_handle *h, qf_drive_fn fn, void *user, const ch
 qf_status qf_handle_set_observer(qf_handle *h, qf_observe_fn fn, void *user, uint64_t every_n_steps,
                                  const char *what)
 {
-    qf_status status = qf_handle_idle(h, what);
+    qf_status status = refuse_busy(h, what);
     if (status != QF_OK)
         return status;
     if (every_n_steps == 0)

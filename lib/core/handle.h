@@ -31,11 +31,13 @@ qf_status qf_handle_fail(qf_handle *h, qf_status status, const char *format, ...
     QF_PRINTF_LIKE(3, 4);
 
 /* QF_OK, or QF_ERR_BUSY ("<what>: the <noun> is busy ...") while a stepping call runs. Every
- * call that changes a handle starts with it, so QF_OK also clears the last error: a message
- * is always the one of the last failed call. */
+ * call that steps or changes a model starts with it, so QF_OK also clears the last error
+ * (the callback setters below leave it: a host may swap callbacks around a call and read
+ * the call's message after). */
 qf_status qf_handle_idle(qf_handle *h, const char *what);
 
-/* The setters of the public API, refused while busy (what names the public function). */
+/* The setters of the public API, refused while busy (what names the public function); they
+ * keep the last error. */
 qf_status qf_handle_set_drive(qf_handle *h, qf_drive_fn fn, void *user, const char *what);
 qf_status qf_handle_set_observer(qf_handle *h, qf_observe_fn fn, void *user, uint64_t every_n_steps,
                                  const char *what);

@@ -149,28 +149,19 @@ qf_status qf_mca_set_observer(qf_mca *m, qf_observe_fn fn, void *user, uint64_t 
 static qf_status apply_drive(qf_mca *m)
 {
     qf_drive d = m->drive;
-    d.struct_size = sizeof d;
-    d.step = m->sc.step;
-    d.time = m->sc.time;
-    int r = m->core.drive_fn(&d, m->core.drive_user);
-    if (r > 0)
-        return QF_STOPPED;
-    if (r < 0)
-        return qf_handle_fail(&m->core, QF_ERR_ABORTED,
-                              "drive callback returned %d before step %llu", r,
-                              (unsigned long long)m->sc.step);
+    qf_status status = qf_handle_drive(&m->core, &d, "step", m->sc.step, m->sc.time);
+    if (status != QF_OK)
+        return status;
+    /* The step depends on neither (the stability limits are the material's), so a drive
+     * within these bounds keeps it valid. */
     double cs = sqrt(m->co.G / m->cfg.density);
     if (!isfinite(d.velocity) || fabs(d.velocity) > 0.1 * cs)
-        return qf_handle_fail(
-            &m->core, QF_ERR_INVALID_ARGUMENT,
-            "drive callback set velocity = %g m/s before step %llu: must be finite with "
-            "|velocity| <= 0.1 c_s = %g m/s",
-            d.velocity, (unsigned long long)m->sc.step, 0.1 * cs);
+        return qf_handle_drive_refuse(&m->core, &d, "velocity", d.velocity, "m/s",
+                                      "must be finite with |velocity| <= 0.1 c_s = %g m/s",
+                                      0.1 * cs);
     if (!(d.pressure > 0) || !isfinite(d.pressure))
-        return qf_handle_fail(
-            &m->core, QF_ERR_INVALID_ARGUMENT,
-            "drive callback set pressure = %g Pa before step %llu: must be finite and > 0",
-            d.pressure, (unsigned long long)m->sc.step);
+        return qf_handle_drive_refuse(&m->core, &d, "pressure", d.pressure, "Pa",
+                                      "must be finite and > 0");
     m->drive.velocity = d.velocity;
     m->drive.pressure = d.pressure;
     return QF_OK;
@@ -546,10 +537,16 @@ static int steps_left(const qf_mca *m, uint64_t first, uint64_t count, double t_
  * that fails restores the start of the call, which runs again, step by step up to the end of
  * that block and fused after it (observers are not called again for the steps they have
  * seen); after a second failure the rest of the call runs step by step. */
-static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
+static qf_status run_steps(qf_mca *m, uint64_t count, double t_end, const char *what)
 {
+    /* The loop below takes the steps this counts (the clock resolves each step) */
+    uint64_t planned;
+    qf_status checked =
+        isnan(t_end) ? qf_handle_check_steps(&m->core, what, m->sc.time, count, m->dt)
+                     : qf_handle_count_steps(&m->core, what, m->sc.time, t_end, m->dt, &planned);
+    if (checked != QF_OK)
+        return checked;
     qf_drive drive;
-    m->core.last_error[0] = '\0';
     save(m, &drive);
     m->core.busy = 1;
     m->replay_until = 0;
@@ -600,7 +597,7 @@ qf_status qf_mca_step(qf_mca *m, uint64_t n)
     if (m == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_status status = qf_handle_idle(&m->core, "qf_mca_step");
-    return status != QF_OK ? status : run_steps(m, n, NAN);
+    return status != QF_OK ? status : run_steps(m, n, NAN, "qf_mca_step");
 }
 
 qf_status qf_mca_advance(qf_mca *m, double duration)
@@ -613,7 +610,7 @@ qf_status qf_mca_advance(qf_mca *m, double duration)
     status = qf_handle_check_duration(&m->core, "qf_mca_advance", duration);
     if (status != QF_OK)
         return status;
-    return run_steps(m, 0, m->sc.time + duration);
+    return run_steps(m, 0, m->sc.time + duration, "qf_mca_advance");
 }
 
 qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)

@@ -181,7 +181,8 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
                          size_t msg_size);
 void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co);
 double qf_mca_viscous_dt(const qf_mca_config *cfg);
-/* Elastic limit 2/omega_max from the stiffness of a small periodic lattice; NaN on failure. */
+/* Elastic limit 2/omega_max from the stiffness of a small periodic lattice; NaN when out of
+ * memory, 0 when the stiffness is not finite and positive. */
 double qf_mca_elastic_dt(const qf_mca_config *cfg);
 
 /* mca_lattice.c: allocation, packing, bonds. */

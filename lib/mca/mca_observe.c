@@ -12,7 +12,9 @@
 void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
 {
     double area = m->sc.lx * m->co.tz;
-    o->struct_size = sizeof *o;
+    /* NaN for what the domain does not know: the layer depth (part 2), the wear, the
+     * ledgers (part 2) and, in the periodic block, the loading */
+    qf_handle_blank_observation(o);
     o->step = m->sc.step;
     o->time = m->sc.time;
     if (m->co.friction) {
@@ -22,19 +24,9 @@ void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
         o->normal_stress = m->drive.pressure;
         o->shear_stress = shear;
         o->friction_coefficient = shear / m->drive.pressure;
-    } else {
-        o->sliding_velocity = NAN;
-        o->normal_stress = NAN;
-        o->shear_stress = NAN;
-        o->friction_coefficient = NAN;
     }
-    o->layer_depth = NAN; /* defined in part 2 */
-    o->wear_velocity = NAN;
-    o->worn_depth = NAN;
     o->kinetic_energy = qf_mca_kinetic_energy(m) / area;
     o->potential_energy = qf_mca_elastic_energy(m) / area;
-    o->input_work = NAN;        /* ledgers: part 2 */
-    o->dissipated_energy = NAN;
 }
 
 qf_status qf_mca_observe(const qf_mca *m, qf_observation *obs)

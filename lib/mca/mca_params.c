@@ -11,6 +11,13 @@
 #include "core/params.h"
 #include "mca_internal.h"
 
+/* The magnitudes that set the derived constants (c_s, omega_max, the pair stiffness, the
+ * automaton's mass and moment of inertia) lie within 1e-30 to 1e30 of their SI unit: their
+ * products then stay finite and normal in double precision (any physical or reduced-unit
+ * material is far inside). */
+#define MAG_LO 1e-30
+#define MAG_HI 1e30
+
 #define ROW(name_, unit_, kind_, flags_, def_, lo_, hi_, choices_, doc_)                        \
     {                                                                                           \
         #name_, unit_, doc_, kind_, flags_, def_, lo_, hi_, choices_,                           \
@@ -18,11 +25,12 @@
     }
 
 static const qf_param_def mca_params[] = {
-    ROW(youngs_modulus, "Pa", QF_PARAM_REAL, QF_GT, 206e9, 0, QF_INF, NULL,
+    ROW(youngs_modulus, "Pa", QF_PARAM_REAL, QF_GE_LE, 206e9, MAG_LO, MAG_HI, NULL,
         "Young's modulus E of the automata's material"),
     ROW(poisson_ratio, "1", QF_PARAM_REAL, QF_GT, 0.3, -1, 0.5, NULL,
         "Poisson's ratio nu (3-D; the 2-D domain is in plane strain)"),
-    ROW(density, "kg/m^3", QF_PARAM_REAL, QF_GT, 7800, 0, QF_INF, NULL, "mass density rho"),
+    ROW(density, "kg/m^3", QF_PARAM_REAL, QF_GE_LE, 7800, MAG_LO, MAG_HI, NULL,
+        "mass density rho"),
     ROW(elastic_limit, "Pa", QF_PARAM_REAL, QF_GT, 306e6, 0, QF_INF, NULL,
         "elastic limit sigma_y1 (plasticity, part 2)"),
     ROW(yield_stress, "Pa", QF_PARAM_REAL, QF_GT, 480e6, 0, QF_INF, NULL,
@@ -35,13 +43,14 @@ static const qf_param_def mca_params[] = {
         "breaking strain eps_c (fracture, part 2)"),
     ROW(viscosity, "Pa*s", QF_PARAM_REAL, QF_GE, 0.41, 0, QF_INF, NULL,
         "effective viscosity eta of the viscous force between unlinked contacting automata"),
-    ROW(diameter, "m", QF_PARAM_REAL, QF_GT, 2.5e-9, 0, QF_INF, NULL,
+    ROW(diameter, "m", QF_PARAM_REAL, QF_GE_LE, 2.5e-9, MAG_LO, MAG_HI, NULL,
         "diameter d of the (monodisperse) automata"),
     ROW(columns, "1", QF_PARAM_INTEGER, QF_GE_LE, 40, 3, 1e7, NULL,
         "automata per row (periodic in x: at least 3)"),
     ROW(rows, "1", QF_PARAM_INTEGER, QF_GE_LE, 40, 4, 1e7, NULL,
         "rows of automata (periodic boundary: even)"),
-    ROW(thickness, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+    ROW(thickness, "m", QF_PARAM_REAL, QF_GE_LE | QF_PARAM_NAN_IS_AUTO, NAN, MAG_LO, MAG_HI,
+        NULL,
         "out-of-plane thickness t_z; auto = diameter"),
     ROW(velocity, "m/s", QF_PARAM_REAL, QF_GT, 5, -QF_INF, QF_INF, NULL,
         "sliding velocity V0 of the rigid top row (friction boundary), |V0| <= 0.1 c_s"),
@@ -61,8 +70,8 @@ static const qf_param_def mca_params[] = {
         "1: linked/unlinked switching (fracture, welding: part 2, not yet available)"),
     ROW(top_mass_factor, "1", QF_PARAM_REAL, QF_GT, 10, 0, QF_INF, NULL,
         "mass of the rigid top row in y as a multiple of one row's mass"),
-    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 9007199254740992.0, NULL,
-        "seed of the handle's random number generator (mt19937)"),
+    ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
+        "seed of the handle's mt19937 generator, 1 to 2^32-1 (all distinct streams)"),
     ROW(skin, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
         "Verlet skin of the contact lists (< d/2); auto = 0.1 d"),
     ROW(velocity_noise, "m/s", QF_PARAM_REAL, QF_GE, 0, 0, QF_INF, NULL,

@@ -128,8 +128,7 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
         }
     gsl_eigen_symm(k, eval, w);
     double wmax2 = gsl_vector_max(eval);
-    if (wmax2 > 0 && isfinite(wmax2))
-        result = 2.0 / sqrt(wmax2);
+    result = wmax2 > 0 && isfinite(wmax2) ? 2.0 / sqrt(wmax2) : 0.0;
 done:
     free(ref);
     free(col);
@@ -211,21 +210,30 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
     mca_coeffs co;
     qf_mca_coeffs_from(full, &co);
     double cs = sqrt(co.G / full->density);
+    /* Inside the table's magnitudes only Poisson's ratio at its bounds can overflow these. */
     if (!isfinite(cs) || !isfinite(co.m) || !(co.m > 0) || !isfinite(co.lambda))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                              "mca parameters give non-finite constants (G = %g Pa, lambda = %g "
-                              "Pa, automaton mass %g kg): check the magnitudes",
-                              co.G, co.lambda, co.m);
+                              "mca parameters 'youngs_modulus' = %g Pa, 'poisson_ratio' = %.17g, "
+                              "'density' = %g kg/m^3 give G = %g Pa, lambda = %g Pa, c_s = %g "
+                              "m/s, automaton mass %g kg: each must be finite",
+                              full->youngs_modulus, full->poisson_ratio, full->density, co.G,
+                              co.lambda, cs, co.m);
     if (fabs(full->velocity) > 0.1 * cs)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameter 'velocity' = %g m/s: |velocity| must be <= 0.1 c_s "
                               "= %g m/s (sliding far below the shear-wave speed)",
                               full->velocity, 0.1 * cs);
     double elastic = qf_mca_elastic_dt(full);
-    if (!(elastic > 0) || !isfinite(elastic))
+    if (isnan(elastic))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
-                              "mca: the elastic stability limit could not be computed (out of "
-                              "memory or a non-positive stiffness)");
+                              "mca: out of memory for the elastic stability limit");
+    if (!(elastic > 0) || !isfinite(elastic))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameters 'youngs_modulus' = %g Pa, 'poisson_ratio' = %.17g, "
+                              "'density' = %g kg/m^3, 'diameter' = %g m give no finite, positive "
+                              "stiffness for the elastic stability limit",
+                              full->youngs_modulus, full->poisson_ratio, full->density,
+                              full->diameter);
     double viscous = qf_mca_viscous_dt(full);
     double limit = fmin(elastic, viscous);
     if (isnan(full->dt)) {
@@ -255,6 +263,8 @@ qf_status qf_mca_stable_dt(const qf_mca_config *cfg, double *elastic, double *vi
         *elastic = qf_mca_elastic_dt(&full);
         if (isnan(*elastic))
             return QF_ERR_OUT_OF_MEMORY;
+        if (!(*elastic > 0) || !isfinite(*elastic))
+            return QF_ERR_OUT_OF_RANGE;
     }
     if (viscous)
         *viscous = qf_mca_viscous_dt(&full);

@@ -49,20 +49,11 @@ qf_status qf_surface_set_observer(qf_surface *s, qf_observe_fn fn, void *user,
 
 static void fill(const qf_surface *s, qf_observation *o)
 {
-    o->struct_size = sizeof *o;
+    qf_handle_blank_observation(o);
     o->step = s->step;
     o->time = s->time;
     o->sliding_velocity = s->drive.velocity;
-    o->normal_stress = NAN;
-    o->shear_stress = NAN;
-    o->friction_coefficient = NAN;
     o->layer_depth = s->drive.layer_depth;
-    o->wear_velocity = NAN;
-    o->worn_depth = NAN;
-    o->kinetic_energy = NAN;
-    o->potential_energy = NAN;
-    o->input_work = NAN;
-    o->dissipated_energy = NAN;
 }
 
 qf_status qf_surface_observe(const qf_surface *s, qf_observation *obs)
@@ -114,21 +105,13 @@ static qf_status coefficients(qf_surface *s, double dt, double d)
 static qf_status apply_drive(qf_surface *s)
 {
     qf_drive d = s->drive;
-    d.struct_size = sizeof d;
-    d.step = s->step;
-    d.time = s->time;
-    int r = s->core.drive_fn(&d, s->core.drive_user);
-    if (r > 0)
-        return QF_STOPPED;
-    if (r < 0)
-        return qf_handle_fail(&s->core, QF_ERR_ABORTED,
-                              "drive callback returned %d before step %llu", r,
-                              (unsigned long long)s->step);
+    qf_status status = qf_handle_drive(&s->core, &d, "step", s->step, s->time);
+    if (status != QF_OK)
+        return status;
+    /* Each step is the exact transition of its D, valid for any dt: nothing to re-derive. */
     if (!isfinite(d.velocity))
-        return qf_handle_fail(&s->core, QF_ERR_INVALID_ARGUMENT,
-                              "drive callback set velocity = %g m/s before step %llu: must be "
-                              "finite",
-                              d.velocity, (unsigned long long)s->step);
+        return qf_handle_drive_refuse(&s->core, &d, "velocity", d.velocity, "m/s",
+                                      "must be finite");
     if (s->cfg.transport == QF_SURFACE_TRANSPORT_LAYER) {
         double dd = 0.5 * d.layer_depth * fabs(d.velocity);
         if (!isfinite(d.velocity) || !isfinite(d.layer_depth) || d.layer_depth < 0 ||
@@ -192,12 +175,17 @@ static qf_status step_once(qf_surface *s, double h)
     return qf_handle_observe(&s->core, &obs, "step", s->step);
 }
 
-static qf_status run_steps(qf_surface *s, uint64_t count, double t_end)
+static qf_status run_steps(qf_surface *s, uint64_t count, double t_end, const char *what)
 {
-    s->core.last_error[0] = '\0';
-    s->core.busy = 1;
-    qf_status status = QF_OK;
     double dt = s->cfg.dt;
+    /* The loop below takes the steps this counts (the clock resolves each step) */
+    uint64_t planned;
+    qf_status status =
+        isnan(t_end) ? qf_handle_check_steps(&s->core, what, s->time, count, dt)
+                     : qf_handle_count_steps(&s->core, what, s->time, t_end, dt, &planned);
+    if (status != QF_OK)
+        return status;
+    s->core.busy = 1;
     if (isnan(t_end)) {
         for (uint64_t i = 0; i < count && status == QF_OK; i++)
             status = step_once(s, dt);
@@ -221,7 +209,7 @@ qf_status qf_surface_step(qf_surface *s, uint64_t n)
     qf_status idle = qf_handle_idle(&s->core, "qf_surface_step");
     if (idle != QF_OK)
         return idle;
-    return run_steps(s, n, NAN);
+    return run_steps(s, n, NAN, "qf_surface_step");
 }
 
 qf_status qf_surface_advance(qf_surface *s, double duration)
@@ -233,7 +221,7 @@ qf_status qf_surface_advance(qf_surface *s, double duration)
         status = qf_handle_check_duration(&s->core, "qf_surface_advance", duration);
     if (status != QF_OK)
         return status;
-    return run_steps(s, 0, s->time + duration);
+    return run_steps(s, 0, s->time + duration, "qf_surface_advance");
 }
 
 qf_status qf_surface_run(qf_surface *s)
@@ -245,5 +233,5 @@ qf_status qf_surface_run(qf_surface *s)
         return idle;
     if (s->time >= s->cfg.duration)
         return QF_OK;
-    return run_steps(s, 0, s->cfg.duration);
+    return run_steps(s, 0, s->cfg.duration, "qf_surface_run");
 }

@@ -109,20 +109,14 @@ qf_status qf_wear_estimate_get(qf_wear *w, qf_wear_estimate *est)
 
 static void fill(const qf_wear *w, qf_observation *o)
 {
-    o->struct_size = sizeof *o;
+    qf_handle_blank_observation(o); /* NaN for the stresses and energies */
     o->step = w->st.step;
     o->time = w->st.time;
     o->sliding_velocity = w->st.last.velocity;
     o->normal_stress = w->st.last.pressure;
-    o->shear_stress = NAN;
-    o->friction_coefficient = NAN;
     o->layer_depth = w->st.last.layer_depth;
     o->wear_velocity = w->st.wear_velocity;
     o->worn_depth = w->st.worn_depth;
-    o->kinetic_energy = NAN;
-    o->potential_energy = NAN;
-    o->input_work = NAN;
-    o->dissipated_energy = NAN;
 }
 
 qf_status qf_wear_observe(const qf_wear *w, qf_observation *obs)
@@ -141,11 +135,13 @@ static qf_status update_once(qf_wear *w, double v, double p, double h, double dt
         return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
                               "wear input 'dt' = %g s is out of range: must be finite and >= 0",
                               dt);
+    qf_status status = qf_handle_check_steps(&w->core, "qf_wear_update", w->st.time, 1, dt);
+    if (status != QF_OK)
+        return status;
     int observed = w->cfg.layer_depth_source == QF_WEAR_LAYER_OBSERVED;
     double depth = isnan(h) ? qf_wear_depth_for(&w->cfg, fabs(v), w->observed_depth) : h;
     qf_wear_estimate e;
     char msg[QF_ERROR_MESSAGE_SIZE];
-    qf_status status;
     if (zero_ok && depth == 0) {
         /* an observed run without a sliding layer: nothing is carried out */
         status = qf_wear_closed_form(&w->cfg, w->prefactor, v, p, w->cfg.layer_depth, &e, msg,
@@ -225,28 +221,21 @@ qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
     if (w == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_status status = qf_handle_idle(&w->core, "qf_wear_step");
+    if (status == QF_OK && isfinite(dt) && dt >= 0) /* a bad dt: the update names it */
+        status = qf_handle_check_steps(&w->core, "qf_wear_step", w->st.time, n, dt);
     if (status != QF_OK)
         return status;
     for (uint64_t i = 0; i < n && status == QF_OK; i++) {
         if (w->core.drive_fn) {
-            qf_drive d;
-            memset(&d, 0, sizeof d);
-            d.struct_size = sizeof d;
-            d.step = w->st.step;
-            d.time = w->st.time;
-            d.velocity = w->in.velocity;
-            d.pressure = w->in.pressure;
-            d.shear_stress = NAN;
-            w->core.busy = 1;
-            int r = w->core.drive_fn(&d, w->core.drive_user);
-            w->core.busy = 0;
-            if (r > 0)
-                return QF_STOPPED;
-            if (r < 0)
-                return qf_handle_fail(&w->core, QF_ERR_ABORTED,
-                                      "drive callback returned %d before update "
-                                      "%llu",
-                                      r, (unsigned long long)w->st.step);
+            /* The update is quasi-static, the closed form at the inputs of each update: no
+             * step to keep valid. */
+            qf_drive d = {.velocity = w->in.velocity,
+                          .pressure = w->in.pressure,
+                          .shear_stress = NAN,
+                          .layer_depth = NAN};
+            status = qf_handle_drive(&w->core, &d, "update", w->st.step, w->st.time);
+            if (status != QF_OK)
+                return status;
             /* Checked by the update; the inputs are taken only when it succeeds. */
             status = update_once(w, d.velocity, d.pressure, NAN, dt, 0);
             if (status == QF_OK || status == QF_STOPPED) {

@@ -94,10 +94,20 @@ def parameter(model, name):
     return None
 
 
+def c_text(what, value):
+    """``value`` (str, as UTF-8, or bytes) for a C string argument: the library would read a
+    NUL inside it as the end, silently dropping the rest, so a NUL is refused, naming
+    ``what``."""
+    data = value.encode("utf-8") if isinstance(value, str) else value
+    if b"\0" in data:
+        raise errors.error_for(-1, "%s = %r: must not contain a NUL character" % (what, value))
+    return data
+
+
 def _encode(name):
     if not isinstance(name, str):
         raise errors.error_for(-5, "parameter name %r: must be a str" % (name,))
-    return name.encode("utf-8")
+    return c_text("parameter name", name)
 
 
 def parse_value(row, value_text):
@@ -147,8 +157,9 @@ class Config:
         """Sets one parameter (see the module doc for the accepted types)."""
         key = _encode(name)
         if isinstance(value, str):
+            encoded = c_text("%s parameter '%s'" % (self.model, name), value)
             return self._check(api.model(self.model, "config_set_string")(
-                self._buffer, key, value.encode("utf-8")))
+                self._buffer, key, encoded))
         if isinstance(value, bool) or not isinstance(value, numbers.Real):
             self._wrong_type(name, value)
         if isinstance(value, numbers.Integral):

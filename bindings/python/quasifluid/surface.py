@@ -123,7 +123,7 @@ class Surface(SteppingHandle):
 
     def write_file(self, path):
         """Writes the surface as text (the format :meth:`read_file` reads)."""
-        return self._call("write_file", os.fsencode(path))
+        return self._call("write_file", _params.c_text("path", os.fsencode(path)))
 
     # -- without a handle -------------------------------------------------------------------
     @classmethod
@@ -202,5 +202,6 @@ class Surface(SteppingHandle):
     def read_file(cls, path, dimension=1, numpy=None):
         """Heights from a text file (see :meth:`parse_text`)."""
         return cls._data(lambda data: _message_call(
-            api.qf_surface_read_file, os.fsencode(path), check_count("dimension", dimension),
+            api.qf_surface_read_file, _params.c_text("path", os.fsencode(path)),
+            check_count("dimension", dimension),
             data), numpy)

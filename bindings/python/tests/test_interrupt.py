@@ -9,7 +9,7 @@ import time
 import pytest
 
 import quasifluid
-from quasifluid import _callbacks
+from quasifluid import _callbacks, errors
 
 pytestmark = pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
                                 reason="signals are delivered to the main thread")
@@ -113,7 +113,8 @@ def test_no_handler_is_installed_off_the_main_thread(chain):
 
 
 def test_sigint_stops_a_long_mca_advance():
-    """The same sentinel for the MCA domain: advance(1 s) would take ~1e14 steps."""
+    """The same sentinel for the MCA domain: advance(1 ms) would take ~7e10 steps (1 s, ~7e13
+    steps of 1.5e-14 s, is refused up front: the clock at 1 s cannot resolve such a step)."""
     every = _callbacks.INTERRUPT_CHECK_EVERY
     with quasifluid.MCADomain(columns=6, rows=6) as m:
         timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
@@ -121,7 +122,7 @@ def test_sigint_stops_a_long_mca_advance():
         timer.start()
         try:
             with pytest.raises(KeyboardInterrupt):
-                m.advance(1.0)
+                m.advance(1e-3)
         finally:
             timer.cancel()
         assert time.monotonic() - start < 10.0
@@ -129,3 +130,7 @@ def test_sigint_stops_a_long_mca_advance():
         assert step > 0 and step % every == 0
         assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
         assert m.step(3) is quasifluid.Status.OK and m.observe().step == step + 3
+        with pytest.raises(errors.OutOfRangeError) as info:
+            m.advance(1.0)
+        assert "resolution of the clock" in info.value.message
+        assert m.observe().step == step + 3

@@ -101,6 +101,27 @@ def test_unknown_name_gets_the_library_message(model):
         cfg["dampin"] = None  # the name is checked first, even with a wrong-type value
 
 
+@pytest.mark.parametrize("model", quasifluid.MODELS.values(), ids=list(quasifluid.MODELS))
+def test_text_with_a_nul_is_refused_not_cut_short(model):
+    # the library reads C strings: "rk4\x00junk" would arrive as "rk4"
+    choice = next(row for row in model.parameters() if row.kind == "choice")
+    good = choice.choices[-1]
+    cfg = model.default_config()
+    before = cfg.get(choice.name)
+    with pytest.raises(ValueError) as info:
+        cfg[choice.name] = good + "\x00junk"
+    assert "%s parameter '%s'" % (model.MODEL, choice.name) in str(info.value)
+    assert "NUL" in str(info.value)
+    assert cfg.get(choice.name) == before
+    number = next(row for row in model.parameters() if row.kind == "real")
+    with pytest.raises(ValueError) as info:
+        model(**{number.name: "1\x002"})
+    assert "'%s'" % number.name in str(info.value)
+    with pytest.raises(ValueError) as info:
+        cfg.get(choice.name + "\x00")
+    assert "parameter name" in str(info.value) and "NUL" in str(info.value)
+
+
 def test_integers_beyond_double_precision_are_not_rounded():
     # refused before C (a double would round 2^53 + 1 to 2^53), whatever the bounds are
     for value in (2 ** 53 + 1, 10 ** 400):

@@ -92,6 +92,14 @@ def test_text_round_trip(profile, tmp_path):
     assert "line" in info.value.message
     with pytest.raises(errors.QfIOError):
         quasifluid.Surface.read_file(tmp_path / "missing.txt")
+    # a path with a NUL would be cut short by the library: refused, and nothing is written
+    cut = str(tmp_path / "cut.txt")
+    with pytest.raises(ValueError) as info:
+        profile.write_file(cut + "\x00junk")
+    assert "path" in str(info.value) and "NUL" in str(info.value)
+    assert not (tmp_path / "cut.txt").exists()
+    with pytest.raises(ValueError):
+        quasifluid.Surface.read_file(str(path) + "\x00junk")
 
 
 def test_evolution_with_callbacks(profile):
