@@ -77,12 +77,12 @@ QF_API int qf_abi_version(void);
 #define QF_ERROR_MESSAGE_SIZE 320
 
 /**
- * The most steps one stepping call takes (2^53, the largest count a double holds exactly).
- * A call whose span or step count needs more is refused with ::QF_ERR_OUT_OF_RANGE before
- * it takes a step, and so is a step too small for the clock to resolve: dt must be at least
- * 2^-42 times the time the call ends at (1/1024 of a step or better).
+ * The most steps one stepping call takes: 2^42 (4.4e12). A call whose span or step count
+ * needs more is refused with ::QF_ERR_OUT_OF_RANGE before it takes a step, and so is a step
+ * dt below 2^-42 of the time the call ends at: the clock (a double, spaced at most 2^-52 t)
+ * then keeps each step to 1/1024 of its length.
  */
-#define QF_MAX_STEPS_PER_CALL 9007199254740992ull
+#define QF_MAX_STEPS_PER_CALL 4398046511104ull
 
 /* ---------------------------------------------------------------------------------------- */
 /* Parameter introspection                                                                   */

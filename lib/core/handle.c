@@ -89,8 +89,8 @@ qf_status qf_handle_check_duration(qf_handle *h, const char *what, double durati
     return QF_OK;
 }
 
-/* 2^-42: the smallest step, relative to the time it ends at, that the clock (a double)
- * resolves to 1/1024 of the step (its spacing is at most 2^-52 |t|). */
+/* 2^-42 = 1 / QF_MAX_STEPS_PER_CALL: the smallest step, relative to the time it ends at,
+ * that the clock (a double) keeps to 1/1024 of the step (its spacing is at most 2^-52 |t|). */
 #define CLOCK_RESOLUTION 0x1p-42
 
 static qf_status check_end(qf_handle *h, const char *what, double t0, double t_end, double dt)
@@ -112,8 +112,8 @@ static qf_status over_budget(qf_handle *h, const char *what, double span, double
                              double count)
 {
     return qf_handle_fail(h, QF_ERR_OUT_OF_RANGE,
-                          "%s: %g s in steps of dt = %g s is %g steps: a call takes at most "
-                          "2^53 = %llu steps (advance in shorter spans)",
+                          "%s: %g s in steps of dt = %g s is %.15g steps: a call takes at most "
+                          "2^42 = %llu steps (advance in shorter spans)",
                           what, span, dt, count, (unsigned long long)QF_MAX_STEPS_PER_CALL);
 }
 
@@ -121,17 +121,17 @@ qf_status qf_handle_count_steps(qf_handle *h, const char *what, double t0, doubl
                                 double dt, uint64_t *steps)
 {
     *steps = 0;
-    qf_status status = check_end(h, what, t0, t_end, dt);
-    if (status != QF_OK)
-        return status;
     double span = t_end - t0;
     if (!(span > 0))
-        return QF_OK;
+        return check_end(h, what, t0, t_end, 0.0);
     /* Counted up front: summed step times drift by rounding, and a tolerance on the
      * remainder would add a spurious sliver step. */
     double count = ceil(span / dt - 1e-6);
-    if (!(count <= (double)QF_MAX_STEPS_PER_CALL))
-        return over_budget(h, what, span, dt, span / dt);
+    if (isfinite(t_end) && !(count <= (double)QF_MAX_STEPS_PER_CALL))
+        return over_budget(h, what, span, dt, count);
+    qf_status status = check_end(h, what, t0, t_end, dt);
+    if (status != QF_OK)
+        return status;
     *steps = count >= 1 ? (uint64_t)count : 1;
     return QF_OK;
 }
@@ -141,7 +141,7 @@ qf_status qf_handle_check_steps(qf_handle *h, const char *what, double t0, uint6
 {
     if (n > QF_MAX_STEPS_PER_CALL)
         return qf_handle_fail(h, QF_ERR_OUT_OF_RANGE,
-                              "%s: n = %llu steps: a call takes at most 2^53 = %llu steps",
+                              "%s: n = %llu steps: a call takes at most 2^42 = %llu steps",
                               what, (unsigned long long)n,
                               (unsigned long long)QF_MAX_STEPS_PER_CALL);
     return n == 0 ? QF_OK : check_end(h, what, t0, t0 + (double)n * dt, dt);
