@@ -2,6 +2,7 @@
 /* The chain handle: creation, host-driven stepping with drive and observe callbacks, the
  * lock that keeps callbacks from mutating a running handle, and rollback on blow-up. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -291,8 +292,10 @@ static void restore(qf_chain *c, const qf_drive *drive)
 
 /* Runs `count` steps, or (t_end not NaN) steps of dt up to t_end, the last one landing on it;
  * a drive that derives dt again recounts the rest. */
-static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char *what)
+static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char *call)
 {
+    char what[64]; /* the call, and whether its dt is the library's */
+    snprintf(what, sizeof what, "%s (%s dt)", call, c->dt_auto ? "automatic" : "fixed");
     int until = !isnan(t_end);
     uint64_t steps = count;
     qf_status status = until ? qf_handle_count_steps(&c->core, what, c->st.time, t_end,

@@ -12,11 +12,12 @@
 #include "mca_internal.h"
 
 /* The magnitudes that set the derived constants (c_s, omega_max, the pair stiffness, the
- * automaton's mass and moment of inertia) lie within 1e-30 to 1e30 of their SI unit: their
- * products then stay finite and normal in double precision (any physical or reduced-unit
- * material is far inside). */
-#define MAG_LO 1e-30
-#define MAG_HI 1e30
+ * automaton's mass m and moment of inertia J = m d^2/8, proportional to rho d^4 t_z) lie
+ * within 1e-24 to 1e24 of their SI unit: their products, J^2 in the stability limit among
+ * them, then stay finite and normal in double precision (1e-25 is the last decade that
+ * does; any physical or reduced-unit material is far inside). */
+#define MAG_LO 1e-24
+#define MAG_HI 1e24
 
 #define ROW(name_, unit_, kind_, flags_, def_, lo_, hi_, choices_, doc_)                        \
     {                                                                                           \

@@ -39,3 +39,10 @@ if is_variable('quasifluid_exe') and python3_prog.found() and fs.exists(
       meson.project_source_root() / 'examples' / 'engine-wear' / 'duty_cycle.csv'],
     suite: ['unit', 'cli', 'wear'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# Step counts the library cannot take: refused with the numbers, never a run reported.
+if is_variable('quasifluid_exe') and python3_prog.found()
+  test('cli_step_budget', python3_prog,
+    args: [files('test_cli_step_budget.py'), quasifluid_exe],
+    suite: ['unit', 'cli', 'chain'], protocol: 'tap', env: test_env, timeout: 60)
+endif

@@ -198,7 +198,7 @@ static void test_chain_tiny_step(void **state)
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_status(qf_chain_create(&cfg, &c, msg, sizeof msg), QF_OK, msg);
     assert_status(qf_chain_run(c), QF_ERR_OUT_OF_RANGE, qf_chain_last_error(c));
-    assert_mentions(qf_chain_last_error(c), "qf_chain_run: 12000 s in steps of dt = 1e-300 s");
+    assert_mentions(qf_chain_last_error(c), "qf_chain_run (fixed dt): 12000 s in steps of dt = 1e-300 s");
     assert_mentions(qf_chain_last_error(c), "1.2e+304 steps");
     assert_status(qf_chain_advance(c, 1), QF_ERR_OUT_OF_RANGE, qf_chain_last_error(c));
     assert_mentions(qf_chain_last_error(c), "1e+300 steps");

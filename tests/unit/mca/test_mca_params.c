@@ -174,6 +174,57 @@ static void test_combinations(void **state)
     expect_invalid(&c, QF_ERR_STEP_TOO_LARGE, "elastic");
 }
 
+/* The magnitudes behind the derived constants: beyond 1e-24 .. 1e24 of their unit each is
+ * refused by name with its bound (1e240 was reported as out of memory, 1e-240 named no
+ * parameter); at every corner of those bounds the constants are finite and a domain steps. */
+static void test_magnitudes(void **state)
+{
+    (void)state;
+    const struct {
+        const char *name;
+        double value;
+        const char *bound;
+    } bad[] = {{"youngs_modulus", 1e240, "'youngs_modulus' = 1e+240 Pa is out of range: must be "
+                                         "<= 1e+24 Pa"},
+               {"thickness", 1e240, "'thickness' = 1e+240 m is out of range: must be <= 1e+24 m"},
+               {"density", 1e-240, "'density' = 1e-240 kg/m^3 is out of range: must be >= "
+                                   "1e-24 kg/m^3"},
+               {"diameter", 1e-240, "'diameter' = 1e-240 m is out of range: must be >= 1e-24 m"}};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        qf_mca_config c;
+        qf_mca_config_init(&c);
+        assert_status(qf_mca_config_set(&c, bad[k].name, bad[k].value), QF_ERR_OUT_OF_RANGE,
+                      bad[k].name);
+        if (!strstr(qf_mca_config_last_error(&c), bad[k].bound)) {
+            print_error("'%s' does not say '%s'\n", qf_mca_config_last_error(&c), bad[k].bound);
+            fail();
+        }
+    }
+    const char *names[] = {"youngs_modulus", "density", "diameter", "thickness"};
+    for (int corner = 0; corner < 16; corner++) {
+        qf_mca_config c;
+        qf_mca_config_init(&c);
+        qf_mca_config_set_string(&c, "boundary", "periodic");
+        qf_mca_config_set(&c, "columns", 6);
+        qf_mca_config_set(&c, "rows", 6);
+        qf_mca_config_set(&c, "velocity", 0);
+        for (int b = 0; b < 4; b++)
+            assert_status(qf_mca_config_set(&c, names[b], (corner >> b & 1) ? 1e24 : 1e-24),
+                          QF_OK, c.last_error);
+        qf_mca *m = NULL;
+        char msg[QF_ERROR_MESSAGE_SIZE];
+        assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+        qf_mca_stats st = {.struct_size = sizeof st};
+        assert_status(qf_mca_stats_get(m, &st), QF_OK, "stats");
+        assert_true(st.dt > 0 && isfinite(st.dt) && st.stable_dt > 0 && isfinite(st.stable_dt));
+        assert_status(qf_mca_step(m, 2), QF_OK, qf_mca_last_error(m));
+        qf_observation o = {.struct_size = sizeof o};
+        assert_status(qf_mca_observe(m, &o), QF_OK, "observe");
+        assert_true(isfinite(o.kinetic_energy) && isfinite(o.potential_energy));
+        qf_mca_destroy(m);
+    }
+}
+
 /* A domain given by its lengths: the counts follow, rounded to the nearest automaton (and to
  * an even number of rows when periodic in y); too short a length names the parameter. */
 static void test_domain_by_lengths(void **state)
@@ -216,6 +267,7 @@ int main(void)
         cmocka_unit_test(test_bad_input_every_parameter),
         cmocka_unit_test(test_combinations),
         cmocka_unit_test(test_domain_by_lengths),
+        cmocka_unit_test(test_magnitudes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs `quasifluid chain` with settings whose step count cannot be taken and checks that each
+fails with a message naming the numbers instead of reporting a run that did not happen.
+
+Usage: test_cli_step_budget.py QUASIFLUID   (output: TAP)
+
+Before, `chain dt=1e-300 --json` exited 0 with "steps": 1 and "time": 12000: the step count
+overflowed to 0 and one step covered the whole span. A stepping call takes at most 2^42
+steps (QF_MAX_STEPS_PER_CALL, docs/api.md).
+"""
+import json
+import subprocess
+import sys
+
+QF = sys.argv[1]
+BUDGET = "at most 2^42 = 4398046511104 steps"
+results = []
+
+
+def case(fn):
+    results.append(fn)
+    return fn
+
+
+def run(*args):
+    return subprocess.run([QF, *args], capture_output=True, text=True, timeout=30)
+
+
+def refused(args, needles):
+    r = run("chain", *args, "--json")
+    assert r.returncode != 0, f"{args}: exit 0 with {r.stdout[:200]}"
+    assert r.stdout.strip() == "", f"{args}: printed a result {r.stdout[:200]}"
+    for needle in needles:
+        assert needle in r.stderr, f"{args}: {r.stderr!r} lacks {needle!r}"
+
+
+@case
+def fixed_tiny_step():
+    refused(["dt=1e-300"], ["(fixed dt)", "12000 s in steps of dt = 1e-300 s", "1.2e+304 steps",
+                            BUDGET])
+    refused(["dt=1e-300", "integrator=rkf45"], ["1.2e+304 steps", BUDGET])  # output interval
+    refused(["dt=1e-300", "integrator=rk8pd"], ["1.2e+304 steps", BUDGET])
+
+
+@case
+def automatic_step_made_tiny():
+    # period, bottom damping and sheet mass that make the automatic dt ~1e-300 s
+    for arg in ["period=1e-300", "bottom_damping=1e300", "sheet_mass=1e-300", "velocity=1e300"]:
+        refused([arg], ["(automatic dt)", "12000 s in steps of dt = ", BUDGET])
+
+
+@case
+def spans_beyond_the_budget():
+    refused(["duration=1e17"], ["1e+17 s in steps of dt = 0.005 s is 2e+19 steps", BUDGET])
+    refused(["duration=1e30"], ["1e+30 s", BUDGET])
+
+
+@case
+def a_span_within_the_budget_still_runs():
+    r = run("chain", "layers=4", "duration=2", "average_time=1", "ramp_time=0", "--json")
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)
+    assert obj["steps"] == 400 and obj["time"] == 2, (obj["steps"], obj["time"])
+
+
+def main():
+    print(f"1..{len(results)}")
+    failed = 0
+    for i, fn in enumerate(results, 1):
+        try:
+            fn()
+            print(f"ok {i} - {fn.__name__}")
+        except Exception as e:
+            failed += 1
+            print(f"not ok {i} - {fn.__name__}")
+            for line in repr(e).splitlines():
+                print(f"# {line}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
