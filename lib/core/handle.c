@@ -69,16 +69,24 @@ int qf_handle_observer_due(const qf_handle *h, uint64_t step)
     return h->observe_fn != NULL && step % h->observe_every == 0;
 }
 
-qf_status qf_handle_observe(qf_handle *h, const qf_observation *obs, const char *unit,
-                            uint64_t step)
+/* The return contract of both callbacks: 0 continue, > 0 stop, < 0 abort with a message
+ * ("<which> callback returned <r> <when> <unit> <step>"). */
+static qf_status callback_answer(qf_handle *h, int r, const char *which, const char *when,
+                                 const char *unit, uint64_t step)
 {
-    int r = h->observe_fn(obs, h->observe_user);
     if (r > 0)
         return QF_STOPPED;
     if (r < 0)
-        return qf_handle_fail(h, QF_ERR_ABORTED, "observe callback returned %d after %s %llu", r,
-                              unit, (unsigned long long)step);
+        return qf_handle_fail(h, QF_ERR_ABORTED, "%s callback returned %d %s %s %llu", which, r,
+                              when, unit, (unsigned long long)step);
     return QF_OK;
+}
+
+qf_status qf_handle_observe(qf_handle *h, const qf_observation *obs, const char *unit,
+                            uint64_t step)
+{
+    return callback_answer(h, h->observe_fn(obs, h->observe_user), "observe", "after", unit,
+                           step);
 }
 
 qf_status qf_handle_check_duration(qf_handle *h, const char *what, double duration)
@@ -158,12 +166,7 @@ qf_status qf_handle_drive(qf_handle *h, qf_drive *d, const char *unit, uint64_t 
     h->busy = 1;
     int r = h->drive_fn(d, h->drive_user);
     h->busy = busy;
-    if (r > 0)
-        return QF_STOPPED;
-    if (r < 0)
-        return qf_handle_fail(h, QF_ERR_ABORTED, "drive callback returned %d before %s %llu", r,
-                              unit, (unsigned long long)step);
-    return QF_OK;
+    return callback_answer(h, r, "drive", "before", unit, step);
 }
 
 qf_status qf_handle_drive_refuse(qf_handle *h, const qf_drive *d, const char *name,

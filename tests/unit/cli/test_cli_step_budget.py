@@ -13,14 +13,10 @@ import json
 import subprocess
 import sys
 
+from tap import case, main
+
 QF = sys.argv[1]
 BUDGET = "at most 2^42 = 4398046511104 steps"
-results = []
-
-
-def case(fn):
-    results.append(fn)
-    return fn
 
 
 def run(*args):
@@ -62,21 +58,6 @@ def a_span_within_the_budget_still_runs():
     assert r.returncode == 0, r.stderr
     obj = json.loads(r.stdout)
     assert obj["steps"] == 400 and obj["time"] == 2, (obj["steps"], obj["time"])
-
-
-def main():
-    print(f"1..{len(results)}")
-    failed = 0
-    for i, fn in enumerate(results, 1):
-        try:
-            fn()
-            print(f"ok {i} - {fn.__name__}")
-        except Exception as e:
-            failed += 1
-            print(f"not ok {i} - {fn.__name__}")
-            for line in repr(e).splitlines():
-                print(f"# {line}")
-    return 1 if failed else 0
 
 
 if __name__ == "__main__":
