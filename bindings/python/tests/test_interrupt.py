@@ -114,7 +114,7 @@ def test_no_handler_is_installed_off_the_main_thread(chain):
 
 def test_sigint_stops_a_long_mca_advance():
     """The same sentinel for the MCA domain: advance(1 ms) would take ~7e10 steps (1 s, ~7e13
-    steps of 1.5e-14 s, is refused up front: the clock at 1 s cannot resolve such a step)."""
+    steps of 1.5e-14 s, is refused up front: a call takes at most 2^42 steps)."""
     every = _callbacks.INTERRUPT_CHECK_EVERY
     with quasifluid.MCADomain(columns=6, rows=6) as m:
         timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
@@ -132,5 +132,5 @@ def test_sigint_stops_a_long_mca_advance():
         assert m.step(3) is quasifluid.Status.OK and m.observe().step == step + 3
         with pytest.raises(errors.OutOfRangeError) as info:
             m.advance(1.0)
-        assert "resolution of the clock" in info.value.message
+        assert "at most 2^42" in info.value.message
         assert m.observe().step == step + 3
