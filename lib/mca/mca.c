@@ -539,7 +539,8 @@ static int steps_left(const qf_mca *m, uint64_t first, uint64_t count, double t_
  * seen); after a second failure the rest of the call runs step by step. */
 static qf_status run_steps(qf_mca *m, uint64_t count, double t_end, const char *what)
 {
-    /* The loop below takes the steps this counts (the clock resolves each step) */
+    /* The step budget: the loop below adds steps of dt until t_end, which the clock check
+     * keeps to the count (to 1/1024 of a step each), so it ends within the budget. */
     uint64_t planned;
     qf_status checked =
         isnan(t_end) ? qf_handle_check_steps(&m->core, what, m->sc.time, count, m->dt)

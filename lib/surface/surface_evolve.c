@@ -178,7 +178,8 @@ static qf_status step_once(qf_surface *s, double h)
 static qf_status run_steps(qf_surface *s, uint64_t count, double t_end, const char *what)
 {
     double dt = s->cfg.dt;
-    /* The loop below takes the steps this counts (the clock resolves each step) */
+    /* The step budget: the loop below adds steps of dt until t_end, which the clock check
+     * keeps to the count (to 1/1024 of a step each), so it ends within the budget. */
     uint64_t planned;
     qf_status status =
         isnan(t_end) ? qf_handle_check_steps(&s->core, what, s->time, count, dt)
