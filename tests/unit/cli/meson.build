@@ -67,3 +67,10 @@ if is_variable('quasifluid_exe') and python3_prog.found()
       suite: ['unit', 'cli', 'sweep'], protocol: 'tap', env: sweep_env, timeout: 300)
   endforeach
 endif
+
+# Step counts the library cannot take: refused with the numbers, never a run reported.
+if is_variable('quasifluid_exe') and python3_prog.found()
+  test('cli_step_budget', python3_prog,
+    args: [files('test_cli_step_budget.py'), quasifluid_exe],
+    suite: ['unit', 'cli', 'chain'], protocol: 'tap', env: test_env, timeout: 60)
+endif
