@@ -8,20 +8,7 @@
 
 #include "core/message.h"
 #include "mca_internal.h"
-
-double qf_mca_ramp(const qf_mca *m, double t)
-{
-    double tr = m->cfg.ramp_time;
-    return (tr > 0 && t < tr) ? t / tr : 1.0;
-}
-
-double qf_mca_ramp_integral(const qf_mca *m, double t)
-{
-    double tr = m->cfg.ramp_time;
-    if (tr > 0 && t < tr)
-        return 0.5 * t * t / tr;
-    return tr > 0 ? t - 0.5 * tr : t;
-}
+#include "mca_top.h"
 
 void qf_mca_destroy(qf_mca *m)
 {
@@ -31,29 +18,6 @@ void qf_mca_destroy(qf_mca *m)
         gsl_rng_free(m->rng);
     qf_mca_free_arrays(m);
     free(m);
-}
-
-/* Places the rigid top row at its prescribed x offset and its rigid-body y state. */
-static void place_top(qf_mca *m, double vx)
-{
-    size_t first = m->n - m->ntop;
-    for (size_t k = first; k < m->n; k++) {
-        m->x[k] = m->x0[k] + m->sc.top_x;
-        m->y[k] = m->y0[k] + m->sc.top_y;
-        m->vx[k] = vx;
-        m->vy[k] = m->sc.top_vy;
-    }
-}
-
-static void sum_top_forces(qf_mca *m)
-{
-    double fx = 0.0, fy = 0.0;
-    for (size_t k = m->n - m->ntop; k < m->n; k++) {
-        fx += m->fx[k];
-        fy += m->fy[k];
-    }
-    m->sc.top_fx = fx;
-    m->sc.top_fy = fy;
 }
 
 qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_t msg_size)
@@ -74,6 +38,8 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->fuse_margin = QF_MCA_FUSE_MARGIN;
     qf_mca_coeffs_from(&m->cfg, &m->co);
     status = qf_mca_build(m);
+    if (status == QF_OK)
+        status = qf_mca_size_ring(m);
     if (status == QF_OK && (m->rng = gsl_rng_alloc(gsl_rng_mt19937)) == NULL)
         status = QF_ERR_OUT_OF_MEMORY;
     if (status != QF_OK) {
@@ -106,9 +72,9 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->drive.pressure = m->cfg.pressure;
     m->drive.shear_stress = NAN;
     if (m->co.friction)
-        place_top(m, m->drive.velocity * qf_mca_ramp(m, 0.0));
+        qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, 0.0));
     qf_mca_forces(m);
-    sum_top_forces(m);
+    qf_mca_top_sum_forces(m);
     m->dt = m->cfg.dt;
     double elastic = qf_mca_elastic_dt(&m->cfg);
     m->stable_dt = fmin(elastic, qf_mca_viscous_dt(&m->cfg));
@@ -234,42 +200,6 @@ static void drift_all(qf_mca *m, double hm, double hj, double h)
     }
 }
 
-/* The top's x shift over a step h from sc.time: the drive's velocity along its ramp. */
-static double top_shift(const qf_mca *m, double h)
-{
-    double t0 = m->sc.time, t1 = t0 + h;
-    return m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
-}
-
-/* The top's y velocity after a half kick of a step h by the net normal force (the pair
- * forces from the bodies against the load). */
-static double top_vy_kicked(const qf_mca *m, double h)
-{
-    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
-    return m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
-}
-
-/* The top's opening update of a step h from sc.time: its x offset follows the drive, its y
- * state gets the half kick and the drift; the row is placed. */
-static void top_open(qf_mca *m, double h)
-{
-    double x1 = m->sc.top_x + top_shift(m, h);
-    double vhalf = (x1 - m->sc.top_x) / h;
-    m->sc.top_vy = top_vy_kicked(m, h);
-    m->sc.top_y += h * m->sc.top_vy;
-    m->sc.top_x = x1;
-    place_top(m, vhalf);
-}
-
-/* The top's closing update of a step h from sc.time: the forces on the row, the second half
- * kick, the velocity at the end of the step. */
-static void top_close(qf_mca *m, double h)
-{
-    sum_top_forces(m);
-    m->sc.top_vy = top_vy_kicked(m, h);
-    place_top(m, m->drive.velocity * qf_mca_ramp(m, m->sc.time + h));
-}
-
 /* A completed step h. */
 static void count_step(qf_mca *m, double h)
 {
@@ -295,6 +225,13 @@ static qf_status observe(qf_mca *m)
 /* 1 when the last sweep predicted that the next step's drift needs a rebuild. */
 static int rebuild_predicted(const qf_mca *m) { return m->next.moved2 > qf_mca_skin_limit2(m); }
 
+/* The contacts rebuilt from the positions and the sweep's ring sized for them. */
+static qf_status rebuild_contacts(qf_mca *m)
+{
+    qf_status status = qf_mca_rebuild_contacts(m);
+    return status != QF_OK ? status : qf_mca_size_ring(m);
+}
+
 /* The opening half of a step h: the top's update and, unless the previous sweep predicted
  * that the drift moves no free automaton beyond the skin test (then it joins the sweep,
  * how->drift) and the rigid ones have not moved beyond it either, the drift and the
@@ -309,14 +246,14 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
                        .hj = 0.5 * h / co->J,
                        .steps = 1};
     if (co->friction)
-        top_open(m, h);
+        qf_mca_top_open(m, h);
     how->drift = m->next.valid && m->next.h == h && !rebuild_predicted(m) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
     if (!how->drift) {
         drift_all(m, how->hm, how->hj, h);
         if (qf_mca_needs_rebuild(m)) {
-            qf_status status = qf_mca_rebuild_contacts(m);
+            qf_status status = rebuild_contacts(m);
             if (status != QF_OK)
                 return qf_handle_fail(&m->core, status,
                                       "out of memory for the contact list in step %llu",
@@ -348,7 +285,7 @@ static qf_status step_once(qf_mca *m, double h)
      * sweep; the top's state changes after it, so its row is screened again. */
     int suspect = qf_mca_sweep(m, &how);
     if (m->co.friction) {
-        top_close(m, h);
+        qf_mca_top_close(m, h);
         screen_bounds(m, h, &how);
         suspect |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, &how);
     }
@@ -374,40 +311,29 @@ static qf_status step_once(qf_mca *m, double h)
     return observe(m);
 }
 
-int qf_mca_between_steps(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int open)
+/* Between the steps of a fused block (the sweep's between_steps). */
+static int between_steps(void *context, const mca_sweep *how, const mca_tally *tally,
+                         int opens_next)
 {
+    qf_mca *m = context;
     int again = 0;
     if (m->co.friction) {
-        top_close(m, how->h);
+        qf_mca_top_close(m, how->h);
         again |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, how);
         /* The lost test of check_state, with the top's offset of this step. */
         again |= !(tally->ymax <= m->co.ly + m->sc.top_y + 2.0 * m->co.d);
     }
     m->active_contacts = tally->active;
     count_step(m, how->h);
-    if (open) {
+    if (opens_next) {
         /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
         again |= tally->moved2 > qf_mca_skin_limit2(m);
         if (m->co.friction) {
-            top_open(m, how->h);
+            qf_mca_top_open(m, how->h);
             again |= qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
         }
     }
     return again;
-}
-
-/* The largest displacement since the last rebuild of the top row, at its next position for
- * a step h, and that step's displacement (both squared); 0 without friction. */
-static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2)
-{
-    *moved2 = *stride2 = 0.0;
-    if (!m->co.friction)
-        return;
-    double sx = top_shift(m, h), sy = h * top_vy_kicked(m, h);
-    size_t k = m->n - 1;
-    double dx = m->x[k] + sx - m->xref[k], dy = m->y[k] + sy - m->yref[k];
-    *moved2 = dx * dx + dy * dy;
-    *stride2 = sx * sx + sy * sy;
 }
 
 /*
@@ -430,7 +356,7 @@ static int plan_block(const qf_mca *m, double h, uint64_t left)
         steps = due < steps ? due : steps;
     }
     double top2, top_stride2, lim = sqrt(qf_mca_skin_limit2(m));
-    top_ahead(m, h, &top2, &top_stride2);
+    qf_mca_top_ahead(m, h, &top2, &top_stride2);
     double moved = sqrt(fmax(m->next.moved2, top2));
     double stride = sqrt(fmax(m->next.stride2, top_stride2));
     if (rebuild_predicted(m) || moved > lim)
@@ -453,7 +379,9 @@ static int run_block(qf_mca *m, double h, int steps, qf_status *status)
         return 0;
     how.fused = 1;
     how.steps = steps;
-    how.yhi = HUGE_VAL; /* the lost test runs at the end of each step (qf_mca_between_steps) */
+    how.yhi = HUGE_VAL; /* the lost test runs at the end of each step (between_steps) */
+    how.between_steps = between_steps;
+    how.context = m;
     mca_tally tally[QF_MCA_FUSE_MAX];
     if (qf_mca_sweep_steps(m, &how, tally) < 0)
         return 1;
@@ -504,7 +432,7 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
 static void restore(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
-    qf_mca_rebuild_contacts(m);
+    rebuild_contacts(m);
     qf_mca_forces(m);
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
@@ -525,7 +453,8 @@ static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
     m->ncontacts = m->backup_ncontacts;
     m->stats = m->backup_stats;
     m->next = m->backup_next;
-    return qf_mca_index_contacts(m);
+    qf_status status = qf_mca_index_contacts(m);
+    return status != QF_OK ? status : qf_mca_size_ring(m);
 }
 
 /* The full steps of dt left before t_end that certainly precede the last step (which may be
@@ -640,7 +569,7 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
     }
     m->sc.lx *= 1.0 + exx;
     m->sc.ly *= 1.0 + eyy;
-    status = qf_mca_rebuild_contacts(m);
+    status = rebuild_contacts(m);
     if (status != QF_OK)
         return qf_handle_fail(&m->core, status,
                               "qf_mca_apply_strain: out of memory for the contact list");

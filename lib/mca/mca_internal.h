@@ -214,18 +214,6 @@ double qf_mca_min_image(double d, double l);
  * volumetric strains, the pair forces and the automata's forces with (optionally) the
  * closing half kick and the state screen; the per-pair values between the stages live in a
  * ring that stays in cache. */
-typedef struct mca_sweep {
-    int drift;      /* the opening half kick and drift of the free automata (free_range) */
-    int kinematics; /* advance the pair kinematics from the positions (else use the stored) */
-    int kick;       /* the closing half kick of velocity Verlet, the state screen and the
-                     * prediction of the next step's rebuild test (free_range) */
-    double h;       /* the step, s */
-    double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
-    double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
-    int fused; /* steps > 1 in one pass (qf_mca_sweep_steps; needs drift, kinematics,
-                * kick and free_range); the steps are closed by qf_mca_between_steps */
-    int steps; /* steps of a fused sweep, 1 ... QF_MCA_FUSE_MAX */
-} mca_sweep;
 /* What a sweep found in one of its steps. */
 typedef struct mca_tally {
     int beyond, suspect; /* a strain beyond the blow-up limit; an automaton to look at */
@@ -235,6 +223,28 @@ typedef struct mca_tally {
                           * positions the next step's drift will give (free automata) */
     double stride2;      /* the largest squared displacement of that drift */
 } mca_tally;
+typedef struct mca_sweep mca_sweep;
+/* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
+ * after its last step), tally what step t found: closes step t (the rigid top's update and
+ * screen, the lost test, the time and step count) and opens step t + 1 (the top's opening
+ * update); returns 1 when the block must be run again step by step (a failed screen, or a
+ * step that needs a rebuild of the contacts). */
+typedef int mca_between_steps(void *context, const mca_sweep *how, const mca_tally *tally,
+                              int opens_next);
+struct mca_sweep {
+    int drift;      /* the opening half kick and drift of the free automata (free_range) */
+    int kinematics; /* advance the pair kinematics from the positions (else use the stored) */
+    int kick;       /* the closing half kick of velocity Verlet, the state screen and the
+                     * prediction of the next step's rebuild test (free_range) */
+    double h;       /* the step, s */
+    double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
+    double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
+    int fused; /* steps > 1 in one pass (qf_mca_sweep_steps; needs drift, kinematics,
+                * kick and free_range); the steps are closed by between_steps */
+    int steps; /* steps of a fused sweep, 1 ... QF_MCA_FUSE_MAX */
+    mca_between_steps *between_steps; /* fused: called with context between the steps */
+    void *context;
+};
 /* The most steps a fused sweep runs in one pass. */
 #define QF_MCA_FUSE_MAX 16
 /* Runs a sweep; returns 1 when the state screen found an automaton to look at. */
@@ -244,11 +254,6 @@ int qf_mca_sweep(qf_mca *m, const mca_sweep *how);
  * rebuild of the contacts, a blow-up, a lost automaton: the state is then part-way and must
  * be restored), else as qf_mca_sweep. */
 int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally);
-/* mca.c: between steps t and t + 1 of a fused sweep (with open, else after its last step):
- * closes step t (top update, screen of the top row, lost test, time and step count) and
- * opens step t + 1 (the top's opening update); returns 1 when the block must be run again
- * step by step (a failed screen, or a step that needs a rebuild of the contacts). */
-int qf_mca_between_steps(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int open);
 /* 1 when some automaton of [lo, hi) fails the state screen. */
 int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep *how);
 /* Pair kinematics (advancing each bond's rotation from its last normal) and forces and
@@ -274,10 +279,6 @@ double qf_mca_bond_tau(const qf_mca *m, size_t b);
 void qf_mca_all_stresses(const qf_mca *m, double *s);
 double qf_mca_elastic_energy(const qf_mca *m);
 double qf_mca_kinetic_energy(const qf_mca *m);
-
-/* mca.c: the top's velocity ramp (factor in [0, 1]) and its time integral. */
-double qf_mca_ramp(const qf_mca *m, double t);
-double qf_mca_ramp_integral(const qf_mca *m, double t);
 
 /* mca_observe.c */
 void qf_mca_fill_observation(const qf_mca *m, qf_observation *o);

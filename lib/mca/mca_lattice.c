@@ -233,7 +233,7 @@ qf_status qf_mca_index_bonds(qf_mca *m)
     m->reach = reach > m->reach ? reach : m->reach;
     /* The padding pair: contributes +0 strain (the gather masks its force). */
     bd->eps[pad] = 0.0;
-    return qf_mca_size_ring(m);
+    return QF_OK;
 }
 
 void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)

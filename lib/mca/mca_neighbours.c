@@ -44,8 +44,8 @@ static int push_contact(qf_mca *m, size_t i, size_t j)
     return 1;
 }
 
-/* The contacts of each automaton in list order (the incidence lists of the sweep), the reach
- * of all pairs and the ring of the sweep for it. */
+/* The contacts of each automaton in list order (the incidence lists of the sweep) and the
+ * reach of all pairs. */
 qf_status qf_mca_index_contacts(qf_mca *m)
 {
     size_t n = m->n;
@@ -78,7 +78,7 @@ qf_status qf_mca_index_contacts(qf_mca *m)
         m->cstart[k] = m->cstart[k - 1];
     m->cstart[0] = 0;
     m->reach = reach > m->min_reach ? reach : m->min_reach;
-    return qf_mca_size_ring(m);
+    return QF_OK;
 }
 
 static double wrap(double v, double l) { return v - l * floor(v / l); }
@@ -218,11 +218,3 @@ int qf_mca_moved_beyond(const qf_mca *m, const double *x, const double *y, size_
 }
 
 int qf_mca_needs_rebuild(const qf_mca *m) { return qf_mca_moved_beyond(m, m->x, m->y, 0, m->n); }
-
-qf_status qf_mca_set_fuse_steps(qf_mca *m, int steps)
-{
-    if (steps < 1 || steps > QF_MCA_FUSE_MAX)
-        return QF_ERR_INVALID_ARGUMENT;
-    m->fuse_steps = steps;
-    return qf_mca_size_ring(m);
-}

@@ -96,7 +96,7 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     gsl_eigen_symm_workspace *w = NULL;
     double *col = NULL;
     double *ref = NULL;
-    if (qf_mca_build(m) != QF_OK)
+    if (qf_mca_build(m) != QF_OK || qf_mca_size_ring(m) != QF_OK)
         goto done;
     ref = malloc(MCA_BOND_FIELDS * m->bond.cap * sizeof *ref);
     if (!ref)

@@ -279,13 +279,13 @@ int64_t qf_mca_step_lag(const qf_mca *m)
     return 4 * (int64_t)m->reach + SWEEP_CHUNK + top;
 }
 
-/* Ends step t of a fused sweep (qf_mca_between_steps: the top's closing update, the lost
- * test, the step's bookkeeping and, unless it is the last one, the opening of step t + 1).
- * Returns 1 when the block must be run again step by step. */
-static int end_step(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int t)
+/* Ends step t of a fused sweep (the caller's between_steps: the top's closing update, the
+ * lost test, the step's bookkeeping and, unless it is the last one, the opening of step
+ * t + 1). Returns 1 when the block must be run again step by step. */
+static int end_step(const mca_sweep *how, const mca_tally *tally, int t)
 {
     int again = tally->beyond | tally->suspect;
-    return qf_mca_between_steps(m, how, tally, t + 1 < how->steps) | again;
+    return how->between_steps(how->context, how, tally, t + 1 < how->steps) | again;
 }
 
 /*
@@ -343,7 +343,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
             clip(q - 4 * R, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
-            if (how->fused && hi == (size_t)n && lo < hi && end_step(m, how, k, t))
+            if (how->fused && hi == (size_t)n && lo < hi && end_step(how, k, t))
                 return -1;
         }
     }
@@ -405,6 +405,14 @@ static size_t pow2_at_least(size_t v)
     while (p < v)
         p <<= 1;
     return p;
+}
+
+qf_status qf_mca_set_fuse_steps(qf_mca *m, int steps)
+{
+    if (steps < 1 || steps > QF_MCA_FUSE_MAX)
+        return QF_ERR_INVALID_ARGUMENT;
+    m->fuse_steps = steps;
+    return qf_mca_size_ring(m);
 }
 
 qf_status qf_mca_size_ring(qf_mca *m)

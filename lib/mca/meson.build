@@ -6,6 +6,7 @@ lib_sources += files(
   'mca_kernels.c',
   'mca_sweep.c',
   'mca_stress.c',
+  'mca_top.c',
   'mca.c',
   'mca_observe.c',
 )

@@ -120,6 +120,7 @@ static qf_mca *cluster(void)
             qf_mca_bond_copy(m, keep++, b);
     m->nbonds = keep;
     assert_status(qf_mca_index_bonds(m), QF_OK, "index bonds");
+    assert_status(qf_mca_size_ring(m), QF_OK, "ring");
     m->ncontacts = 0;
     m->sc.lx = 1e6;
     return m;

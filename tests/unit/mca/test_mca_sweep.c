@@ -44,6 +44,7 @@ static void separate_passes(qf_mca *m)
 {
     m->min_reach = m->n;
     assert_status(qf_mca_rebuild_contacts(m), QF_OK, "rebuild");
+    assert_status(qf_mca_size_ring(m), QF_OK, "ring");
     qf_mca_forces(m);
     assert_true(m->reach >= m->n);
 }
@@ -54,6 +55,7 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
     qf_mca *a = make(boundary, columns, rows, rotation, viscous);
     qf_mca *b = make(boundary, columns, rows, rotation, viscous);
     assert_status(qf_mca_rebuild_contacts(a), QF_OK, "rebuild");
+    assert_status(qf_mca_size_ring(a), QF_OK, "ring");
     qf_mca_forces(a);
     separate_passes(b);
     assert_int_equal(hash_of(a), hash_of(b));

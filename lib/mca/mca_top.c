@@ -1,0 +1,88 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The rigid top row (physics.md §1.9): rigid in x, where it follows the prescribed sliding
+ * velocity ramped up over ramp_time, and one rigid body in y of mass top_mass under the
+ * pressure and the pair forces of the bodies, integrated by velocity Verlet like the free
+ * automata (the opening half kick and drift, then the closing half kick after the forces).
+ */
+#include "mca_top.h"
+
+double qf_mca_ramp(const qf_mca *m, double t)
+{
+    double tr = m->cfg.ramp_time;
+    return (tr > 0 && t < tr) ? t / tr : 1.0;
+}
+
+double qf_mca_ramp_integral(const qf_mca *m, double t)
+{
+    double tr = m->cfg.ramp_time;
+    if (tr > 0 && t < tr)
+        return 0.5 * t * t / tr;
+    return tr > 0 ? t - 0.5 * tr : t;
+}
+
+void qf_mca_top_place(qf_mca *m, double vx)
+{
+    size_t first = m->n - m->ntop;
+    for (size_t k = first; k < m->n; k++) {
+        m->x[k] = m->x0[k] + m->sc.top_x;
+        m->y[k] = m->y0[k] + m->sc.top_y;
+        m->vx[k] = vx;
+        m->vy[k] = m->sc.top_vy;
+    }
+}
+
+void qf_mca_top_sum_forces(qf_mca *m)
+{
+    double fx = 0.0, fy = 0.0;
+    for (size_t k = m->n - m->ntop; k < m->n; k++) {
+        fx += m->fx[k];
+        fy += m->fy[k];
+    }
+    m->sc.top_fx = fx;
+    m->sc.top_fy = fy;
+}
+
+/* The top's x shift over a step h from sc.time: the drive's velocity along its ramp. */
+static double top_shift(const qf_mca *m, double h)
+{
+    double t0 = m->sc.time, t1 = t0 + h;
+    return m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
+}
+
+/* The top's y velocity after a half kick of a step h by the net normal force (the pair
+ * forces from the bodies against the load). */
+static double top_vy_kicked(const qf_mca *m, double h)
+{
+    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
+    return m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
+}
+
+void qf_mca_top_open(qf_mca *m, double h)
+{
+    double x1 = m->sc.top_x + top_shift(m, h);
+    double vhalf = (x1 - m->sc.top_x) / h;
+    m->sc.top_vy = top_vy_kicked(m, h);
+    m->sc.top_y += h * m->sc.top_vy;
+    m->sc.top_x = x1;
+    qf_mca_top_place(m, vhalf);
+}
+
+void qf_mca_top_close(qf_mca *m, double h)
+{
+    qf_mca_top_sum_forces(m);
+    m->sc.top_vy = top_vy_kicked(m, h);
+    qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, m->sc.time + h));
+}
+
+void qf_mca_top_ahead(const qf_mca *m, double h, double *moved2, double *stride2)
+{
+    *moved2 = *stride2 = 0.0;
+    if (!m->co.friction)
+        return;
+    double sx = top_shift(m, h), sy = h * top_vy_kicked(m, h);
+    size_t k = m->n - 1;
+    double dx = m->x[k] + sx - m->xref[k], dy = m->y[k] + sy - m->yref[k];
+    *moved2 = dx * dx + dy * dy;
+    *stride2 = sx * sx + sy * sy;
+}
