@@ -7,7 +7,10 @@
 #include <string.h>
 
 #include "core/message.h"
-#include "mca_internal.h"
+#include "mca_lattice.h"
+#include "mca_neighbours.h"
+#include "mca_observe.h"
+#include "mca_sweep.h"
 #include "mca_top.h"
 
 void qf_mca_destroy(qf_mca *m)
@@ -34,8 +37,8 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     if (m == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for an mca");
     m->cfg = full;
-    m->fuse_steps = QF_MCA_FUSE_DEFAULT;
-    m->fuse_margin = QF_MCA_FUSE_MARGIN;
+    m->fusion.max_steps = QF_MCA_FUSE_DEFAULT;
+    m->fusion.margin = QF_MCA_FUSE_MARGIN;
     qf_mca_coeffs_from(&m->cfg, &m->co);
     status = qf_mca_build(m);
     if (status == QF_OK)
@@ -340,17 +343,17 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
  * The steps of the next block (at most `left`): several only when nothing between them
  * needs the host (no drive callback; an observer only after the block's last step), the
  * free automata are one range and the last sweep's prediction is at hand; then as many as
- * keep the skin test passed with a margin of two (fuse_margin): D + 2 (T - 1) s < skin/2, D
+ * keep the skin test passed with a margin of two (fusion.margin): D + 2 (T - 1) s < skin/2, D
  * the largest displacement since the rebuild after the block's first drift (0 when it
  * rebuilds), s the largest displacement of one step. A block that still fails the test is
  * run again step by step (qf_mca_sweep_steps), so the margin only saves that work.
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fuse_steps <= 1 || m->sc.step < m->replay_until || m->core.drive_fn || !m->free_range ||
+    if (m->fusion.max_steps <= 1 || m->sc.step < m->fusion.replay_until || m->core.drive_fn || !m->free_range ||
         !m->next.valid || m->next.h != h || left < 2)
         return 1;
-    uint64_t steps = left < (uint64_t)m->fuse_steps ? left : (uint64_t)m->fuse_steps;
+    uint64_t steps = left < (uint64_t)m->fusion.max_steps ? left : (uint64_t)m->fusion.max_steps;
     if (m->core.observe_fn) {
         uint64_t due = m->core.observe_every - m->sc.step % m->core.observe_every;
         steps = due < steps ? due : steps;
@@ -361,8 +364,8 @@ static int plan_block(const qf_mca *m, double h, uint64_t left)
     double stride = sqrt(fmax(m->next.stride2, top_stride2));
     if (rebuild_predicted(m) || moved > lim)
         moved = 0.0; /* the block's first drift rebuilds the contacts */
-    if (stride > 0 && m->fuse_margin > 0) {
-        double room = floor((lim - moved) / (m->fuse_margin * stride));
+    if (stride > 0 && m->fusion.margin > 0) {
+        double room = floor((lim - moved) / (m->fusion.margin * stride));
         if (!(room + 1.0 >= (double)steps))
             steps = room > 0 ? (uint64_t)room + 1 : 1;
     }
@@ -385,7 +388,7 @@ static int run_block(qf_mca *m, double h, int steps, qf_status *status)
     mca_tally tally[QF_MCA_FUSE_MAX];
     if (qf_mca_sweep_steps(m, &how, tally) < 0)
         return 1;
-    m->fused_steps += (uint64_t)steps;
+    m->fusion.fused_steps += (uint64_t)steps;
     *status = observe(m);
     return 0;
 }
@@ -481,7 +484,7 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
     m->core.last_error[0] = '\0';
     save(m, &drive);
     m->core.busy = 1;
-    m->replay_until = 0;
+    m->fusion.replay_until = 0;
     m->observed = m->sc.step;
     uint64_t first = m->sc.step;
     qf_status status = QF_OK;
@@ -510,13 +513,13 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
         }
         if (!failed_end)
             break;
-        m->fused_reruns++;
+        m->fusion.reruns++;
         status = restore_exactly(m, &drive);
         if (status != QF_OK)
             break;
-        m->replay_until = ++failures > 1 ? UINT64_MAX : failed_end;
+        m->fusion.replay_until = ++failures > 1 ? UINT64_MAX : failed_end;
     }
-    m->replay_until = 0;
+    m->fusion.replay_until = 0;
     m->core.busy = 0;
     qf_mca_measure_pairs(m);
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)

@@ -10,7 +10,16 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "mca_internal.h"
+#include "mca_pairs.h"
+
+/* Hot loops compiled for AVX-512, AVX2 and baseline x86-64, chosen at load time. ISO C mode
+ * (no contraction, no reassociation) gives the same bits in every clone. */
+#if defined(QF_HAVE_TARGET_CLONES)
+#define QF_MCA_MULTIVERSIONED                                                                 \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define QF_MCA_MULTIVERSIONED
+#endif
 
 /* Minimum image without the division and the rounding in the common case: for |d| < l/4,
  * d/l rounds to (signed) zero and d - l*nearbyint(d/l) is d itself (d is never -0: it is a

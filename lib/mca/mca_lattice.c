@@ -10,7 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca_internal.h"
+#include "mca_lattice.h"
+#include "mca_neighbours.h"
 
 void qf_mca_free_arrays(qf_mca *m)
 {

@@ -9,7 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca_internal.h"
+#include "mca_kernels.h"
+#include "mca_neighbours.h"
 
 double qf_mca_min_image(double d, double l) { return d - l * nearbyint(d / l); }
 

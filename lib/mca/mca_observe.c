@@ -7,7 +7,8 @@
 
 #include "core/hash.h"
 #include "core/sized.h"
-#include "mca_internal.h"
+#include "mca_observe.h"
+#include "mca_stress.h"
 #include "mca_top.h"
 
 void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)

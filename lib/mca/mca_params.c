@@ -9,7 +9,7 @@
 
 #include "core/message.h"
 #include "core/params.h"
-#include "mca_internal.h"
+#include "mca_config.h"
 
 #define ROW(name_, unit_, kind_, flags_, def_, lo_, hi_, choices_, doc_)                        \
     {                                                                                           \

@@ -16,7 +16,9 @@
 #include <gsl/gsl_matrix.h>
 
 #include "core/message.h"
-#include "mca_internal.h"
+#include "mca_config.h"
+#include "mca_lattice.h"
+#include "mca_sweep.h"
 
 void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co)
 {

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "mca_internal.h"
+#include "mca_stress.h"
 
 static void add_stress_of(double *s, double nx, double ny, double r, double r0, double sn,
                           double tau, double scale)

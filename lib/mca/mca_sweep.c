@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "mca_kernels.h"
+#include "mca_sweep.h"
 
 /* Geometry of contact p at the current positions. */
 static inline void geometry(const qf_mca *m, mca_pair *p)
@@ -411,14 +412,14 @@ qf_status qf_mca_set_fuse_steps(qf_mca *m, int steps)
 {
     if (steps < 1 || steps > QF_MCA_FUSE_MAX)
         return QF_ERR_INVALID_ARGUMENT;
-    m->fuse_steps = steps;
+    m->fusion.max_steps = steps;
     return qf_mca_size_ring(m);
 }
 
 qf_status qf_mca_size_ring(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
-    size_t steps = m->fuse_steps > 1 ? (size_t)m->fuse_steps : 1;
+    size_t steps = m->fusion.max_steps > 1 ? (size_t)m->fusion.max_steps : 1;
     size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK + (steps - 1) * (size_t)qf_mca_step_lag(m);
     size_t need = 1;
     /* A pair's r, eps and u_t are in the ring from stage 1 (at its i end) to stage 3 (at its

@@ -5,7 +5,7 @@
 #ifndef QF_MCA_TOP_H
 #define QF_MCA_TOP_H
 
-#include "mca_internal.h"
+#include "mca_domain.h"
 
 /* The top's velocity ramp (a factor in [0, 1]) at time t, and its time integral. */
 double qf_mca_ramp(const qf_mca *m, double t);

@@ -7,6 +7,7 @@ lib_sources += files(
   'mca_sweep.c',
   'mca_stress.c',
   'mca_top.c',
+  'mca_testing.c',
   'mca.c',
   'mca_observe.c',
 )

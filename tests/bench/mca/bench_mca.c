@@ -19,7 +19,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "quasifluid/quasifluid.h"
 
 static double now(void)
@@ -34,24 +34,6 @@ static double cpu_now(void)
     struct timespec t;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-/* Bytes the handle holds (its arrays; the exact allocation sizes of lib/mca): per automaton
- * 14 double arrays and the MCA_BACKUP_ARRAYS-array backup, ncount, bond_of, kind, body, row,
- * cell_next, nlinks, the two sets of six incidence slots, the pair and contact offsets; per
- * linked-pair slot i, j, r0, th0, the state block and its backup; the sweep's ring (forces
- * with both signs, torques, r, eps, u_t: one block, 6 x 72 doubles of stagger); the contact
- * list, its backup and incidence; the cells. */
-static double handle_bytes(const qf_mca *m)
-{
-    double n = (double)m->n, cap = (double)m->bond.cap;
-    double per_automaton = (14 + MCA_BACKUP_ARRAYS) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 +
-                           4 + 2 * QF_MCA_MAX_BONDS * 4 + 4 + 4;
-    double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8;
-    double ring = ((double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) + 6 * 72) * 8;
-    return sizeof *m + n * per_automaton + cap * per_pair + ring +
-           2.0 * (double)m->contacts_cap * sizeof(mca_pair) + (double)m->cinc_cap * 4 +
-           (double)m->cells_cap * 4;
 }
 
 /* One timed friction run for compare_lammps.py. */
@@ -95,7 +77,7 @@ static int run_one(int argc, char **argv)
         fprintf(stderr, "bench_mca: %s\n", msg);
         return 1;
     }
-    qf_status s = qf_mca_set_fuse_steps(m, fuse);
+    qf_status s = qf_mca_testing_set_fusion(m, fuse, QF_MCA_FUSE_MARGIN);
     if (s != QF_OK) {
         fprintf(stderr, "bench_mca: fuse=%d is not in 1 ... %d\n", fuse, QF_MCA_FUSE_MAX);
         qf_mca_destroy(m);
@@ -111,11 +93,15 @@ static int run_one(int argc, char **argv)
         qf_mca_destroy(m);
         return 1;
     }
+    mca_testing_info info = qf_mca_testing_info(m);
+    qf_mca_stats st = {.struct_size = sizeof st};
+    qf_mca_stats_get(m, &st);
     printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f "
            "rebuilds=%llu reruns=%llu fused_steps=%llu\n",
-           m->n, (unsigned long long)steps, wall, cpu, handle_bytes(m) / (double)m->n,
-           (unsigned long long)m->stats.neighbour_rebuilds, (unsigned long long)m->fused_reruns,
-           (unsigned long long)m->fused_steps);
+           info.automata, (unsigned long long)steps, wall, cpu,
+           qf_mca_testing_bytes(m) / (double)info.automata,
+           (unsigned long long)st.neighbour_rebuilds, (unsigned long long)info.reruns,
+           (unsigned long long)info.fused_steps);
     qf_mca_destroy(m);
     return 0;
 }
@@ -221,7 +207,7 @@ int main(int argc, char **argv)
         double n = u[k].n, rate = median(u[k].wall), cpu = median(u[k].cpu);
         printf("  N = %6.0f: %.3g automaton-steps/s (CPU %.3g), %.3g s per step, %.0f "
                "bytes/automaton\n",
-               n, rate, cpu, n / cpu, handle_bytes(u[k].m) / n);
+               n, rate, cpu, n / cpu, qf_mca_testing_bytes(u[k].m) / n);
         lx[k] = log(n);
         ly[k] = log(n / cpu);
     }

@@ -12,7 +12,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -32,23 +32,25 @@ static qf_mca *periodic_block(int columns, int rows)
 static void m1_case(qf_mca *m, double exx, double eyy, double exy)
 {
     /* Linearised kinematics of the homogeneous strain: eps_ij = n.eps.n, u_t = r0 t.eps.n. */
-    mca_bonds *bd = &m->bond;
-    for (size_t b = 0; b < m->nbonds; b++) {
-        double nx = bd->nx[b], ny = bd->ny[b], tx = -ny, ty = nx;
+    mca_testing_bonds bd = qf_mca_testing_bonds(m);
+    for (size_t b = 0; b < bd.count; b++) {
+        double nx = bd.nx[b], ny = bd.ny[b], tx = -ny, ty = nx;
         double en_x = exx * nx + exy * ny, en_y = exy * nx + eyy * ny;
-        bd->eps[b] = nx * en_x + ny * en_y;
-        bd->ut[b] = bd->r0[b] * (tx * en_x + ty * en_y);
-        bd->r[b] = bd->r0[b];
+        bd.eps[b] = nx * en_x + ny * en_y;
+        bd.ut[b] = bd.r0[b] * (tx * en_x + ty * en_y);
+        bd.r[b] = bd.r0[b];
     }
-    qf_mca_pair_stresses(m);
+    qf_mca_testing_pair_stresses(m);
     double s[3 * 64];
-    assert_true(3 * m->n <= sizeof s / sizeof s[0]);
-    qf_mca_all_stresses(m, s);
-    double G = m->co.G, lam = m->co.lambda, tr = exx + eyy;
+    size_t n = qf_mca_testing_info(m).automata;
+    assert_true(3 * n <= sizeof s / sizeof s[0]);
+    qf_mca_testing_stresses(m, s);
+    mca_coeffs co = qf_mca_testing_coeffs(m);
+    double G = co.G, lam = co.lambda, tr = exx + eyy;
     double ex[3] = {2 * G * exx + lam * tr, 2 * G * eyy + lam * tr, 2 * G * exy};
     double scale = fabs(ex[0]) + fabs(ex[1]) + fabs(ex[2]);
     double worst = 0;
-    for (size_t i = 0; i < m->n; i++)
+    for (size_t i = 0; i < n; i++)
         for (int k = 0; k < 3; k++)
             worst = fmax(worst, fabs(s[3 * i + (size_t)k] - ex[k]) / scale);
     print_message("# M1 eps = (%g, %g, %g): max relative residual %.3g\n", exx, eyy, exy, worst);
@@ -100,6 +102,14 @@ static void test_m2_uniaxial_plane_strain(void **state)
     assert_close(fabs(s[2]), 0, 1e-6 * s[0], 0);
 }
 
+/* Linked pairs that do not close the period in x. */
+static int within_period(size_t i, size_t j, void *context)
+{
+    qf_mca *m = context;
+    const double *x = qf_mca_testing_array(m, QF_MCA_TESTING_X);
+    return fabs(x[j] - x[i]) < 1.5 * qf_mca_testing_coeffs(m).d;
+}
+
 /* Moves a linked open cluster rigidly: rotation by phi about its centre with angular
  * velocity w (positions, spins and velocities) plus a translation velocity. */
 static qf_mca *cluster(void)
@@ -114,15 +124,8 @@ static qf_mca *cluster(void)
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
     /* Cut the bonds that close the period in x and open the box, so that the cluster is a
      * free linked body; drop the interface contacts. */
-    size_t keep = 0;
-    for (size_t b = 0; b < m->nbonds; b++)
-        if (fabs(m->x[m->bond.j[b]] - m->x[m->bond.i[b]]) < 1.5 * m->co.d)
-            qf_mca_bond_copy(m, keep++, b);
-    m->nbonds = keep;
-    assert_status(qf_mca_index_bonds(m), QF_OK, "index bonds");
-    assert_status(qf_mca_size_ring(m), QF_OK, "ring");
-    m->ncontacts = 0;
-    m->sc.lx = 1e6;
+    assert_status(qf_mca_testing_keep_bonds(m, within_period, m), QF_OK, "keep bonds");
+    qf_mca_testing_isolate(m, 1e6);
     return m;
 }
 
@@ -136,35 +139,57 @@ static double max_abs(const double *a, size_t n)
 
 static void rigid_motion(qf_mca *m, double phi, double w, double vx, double vy, int spin)
 {
-    double cx = 4 * m->co.d, cy = 3 * m->co.d, c = cos(phi), s = sin(phi);
-    for (size_t i = 0; i < m->n; i++) {
-        double rx = m->x0[i] - cx, ry = m->y0[i] - cy;
+    double d = qf_mca_testing_coeffs(m).d;
+    double cx = 4 * d, cy = 3 * d, c = cos(phi), s = sin(phi);
+    double *x = qf_mca_testing_array(m, QF_MCA_TESTING_X);
+    double *y = qf_mca_testing_array(m, QF_MCA_TESTING_Y);
+    double *th = qf_mca_testing_array(m, QF_MCA_TESTING_ANGLE);
+    double *v_x = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
+    double *v_y = qf_mca_testing_array(m, QF_MCA_TESTING_VY);
+    double *om = qf_mca_testing_array(m, QF_MCA_TESTING_OMEGA);
+    const double *x0 = qf_mca_testing_array(m, QF_MCA_TESTING_X0);
+    const double *y0 = qf_mca_testing_array(m, QF_MCA_TESTING_Y0);
+    for (size_t i = 0; i < qf_mca_testing_info(m).automata; i++) {
+        double rx = x0[i] - cx, ry = y0[i] - cy;
         double px = c * rx - s * ry, py = s * rx + c * ry;
-        m->x[i] = cx + px;
-        m->y[i] = cy + py;
-        m->th[i] = spin ? phi : 0.0;
-        m->vx[i] = vx - w * py;
-        m->vy[i] = vy + w * px;
-        m->om[i] = spin ? w : 0.0;
+        x[i] = cx + px;
+        y[i] = cy + py;
+        th[i] = spin ? phi : 0.0;
+        v_x[i] = vx - w * py;
+        v_y[i] = vy + w * px;
+        om[i] = spin ? w : 0.0;
     }
+    qf_mca_testing_moved(m);
+}
+
+/* The largest |u_t| of the linked pairs. */
+static double max_shear_displacement(qf_mca *m)
+{
+    mca_testing_bonds bd = qf_mca_testing_bonds(m);
+    double ut = 0;
+    for (size_t b = 0; b < bd.count; b++)
+        ut = fmax(ut, fabs(bd.ut[b]));
+    return ut;
 }
 
 static void test_m4_rigid_motions(void **state)
 {
     (void)state;
     qf_mca *m = cluster();
-    double h = 1e-14, d = m->co.d;
+    mca_coeffs co = qf_mca_testing_coeffs(m);
+    double d = co.d;
+    size_t n = qf_mca_testing_info(m).automata;
     /* Force scale: one bond at strain 1e-3; torque scale: that force x d. */
-    double f0 = m->co.S * m->co.G * 1e-3;
+    double f0 = co.S * co.G * 1e-3;
     double w = 2e10; /* rim speed ~ 100 m/s */
     double cases[][4] = {{0, 0, 3, -2}, {0.3, w, 0, 0}, {-1.1, -w, 5, 7}};
     for (int k = 0; k < 3; k++) {
         rigid_motion(m, cases[k][0], cases[k][1], cases[k][2], cases[k][3], 1);
-        qf_mca_forces(m);
-        double ff = fmax(max_abs(m->fx, m->n), max_abs(m->fy, m->n)), ft = max_abs(m->tq, m->n);
-        double ut = 0;
-        for (size_t b = 0; b < m->nbonds; b++)
-            ut = fmax(ut, fabs(m->bond.ut[b]));
+        qf_mca_testing_forces(m);
+        double ff = fmax(max_abs(qf_mca_testing_array(m, QF_MCA_TESTING_FX), n),
+                         max_abs(qf_mca_testing_array(m, QF_MCA_TESTING_FY), n));
+        double ft = max_abs(qf_mca_testing_array(m, QF_MCA_TESTING_TORQUE), n);
+        double ut = max_shear_displacement(m);
         print_message("# M4 case %d: max |F| / f0 = %.3g, max |M| / (f0 d) = %.3g, "
                       "max |u_t| / d = %.3g\n",
                       k, ff / f0, ft / (f0 * d), ut / d);
@@ -173,17 +198,13 @@ static void test_m4_rigid_motions(void **state)
         assert_true(ut < 1e-14 * d);
         /* undo: back to the reference packing, whose bond normals the next case starts from */
         rigid_motion(m, 0, 0, 0, 0, 1);
-        qf_mca_forces(m);
+        qf_mca_testing_forces(m);
     }
     /* Control: the same orbit without the automata turning with it is not rigid, and the pair
      * law must see it (the spin terms are what cancel the orbit): u_t = r0 phi. */
     rigid_motion(m, 0.3, w, 0, 0, 0);
-    qf_mca_forces(m);
-    double ut = 0;
-    for (size_t b = 0; b < m->nbonds; b++)
-        ut = fmax(ut, fabs(m->bond.ut[b]));
-    assert_close(ut, 0.3 * d, 0, 1e-9);
-    (void)h;
+    qf_mca_testing_forces(m);
+    assert_close(max_shear_displacement(m), 0.3 * d, 0, 1e-9);
     qf_mca_destroy(m);
 }
 

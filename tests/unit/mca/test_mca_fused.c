@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -40,8 +40,7 @@ static qf_mca *make(const setup *u, int fuse, double margin)
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
-    assert_status(qf_mca_set_fuse_steps(m, fuse), QF_OK, "fuse steps");
-    m->fuse_margin = margin;
+    assert_status(qf_mca_testing_set_fusion(m, fuse, margin), QF_OK, "fuse steps");
     return m;
 }
 
@@ -59,15 +58,12 @@ static qf_mca_stats stats_of(const qf_mca *m)
     return s;
 }
 
-/* a and b hold the same state, bit for bit, and have rebuilt their contacts as often. */
+/* a and b hold the same state, bit for bit (forces, torques, volumetric strains and the
+ * scalars of the step and the top included), and have rebuilt their contacts as often. */
 static void assert_same(const qf_mca *a, const qf_mca *b)
 {
     assert_int_equal(hash_of(a), hash_of(b));
-    assert_memory_equal(a->fx, b->fx, a->n * sizeof(double));
-    assert_memory_equal(a->fy, b->fy, a->n * sizeof(double));
-    assert_memory_equal(a->tq, b->tq, a->n * sizeof(double));
-    assert_memory_equal(a->theta, b->theta, a->n * sizeof(double));
-    assert_memory_equal(&a->sc, &b->sc, sizeof a->sc);
+    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
     qf_mca_stats sa = stats_of(a), sb = stats_of(b);
     assert_int_equal(sa.steps, sb.steps);
     assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
@@ -92,20 +88,21 @@ static void fused_against_single(const setup *u, int fuse, double margin, uint64
         assert_status(qf_mca_step(a, per_call), QF_OK, qf_mca_last_error(a));
     for (uint64_t k = 0; k < steps; k++)
         assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
+    mca_testing_info ia = qf_mca_testing_info(a);
     print_message("# %s %dx%d rot %d visc %d fuse %d margin %g: %llu of %llu steps fused, "
                   "%llu reruns, %llu rebuilds, reach %zu, step lag %lld of %zu\n",
                   u->boundary, u->columns, u->rows, u->rotation, u->viscous, fuse, margin,
-                  (unsigned long long)a->fused_steps, (unsigned long long)steps,
-                  (unsigned long long)a->fused_reruns,
-                  (unsigned long long)stats_of(a).neighbour_rebuilds, a->reach,
-                  (long long)qf_mca_step_lag(a), a->n);
+                  (unsigned long long)ia.fused_steps, (unsigned long long)steps,
+                  (unsigned long long)ia.reruns,
+                  (unsigned long long)stats_of(a).neighbour_rebuilds, ia.reach,
+                  (long long)ia.step_lag, ia.automata);
     if (overlap) /* the next step starts before the last one has ended */
-        assert_true(qf_mca_step_lag(a) < (int64_t)a->n);
+        assert_true(ia.step_lag < (int64_t)ia.automata);
     if (margin > 0)
-        assert_true(a->fused_steps > steps / 2);
+        assert_true(ia.fused_steps > steps / 2);
     else
-        assert_true(a->fused_reruns > 0);
-    assert_int_equal(b->fused_steps, 0);
+        assert_true(ia.reruns > 0);
+    assert_int_equal(qf_mca_testing_info(b).fused_steps, 0);
     assert_same(a, b);
     qf_mca_destroy(a);
     qf_mca_destroy(b);
@@ -185,7 +182,8 @@ static void test_observers_see_each_step_once(void **state)
     assert_status(qf_mca_step(a, 700), QF_OK, qf_mca_last_error(a));
     for (int k = 0; k < 700; k++)
         assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
-    assert_true(a->fused_steps > 0 && a->fused_reruns > 0);
+    mca_testing_info ia = qf_mca_testing_info(a);
+    assert_true(ia.fused_steps > 0 && ia.reruns > 0);
     assert_int_equal(wa.calls, 100);
     assert_int_equal(wb.calls, 100);
     assert_memory_equal(wa.steps, wb.steps, sizeof wa.steps);
@@ -210,7 +208,7 @@ static void test_drive_callback_steps_singly(void **state)
     qf_mca *a = make(&narrow, 4, QF_MCA_FUSE_MARGIN);
     assert_status(qf_mca_set_drive(a, keep_drive, NULL), QF_OK, "drive");
     assert_status(qf_mca_step(a, 200), QF_OK, qf_mca_last_error(a));
-    assert_int_equal(a->fused_steps, 0);
+    assert_int_equal(qf_mca_testing_info(a).fused_steps, 0);
     qf_mca_destroy(a);
 }
 
@@ -221,11 +219,12 @@ static void test_advance_same_bits(void **state)
     const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 5.0, 0};
     qf_mca *a = make(&narrow, 4, QF_MCA_FUSE_MARGIN);
     qf_mca *b = make(&narrow, 1, QF_MCA_FUSE_MARGIN);
+    double dt = qf_mca_testing_info(a).dt;
     for (int k = 0; k < 3; k++) {
-        assert_status(qf_mca_advance(a, 123.4 * a->dt), QF_OK, qf_mca_last_error(a));
-        assert_status(qf_mca_advance(b, 123.4 * b->dt), QF_OK, qf_mca_last_error(b));
+        assert_status(qf_mca_advance(a, 123.4 * dt), QF_OK, qf_mca_last_error(a));
+        assert_status(qf_mca_advance(b, 123.4 * dt), QF_OK, qf_mca_last_error(b));
     }
-    assert_true(a->fused_steps > 300);
+    assert_true(qf_mca_testing_info(a).fused_steps > 300);
     assert_same(a, b);
     qf_mca_destroy(a);
     qf_mca_destroy(b);
@@ -235,8 +234,9 @@ static void test_advance_same_bits(void **state)
  * into the call. */
 static void throw_one(qf_mca *m, size_t k)
 {
-    m->vy[k] = -0.1 * m->co.d / m->dt;
-    m->next.valid = 0;
+    qf_mca_testing_array(m, QF_MCA_TESTING_VY)[k] =
+        -0.1 * qf_mca_testing_coeffs(m).d / qf_mca_testing_info(m).dt;
+    qf_mca_testing_moved(m);
 }
 
 /* `steps` steps of a (fused) and b (single steps) from the same state end in the same error
@@ -249,7 +249,7 @@ static qf_status fail_alike(qf_mca *a, qf_mca *b, uint64_t steps)
     print_message("# %s | %s\n", qf_status_name(sa), qf_mca_last_error(a));
     assert_int_equal(sa, sb);
     assert_string_equal(qf_mca_last_error(a), qf_mca_last_error(b));
-    assert_true(a->fused_reruns > 0);
+    assert_true(qf_mca_testing_info(a).reruns > 0);
     assert_int_equal(hash_of(a), before);
     assert_int_equal(hash_of(b), before);
     return sa;
@@ -266,7 +266,8 @@ static void test_errors_same_as_single(void **state)
     for (int w = 0; w < 3; w++) {
         qf_mca *a = make(where[w], 8, 0.0);
         qf_mca *b = make(where[w], 1, 0.0);
-        size_t k = w == 0 ? a->free_hi - 3 : w == 1 ? a->n / 2 : a->free_lo + 40;
+        mca_testing_info ia = qf_mca_testing_info(a);
+        size_t k = w == 0 ? ia.free_hi - 3 : w == 1 ? ia.automata / 2 : ia.free_lo + 40;
         assert_status(qf_mca_step(a, 50), QF_OK, qf_mca_last_error(a));
         assert_status(qf_mca_step(b, 50), QF_OK, qf_mca_last_error(b));
         throw_one(a, k);
@@ -289,10 +290,11 @@ static void test_lost_same_as_single(void **state)
     for (int k = 0; k < 2; k++) {
         qf_mca *m = pair[k];
         assert_status(qf_mca_step(m, 20), QF_OK, qf_mca_last_error(m));
-        m->y[m->free_hi - 5] = m->co.ly + m->sc.top_y + 5.0 * m->co.d;
-        qf_mca_forces(m); /* the pair state consistent with the poke */
-        m->next.valid = 1; /* qf_mca_forces left moved2 = 0: no rebuild predicted */
-        m->next.h = m->dt;
+        mca_testing_info im = qf_mca_testing_info(m);
+        mca_coeffs co = qf_mca_testing_coeffs(m);
+        qf_mca_testing_array(m, QF_MCA_TESTING_Y)[im.free_hi - 5] = co.ly + im.top_y + 5.0 * co.d;
+        qf_mca_testing_forces(m); /* the pair state consistent with the poke */
+        qf_mca_testing_predict_no_rebuild(m);
     }
     assert_int_equal(fail_alike(a, b, 100), QF_ERR_LOST);
     qf_mca_destroy(a);

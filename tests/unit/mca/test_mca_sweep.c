@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -42,11 +42,9 @@ static uint64_t hash_of(const qf_mca *m)
 /* The stages forced apart by the whole domain: every stage finishes before the next. */
 static void separate_passes(qf_mca *m)
 {
-    m->min_reach = m->n;
-    assert_status(qf_mca_rebuild_contacts(m), QF_OK, "rebuild");
-    assert_status(qf_mca_size_ring(m), QF_OK, "ring");
-    qf_mca_forces(m);
-    assert_true(m->reach >= m->n);
+    size_t n = qf_mca_testing_info(m).automata;
+    assert_status(qf_mca_testing_rebuild(m, n), QF_OK, "rebuild");
+    assert_true(qf_mca_testing_info(m).reach >= n);
 }
 
 static void same_bits_as_passes(const char *boundary, int columns, int rows, int rotation,
@@ -54,9 +52,7 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
 {
     qf_mca *a = make(boundary, columns, rows, rotation, viscous);
     qf_mca *b = make(boundary, columns, rows, rotation, viscous);
-    assert_status(qf_mca_rebuild_contacts(a), QF_OK, "rebuild");
-    assert_status(qf_mca_size_ring(a), QF_OK, "ring");
-    qf_mca_forces(a);
+    assert_status(qf_mca_testing_rebuild(a, 0), QF_OK, "rebuild");
     separate_passes(b);
     assert_int_equal(hash_of(a), hash_of(b));
     assert_status(qf_mca_step(a, steps), QF_OK, qf_mca_last_error(a));
@@ -64,9 +60,10 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
     qf_mca_stats sa = {.struct_size = sizeof sa}, sb = {.struct_size = sizeof sb};
     qf_mca_stats_get(a, &sa);
     qf_mca_stats_get(b, &sb);
+    mca_testing_info ia = qf_mca_testing_info(a);
     print_message("# %s %dx%d rotation %d viscous %d: reach %zu of %zu automata, %llu rebuilds, "
                   "%llu contacts\n",
-                  boundary, columns, rows, rotation, viscous, a->reach, a->n,
+                  boundary, columns, rows, rotation, viscous, ia.reach, ia.automata,
                   (unsigned long long)sa.neighbour_rebuilds, (unsigned long long)sa.contacts);
     assert_int_equal(hash_of(a), hash_of(b));
     assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
@@ -75,8 +72,7 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
     qf_mca_observe(b, &ob);
     assert_memory_equal(&oa.potential_energy, &ob.potential_energy, sizeof(double));
     assert_memory_equal(&oa.friction_coefficient, &ob.friction_coefficient, sizeof(double));
-    assert_memory_equal(a->fx, b->fx, a->n * sizeof(double));
-    assert_memory_equal(a->tq, b->tq, a->n * sizeof(double));
+    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
     qf_mca_destroy(a);
     qf_mca_destroy(b);
 }
@@ -134,7 +130,7 @@ static void test_calls_and_callbacks_keep_bits(void **state)
     static watch w;
     memset(&w, 0, sizeof w);
     w.m = cb;
-    assert_true(5 * cb->nbonds <= 5 * 500);
+    assert_true(qf_mca_testing_info(cb).linked_pairs <= 500);
     assert_status(qf_mca_set_observer(cb, record, &w, 7), QF_OK, "observer");
     assert_status(qf_mca_set_drive(cb, keep_drive, &w), QF_OK, "drive");
     assert_status(qf_mca_step(cb, steps), QF_OK, qf_mca_last_error(cb));
@@ -161,7 +157,7 @@ static int list_valid(const qf_observation *o, void *user)
     (void)o;
     watch *w = user;
     w->calls++;
-    assert_false(qf_mca_needs_rebuild(w->m));
+    assert_false(qf_mca_testing_needs_rebuild(w->m));
     return 0;
 }
 
@@ -188,7 +184,8 @@ static void test_rebuild_test_predicted(void **state)
      * hold for the full step of the next call. */
     assert_status(qf_mca_step(m, 300), QF_OK, qf_mca_last_error(m));
     for (int k = 0; k < 200; k++)
-        assert_status(qf_mca_advance(m, 1.25 * m->dt), QF_OK, qf_mca_last_error(m));
+        assert_status(qf_mca_advance(m, 1.25 * qf_mca_testing_info(m).dt), QF_OK,
+                      qf_mca_last_error(m));
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
     print_message("# %llu steps, %llu rebuilds\n", (unsigned long long)st.steps,
@@ -205,14 +202,14 @@ static void test_stored_pairs_are_the_sweeps(void **state)
      * from the stored r, eps and u_t are the ones the sweep made from its ring. */
     qf_mca *m = make("friction", 23, 17, 1, 0);
     assert_status(qf_mca_step(m, 500), QF_OK, qf_mca_last_error(m));
-    double *f = malloc(3 * m->n * sizeof *f);
-    memcpy(f, m->fx, m->n * sizeof *f);
-    memcpy(f + m->n, m->fy, m->n * sizeof *f);
-    memcpy(f + 2 * m->n, m->tq, m->n * sizeof *f);
-    qf_mca_pair_stresses(m);
-    assert_memory_equal(f, m->fx, m->n * sizeof *f);
-    assert_memory_equal(f + m->n, m->fy, m->n * sizeof *f);
-    assert_memory_equal(f + 2 * m->n, m->tq, m->n * sizeof *f);
+    size_t n = qf_mca_testing_info(m).automata;
+    const int which[3] = {QF_MCA_TESTING_FX, QF_MCA_TESTING_FY, QF_MCA_TESTING_TORQUE};
+    double *f = malloc(3 * n * sizeof *f);
+    for (int k = 0; k < 3; k++)
+        memcpy(f + (size_t)k * n, qf_mca_testing_array(m, which[k]), n * sizeof *f);
+    qf_mca_testing_pair_stresses(m);
+    for (int k = 0; k < 3; k++)
+        assert_memory_equal(f + (size_t)k * n, qf_mca_testing_array(m, which[k]), n * sizeof *f);
     free(f);
     qf_mca_destroy(m);
 }

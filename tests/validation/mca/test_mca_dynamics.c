@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -38,9 +38,11 @@ static void test_m5_energy_momentum(void **state)
     qf_mca *m = create(&c);
     qf_mca_energy e = {.struct_size = sizeof e};
     qf_mca_energy_get(m, &e);
-    double e0 = e.kinetic + e.elastic, pscale = 0;
-    for (size_t i = 0; i < m->n; i++)
-        pscale += m->co.m * (fabs(m->vx[i]) + fabs(m->vy[i]));
+    double e0 = e.kinetic + e.elastic, pscale = 0, mass = qf_mca_testing_coeffs(m).m;
+    const double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
+    const double *vy = qf_mca_testing_array(m, QF_MCA_TESTING_VY);
+    for (size_t i = 0; i < qf_mca_testing_info(m).automata; i++)
+        pscale += mass * (fabs(vx[i]) + fabs(vy[i]));
     /* Drift = change of the energy averaged over the first and the last 1e4 steps: Verlet's
      * bounded O((omega h)^2) swing of the measured energy averages out, a secular drift of a
      * non-conservative force law does not. */
@@ -59,9 +61,11 @@ static void test_m5_energy_momentum(void **state)
         emin_k = fmin(emin_k, e.kinetic / e0);
     }
     double drift = fabs(last - first) / first;
+    qf_mca_stats st = {.struct_size = sizeof st};
+    qf_mca_stats_get(m, &st);
     print_message("# M5: 1e5 steps, dt = %.4g s (limit %.4g s): drift of the windowed mean "
                   "%.3g, max instantaneous |E - E0|/E0 %.3g, max |P|/sum m|v| = %.3g\n",
-                  m->dt, m->stable_dt, drift, worst, pworst);
+                  st.dt, st.stable_dt, drift, worst, pworst);
     assert_true(drift < 1e-4);
     assert_true(pworst < 1e-12);
     assert_true(emin_k > 0.05); /* the energy really moves between kinetic and elastic */
@@ -77,33 +81,45 @@ static void test_m8_viscous_traction(void **state)
     c.rows = 4; /* base, lower row 1, upper row 2, top */
     qf_mca *m = create(&c);
     size_t nc = 8;
-    double dv = 5.0, d = m->co.d, eta = m->co.eta;
+    mca_coeffs co = qf_mca_testing_coeffs(m);
+    double dv = 5.0, d = co.d, eta = co.eta;
+    size_t n = qf_mca_testing_info(m).automata, count;
+    double *y = qf_mca_testing_array(m, QF_MCA_TESTING_Y);
+    double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
+    double *vy = qf_mca_testing_array(m, QF_MCA_TESTING_VY);
+    double *om = qf_mca_testing_array(m, QF_MCA_TESTING_OMEGA);
+    double row[8 * 4];
+    assert_status(qf_mca_copy_array(m, QF_MCA_ORIGIN_ROWS, row, 8 * 4, &count), QF_OK, "rows");
     /* Close the interface by a hair so that the unlinked pairs touch; shear at dv. */
-    for (size_t i = 0; i < m->n; i++) {
-        m->vx[i] = m->vy[i] = m->om[i] = 0;
-        if (m->row[i] == 2) {
-            m->y[i] -= 1e-9 * d;
-            m->vx[i] = dv;
+    for (size_t i = 0; i < n; i++) {
+        vx[i] = vy[i] = om[i] = 0;
+        if (row[i] == 2) {
+            y[i] -= 1e-9 * d;
+            vx[i] = dv;
         }
     }
-    qf_mca_forces(m);
+    qf_mca_testing_moved(m);
+    qf_mca_testing_forces(m);
     double fx = 0;
-    for (size_t k = 0; k < m->ncontacts; k++) {
-        const mca_pair *p = &m->contacts[k];
+    size_t ncontacts;
+    const mca_pair *contacts = qf_mca_testing_contacts(m, &ncontacts);
+    for (size_t k = 0; k < ncontacts; k++) {
+        const mca_pair *p = &contacts[k];
         assert_true(p->active);
         /* Per pair the viscous stress on the contact face is eta dv / r along dv; its
          * tangential part, reported as the pair's tau, is eta dv |n_y| / r. */
         assert_close(fabs(p->tau), eta * dv * fabs(p->ny) / p->r, 0, 1e-12);
     }
+    const double *f_x = qf_mca_testing_array(m, QF_MCA_TESTING_FX);
     for (size_t i = 2 * nc; i < 3 * nc; i++)
-        fx += m->fx[i];
-    double area = m->sc.lx * m->co.tz;
+        fx += f_x[i];
+    double area = qf_mca_testing_info(m).lx * co.tz;
     double traction = -fx / area;
     double pitch = d * sqrt(3.0) / 2.0;
     print_message("# M8: traction %.6g Pa; eta dv/r0 = %.6g Pa; eta dv/row pitch = %.6g Pa "
                   "(ratio to eta dv/r0: %.6f)\n",
                   traction, eta * dv / d, eta * dv / pitch, traction / (eta * dv / d));
-    assert_int_equal(m->ncontacts, 2 * nc);
+    assert_int_equal(ncontacts, 2 * nc);
     /* The pair law of §1.7 with S = t_z d/sqrt(3) and two contacts per automaton transmits
      * 2 eta S dv / (r L t_z) = eta dv / (d sqrt(3)/2): the Newtonian traction of a velocity jump
      * dv over one row pitch, i.e. (2/sqrt 3) eta dv/r0 (docs/mca.md). */

@@ -4,12 +4,12 @@
  * over a long run, at 1.5x the run is reported as QF_ERR_UNSTABLE naming the step and the
  * automaton, the state of the start of the call comes back and no observable is NaN.
  * (The config refuses dt beyond the limit, so the 1.5x run sets the handle's step
- * directly through the private header.) Also: a lost automaton is QF_ERR_LOST.
+ * directly through the testing seam.) Also: a lost automaton is QF_ERR_LOST.
  */
 #include <math.h>
 #include <string.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -29,7 +29,7 @@ static qf_mca *block(double dt_factor, int viscous, int rotation)
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
-    m->dt = dt_factor * elastic;
+    qf_mca_testing_set_dt(m, dt_factor * elastic);
     return m;
 }
 
@@ -57,8 +57,10 @@ static void check_limit(int rotation)
     /* Stable Verlet keeps the energy bounded but, at omega h = 0.9 x 2, far from E0: the
      * measured energy of a mode at omega h = x swings by up to 1/(1 - x^2/4) = 5.26 (its
      * kinetic part is that of the half-step velocities' shadow). */
+    qf_mca_stats st = {.struct_size = sizeof st};
+    qf_mca_stats_get(m, &st);
     print_message("# rotation %d: 0.9 x limit (%.4g s), 1e5 steps: max E/E0 = %.4f\n",
-                  rotation, m->stable_dt, emax);
+                  rotation, st.stable_dt, emax);
     assert_true(emax < 1.0 / (1.0 - 0.81));
     observables_finite(m);
     qf_mca_destroy(m);
@@ -104,8 +106,9 @@ static void test_lost_automaton(void **state)
     qf_mca_state_hash(m, &h0);
     /* Teleport one automaton of the lower body below the base (bonds never break in part 1,
      * so only a poke can do this): the first step finds it outside. */
-    m->y[2 * 6 + 3] = -5 * m->co.d;
-    qf_mca_forces(m); /* make the pair state consistent with the poke */
+    qf_mca_testing_array(m, QF_MCA_TESTING_Y)[2 * 6 + 3] = -5 * qf_mca_testing_coeffs(m).d;
+    qf_mca_testing_moved(m);
+    qf_mca_testing_forces(m); /* make the pair state consistent with the poke */
     qf_mca_state_hash(m, &h0);
     qf_status s = qf_mca_step(m, 1000);
     assert_status(s, QF_ERR_LOST, qf_mca_last_error(m));
@@ -142,7 +145,7 @@ static void test_friction_viscous_limited(void **state)
     /* The viscous limit is a Gershgorin bound: the measured threshold of this set-up is
      * 1.4-1.5x (2.5 nm) and 1.2-1.3x (1 nm); at 2x it must be reported. */
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
-    m->dt = 2.0 * viscous;
+    qf_mca_testing_set_dt(m, 2.0 * viscous);
     assert_status(qf_mca_step(m, 20000), QF_ERR_UNSTABLE, "2 x viscous limit");
     observables_finite(m);
     qf_mca_destroy(m);
@@ -171,7 +174,7 @@ static void test_paper_range(void **state)
             qf_observation o = {.struct_size = sizeof o};
             qf_mca_observe(m, &o);
             print_message("# d = %g m, V0 = %g m/s: dt = %.3g s, t = %.3g s, mu = %.4g\n", ds[a],
-                          vs[b], m->dt, o.time, o.friction_coefficient);
+                          vs[b], qf_mca_testing_info(m).dt, o.time, o.friction_coefficient);
             assert_true(isfinite(o.friction_coefficient));
             assert_close(o.sliding_velocity, vs[b], 0, 0);
             qf_mca_destroy(m);

@@ -10,7 +10,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -28,16 +28,24 @@ static double arrival_speed(int component)
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
-    double pitch = m->co.d * sqrt(3.0) / 2.0, w = 6.0 * pitch, y0 = 40.0 * pitch;
-    for (size_t i = 0; i < m->n; i++) {
-        double g = exp(-0.5 * pow((m->y[i] - y0) / w, 2));
+    double pitch = qf_mca_testing_coeffs(m).d * sqrt(3.0) / 2.0, w = 6.0 * pitch,
+           y0 = 40.0 * pitch;
+    size_t n = qf_mca_testing_info(m).automata;
+    const double *y = qf_mca_testing_array(m, QF_MCA_TESTING_Y);
+    double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
+    double *vy = qf_mca_testing_array(m, QF_MCA_TESTING_VY);
+    for (size_t i = 0; i < n; i++) {
+        double g = exp(-0.5 * pow((y[i] - y0) / w, 2));
         if (component == 0)
-            m->vy[i] = 1.0 * g;
+            vy[i] = 1.0 * g;
         else
-            m->vx[i] = 1.0 * g;
+            vx[i] = 1.0 * g;
     }
-    double profile[ROWS], t[3] = {0}, v[3] = {-1, -1, -1};
+    qf_mca_testing_moved(m);
+    double *row = malloc(n * sizeof *row);
     size_t count;
+    assert_status(qf_mca_copy_array(m, QF_MCA_ORIGIN_ROWS, row, n, &count), QF_OK, "rows");
+    double profile[ROWS], t[3] = {0}, v[3] = {-1, -1, -1};
     int target = 40 + DIST, done = 0;
     /* Track the moving pulse's component at the target row: vy for P, vx for S. */
     for (int step = 0; step < 4000 && !done; step++) {
@@ -49,13 +57,15 @@ static double arrival_speed(int component)
             val = profile[target];
         } else {
             val = 0;
-            for (size_t i = 0; i < m->n; i++)
-                if (m->row[i] == target)
-                    val += m->vy[i] / (double)c.columns;
+            for (size_t i = 0; i < n; i++)
+                if (row[i] == target)
+                    val += vy[i] / (double)c.columns;
         }
         t[0] = t[1], v[0] = v[1];
         t[1] = t[2], v[1] = v[2];
-        t[2] = m->sc.time, v[2] = val;
+        qf_observation o = {.struct_size = sizeof o};
+        assert_status(qf_mca_observe(m, &o), QF_OK, "observe");
+        t[2] = o.time, v[2] = val;
         if (v[1] > 0.1 && v[1] >= v[0] && v[1] > v[2])
             done = 1;
     }
@@ -64,6 +74,7 @@ static double arrival_speed(int component)
     double h = t[2] - t[1];
     double denom = v[0] - 2 * v[1] + v[2];
     double tpeak = t[1] + 0.5 * h * (v[0] - v[2]) / denom;
+    free(row);
     qf_mca_destroy(m);
     return DIST * pitch / tpeak;
 }

@@ -1,0 +1,29 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The MCA domain's configuration: its parameter table (mca_params.c), the whole-config checks
+ * and automatic values, the coefficients derived from a config and the stability limits of the
+ * step (mca_resolve.c). */
+#ifndef QF_MCA_CONFIG_H
+#define QF_MCA_CONFIG_H
+
+#include "core/params.h"
+#include "quasifluid/qf_mca.h"
+
+extern const qf_param_table qf_mca_param_table;
+
+/* Safety factor of the automatic step on the stability limit. */
+#define QF_MCA_DT_SAFETY 0.5
+
+/* The constants of the pair law and of the automata, from a resolved config. */
+typedef struct mca_coeffs {
+    double G, lambda, eta, d, tz, S, m, J, lx, ly, rc;
+    int periodic_y, viscous, rotation, friction;
+} mca_coeffs;
+
+qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg,
+                         size_t msg_size);
+void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co);
+double qf_mca_viscous_dt(const qf_mca_config *cfg);
+/* Elastic limit 2/omega_max from the stiffness of a small periodic lattice; NaN on failure. */
+double qf_mca_elastic_dt(const qf_mca_config *cfg);
+
+#endif

@@ -1,0 +1,94 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The state of an MCA domain (struct qf_mca): the automata, their pairs, the rigid top, the
+ * step and what a call saves to roll back. */
+#ifndef QF_MCA_DOMAIN_H
+#define QF_MCA_DOMAIN_H
+
+#include <gsl/gsl_rng.h>
+
+#include "core/handle.h"
+#include "mca_config.h"
+#include "mca_fusion.h"
+#include "mca_pairs.h"
+
+/* A linked pair stretched or squeezed beyond this strain means the step blew up (part 1
+ * has no fracture; physical strains stay below the breaking strain 0.04). */
+#define QF_MCA_BLOWUP_STRAIN 0.5
+
+/* Kinds of automata for the integrator. */
+enum { MCA_FREE = 0, MCA_TOP = 1, MCA_FIXED = 2 };
+
+/* Dynamic scalars; everything a rollback restores besides the arrays. */
+typedef struct mca_scalars {
+    double time;
+    uint64_t step;
+    double top_x, top_y, top_vy; /* rigid top: x offset, y offset, y velocity */
+    double top_fx, top_fy;       /* pair forces on the top row from the bodies, N */
+    double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
+} mca_scalars;
+
+/* The dynamic arrays of n saved at the start of a call. */
+#define MCA_BACKUP_ARRAYS 11
+/* The next step's rebuild test as the closing sweep of a step ran it on the free automata,
+ * at the positions the next drift will give for a step h: the largest squared displacement
+ * since the rebuild (moved2; beyond qf_mca_skin_limit2 the next step rebuilds) and of that
+ * drift (stride2). Valid until any other change of the state. */
+typedef struct mca_prediction {
+    int valid;
+    double h, moved2, stride2;
+} mca_prediction;
+
+struct qf_mca {
+    qf_mca_config cfg; /* resolved */
+    mca_coeffs co;
+    mca_scalars sc;
+    size_t n;
+    double *x, *y, *vx, *vy, *th, *om, *fx, *fy, *tq;
+    double *x0, *y0;       /* initial positions (top row reference) */
+    double *xref, *yref;   /* positions at the last neighbour rebuild */
+    double *theta;         /* in-plane volumetric strain */
+    int32_t *ncount;       /* contacting pairs */
+    int32_t *bond_of;      /* n x QF_MCA_MAX_BONDS partners, -1 padded */
+    unsigned char *kind;
+    int32_t *body, *row;
+    mca_bonds bond;
+    size_t nbonds;
+    mca_pair *contacts;
+    size_t ncontacts, contacts_cap, active_contacts;
+    /* Contacts of each automaton in list order: cinc[cstart[k] .. cstart[k + 1]) holds 2c
+     * where k is the i end of contact c, 2c + 1 where it is the j end. */
+    int32_t *cstart, *cinc;
+    size_t cinc_cap;
+    /* The largest index distance |i - j| of a linked pair (bond_reach) and of any pair
+     * (reach): the lag between the stages of the sweep. */
+    size_t bond_reach, reach;
+    size_t min_reach; /* the stages at least this far apart (tests: n makes them separate
+                       * passes over the whole domain); 0 by default */
+    int32_t *cell_head, *cell_next; /* cell lists */
+    size_t cells_cap;
+    size_t ntop;           /* automata in the top row */
+    size_t free_lo, free_hi; /* the free automata are [free_lo, free_hi) when free_range */
+    int free_range;
+    double top_mass;
+    double *backup; /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
+                     * vy, th, om, fx, fy, tq, xref, yref */
+    mca_pair *backup_contacts;
+    size_t backup_ncontacts;
+    mca_scalars backup_sc;
+    qf_mca_stats backup_stats;
+    mca_prediction backup_next;
+    qf_drive drive;
+    qf_handle core; /* callbacks, busy flag, last error */
+    mca_prediction next;   /* the next step's rebuild test, as the last sweep predicted it */
+    mca_fusion fusion;     /* fused blocks: their limits, the planner's state, counters */
+    int ring_short;        /* the sweep's ring could not grow to the reach (out of memory) */
+    uint64_t observed;     /* the last step the observer has seen in this call */
+    double dt, stable_dt;
+    double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
+                           * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */
+    int32_t worst_pair_i; /* an automaton of that pair (-1 when not searched) */
+    gsl_rng *rng;
+    qf_mca_stats stats;
+};
+
+#endif
