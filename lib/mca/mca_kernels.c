@@ -1,18 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Pair kinematics and the elastic many-body pair law (physics.md §1.3, §1.4, §1.7; the shear
- * factor deviates from §1.3, see docs/mca.md):
- *   eps_ij  = (r - r0)/r0,  theta_i = (2/N_i) sum_j eps_ij over linked and touching pairs,
- *   sigma_n = 2G eps_ij + lambda (theta_i + theta_j)/2,
- *   tau     = 2G u_t / r0,  u_t = r0 [phi_ij - (theta_i + theta_j - theta_0)/2],
- * phi_ij the rotation of the bond since linking: du_t/dt = (r0/r) v_t with
- * v_t = (V_j - V_i).t - (r/2)(w_i + w_j). The tangential force is S tau r0/r, the torques
- * (r0/2) S tau, so that the law is the exact gradient of
- *   W = S r0 [G sum eps^2 + sum_i lambda N_i theta_i^2 / 8] + sum G S u_t^2 / r0
- * (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not, docs/mca.md),
- * and whose Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly (check M1).
- * Unlinked pairs in contact: the same normal stress, clipped to compression, and with
- * viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point velocities.
+ * The vectorised loops of the step: pair kinematics and the linked pairs' forces by the pair
+ * law of mca_law.h, the gathers onto the automata, the kicks and the screens. phi_ij, the
+ * rotation of a bond since linking, follows du_t/dt = (r0/r) v_t with
+ * v_t = (V_j - V_i).t - (r/2)(w_i + w_j): the total u_t is then the exact potential of the
+ * shear force (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not,
+ * docs/mca.md), and the law's Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly
+ * (check M1).
  */
 #include <float.h>
 #include <math.h>
@@ -20,6 +14,7 @@
 #include <string.h>
 
 #include "mca_kernels.h"
+#include "mca_law.h"
 
 #define QF_MULTIVERSIONED QF_MCA_MULTIVERSIONED
 
@@ -57,11 +52,11 @@ size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const in
         slow += (size_t)!ok;
         phi[b] = p;
         double spin = keep_if(th[i] + th[j] - th0[b], rot);
-        ut[b] = r0[b] * (p - 0.5 * spin);
+        ut[b] = mca_law_shear_displacement(r0[b], p, spin);
         rr[b] = r;
         nx[b] = n_x;
         ny[b] = n_y;
-        eps[b] = (r - r0[b]) / r0[b];
+        eps[b] = mca_law_strain(r, r0[b]);
     }
     return slow;
 }
@@ -80,9 +75,9 @@ void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
         double dx, dy, r = pair_separation(x, y, i, j, lx, ly, &dx, &dy);
         double spin = keep_if(th[i] + th[j] - th0[b], rot);
-        ut[b] = r0[b] * (phi[b] - 0.5 * spin);
+        ut[b] = mca_law_shear_displacement(r0[b], phi[b], spin);
         rr[b] = r;
-        eps[b] = (r - r0[b]) / r0[b];
+        eps[b] = mca_law_strain(r, r0[b]);
     }
 }
 
@@ -97,17 +92,15 @@ void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t 
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
-        double s_n = G2 * eps[b] + hl * (theta[i] + theta[j]);
-        double t = G2 * ut[b] / r0[b];
-        /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
-         * both ends. */
-        double ft = t * r0[b] / rr[b];
-        double f_x = S * (s_n * nx[b] - ft * ny[b]), f_y = S * (s_n * ny[b] + ft * nx[b]);
+        double s_n = mca_law_normal_stress(G2, hl, eps[b], theta[i], theta[j]);
+        double t = mca_law_shear_stress(G2, ut[b], r0[b]);
+        double f_x, f_y, torque;
+        mca_law_bond_force(S, s_n, t, r0[b], rr[b], nx[b], ny[b], &f_x, &f_y, &torque);
         fx[2 * b] = f_x;
         fx[2 * b + 1] = -f_x;
         fy[2 * b] = f_y;
         fy[2 * b + 1] = -f_y;
-        tq[b] = 0.5 * r0[b] * t * S;
+        tq[b] = torque;
     }
 }
 

@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the observers compute from the pair state: the pair stresses, the homogenised
- * (Love-Weber) stress of every automaton and the energies (the pair law: mca_kernels.c). */
+ * (Love-Weber) stress of every automaton and the energies (the pair law: mca_law.h). */
 #include <math.h>
 #include <string.h>
 
+#include "mca_law.h"
 #include "mca_stress.h"
 
 static void add_stress_of(double *s, double nx, double ny, double r, double r0, double sn,
@@ -27,13 +28,13 @@ double qf_mca_bond_sn(const qf_mca *m, size_t b)
 {
     double G2 = 2.0 * m->co.G, hl = 0.5 * m->co.lambda;
     const mca_bonds *bd = &m->bond;
-    return G2 * bd->eps[b] + hl * (m->theta[bd->i[b]] + m->theta[bd->j[b]]);
+    return mca_law_normal_stress(G2, hl, bd->eps[b], m->theta[bd->i[b]], m->theta[bd->j[b]]);
 }
 
 double qf_mca_bond_tau(const qf_mca *m, size_t b)
 {
     double G2 = 2.0 * m->co.G;
-    return G2 * m->bond.ut[b] / m->bond.r0[b];
+    return mca_law_shear_stress(G2, m->bond.ut[b], m->bond.r0[b]);
 }
 
 static void add_bond_stress(double *s, const qf_mca *m, size_t b, double scale)
@@ -66,13 +67,13 @@ double qf_mca_elastic_energy(const qf_mca *m)
     double sr0 = co->S * co->d, w = 0.0;
     const mca_bonds *bd = &m->bond;
     for (size_t b = 0; b < m->nbonds; b++)
-        w += sr0 * co->G * bd->eps[b] * bd->eps[b] +
-             co->G * co->S * bd->ut[b] * bd->ut[b] / bd->r0[b];
+        w += mca_law_pair_energy(co->G, sr0, bd->eps[b]) +
+             mca_law_shear_energy(co->G, co->S, bd->ut[b], bd->r0[b]);
     for (size_t c = 0; c < m->ncontacts; c++)
         if (m->contacts[c].active)
-            w += sr0 * co->G * m->contacts[c].eps * m->contacts[c].eps;
+            w += mca_law_pair_energy(co->G, sr0, m->contacts[c].eps);
     for (size_t i = 0; i < m->n; i++)
-        w += sr0 * co->lambda * (double)m->ncount[i] * m->theta[i] * m->theta[i] / 8.0;
+        w += mca_law_volumetric_energy(co->lambda, sr0, (double)m->ncount[i], m->theta[i]);
     return w;
 }
 

@@ -3,7 +3,7 @@
  * The sweep of the MCA step: one pass over the automata in index order in which stages a
  * reach apart drift the automata, advance the pair kinematics, form the volumetric strains,
  * evaluate the pair forces and gather them with the closing kick (the pair law: see
- * mca_kernels.c). The per-pair values between the stages live in a ring that stays in cache,
+ * mca_law.h). The per-pair values between the stages live in a ring that stays in cache,
  * so that a step streams the persistent state about once.
  */
 #include <float.h>
@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "mca_kernels.h"
+#include "mca_law.h"
 #include "mca_sweep.h"
 
 /* Geometry of contact p at the current positions. */
@@ -26,7 +27,7 @@ static inline void geometry(const qf_mca *m, mca_pair *p)
     p->r = r;
     p->nx = dx / r;
     p->ny = dy / r;
-    p->eps = (r - p->r0) / p->r0;
+    p->eps = mca_law_strain(r, p->r0);
 }
 
 /* Linked pairs per block of the kinematics pass: the old normals of a block are kept (in
@@ -47,7 +48,7 @@ static void bond_turn_fixup(qf_mca *m, size_t b0, size_t count, const double *ox
         bd->phi[b] += atan2(cross, dot);
         size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
         double spin = m->co.rotation ? m->th[i] + m->th[j] - bd->th0[b] : 0.0;
-        ut[k] = bd->r0[b] * (bd->phi[b] - 0.5 * spin);
+        ut[k] = mca_law_shear_displacement(bd->r0[b], bd->phi[b], spin);
     }
 }
 
@@ -143,7 +144,9 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
     qf_mca_volumetric_strains(lo, hi, esum, m->ncount, m->theta);
 }
 
-/* Stress, force and torque of contact p (repulsion only; the viscous force of §1.7). */
+/* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
+ * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
+ * velocities (physics.md §1.7). */
 static void contact_force(const qf_mca *m, mca_pair *p)
 {
     const mca_coeffs *co = &m->co;
@@ -152,8 +155,8 @@ static void contact_force(const qf_mca *m, mca_pair *p)
     if (!p->active)
         return;
     double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
-    double sn = G2 * p->eps + hl * (m->theta[p->i] + m->theta[p->j]);
-    p->sn = sn < 0 ? sn : 0.0;
+    double sn = mca_law_normal_stress(G2, hl, p->eps, m->theta[p->i], m->theta[p->j]);
+    p->sn = mca_law_contact_stress(sn);
     double fx = S * p->sn * p->nx, fy = S * p->sn * p->ny, torque = 0.0;
     if (co->viscous) {
         size_t i = (size_t)p->i, j = (size_t)p->j;
