@@ -350,8 +350,8 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fusion.max_steps <= 1 || m->sc.step < m->fusion.replay_until || m->core.drive_fn || !m->free_range ||
-        !m->next.valid || m->next.h != h || left < 2)
+    if (m->fusion.max_steps <= 1 || m->sc.step < m->fusion.replay_until || m->core.drive_fn ||
+        !m->free_range || !m->next.valid || m->next.h != h || left < 2)
         return 1;
     uint64_t steps = left < (uint64_t)m->fusion.max_steps ? left : (uint64_t)m->fusion.max_steps;
     if (m->core.observe_fn) {

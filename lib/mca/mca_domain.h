@@ -44,11 +44,11 @@ struct qf_mca {
     mca_scalars sc;
     size_t n;
     double *x, *y, *vx, *vy, *th, *om, *fx, *fy, *tq;
-    double *x0, *y0;       /* initial positions (top row reference) */
-    double *xref, *yref;   /* positions at the last neighbour rebuild */
-    double *theta;         /* in-plane volumetric strain */
-    int32_t *ncount;       /* contacting pairs */
-    int32_t *bond_of;      /* n x QF_MCA_MAX_BONDS partners, -1 padded */
+    double *x0, *y0;     /* initial positions (top row reference) */
+    double *xref, *yref; /* positions at the last neighbour rebuild */
+    double *theta;       /* in-plane volumetric strain */
+    int32_t *ncount;     /* contacting pairs */
+    int32_t *bond_of;    /* n x QF_MCA_MAX_BONDS partners, -1 padded */
     unsigned char *kind;
     int32_t *body, *row;
     mca_bonds bond;
@@ -66,7 +66,7 @@ struct qf_mca {
                        * passes over the whole domain); 0 by default */
     int32_t *cell_head, *cell_next; /* cell lists */
     size_t cells_cap;
-    size_t ntop;           /* automata in the top row */
+    size_t ntop;             /* automata in the top row */
     size_t free_lo, free_hi; /* the free automata are [free_lo, free_hi) when free_range */
     int free_range;
     double top_mass;
@@ -78,11 +78,11 @@ struct qf_mca {
     qf_mca_stats backup_stats;
     mca_prediction backup_next;
     qf_drive drive;
-    qf_handle core; /* callbacks, busy flag, last error */
-    mca_prediction next;   /* the next step's rebuild test, as the last sweep predicted it */
-    mca_fusion fusion;     /* fused blocks: their limits, the planner's state, counters */
-    int ring_short;        /* the sweep's ring could not grow to the reach (out of memory) */
-    uint64_t observed;     /* the last step the observer has seen in this call */
+    qf_handle core;      /* callbacks, busy flag, last error */
+    mca_prediction next; /* the next step's rebuild test, as the last sweep predicted it */
+    mca_fusion fusion;   /* fused blocks: their limits, the planner's state, counters */
+    int ring_short;      /* the sweep's ring could not grow to the reach (out of memory) */
+    uint64_t observed;   /* the last step the observer has seen in this call */
     double dt, stable_dt;
     double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some
                            * |eps| exceeds QF_MCA_BLOWUP_STRAIN (or is NaN), else 0 */

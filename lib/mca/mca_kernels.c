@@ -28,9 +28,12 @@
  * nearbyint(dy/ly) = 0 and dy is unchanged for every finite dy. Branch-free for
  * the vectoriser (gathers of the positions; sqrt and division are correctly rounded in
  * every clone, ISO C mode forbids contraction, so all clones give the same bits).
+ * The kernel takes its block and frame as structs and runs this loop, which takes the arrays
+ * as restrict parameters: GCC vectorises the loop only then (restrict on pointers read from a
+ * struct is not used; the loop then costs half as many instructions again per step).
  */
 QF_MULTIVERSIONED
-size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+static size_t bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                               const double *restrict x, const double *restrict y,
                               const double *restrict th, const double *restrict r0,
                               const double *restrict th0, double *restrict phi, double *restrict ut,
@@ -61,10 +64,19 @@ size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const in
     return slow;
 }
 
+size_t qf_mca_bond_kinematics(const mca_bond_block *block, const mca_frame *frame)
+{
+    const mca_bond_block *b = block;
+    const mca_frame *f = frame;
+    return bond_kinematics(b->count, b->i, b->j, f->x, f->y, f->angle, b->r0, b->th0, b->phi, b->ut,
+                           b->nx, b->ny, b->r, b->eps, b->old_nx, b->old_ny, f->lx, f->ly,
+                           f->rotation);
+}
+
 /* r, eps and u_t of linked pairs [0, count) from the positions and the stored rotations: the
  * expressions of bond_kinematics, hence its bits. */
 QF_MULTIVERSIONED
-void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+static void bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                          const double *restrict x, const double *restrict y,
                          const double *restrict th, const double *restrict r0,
                          const double *restrict th0, const double *restrict phi,
@@ -79,6 +91,14 @@ void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t
         rr[b] = r;
         eps[b] = mca_law_strain(r, r0[b]);
     }
+}
+
+void qf_mca_bond_measure(const mca_bond_block *block, const mca_frame *frame)
+{
+    const mca_bond_block *b = block;
+    const mca_frame *f = frame;
+    bond_measure(b->count, b->i, b->j, f->x, f->y, f->angle, b->r0, b->th0, b->phi, b->ut, b->r,
+                 b->eps, f->lx, f->ly, f->rotation);
 }
 
 /* Stresses of the linked pairs and their forces on the i end and torques (both ends). */

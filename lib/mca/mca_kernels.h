@@ -15,7 +15,7 @@
 /* Hot loops compiled for AVX-512, AVX2 and baseline x86-64, chosen at load time. ISO C mode
  * (no contraction, no reassociation) gives the same bits in every clone. */
 #if defined(QF_HAVE_TARGET_CLONES)
-#define QF_MCA_MULTIVERSIONED                                                                 \
+#define QF_MCA_MULTIVERSIONED                                                                      \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define QF_MCA_MULTIVERSIONED
@@ -55,20 +55,30 @@ static inline double pair_separation(const double *x, const double *y, size_t i,
     return sqrt(sx * sx + sy * sy);
 }
 
+/* The automata as the pair kinematics read them: positions, angles (used with rotation) and
+ * the box, ly = DBL_MAX when y is not periodic. */
+typedef struct mca_frame {
+    const double *x, *y, *angle;
+    double lx, ly;
+    int rotation;
+} mca_frame;
+
+/* A block of linked pairs [0, count) for the kinematics kernels, each array starting at the
+ * block's first pair: what they read, and where they write the pairs' distance, strain and
+ * u_t (the sweep's ring or the stored values). */
+typedef struct mca_bond_block {
+    size_t count;
+    const int32_t *i, *j;
+    const double *r0, *th0;
+    double *phi;                   /* advanced by the kinematics, read by the measure */
+    double *nx, *ny;               /* written by the kinematics */
+    const double *old_nx, *old_ny; /* the kinematics: the normals before the step */
+    double *r, *eps, *ut;          /* written */
+} mca_bond_block;
+
 /* Linked-pair kernels over pairs [0, count) of the arrays given (see mca_kernels.c). */
-size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
-                              const double *restrict x, const double *restrict y,
-                              const double *restrict th, const double *restrict r0,
-                              const double *restrict th0, double *restrict phi, double *restrict ut,
-                              double *restrict nx, double *restrict ny, double *restrict rr,
-                              double *restrict eps, const double *restrict ox,
-                              const double *restrict oy, double lx, double ly, int rot);
-void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
-                         const double *restrict x, const double *restrict y,
-                         const double *restrict th, const double *restrict r0,
-                         const double *restrict th0, const double *restrict phi,
-                         double *restrict ut, double *restrict rr, double *restrict eps, double lx,
-                         double ly, int rot);
+size_t qf_mca_bond_kinematics(const mca_bond_block *block, const mca_frame *frame);
+void qf_mca_bond_measure(const mca_bond_block *block, const mca_frame *frame);
 void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                         const double *restrict theta, const double *restrict r0,
                         const double *restrict eps, const double *restrict ut,

@@ -42,8 +42,7 @@ static inline double mca_law_shear_stress(double G2, double ut, double r0) { ret
 /* The force (fx, fy) of a linked pair on its i end (-f on its j end) and its torque on both
  * ends, for unit normal (nx, ny) from i to j at distance r. */
 static inline void mca_law_bond_force(double S, double sn, double tau, double r0, double r,
-                                      double nx, double ny, double *fx, double *fy,
-                                      double *torque)
+                                      double nx, double ny, double *fx, double *fy, double *torque)
 {
     double ft = tau * r0 / r;
     *fx = S * (sn * nx - ft * ny);

@@ -13,17 +13,17 @@
 /* An unlinked contact candidate and its geometry and forces at the last evaluation. */
 typedef struct mca_pair {
     int32_t i, j;
-    double r0;       /* reference distance */
-    double ut;       /* relative tangential displacement at the contact, m */
-    double phi;      /* bond rotation since linking, rad (accumulated continuously) */
-    double th0;      /* theta_i + theta_j at linking, rad */
-    double sn, tau;  /* normal and shear stress, Pa */
-    double eps;      /* central strain (r - r0)/r0 */
-    double nx, ny;   /* unit normal i -> j */
-    double r;        /* current distance */
-    double fx, fy;   /* force on the i end at the last evaluation (-f on j), N */
-    double tq;       /* torque on both ends, N m */
-    int32_t active;  /* 1 when touching at the last evaluation */
+    double r0;      /* reference distance */
+    double ut;      /* relative tangential displacement at the contact, m */
+    double phi;     /* bond rotation since linking, rad (accumulated continuously) */
+    double th0;     /* theta_i + theta_j at linking, rad */
+    double sn, tau; /* normal and shear stress, Pa */
+    double eps;     /* central strain (r - r0)/r0 */
+    double nx, ny;  /* unit normal i -> j */
+    double r;       /* current distance */
+    double fx, fy;  /* force on the i end at the last evaluation (-f on j), N */
+    double tq;      /* torque on both ends, N m */
+    int32_t active; /* 1 when touching at the last evaluation */
 } mca_pair;
 
 /* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
@@ -43,7 +43,7 @@ typedef struct mca_bonds {
                                            * ut, r and eps are as of the last
                                            * qf_mca_measure_pairs (the stepping sweep keeps
                                            * them in its ring only) */
-    double *state, *backup;   /* MCA_BOND_FIELDS x cap */
+    double *state, *backup;               /* MCA_BOND_FIELDS x cap */
     /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
     int32_t *start;
     /* Scratch ring of the sweep (qf_mca_size_ring): for pair b in slot s = b & ring_mask,
@@ -64,7 +64,7 @@ typedef struct mca_bonds {
      * number of used slots. */
     int32_t *inc, *nlinks;
     int32_t *rinc; /* per incidence slot, its entry in the ring of the sweep (below) */
-    size_t cap; /* >= nbonds + 1 (the padding pair) */
+    size_t cap;    /* >= nbonds + 1 (the padding pair) */
 } mca_bonds;
 
 #endif

@@ -55,12 +55,31 @@ static void bond_turn_fixup(qf_mca *m, size_t b0, size_t count, const double *ox
 /* The bits of the sweep's ring values: qf_mca_bond_measure repeats the expressions of
  * qf_mca_bond_kinematics (and of the atan2 fixup's u_t) on the positions and rotations the
  * sweep left. */
+/* The automata as the kinematics kernels read them. */
+static mca_frame frame_of(const qf_mca *m)
+{
+    return (mca_frame){.x = m->x,
+                       .y = m->y,
+                       .angle = m->th,
+                       .lx = m->sc.lx,
+                       .ly = m->co.periodic_y ? m->sc.ly : DBL_MAX,
+                       .rotation = m->co.rotation != 0};
+}
+
 void qf_mca_measure_pairs(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
-    qf_mca_bond_measure(m->nbonds, bd->i, bd->j, m->x, m->y, m->th, bd->r0, bd->th0, bd->phi,
-                        bd->ut, bd->r, bd->eps, m->sc.lx, m->co.periodic_y ? m->sc.ly : DBL_MAX,
-                        m->co.rotation != 0);
+    mca_frame frame = frame_of(m);
+    mca_bond_block all = {.count = m->nbonds,
+                          .i = bd->i,
+                          .j = bd->j,
+                          .r0 = bd->r0,
+                          .th0 = bd->th0,
+                          .phi = bd->phi,
+                          .r = bd->r,
+                          .eps = bd->eps,
+                          .ut = bd->ut};
+    qf_mca_bond_measure(&all, &frame);
 }
 
 int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
@@ -104,6 +123,7 @@ static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
         p->active = p->r < p->r0;
     }
     double ox[BOND_BLOCK], oy[BOND_BLOCK];
+    mca_frame frame = frame_of(m);
     size_t end = (size_t)bd->start[hi];
     for (size_t b0 = (size_t)bd->start[lo]; b0 < end;) {
         /* Blocks that do not wrap around the ring, which takes r, eps and u_t. */
@@ -112,10 +132,20 @@ static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
         cnt = cnt < end - b0 ? cnt : end - b0;
         memcpy(ox, bd->nx + b0, cnt * sizeof *ox);
         memcpy(oy, bd->ny + b0, cnt * sizeof *oy);
-        size_t slow = qf_mca_bond_kinematics(
-            cnt, bd->i + b0, bd->j + b0, m->x, m->y, m->th, bd->r0 + b0, bd->th0 + b0, bd->phi + b0,
-            bd->rut + slot, bd->nx + b0, bd->ny + b0, bd->rr + slot, bd->reps + slot, ox, oy,
-            m->sc.lx, m->co.periodic_y ? m->sc.ly : DBL_MAX, m->co.rotation != 0);
+        mca_bond_block block = {.count = cnt,
+                                .i = bd->i + b0,
+                                .j = bd->j + b0,
+                                .r0 = bd->r0 + b0,
+                                .th0 = bd->th0 + b0,
+                                .phi = bd->phi + b0,
+                                .nx = bd->nx + b0,
+                                .ny = bd->ny + b0,
+                                .old_nx = ox,
+                                .old_ny = oy,
+                                .r = bd->rr + slot,
+                                .eps = bd->reps + slot,
+                                .ut = bd->rut + slot};
+        size_t slow = qf_mca_bond_kinematics(&block, &frame);
         if (slow)
             bond_turn_fixup(m, b0, cnt, ox, oy, bd->rut + slot);
         b0 += cnt;

@@ -17,13 +17,13 @@
 /* What the tests read about a domain. */
 typedef struct mca_testing_info {
     size_t automata, linked_pairs, contacts; /* contacts: candidates in the list */
-    size_t reach;                  /* the largest index distance of a pair (the sweep's lag) */
-    int64_t step_lag;              /* the index distance between the steps of a fused sweep */
-    size_t free_lo, free_hi;       /* the free automata [free_lo, free_hi) */
-    uint64_t fused_steps, reruns;  /* steps run in fused blocks; calls run again */
-    double dt;                     /* the step, s */
-    double top_y;                  /* the rigid top's y offset, m */
-    double lx;                     /* the box length in x, m */
+    size_t reach;                 /* the largest index distance of a pair (the sweep's lag) */
+    int64_t step_lag;             /* the index distance between the steps of a fused sweep */
+    size_t free_lo, free_hi;      /* the free automata [free_lo, free_hi) */
+    uint64_t fused_steps, reruns; /* steps run in fused blocks; calls run again */
+    double dt;                    /* the step, s */
+    double top_y;                 /* the rigid top's y offset, m */
+    double lx;                    /* the box length in x, m */
 } mca_testing_info;
 mca_testing_info qf_mca_testing_info(const qf_mca *m);
 mca_coeffs qf_mca_testing_coeffs(const qf_mca *m);

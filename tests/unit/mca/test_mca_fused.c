@@ -93,9 +93,8 @@ static void fused_against_single(const setup *u, int fuse, double margin, uint64
                   "%llu reruns, %llu rebuilds, reach %zu, step lag %lld of %zu\n",
                   u->boundary, u->columns, u->rows, u->rotation, u->viscous, fuse, margin,
                   (unsigned long long)ia.fused_steps, (unsigned long long)steps,
-                  (unsigned long long)ia.reruns,
-                  (unsigned long long)stats_of(a).neighbour_rebuilds, ia.reach,
-                  (long long)ia.step_lag, ia.automata);
+                  (unsigned long long)ia.reruns, (unsigned long long)stats_of(a).neighbour_rebuilds,
+                  ia.reach, (long long)ia.step_lag, ia.automata);
     if (overlap) /* the next step starts before the last one has ended */
         assert_true(ia.step_lag < (int64_t)ia.automata);
     if (margin > 0)

@@ -59,8 +59,8 @@ static void check_limit(int rotation)
      * kinetic part is that of the half-step velocities' shadow). */
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
-    print_message("# rotation %d: 0.9 x limit (%.4g s), 1e5 steps: max E/E0 = %.4f\n",
-                  rotation, st.stable_dt, emax);
+    print_message("# rotation %d: 0.9 x limit (%.4g s), 1e5 steps: max E/E0 = %.4f\n", rotation,
+                  st.stable_dt, emax);
     assert_true(emax < 1.0 / (1.0 - 0.81));
     observables_finite(m);
     qf_mca_destroy(m);

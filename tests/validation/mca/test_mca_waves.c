@@ -28,8 +28,7 @@ static double arrival_speed(int component)
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
-    double pitch = qf_mca_testing_coeffs(m).d * sqrt(3.0) / 2.0, w = 6.0 * pitch,
-           y0 = 40.0 * pitch;
+    double pitch = qf_mca_testing_coeffs(m).d * sqrt(3.0) / 2.0, w = 6.0 * pitch, y0 = 40.0 * pitch;
     size_t n = qf_mca_testing_info(m).automata;
     const double *y = qf_mca_testing_array(m, QF_MCA_TESTING_Y);
     double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
