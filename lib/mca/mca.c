@@ -39,7 +39,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->cfg = full;
     m->fusion.max_steps = QF_MCA_FUSE_DEFAULT;
     m->fusion.margin = QF_MCA_FUSE_MARGIN;
-    qf_mca_coeffs_from(&m->cfg, &m->co);
+    qf_mca_coeffs_from(&m->cfg, &m->coeffs);
     status = qf_mca_build(m);
     if (status == QF_OK)
         status = qf_mca_size_ring(m);
@@ -64,7 +64,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
             py += m->vy[i];
             nfree++;
         }
-        if (m->co.periodic_y) /* a free block: no drift of the centre of mass */
+        if (m->coeffs.periodic_y) /* a free block: no drift of the centre of mass */
             for (size_t i = 0; i < m->n; i++) {
                 m->vx[i] -= px / (double)nfree;
                 m->vy[i] -= py / (double)nfree;
@@ -74,7 +74,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->drive.velocity = m->cfg.velocity;
     m->drive.pressure = m->cfg.pressure;
     m->drive.shear_stress = NAN;
-    if (m->co.friction)
+    if (m->coeffs.friction)
         qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, 0.0));
     qf_mca_forces(m);
     qf_mca_top_sum_forces(m);
@@ -119,27 +119,27 @@ static qf_status apply_drive(qf_mca *m)
 {
     qf_drive d = m->drive;
     d.struct_size = sizeof d;
-    d.step = m->sc.step;
-    d.time = m->sc.time;
+    d.step = m->scalars.step;
+    d.time = m->scalars.time;
     int r = m->core.drive_fn(&d, m->core.drive_user);
     if (r > 0)
         return QF_STOPPED;
     if (r < 0)
         return qf_handle_fail(&m->core, QF_ERR_ABORTED,
                               "drive callback returned %d before step %llu", r,
-                              (unsigned long long)m->sc.step);
-    double cs = sqrt(m->co.G / m->cfg.density);
+                              (unsigned long long)m->scalars.step);
+    double cs = sqrt(m->coeffs.G / m->cfg.density);
     if (!isfinite(d.velocity) || fabs(d.velocity) > 0.1 * cs)
         return qf_handle_fail(
             &m->core, QF_ERR_INVALID_ARGUMENT,
             "drive callback set velocity = %g m/s before step %llu: must be finite with "
             "|velocity| <= 0.1 c_s = %g m/s",
-            d.velocity, (unsigned long long)m->sc.step, 0.1 * cs);
+            d.velocity, (unsigned long long)m->scalars.step, 0.1 * cs);
     if (!(d.pressure > 0) || !isfinite(d.pressure))
         return qf_handle_fail(
             &m->core, QF_ERR_INVALID_ARGUMENT,
             "drive callback set pressure = %g Pa before step %llu: must be finite and > 0",
-            d.pressure, (unsigned long long)m->sc.step);
+            d.pressure, (unsigned long long)m->scalars.step);
     m->drive.velocity = d.velocity;
     m->drive.pressure = d.pressure;
     return QF_OK;
@@ -152,9 +152,9 @@ static qf_status apply_drive(qf_mca *m)
 /* The bounds of the state screen for a step h (the top's y offset as at the screen). */
 static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
 {
-    how->ylo = -2.0 * m->co.d;
-    how->yhi = m->co.ly + m->sc.top_y + 2.0 * m->co.d;
-    how->vmax = 0.5 * m->co.d / h;
+    how->ylo = -2.0 * m->coeffs.d;
+    how->yhi = m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d;
+    how->vmax = 0.5 * m->coeffs.d / h;
     how->wmax = 1.0 / h;
 }
 
@@ -165,16 +165,16 @@ static long check_state(const qf_mca *m, const mca_sweep *how, int suspect, int 
     double ylo = how->ylo, yhi = how->yhi, vmax = how->vmax, wmax = how->wmax;
     *lost = 0;
     for (size_t i = 0; suspect && i < m->n; i++) {
-        double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->th[i] + m->om[i];
+        double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->angle[i] + m->omega[i];
         if (!isfinite(s)) {
             *why = "non-finite state";
             return (long)i;
         }
-        if (!(fabs(m->vx[i]) <= vmax && fabs(m->vy[i]) <= vmax && fabs(m->om[i]) <= wmax)) {
+        if (!(fabs(m->vx[i]) <= vmax && fabs(m->vy[i]) <= vmax && fabs(m->omega[i]) <= wmax)) {
             *why = "an automaton moving more than d/2 or turning more than 1 rad per step";
             return (long)i;
         }
-        if (m->co.friction && (m->y[i] < ylo || m->y[i] > yhi)) {
+        if (m->coeffs.friction && (m->y[i] < ylo || m->y[i] > yhi)) {
             *lost = 1;
             return (long)i;
         }
@@ -196,9 +196,9 @@ static void drift_all(qf_mca *m, double hm, double hj, double h)
         m->vy[i] += hm * m->fy[i];
         m->x[i] += h * m->vx[i];
         m->y[i] += h * m->vy[i];
-        if (m->co.rotation) {
-            m->om[i] += hj * m->tq[i];
-            m->th[i] += h * m->om[i];
+        if (m->coeffs.rotation) {
+            m->omega[i] += hj * m->torque[i];
+            m->angle[i] += h * m->omega[i];
         }
     }
 }
@@ -206,9 +206,9 @@ static void drift_all(qf_mca *m, double hm, double hj, double h)
 /* A completed step h. */
 static void count_step(qf_mca *m, double h)
 {
-    m->sc.time = m->sc.time + h;
-    m->sc.step++;
-    m->stats.steps = m->sc.step;
+    m->scalars.time = m->scalars.time + h;
+    m->scalars.step++;
+    m->stats.steps = m->scalars.step;
     m->stats.contacts = m->active_contacts;
 }
 
@@ -216,13 +216,13 @@ static void count_step(qf_mca *m, double h)
  * runs steps again after a failed fused block passes steps it has observed). */
 static qf_status observe(qf_mca *m)
 {
-    if (!qf_handle_observer_due(&m->core, m->sc.step) || m->sc.step <= m->observed)
+    if (!qf_handle_observer_due(&m->core, m->scalars.step) || m->scalars.step <= m->observed)
         return QF_OK;
-    m->observed = m->sc.step;
+    m->observed = m->scalars.step;
     qf_mca_measure_pairs(m);
     qf_observation obs;
     qf_mca_fill_observation(m, &obs);
-    return qf_handle_observe(&m->core, &obs, "step", m->sc.step);
+    return qf_handle_observe(&m->core, &obs, "step", m->scalars.step);
 }
 
 /* 1 when the last sweep predicted that the next step's drift needs a rebuild. */
@@ -241,14 +241,14 @@ static qf_status rebuild_contacts(qf_mca *m)
  * rebuild of the contacts if the test says so. */
 static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
 {
-    const mca_coeffs *co = &m->co;
+    const mca_coeffs *coeffs = &m->coeffs;
     *how = (mca_sweep){.kinematics = 1,
                        .kick = 1,
                        .h = h,
-                       .hm = 0.5 * h / co->m,
-                       .hj = 0.5 * h / co->J,
+                       .hm = 0.5 * h / coeffs->m,
+                       .hj = 0.5 * h / coeffs->J,
                        .steps = 1};
-    if (co->friction)
+    if (coeffs->friction)
         qf_mca_top_open(m, h);
     how->drift = m->next.valid && m->next.h == h && !rebuild_predicted(m) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
@@ -260,13 +260,13 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
             if (status != QF_OK)
                 return qf_handle_fail(&m->core, status,
                                       "out of memory for the contact list in step %llu",
-                                      (unsigned long long)m->sc.step);
+                                      (unsigned long long)m->scalars.step);
         }
     }
-    if (m->ring_short && qf_mca_size_ring(m) != QF_OK)
+    if (m->ring_too_small && qf_mca_size_ring(m) != QF_OK)
         return qf_handle_fail(&m->core, QF_ERR_OUT_OF_MEMORY,
                               "out of memory for the pair values of the sweep in step %llu",
-                              (unsigned long long)m->sc.step);
+                              (unsigned long long)m->scalars.step);
     screen_bounds(m, h, how);
     return QF_OK;
 }
@@ -279,7 +279,7 @@ static qf_status step_once(qf_mca *m, double h)
         if (status != QF_OK)
             return status;
     }
-    double t0 = m->sc.time;
+    double t0 = m->scalars.time;
     mca_sweep how;
     qf_status status = open_step(m, h, &how);
     if (status != QF_OK)
@@ -287,7 +287,7 @@ static qf_status step_once(qf_mca *m, double h)
     /* The forces at the new positions, the closing half kick and the state screen in one
      * sweep; the top's state changes after it, so its row is screened again. */
     int suspect = qf_mca_sweep(m, &how);
-    if (m->co.friction) {
+    if (m->coeffs.friction) {
         qf_mca_top_close(m, h);
         screen_bounds(m, h, &how);
         suspect |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, &how);
@@ -302,13 +302,13 @@ static qf_status step_once(qf_mca *m, double h)
                 "automaton %ld (row %d) left the domain through a non-periodic side in "
                 "step %llu (t = %.6g s, y = %.6g m); the state of the start of the call "
                 "is restored",
-                bad, m->row[bad], (unsigned long long)m->sc.step, t0, m->y[bad]);
+                bad, m->row[bad], (unsigned long long)m->scalars.step, t0, m->y[bad]);
         return qf_handle_fail(
             &m->core, QF_ERR_UNSTABLE,
             "mca step %llu (t = %.6g s) blew up at automaton %ld (row %d): %s; dt = "
             "%.6g s (stable limit %.6g s); the state of the start of the call is "
             "restored",
-            (unsigned long long)m->sc.step, t0, bad, m->row[bad], why, h, m->stable_dt);
+            (unsigned long long)m->scalars.step, t0, bad, m->row[bad], why, h, m->stable_dt);
     }
     count_step(m, h);
     return observe(m);
@@ -320,18 +320,18 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
 {
     qf_mca *m = context;
     int again = 0;
-    if (m->co.friction) {
+    if (m->coeffs.friction) {
         qf_mca_top_close(m, how->h);
         again |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, how);
         /* The lost test of check_state, with the top's offset of this step. */
-        again |= !(tally->ymax <= m->co.ly + m->sc.top_y + 2.0 * m->co.d);
+        again |= !(tally->ymax <= m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d);
     }
     m->active_contacts = tally->active;
     count_step(m, how->h);
     if (opens_next) {
         /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
         again |= tally->moved2 > qf_mca_skin_limit2(m);
-        if (m->co.friction) {
+        if (m->coeffs.friction) {
             qf_mca_top_open(m, how->h);
             again |= qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
         }
@@ -350,12 +350,12 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fusion.max_steps <= 1 || m->sc.step < m->fusion.replay_until || m->core.drive_fn ||
-        !m->free_range || !m->next.valid || m->next.h != h || left < 2)
+    if (m->fusion.max_steps <= 1 || m->scalars.step < m->fusion.single_steps_until ||
+        m->core.drive_fn || !m->free_range || !m->next.valid || m->next.h != h || left < 2)
         return 1;
     uint64_t steps = left < (uint64_t)m->fusion.max_steps ? left : (uint64_t)m->fusion.max_steps;
     if (m->core.observe_fn) {
-        uint64_t due = m->core.observe_every - m->sc.step % m->core.observe_every;
+        uint64_t due = m->core.observe_every - m->scalars.step % m->core.observe_every;
         steps = due < steps ? due : steps;
     }
     double top2, top_stride2, lim = sqrt(qf_mca_skin_limit2(m));
@@ -395,8 +395,8 @@ static int run_block(qf_mca *m, double h, int steps, qf_status *status)
 
 static double **dynamic_arrays(qf_mca *m, double **a)
 {
-    a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->th;
-    a[5] = m->om, a[6] = m->fx, a[7] = m->fy, a[8] = m->tq;
+    a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->angle;
+    a[5] = m->omega, a[6] = m->fx, a[7] = m->fy, a[8] = m->torque;
     a[9] = m->xref, a[10] = m->yref;
     return a;
 }
@@ -413,7 +413,7 @@ static void save(qf_mca *m, qf_drive *drive)
     if (m->ncontacts)
         memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
     m->backup_ncontacts = m->ncontacts;
-    m->backup_sc = m->sc;
+    m->backup_scalars = m->scalars;
     m->backup_stats = m->stats;
     m->backup_next = m->next;
     *drive = m->drive;
@@ -426,7 +426,7 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
     memcpy(m->bond.state, m->bond.backup, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
-    m->sc = m->backup_sc;
+    m->scalars = m->backup_scalars;
     m->drive = *drive;
 }
 
@@ -441,7 +441,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    m->stats.steps = m->sc.step;
+    m->stats.steps = m->scalars.step;
 }
 
 /* Before a rerun: the start of the call exactly, the contact list and the prediction
@@ -464,14 +464,14 @@ static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
  * shorter): the steps a block may take. */
 static uint64_t full_steps_before(const qf_mca *m, double dt, double t_end)
 {
-    double k = floor((t_end - m->sc.time) / dt) - 1.0;
+    double k = floor((t_end - m->scalars.time) / dt) - 1.0;
     return k >= 1.0 ? (k < 1e18 ? (uint64_t)k : UINT64_MAX) : 0;
 }
 
 /* 1 while the call has steps to take (count of them, or until t_end when count is NaN). */
 static int steps_left(const qf_mca *m, uint64_t first, uint64_t count, double t_end)
 {
-    return isnan(t_end) ? m->sc.step - first < count : m->sc.time < t_end;
+    return isnan(t_end) ? m->scalars.step - first < count : m->scalars.time < t_end;
 }
 
 /* Steps the call: fused blocks where plan_block allows them, single steps elsewhere. A block
@@ -484,19 +484,19 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
     m->core.last_error[0] = '\0';
     save(m, &drive);
     m->core.busy = 1;
-    m->fusion.replay_until = 0;
-    m->observed = m->sc.step;
-    uint64_t first = m->sc.step;
+    m->fusion.single_steps_until = 0;
+    m->observed = m->scalars.step;
+    uint64_t first = m->scalars.step;
     qf_status status = QF_OK;
     double dt = m->dt;
     for (int failures = 0;;) {
         uint64_t failed_end = 0; /* the last step + 1 of a failed block */
         while (status == QF_OK && steps_left(m, first, count, t_end)) {
             uint64_t left =
-                isnan(t_end) ? count - (m->sc.step - first) : full_steps_before(m, dt, t_end);
+                isnan(t_end) ? count - (m->scalars.step - first) : full_steps_before(m, dt, t_end);
             int steps = plan_block(m, dt, left);
             if (steps > 1) {
-                uint64_t start = m->sc.step;
+                uint64_t start = m->scalars.step;
                 if (run_block(m, dt, steps, &status)) {
                     failed_end = start + (uint64_t)steps;
                     break;
@@ -504,11 +504,11 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
             } else if (isnan(t_end)) {
                 status = step_once(m, dt);
             } else {
-                double rest = t_end - m->sc.time;
+                double rest = t_end - m->scalars.time;
                 double h = rest <= dt * (1.0 + 1e-9) ? rest : dt;
                 status = step_once(m, h);
                 if (h == rest && status == QF_OK)
-                    m->sc.time = t_end;
+                    m->scalars.time = t_end;
             }
         }
         if (!failed_end)
@@ -517,9 +517,9 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end)
         status = restore_exactly(m, &drive);
         if (status != QF_OK)
             break;
-        m->fusion.replay_until = ++failures > 1 ? UINT64_MAX : failed_end;
+        m->fusion.single_steps_until = ++failures > 1 ? UINT64_MAX : failed_end;
     }
-    m->fusion.replay_until = 0;
+    m->fusion.single_steps_until = 0;
     m->core.busy = 0;
     qf_mca_measure_pairs(m);
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)
@@ -545,7 +545,7 @@ qf_status qf_mca_advance(qf_mca *m, double duration)
     status = qf_handle_check_duration(&m->core, "qf_mca_advance", duration);
     if (status != QF_OK)
         return status;
-    return run_steps(m, 0, m->sc.time + duration);
+    return run_steps(m, 0, m->scalars.time + duration);
 }
 
 qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
@@ -555,7 +555,7 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
     qf_status status = qf_handle_idle(&m->core, "qf_mca_apply_strain");
     if (status != QF_OK)
         return status;
-    if (!m->co.periodic_y)
+    if (!m->coeffs.periodic_y)
         return qf_handle_fail(
             &m->core, QF_ERR_NOT_SUPPORTED,
             "qf_mca_apply_strain: needs boundary 'periodic' (the friction set-up is "
@@ -570,8 +570,8 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
         m->x[i] *= 1.0 + exx;
         m->y[i] *= 1.0 + eyy;
     }
-    m->sc.lx *= 1.0 + exx;
-    m->sc.ly *= 1.0 + eyy;
+    m->scalars.lx *= 1.0 + exx;
+    m->scalars.ly *= 1.0 + eyy;
     status = rebuild_contacts(m);
     if (status != QF_OK)
         return qf_handle_fail(&m->core, status,

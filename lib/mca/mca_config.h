@@ -20,7 +20,7 @@ typedef struct mca_coeffs {
 } mca_coeffs;
 
 qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg, size_t msg_size);
-void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co);
+void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *coeffs);
 double qf_mca_viscous_dt(const qf_mca_config *cfg);
 /* Elastic limit 2/omega_max from the stiffness of a small periodic lattice; NaN on failure. */
 double qf_mca_elastic_dt(const qf_mca_config *cfg);

@@ -40,10 +40,10 @@ typedef struct mca_prediction {
 
 struct qf_mca {
     qf_mca_config cfg; /* resolved */
-    mca_coeffs co;
-    mca_scalars sc;
+    mca_coeffs coeffs;
+    mca_scalars scalars;
     size_t n;
-    double *x, *y, *vx, *vy, *th, *om, *fx, *fy, *tq;
+    double *x, *y, *vx, *vy, *angle, *omega, *fx, *fy, *torque;
     double *x0, *y0;     /* initial positions (top row reference) */
     double *xref, *yref; /* positions at the last neighbour rebuild */
     double *theta;       /* in-plane volumetric strain */
@@ -53,7 +53,7 @@ struct qf_mca {
     int32_t *body, *row;
     mca_bonds bond;
     size_t nbonds;
-    mca_pair *contacts;
+    mca_contact *contacts;
     size_t ncontacts, contacts_cap, active_contacts;
     /* Contacts of each automaton in list order: cinc[cstart[k] .. cstart[k + 1]) holds 2c
      * where k is the i end of contact c, 2c + 1 where it is the j end. */
@@ -71,17 +71,17 @@ struct qf_mca {
     int free_range;
     double top_mass;
     double *backup; /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
-                     * vy, th, om, fx, fy, tq, xref, yref */
-    mca_pair *backup_contacts;
+                     * vy, angle, omega, fx, fy, torque, xref, yref */
+    mca_contact *backup_contacts;
     size_t backup_ncontacts;
-    mca_scalars backup_sc;
+    mca_scalars backup_scalars;
     qf_mca_stats backup_stats;
     mca_prediction backup_next;
     qf_drive drive;
     qf_handle core;      /* callbacks, busy flag, last error */
     mca_prediction next; /* the next step's rebuild test, as the last sweep predicted it */
     mca_fusion fusion;   /* fused blocks: their limits, the planner's state, counters */
-    int ring_short;      /* the sweep's ring could not grow to the reach (out of memory) */
+    int ring_too_small;  /* the sweep's ring could not grow to the reach (out of memory) */
     uint64_t observed;   /* the last step the observer has seen in this call */
     double dt, stable_dt;
     double worst_strain;  /* largest |eps| of a linked pair at the last evaluation when some

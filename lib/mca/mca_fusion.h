@@ -15,12 +15,12 @@
 #define QF_MCA_FUSE_MARGIN 2.0
 
 typedef struct mca_fusion {
-    int max_steps;         /* the most steps per fused sweep (1: none); sizes the ring */
-    double margin;         /* the planner's safety factor on the skin test (tests: 0 plans
-                            * blocks that ignore the test, to exercise the reruns) */
-    uint64_t replay_until; /* after a failed fused block, single steps up to this step */
-    uint64_t reruns;       /* calls run again after a failed block (bench, tests) */
-    uint64_t fused_steps;  /* steps run in fused blocks (bench, tests) */
+    int max_steps;               /* the most steps per fused sweep (1: none); sizes the ring */
+    double margin;               /* the planner's safety factor on the skin test (tests: 0 plans
+                                  * blocks that ignore the test, to exercise the reruns) */
+    uint64_t single_steps_until; /* after a failed fused block, single steps up to this step */
+    uint64_t reruns;             /* calls run again after a failed block (bench, tests) */
+    uint64_t fused_steps;        /* steps run in fused blocks (bench, tests) */
 } mca_fusion;
 
 #endif

@@ -35,9 +35,9 @@
 QF_MULTIVERSIONED
 static size_t bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                               const double *restrict x, const double *restrict y,
-                              const double *restrict th, const double *restrict r0,
+                              const double *restrict angle, const double *restrict r0,
                               const double *restrict th0, double *restrict phi, double *restrict ut,
-                              double *restrict nx, double *restrict ny, double *restrict rr,
+                              double *restrict nx, double *restrict ny, double *restrict dist,
                               double *restrict eps, const double *restrict ox,
                               const double *restrict oy, double lx, double ly, int rot)
 {
@@ -54,9 +54,9 @@ static size_t bond_kinematics(size_t count, const int32_t *restrict bi, const in
         double p = phi[b] + keep_if(turn, ok); /* phi is never -0: + 0 keeps its bits */
         slow += (size_t)!ok;
         phi[b] = p;
-        double spin = keep_if(th[i] + th[j] - th0[b], rot);
+        double spin = keep_if(angle[i] + angle[j] - th0[b], rot);
         ut[b] = mca_law_shear_displacement(r0[b], p, spin);
-        rr[b] = r;
+        dist[b] = r;
         nx[b] = n_x;
         ny[b] = n_y;
         eps[b] = mca_law_strain(r, r0[b]);
@@ -78,17 +78,17 @@ size_t qf_mca_bond_kinematics(const mca_bond_block *block, const mca_frame *fram
 QF_MULTIVERSIONED
 static void bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                          const double *restrict x, const double *restrict y,
-                         const double *restrict th, const double *restrict r0,
+                         const double *restrict angle, const double *restrict r0,
                          const double *restrict th0, const double *restrict phi,
-                         double *restrict ut, double *restrict rr, double *restrict eps, double lx,
-                         double ly, int rot)
+                         double *restrict ut, double *restrict dist, double *restrict eps,
+                         double lx, double ly, int rot)
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
         double dx, dy, r = pair_separation(x, y, i, j, lx, ly, &dx, &dy);
-        double spin = keep_if(th[i] + th[j] - th0[b], rot);
+        double spin = keep_if(angle[i] + angle[j] - th0[b], rot);
         ut[b] = mca_law_shear_displacement(r0[b], phi[b], spin);
-        rr[b] = r;
+        dist[b] = r;
         eps[b] = mca_law_strain(r, r0[b]);
     }
 }
@@ -106,21 +106,21 @@ QF_MULTIVERSIONED
 void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                         const double *restrict theta, const double *restrict r0,
                         const double *restrict eps, const double *restrict ut,
-                        const double *restrict rr, const double *restrict nx,
+                        const double *restrict dist, const double *restrict nx,
                         const double *restrict ny, double *restrict fx, double *restrict fy,
-                        double *restrict tq, double G2, double hl, double S)
+                        double *restrict torque, double G2, double hl, double S)
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
         double s_n = mca_law_normal_stress(G2, hl, eps[b], theta[i], theta[j]);
         double t = mca_law_shear_stress(G2, ut[b], r0[b]);
-        double f_x, f_y, torque;
-        mca_law_bond_force(S, s_n, t, r0[b], rr[b], nx[b], ny[b], &f_x, &f_y, &torque);
+        double f_x, f_y, moment;
+        mca_law_bond_force(S, s_n, t, r0[b], dist[b], nx[b], ny[b], &f_x, &f_y, &moment);
         fx[2 * b] = f_x;
         fx[2 * b + 1] = -f_x;
         fy[2 * b] = f_y;
         fy[2 * b + 1] = -f_y;
-        tq[b] = torque;
+        torque[b] = moment;
     }
 }
 
@@ -143,26 +143,26 @@ void qf_mca_bond_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
 
 /* Per automaton k of [lo, hi): the forces and torques of its linked pairs, added in pair
  * order (the same terms in the same order as the scatter fx[i] += f, fx[j] -= f over the
- * pairs: x - f and x + (-f) are the same number; the ring holds f and -f, rinc the ring entry
+ * pairs: x - f and x + (-f) are the same number; the ring holds f and -f, ring_inc the ring entry
  * of each incidence slot, the padding slots an entry that holds +0). */
 QF_MULTIVERSIONED
-void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict rinc,
+void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict ring_inc,
                                const double *restrict bfx, const double *restrict bfy,
-                               const double *restrict btq, double *restrict fx, double *restrict fy,
-                               double *restrict tq, int rot)
+                               const double *restrict bond_torque, double *restrict fx,
+                               double *restrict fy, double *restrict torque, int rot)
 {
     for (size_t k = lo; k < hi; k++) {
-        const int32_t *s = rinc + QF_MCA_MAX_BONDS * k;
+        const int32_t *s = ring_inc + QF_MCA_MAX_BONDS * k;
         double ax = 0.0, ay = 0.0, at = 0.0;
         for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
             int32_t e = s[q];
             ax += bfx[e];
             ay += bfy[e];
-            at += btq[e >> 1];
+            at += bond_torque[e >> 1];
         }
         fx[k] = ax;
         fy[k] = ay;
-        tq[k] = keep_if(at, rot);
+        torque[k] = keep_if(at, rot);
     }
 }
 
@@ -273,15 +273,15 @@ double qf_mca_max(size_t lo, size_t hi, const double *restrict v)
  * mca.c (isfinite(s) is |s| <= DBL_MAX); check_state then finds which and why. */
 QF_MULTIVERSIONED
 int qf_mca_screen(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
-                  const double *restrict vx, const double *restrict vy, const double *restrict th,
-                  const double *restrict om, double vmax, double wmax, double ylo, double yhi,
-                  int friction)
+                  const double *restrict vx, const double *restrict vy,
+                  const double *restrict angle, const double *restrict omega, double vmax,
+                  double wmax, double ylo, double yhi, int friction)
 {
     int bad = 0;
     for (size_t i = lo; i < hi; i++) {
-        double s = x[i] + y[i] + vx[i] + vy[i] + th[i] + om[i];
+        double s = x[i] + y[i] + vx[i] + vy[i] + angle[i] + omega[i];
         bad |= !(fabs(s) <= DBL_MAX);
-        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(om[i]) <= wmax);
+        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(omega[i]) <= wmax);
         bad |= friction & ((y[i] < ylo) | (y[i] > yhi));
     }
     return bad;

@@ -82,16 +82,16 @@ void qf_mca_bond_measure(const mca_bond_block *block, const mca_frame *frame);
 void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                         const double *restrict theta, const double *restrict r0,
                         const double *restrict eps, const double *restrict ut,
-                        const double *restrict rr, const double *restrict nx,
+                        const double *restrict dist, const double *restrict nx,
                         const double *restrict ny, double *restrict fx, double *restrict fy,
-                        double *restrict tq, double G2, double hl, double S);
+                        double *restrict torque, double G2, double hl, double S);
 void qf_mca_bond_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
                              const int32_t *restrict nl, const double *restrict eps,
                              double *restrict esum, int32_t *restrict ncount);
-void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict rinc,
+void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict ring_inc,
                                const double *restrict bfx, const double *restrict bfy,
-                               const double *restrict btq, double *restrict fx, double *restrict fy,
-                               double *restrict tq, int rot);
+                               const double *restrict bond_torque, double *restrict fx,
+                               double *restrict fy, double *restrict torque, int rot);
 int qf_mca_strain_beyond(size_t count, const double *restrict eps, double limit);
 void qf_mca_volumetric_strains(size_t lo, size_t hi, const double *restrict esum,
                                const int32_t *restrict ncount, double *restrict theta);
@@ -110,8 +110,8 @@ void qf_mca_drift_extent(size_t lo, size_t hi, const double *restrict x, const d
  * bit: the screen reports it anyway). */
 double qf_mca_max(size_t lo, size_t hi, const double *restrict v);
 int qf_mca_screen(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
-                  const double *restrict vx, const double *restrict vy, const double *restrict th,
-                  const double *restrict om, double vmax, double wmax, double ylo, double yhi,
-                  int friction);
+                  const double *restrict vx, const double *restrict vy,
+                  const double *restrict angle, const double *restrict omega, double vmax,
+                  double wmax, double ylo, double yhi, int friction);
 
 #endif

@@ -15,8 +15,8 @@
 
 void qf_mca_free_arrays(qf_mca *m)
 {
-    double *d[] = {m->x,  m->y,  m->vx, m->vy,   m->th,   m->om,    m->fx,    m->fy,
-                   m->tq, m->x0, m->y0, m->xref, m->yref, m->theta, m->backup};
+    double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,    m->fy,
+                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->backup};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -30,9 +30,10 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.th0);
     free(m->bond.state);
     free(m->bond.backup);
-    free(m->bond.fx); /* one block with fy, tq, reps, rut and rr (qf_mca_size_ring) */
+    free(m->bond
+             .fx); /* one block with fy, torque, ring_eps, ring_ut and ring_r (qf_mca_size_ring) */
     free(m->bond.inc);
-    free(m->bond.rinc);
+    free(m->bond.ring_inc);
     free(m->bond.nlinks);
     free(m->bond.start);
     free(m->contacts);
@@ -65,14 +66,14 @@ static void add_bond(qf_mca *m, size_t i, size_t j)
     size_t b = m->nbonds;
     bd->i[b] = (int32_t)i;
     bd->j[b] = (int32_t)j;
-    bd->r0[b] = m->co.d;
-    bd->r[b] = m->co.d;
+    bd->r0[b] = m->coeffs.d;
+    bd->r[b] = m->coeffs.d;
     bd->th0[b] = 0.0;
     bd->phi[b] = bd->ut[b] = bd->eps[b] = 0.0;
     /* The reference normal of the packing: the first evaluation measures phi from it. */
-    double dx = qf_mca_min_image(m->x[j] - m->x[i], m->sc.lx), dy = m->y[j] - m->y[i];
-    if (m->co.periodic_y)
-        dy = qf_mca_min_image(dy, m->sc.ly);
+    double dx = qf_mca_min_image(m->x[j] - m->x[i], m->scalars.lx), dy = m->y[j] - m->y[i];
+    if (m->coeffs.periodic_y)
+        dy = qf_mca_min_image(dy, m->scalars.ly);
     double r = sqrt(dx * dx + dy * dy);
     bd->nx[b] = dx / r;
     bd->ny[b] = dy / r;
@@ -100,11 +101,11 @@ qf_status qf_mca_build(qf_mca *m)
     m->y = dalloc(n, &ok);
     m->vx = dalloc(n, &ok);
     m->vy = dalloc(n, &ok);
-    m->th = dalloc(n, &ok);
-    m->om = dalloc(n, &ok);
+    m->angle = dalloc(n, &ok);
+    m->omega = dalloc(n, &ok);
     m->fx = dalloc(n, &ok);
     m->fy = dalloc(n, &ok);
-    m->tq = dalloc(n, &ok);
+    m->torque = dalloc(n, &ok);
     m->x0 = dalloc(n, &ok);
     m->y0 = dalloc(n, &ok);
     m->xref = dalloc(n, &ok);
@@ -135,7 +136,7 @@ qf_status qf_mca_build(qf_mca *m)
         *view[f] = bd->state + f * cap;
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         m->bond_of[k] = -1;
-    double d = m->co.d, pitch = d * sqrt(3.0) / 2.0;
+    double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
     size_t half = nr / 2;
     for (size_t r = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {
@@ -143,7 +144,7 @@ qf_status qf_mca_build(qf_mca *m)
             m->x[k] = m->x0[k] = ((double)c + 0.5 * (double)(r % 2)) * d;
             m->y[k] = m->y0[k] = (double)r * pitch;
             m->row[k] = (int32_t)r;
-            if (m->co.periodic_y) {
+            if (m->coeffs.periodic_y) {
                 m->body[k] = QF_MCA_BODY_UPPER;
             } else if (r == 0) {
                 m->body[k] = QF_MCA_BODY_BASE;
@@ -156,8 +157,8 @@ qf_status qf_mca_build(qf_mca *m)
             }
         }
     }
-    m->sc.lx = m->co.lx;
-    m->sc.ly = m->co.ly;
+    m->scalars.lx = m->coeffs.lx;
+    m->scalars.ly = m->coeffs.ly;
     m->nbonds = 0;
     for (size_t r = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {
@@ -167,7 +168,7 @@ qf_status qf_mca_build(qf_mca *m)
             size_t nb[3];
             size_t cnt = 0;
             nb[cnt++] = r * nc + (c + 1) % nc;
-            if (r + 1 < nr || m->co.periodic_y) {
+            if (r + 1 < nr || m->coeffs.periodic_y) {
                 size_t ru = (r + 1) % nr;
                 size_t ca = r % 2 == 0 ? (c + nc - 1) % nc : c;
                 size_t cb = r % 2 == 0 ? c : (c + 1) % nc;
@@ -179,10 +180,10 @@ qf_status qf_mca_build(qf_mca *m)
                     add_bond(m, i, nb[q]);
         }
     }
-    m->sc.lx = m->co.lx;
-    m->sc.ly = m->co.ly;
-    m->ntop = m->co.friction ? nc : 0;
-    m->top_mass = m->cfg.top_mass_factor * (double)nc * m->co.m;
+    m->scalars.lx = m->coeffs.lx;
+    m->scalars.ly = m->coeffs.ly;
+    m->ntop = m->coeffs.friction ? nc : 0;
+    m->top_mass = m->cfg.top_mass_factor * (double)nc * m->coeffs.m;
     /* The free automata form one index range (all rows but the rigid ones at the ends):
      * the integrator's loops then run without a test per automaton. */
     size_t lo = 0, hi = n;
@@ -204,12 +205,12 @@ qf_status qf_mca_index_bonds(qf_mca *m)
     mca_bonds *bd = &m->bond;
     size_t n = m->n, pad = m->nbonds;
     free(bd->inc);
-    free(bd->rinc);
+    free(bd->ring_inc);
     free(bd->nlinks);
     bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
-    bd->rinc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->rinc);
+    bd->ring_inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->ring_inc);
     bd->nlinks = calloc(n ? n : 1, sizeof *bd->nlinks);
-    if (!bd->inc || !bd->rinc || !bd->nlinks)
+    if (!bd->inc || !bd->ring_inc || !bd->nlinks)
         return QF_ERR_OUT_OF_MEMORY;
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         bd->inc[k] = (int32_t)(2 * pad);

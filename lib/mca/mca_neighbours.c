@@ -27,8 +27,8 @@ static int push_contact(qf_mca *m, size_t i, size_t j)
 {
     if (m->ncontacts == m->contacts_cap) {
         size_t cap = m->contacts_cap ? 2 * m->contacts_cap : 64;
-        mca_pair *p = realloc(m->contacts, cap * sizeof *p);
-        mca_pair *b = realloc(m->backup_contacts, cap * sizeof *b);
+        mca_contact *p = realloc(m->contacts, cap * sizeof *p);
+        mca_contact *b = realloc(m->backup_contacts, cap * sizeof *b);
         if (p)
             m->contacts = p;
         if (b)
@@ -37,11 +37,11 @@ static int push_contact(qf_mca *m, size_t i, size_t j)
             return 0;
         m->contacts_cap = cap;
     }
-    mca_pair *p = &m->contacts[m->ncontacts++];
+    mca_contact *p = &m->contacts[m->ncontacts++];
     memset(p, 0, sizeof *p);
     p->i = (int32_t)i;
     p->j = (int32_t)j;
-    p->r0 = m->co.d;
+    p->r0 = m->coeffs.d;
     return 1;
 }
 
@@ -86,10 +86,10 @@ static double wrap(double v, double l) { return v - l * floor(v / l); }
 
 qf_status qf_mca_rebuild_contacts(qf_mca *m)
 {
-    const mca_coeffs *co = &m->co;
-    double lx = m->sc.lx, ly = m->sc.ly, rc = co->rc;
+    const mca_coeffs *coeffs = &m->coeffs;
+    double lx = m->scalars.lx, ly = m->scalars.ly, rc = coeffs->rc;
     double ymin = 0, ymax = ly;
-    if (!co->periodic_y) {
+    if (!coeffs->periodic_y) {
         ymin = HUGE_VAL;
         ymax = -HUGE_VAL;
         for (size_t i = 0; i < m->n; i++) {
@@ -103,14 +103,14 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     if (ncx < 3)
         ncx = 1;
     size_t ncy;
-    if (co->periodic_y) {
+    if (coeffs->periodic_y) {
         ncy = (size_t)floor(ly / rc);
         if (ncy < 3)
             ncy = 1;
     } else {
         ncy = (size_t)floor((ymax - ymin) / rc) + 1;
     }
-    double wx = lx / (double)ncx, wy = co->periodic_y ? ly / (double)ncy : rc;
+    double wx = lx / (double)ncx, wy = coeffs->periodic_y ? ly / (double)ncy : rc;
     size_t ncell = ncx * ncy;
     if (ncell > m->cells_cap) {
         int32_t *h = realloc(m->cell_head, ncell * sizeof *h);
@@ -132,7 +132,7 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
         size_t cx = (size_t)(wrap(m->x[k], lx) / wx);
         if (cx >= ncx)
             cx = ncx - 1;
-        double yy = co->periodic_y ? wrap(m->y[k], ly) : m->y[k] - ymin;
+        double yy = coeffs->periodic_y ? wrap(m->y[k], ly) : m->y[k] - ymin;
         size_t cy = (size_t)(yy / wy);
         if (cy >= ncy)
             cy = ncy - 1;
@@ -148,7 +148,7 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
             size_t st[9], ns = 0;
             for (int oy = -1; oy <= 1; oy++) {
                 long yy = (long)cy + oy;
-                if (co->periodic_y)
+                if (coeffs->periodic_y)
                     yy = (yy + (long)ncy) % (long)ncy;
                 else if (yy < 0 || yy >= (long)ncy)
                     continue;
@@ -171,7 +171,7 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
                             continue;
                         double dx = qf_mca_min_image(m->x[j] - m->x[i], lx);
                         double dy = m->y[j] - m->y[i];
-                        if (co->periodic_y)
+                        if (coeffs->periodic_y)
                             dy = qf_mca_min_image(dy, ly);
                         if (dx * dx + dy * dy > rc2 || linked(m, (size_t)i, (size_t)j))
                             continue;
@@ -209,7 +209,7 @@ double qf_mca_skin_limit2(const qf_mca *m)
 {
     double lim2 = 0.25 * m->cfg.skin * m->cfg.skin;
     if (m->cfg.skin == 0)
-        lim2 = 0.25 * 0.01 * m->co.d * m->co.d;
+        lim2 = 0.25 * 0.01 * m->coeffs.d * m->coeffs.d;
     return lim2;
 }
 

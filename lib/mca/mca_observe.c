@@ -13,14 +13,14 @@
 
 void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
 {
-    double area = m->sc.lx * m->co.tz;
+    double area = m->scalars.lx * m->coeffs.tz;
     o->struct_size = sizeof *o;
-    o->step = m->sc.step;
-    o->time = m->sc.time;
-    if (m->co.friction) {
+    o->step = m->scalars.step;
+    o->time = m->scalars.time;
+    if (m->coeffs.friction) {
         /* The drive holds the top against the pull of the bodies: shear = -F_x / area. */
-        double shear = -m->sc.top_fx / area;
-        o->sliding_velocity = m->drive.velocity * qf_mca_ramp(m, m->sc.time);
+        double shear = -m->scalars.top_fx / area;
+        o->sliding_velocity = m->drive.velocity * qf_mca_ramp(m, m->scalars.time);
         o->normal_stress = m->drive.pressure;
         o->shear_stress = shear;
         o->friction_coefficient = shear / m->drive.pressure;
@@ -51,7 +51,7 @@ qf_status qf_mca_observe(const qf_mca *m, qf_observation *obs)
 /* Mean vx per row-high bin of the current y (the buffer holds the sums, then the means). */
 static void velocity_profile(const qf_mca *m, double *out, size_t bins)
 {
-    double pitch = m->co.d * sqrt(3.0) / 2.0;
+    double pitch = m->coeffs.d * sqrt(3.0) / 2.0;
     memset(out, 0, bins * sizeof *out);
     size_t *count = calloc(bins, sizeof *count);
     if (count == NULL) {
@@ -59,11 +59,12 @@ static void velocity_profile(const qf_mca *m, double *out, size_t bins)
             out[b] = NAN;
         return;
     }
+    double ly = m->scalars.ly;
     for (size_t i = 0; i < m->n; i++) {
-        double y = m->co.periodic_y ? m->y[i] - m->sc.ly * floor(m->y[i] / m->sc.ly) : m->y[i];
-        double f = floor(y / (pitch * m->sc.ly / m->co.ly) + 0.5);
+        double y = m->coeffs.periodic_y ? m->y[i] - ly * floor(m->y[i] / ly) : m->y[i];
+        double f = floor(y / (pitch * ly / m->coeffs.ly) + 0.5);
         long b = (long)fmin(fmax(f, 0.0), (double)(bins - 1));
-        if (m->co.periodic_y && (size_t)b == bins - 1 && f >= (double)bins)
+        if (m->coeffs.periodic_y && (size_t)b == bins - 1 && f >= (double)bins)
             b = 0;
         out[b] += m->vx[i];
         count[b]++;
@@ -117,10 +118,10 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
         }
         break;
     case QF_MCA_ANGLES:
-        memcpy(buffer, m->th, m->n * sizeof *buffer);
+        memcpy(buffer, m->angle, m->n * sizeof *buffer);
         break;
     case QF_MCA_OMEGAS:
-        memcpy(buffer, m->om, m->n * sizeof *buffer);
+        memcpy(buffer, m->omega, m->n * sizeof *buffer);
         break;
     case QF_MCA_STRESS:
         qf_mca_all_stresses(m, buffer);
@@ -184,8 +185,8 @@ qf_status qf_mca_energy_get(const qf_mca *m, qf_mca_energy *e)
     for (size_t i = 0; i < m->n; i++) {
         if (m->kind[i] != MCA_FREE)
             continue;
-        px += m->co.m * m->vx[i];
-        py += m->co.m * m->vy[i];
+        px += m->coeffs.m * m->vx[i];
+        py += m->coeffs.m * m->vy[i];
     }
     full.momentum_x = px;
     full.momentum_y = py;
@@ -207,12 +208,12 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
         return QF_ERR_NULL_ARGUMENT;
     uint64_t h = QF_HASH_INIT;
     size_t n = m->n;
-    h = qf_hash_bytes(h, &m->sc.time, sizeof m->sc.time);
-    h = qf_hash_bytes(h, &m->sc.step, sizeof m->sc.step);
-    h = qf_hash_bytes(h, &m->sc.top_x, sizeof m->sc.top_x);
-    h = qf_hash_bytes(h, &m->sc.top_y, sizeof m->sc.top_y);
-    h = qf_hash_bytes(h, &m->sc.top_vy, sizeof m->sc.top_vy);
-    const double *a[] = {m->x, m->y, m->vx, m->vy, m->th, m->om};
+    h = qf_hash_bytes(h, &m->scalars.time, sizeof m->scalars.time);
+    h = qf_hash_bytes(h, &m->scalars.step, sizeof m->scalars.step);
+    h = qf_hash_bytes(h, &m->scalars.top_x, sizeof m->scalars.top_x);
+    h = qf_hash_bytes(h, &m->scalars.top_y, sizeof m->scalars.top_y);
+    h = qf_hash_bytes(h, &m->scalars.top_vy, sizeof m->scalars.top_vy);
+    const double *a[] = {m->x, m->y, m->vx, m->vy, m->angle, m->omega};
     for (size_t k = 0; k < 6; k++)
         h = qf_hash_bytes(h, a[k], n * sizeof(double));
     h = qf_hash_bytes(h, m->bond.ut, m->nbonds * sizeof *m->bond.ut);

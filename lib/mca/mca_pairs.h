@@ -11,20 +11,17 @@
 #define QF_MCA_MAX_BONDS 6
 
 /* An unlinked contact candidate and its geometry and forces at the last evaluation. */
-typedef struct mca_pair {
+typedef struct mca_contact {
     int32_t i, j;
     double r0;      /* reference distance */
-    double ut;      /* relative tangential displacement at the contact, m */
-    double phi;     /* bond rotation since linking, rad (accumulated continuously) */
-    double th0;     /* theta_i + theta_j at linking, rad */
-    double sn, tau; /* normal and shear stress, Pa */
+    double sn, tau; /* normal and (viscous) shear stress, Pa */
     double eps;     /* central strain (r - r0)/r0 */
     double nx, ny;  /* unit normal i -> j */
     double r;       /* current distance */
     double fx, fy;  /* force on the i end at the last evaluation (-f on j), N */
-    double tq;      /* torque on both ends, N m */
+    double torque;  /* torque on both ends, N m */
     int32_t active; /* 1 when touching at the last evaluation */
-} mca_pair;
+} mca_contact;
 
 /* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
  * (saved and restored as a whole). */
@@ -34,28 +31,29 @@ typedef struct mca_pair {
  * vectorises them. The list is kept in increasing order of the i end (the sweep of
  * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). Part 1
  * never switches a pair, so the list, its order and the incidence lists are fixed once
- * qf_mca_build (or qf_mca_index_bonds after an edit) has run. Fields as in mca_pair. */
+ * qf_mca_build (or qf_mca_index_bonds after an edit) has run. */
 typedef struct mca_bonds {
-    int32_t *i, *j;
-    double *r0, *th0;
-    double *phi, *ut, *nx, *ny, *r, *eps; /* views into state; sigma_n and tau are not
-                                           * stored: qf_mca_bond_sn/_tau recompute them.
-                                           * ut, r and eps are as of the last
-                                           * qf_mca_measure_pairs (the stepping sweep keeps
-                                           * them in its ring only) */
-    double *state, *backup;               /* MCA_BOND_FIELDS x cap */
+    int32_t *i, *j;   /* the ends */
+    double *r0, *th0; /* reference distance; theta_i + theta_j at linking, rad */
+    /* Views into state: the bond's rotation since linking (rad, accumulated continuously),
+     * the relative tangential displacement u_t (m), the unit normal i -> j, the distance and
+     * the central strain (r - r0)/r0. sigma_n and tau are not stored: qf_mca_bond_sn/_tau
+     * recompute them. ut, r and eps are as of the last qf_mca_measure_pairs (the stepping
+     * sweep keeps them in its ring only). */
+    double *phi, *ut, *nx, *ny, *r, *eps;
+    double *state, *backup; /* MCA_BOND_FIELDS x cap */
     /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
     int32_t *start;
     /* Scratch ring of the sweep (qf_mca_size_ring): for pair b in slot s = b & ring_mask,
-     * fx[2s] its force on its i end, fx[2s + 1] = -fx[2s] on its j end (likewise fy), tq[s]
+     * fx[2s] its force on its i end, fx[2s + 1] = -fx[2s] on its j end (likewise fy), torque[s]
      * its torque on both ends. The ring holds the pairs between their force and their last
      * gather (about 2 reaches of automata), so it stays in cache; with a reach of the whole
-     * domain it holds every pair. The slot after the ring (fx[2 ring], tq[ring]) holds +0
+     * domain it holds every pair. The slot after the ring (fx[2 ring], torque[ring]) holds +0
      * for the padding pair. */
-    double *fx, *fy, *tq;
-    double *reps, *rut, *rr; /* r, eps and u_t of pair b in slot b & ring_mask (+0 at slot
-                              * ring: the padding pair's strain) */
-    size_t ring_mask;        /* ring size - 1, a power of two minus one */
+    double *fx, *fy, *torque;
+    double *ring_eps, *ring_ut, *ring_r; /* r, eps and u_t of pair b in slot b & ring_mask (+0 at
+                                          * slot ring: the padding pair's strain) */
+    size_t ring_mask;                    /* ring size - 1, a power of two minus one */
     /* Per automaton k, its pairs in increasing pair index in QF_MCA_MAX_BONDS slots:
      * inc[6k + s] holds 2b + 1 where k is the pair's j end, 2b where it is the i end; unused
      * slots point at the padding pair nbonds, whose eps and forces are +0. Summing forces
@@ -63,8 +61,8 @@ typedef struct mca_bonds {
      * order would (adding +0 to a sum that is never -0 changes no bit). nlinks[k] is the
      * number of used slots. */
     int32_t *inc, *nlinks;
-    int32_t *rinc; /* per incidence slot, its entry in the ring of the sweep (below) */
-    size_t cap;    /* >= nbonds + 1 (the padding pair) */
+    int32_t *ring_inc; /* per incidence slot, its entry in the ring of the sweep (below) */
+    size_t cap;        /* >= nbonds + 1 (the padding pair) */
 } mca_bonds;
 
 #endif

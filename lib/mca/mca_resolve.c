@@ -56,10 +56,10 @@ static void stiffness_column(qf_mca *m, const double *ref, size_t k, double delt
     size_t n = m->n, a = k / dof, c = k % dof;
     memcpy(m->x, m->x0, n * sizeof *m->x);
     memcpy(m->y, m->y0, n * sizeof *m->y);
-    memset(m->th, 0, n * sizeof *m->th);
+    memset(m->angle, 0, n * sizeof *m->angle);
     memset(m->vx, 0, n * sizeof *m->vx);
     memset(m->vy, 0, n * sizeof *m->vy);
-    memset(m->om, 0, n * sizeof *m->om);
+    memset(m->omega, 0, n * sizeof *m->omega);
     memcpy(m->bond.state, ref, MCA_BOND_FIELDS * m->bond.cap * sizeof *ref);
     if (c == 0) {
         m->x[a] += delta;
@@ -68,15 +68,15 @@ static void stiffness_column(qf_mca *m, const double *ref, size_t k, double delt
         m->y[a] += delta;
         m->vy[a] = delta;
     } else {
-        m->th[a] += delta;
-        m->om[a] = delta;
+        m->angle[a] += delta;
+        m->omega[a] = delta;
     }
     qf_mca_forces(m);
     for (size_t i = 0; i < n; i++) {
         col[i * dof] = -m->fx[i] / delta;
         col[i * dof + 1] = -m->fy[i] / delta;
         if (dof == 3)
-            col[i * dof + 2] = -m->tq[i] / delta;
+            col[i * dof + 2] = -m->torque[i] / delta;
     }
 }
 
@@ -91,7 +91,7 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     m->cfg.boundary = QF_MCA_BOUNDARY_PERIODIC;
     m->cfg.viscous_forces = 0;
     m->cfg.velocity_noise = 0;
-    qf_mca_coeffs_from(&m->cfg, &m->co);
+    qf_mca_coeffs_from(&m->cfg, &m->coeffs);
     double result = NAN;
     gsl_matrix *k = NULL;
     gsl_vector *eval = NULL;
@@ -104,20 +104,20 @@ double qf_mca_elastic_dt(const qf_mca_config *cfg)
     if (!ref)
         goto done;
     memcpy(ref, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof *ref);
-    size_t dof = m->co.rotation ? 3 : 2, dim = m->n * dof;
+    size_t dof = m->coeffs.rotation ? 3 : 2, dim = m->n * dof;
     k = gsl_matrix_alloc(dim, dim);
     eval = gsl_vector_alloc(dim);
     w = gsl_eigen_symm_alloc(dim);
     col = malloc(dim * sizeof *col);
     if (!k || !eval || !w || !col)
         goto done;
-    double delta = 1e-7 * m->co.d;
+    double delta = 1e-7 * m->coeffs.d;
     for (size_t c = 0; c < dim; c++) {
-        double scale = (c % dof == 2) ? delta / m->co.d : delta;
+        double scale = (c % dof == 2) ? delta / m->coeffs.d : delta;
         stiffness_column(m, ref, c, scale, dof, col);
-        double mc = (c % dof == 2) ? m->co.J : m->co.m;
+        double mc = (c % dof == 2) ? m->coeffs.J : m->coeffs.m;
         for (size_t r = 0; r < dim; r++) {
-            double mr = (r % dof == 2) ? m->co.J : m->co.m;
+            double mr = (r % dof == 2) ? m->coeffs.J : m->coeffs.m;
             gsl_matrix_set(k, r, c, col[r] / sqrt(mr * mc));
         }
     }

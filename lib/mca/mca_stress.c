@@ -19,21 +19,21 @@ static void add_stress_of(double *s, double nx, double ny, double r, double r0, 
     s[2] += a * sn * nx * ny + b * 0.5 * tau * (nx * ty + tx * ny);
 }
 
-static void add_stress(double *s, const mca_pair *p, double scale)
+static void add_stress(double *s, const mca_contact *p, double scale)
 {
     add_stress_of(s, p->nx, p->ny, p->r, p->r0, p->sn, p->tau, scale);
 }
 
 double qf_mca_bond_sn(const qf_mca *m, size_t b)
 {
-    double G2 = 2.0 * m->co.G, hl = 0.5 * m->co.lambda;
+    double G2 = 2.0 * m->coeffs.G, hl = 0.5 * m->coeffs.lambda;
     const mca_bonds *bd = &m->bond;
     return mca_law_normal_stress(G2, hl, bd->eps[b], m->theta[bd->i[b]], m->theta[bd->j[b]]);
 }
 
 double qf_mca_bond_tau(const qf_mca *m, size_t b)
 {
-    double G2 = 2.0 * m->co.G;
+    double G2 = 2.0 * m->coeffs.G;
     return mca_law_shear_stress(G2, m->bond.ut[b], m->bond.r0[b]);
 }
 
@@ -46,7 +46,7 @@ static void add_bond_stress(double *s, const qf_mca *m, size_t b, double scale)
 
 void qf_mca_all_stresses(const qf_mca *m, double *s)
 {
-    double scale = m->co.S / ((sqrt(3.0) / 2.0) * m->co.d * m->co.d * m->co.tz);
+    double scale = m->coeffs.S / ((sqrt(3.0) / 2.0) * m->coeffs.d * m->coeffs.d * m->coeffs.tz);
     memset(s, 0, 3 * m->n * sizeof *s);
     /* The contribution is the same at both ends (n -> -n, t -> -t). */
     for (size_t b = 0; b < m->nbonds; b++) {
@@ -63,17 +63,17 @@ void qf_mca_all_stresses(const qf_mca *m, double *s)
 
 double qf_mca_elastic_energy(const qf_mca *m)
 {
-    const mca_coeffs *co = &m->co;
-    double sr0 = co->S * co->d, w = 0.0;
+    const mca_coeffs *coeffs = &m->coeffs;
+    double sr0 = coeffs->S * coeffs->d, w = 0.0;
     const mca_bonds *bd = &m->bond;
     for (size_t b = 0; b < m->nbonds; b++)
-        w += mca_law_pair_energy(co->G, sr0, bd->eps[b]) +
-             mca_law_shear_energy(co->G, co->S, bd->ut[b], bd->r0[b]);
+        w += mca_law_pair_energy(coeffs->G, sr0, bd->eps[b]) +
+             mca_law_shear_energy(coeffs->G, coeffs->S, bd->ut[b], bd->r0[b]);
     for (size_t c = 0; c < m->ncontacts; c++)
         if (m->contacts[c].active)
-            w += mca_law_pair_energy(co->G, sr0, m->contacts[c].eps);
+            w += mca_law_pair_energy(coeffs->G, sr0, m->contacts[c].eps);
     for (size_t i = 0; i < m->n; i++)
-        w += mca_law_volumetric_energy(co->lambda, sr0, (double)m->ncount[i], m->theta[i]);
+        w += mca_law_volumetric_energy(coeffs->lambda, sr0, (double)m->ncount[i], m->theta[i]);
     return w;
 }
 
@@ -83,11 +83,11 @@ double qf_mca_kinetic_energy(const qf_mca *m)
     for (size_t i = 0; i < m->n; i++) {
         if (m->kind[i] != MCA_FREE)
             continue;
-        k += 0.5 * m->co.m * (m->vx[i] * m->vx[i] + m->vy[i] * m->vy[i]);
-        if (m->co.rotation)
-            k += 0.5 * m->co.J * m->om[i] * m->om[i];
+        k += 0.5 * m->coeffs.m * (m->vx[i] * m->vx[i] + m->vy[i] * m->vy[i]);
+        if (m->coeffs.rotation)
+            k += 0.5 * m->coeffs.J * m->omega[i] * m->omega[i];
     }
-    if (m->co.friction)
-        k += 0.5 * m->top_mass * m->sc.top_vy * m->sc.top_vy;
+    if (m->coeffs.friction)
+        k += 0.5 * m->top_mass * m->scalars.top_vy * m->scalars.top_vy;
     return k;
 }

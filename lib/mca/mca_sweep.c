@@ -17,12 +17,12 @@
 #include "mca_sweep.h"
 
 /* Geometry of contact p at the current positions. */
-static inline void geometry(const qf_mca *m, mca_pair *p)
+static inline void geometry(const qf_mca *m, mca_contact *p)
 {
-    double dx = min_image(m->x[p->j] - m->x[p->i], m->sc.lx);
+    double dx = min_image(m->x[p->j] - m->x[p->i], m->scalars.lx);
     double dy = m->y[p->j] - m->y[p->i];
-    if (m->co.periodic_y)
-        dy = min_image(dy, m->sc.ly);
+    if (m->coeffs.periodic_y)
+        dy = min_image(dy, m->scalars.ly);
     double r = sqrt(dx * dx + dy * dy);
     p->r = r;
     p->nx = dx / r;
@@ -47,7 +47,7 @@ static void bond_turn_fixup(qf_mca *m, size_t b0, size_t count, const double *ox
             continue;
         bd->phi[b] += atan2(cross, dot);
         size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
-        double spin = m->co.rotation ? m->th[i] + m->th[j] - bd->th0[b] : 0.0;
+        double spin = m->coeffs.rotation ? m->angle[i] + m->angle[j] - bd->th0[b] : 0.0;
         ut[k] = mca_law_shear_displacement(bd->r0[b], bd->phi[b], spin);
     }
 }
@@ -60,10 +60,10 @@ static mca_frame frame_of(const qf_mca *m)
 {
     return (mca_frame){.x = m->x,
                        .y = m->y,
-                       .angle = m->th,
-                       .lx = m->sc.lx,
-                       .ly = m->co.periodic_y ? m->sc.ly : DBL_MAX,
-                       .rotation = m->co.rotation != 0};
+                       .angle = m->angle,
+                       .lx = m->scalars.lx,
+                       .ly = m->coeffs.periodic_y ? m->scalars.ly : DBL_MAX,
+                       .rotation = m->coeffs.rotation != 0};
 }
 
 void qf_mca_measure_pairs(qf_mca *m)
@@ -84,8 +84,8 @@ void qf_mca_measure_pairs(qf_mca *m)
 
 int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
 {
-    return qf_mca_screen(lo, hi, m->x, m->y, m->vx, m->vy, m->th, m->om, how->vmax, how->wmax,
-                         how->ylo, how->yhi, m->co.friction != 0);
+    return qf_mca_screen(lo, hi, m->x, m->y, m->vx, m->vy, m->angle, m->omega, how->vmax, how->wmax,
+                         how->ylo, how->yhi, m->coeffs.friction != 0);
 }
 
 /* Automata per chunk of the sweep. */
@@ -107,8 +107,8 @@ static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
         return;
     qf_mca_kick_drift(a, z, m->x, m->vx, m->fx, how->hm, how->h);
     qf_mca_kick_drift(a, z, m->y, m->vy, m->fy, how->hm, how->h);
-    if (m->co.rotation)
-        qf_mca_kick_drift(a, z, m->th, m->om, m->tq, how->hj, how->h);
+    if (m->coeffs.rotation)
+        qf_mca_kick_drift(a, z, m->angle, m->omega, m->torque, how->hj, how->h);
 }
 
 /* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi). */
@@ -118,7 +118,7 @@ static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
     for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
         if (m->cinc[q] & 1)
             continue;
-        mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        mca_contact *p = &m->contacts[m->cinc[q] >> 1];
         geometry(m, p);
         p->active = p->r < p->r0;
     }
@@ -142,12 +142,12 @@ static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
                                 .ny = bd->ny + b0,
                                 .old_nx = ox,
                                 .old_ny = oy,
-                                .r = bd->rr + slot,
-                                .eps = bd->reps + slot,
-                                .ut = bd->rut + slot};
+                                .r = bd->ring_r + slot,
+                                .eps = bd->ring_eps + slot,
+                                .ut = bd->ring_ut + slot};
         size_t slow = qf_mca_bond_kinematics(&block, &frame);
         if (slow)
-            bond_turn_fixup(m, b0, cnt, ox, oy, bd->rut + slot);
+            bond_turn_fixup(m, b0, cnt, ox, oy, bd->ring_ut + slot);
         b0 += cnt;
     }
 }
@@ -162,9 +162,9 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
     if (stored)
         qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
     else
-        qf_mca_bond_strain_sums(lo, hi, bd->rinc, bd->nlinks, bd->reps, esum, m->ncount);
+        qf_mca_bond_strain_sums(lo, hi, bd->ring_inc, bd->nlinks, bd->ring_eps, esum, m->ncount);
     for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        const mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        const mca_contact *p = &m->contacts[m->cinc[q] >> 1];
         size_t k = (size_t)(m->cinc[q] & 1 ? p->j : p->i);
         if (p->active) {
             esum[k - lo] += p->eps;
@@ -177,27 +177,27 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
  * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
  * velocities (physics.md §1.7). */
-static void contact_force(const qf_mca *m, mca_pair *p)
+static void contact_force(const qf_mca *m, mca_contact *p)
 {
-    const mca_coeffs *co = &m->co;
-    p->fx = p->fy = p->tq = 0.0;
+    const mca_coeffs *coeffs = &m->coeffs;
+    p->fx = p->fy = p->torque = 0.0;
     p->sn = p->tau = 0.0;
     if (!p->active)
         return;
-    double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
     double sn = mca_law_normal_stress(G2, hl, p->eps, m->theta[p->i], m->theta[p->j]);
     p->sn = mca_law_contact_stress(sn);
     double fx = S * p->sn * p->nx, fy = S * p->sn * p->ny, torque = 0.0;
-    if (co->viscous) {
+    if (coeffs->viscous) {
         size_t i = (size_t)p->i, j = (size_t)p->j;
         double wx = m->vx[j] - m->vx[i], wy = m->vy[j] - m->vy[i];
-        if (co->rotation) {
-            double w = 0.5 * p->r * (m->om[i] + m->om[j]);
+        if (coeffs->rotation) {
+            double w = 0.5 * p->r * (m->omega[i] + m->omega[j]);
             wx += w * p->ny; /* - w t */
             wy -= w * p->nx;
         }
-        double c_ = co->eta * S / p->r;
-        double vfx = c_ * wx, vfy = c_ * wy;
+        double damping = coeffs->eta * S / p->r;
+        double vfx = damping * wx, vfy = damping * wy;
         fx += vfx;
         fy += vfy;
         double ft = -vfx * p->ny + vfy * p->nx;
@@ -206,34 +206,34 @@ static void contact_force(const qf_mca *m, mca_pair *p)
     }
     p->fx = fx;
     p->fy = fy;
-    p->tq = torque;
+    p->torque = torque;
 }
 
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
  * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs. */
 static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyond, size_t *active)
 {
-    const mca_coeffs *co = &m->co;
+    const mca_coeffs *coeffs = &m->coeffs;
     mca_bonds *bd = &m->bond;
-    double G2 = 2.0 * co->G, hl = 0.5 * co->lambda, S = co->S;
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
     size_t b = (size_t)bd->start[lo], end = (size_t)bd->start[hi];
     while (b < end) {
         size_t slot = b & bd->ring_mask, cnt = bd->ring_mask + 1 - slot;
         if (cnt > end - b)
             cnt = end - b;
-        const double *eps = stored ? bd->eps + b : bd->reps + slot;
-        const double *ut = stored ? bd->ut + b : bd->rut + slot;
-        const double *rr = stored ? bd->r + b : bd->rr + slot;
+        const double *eps = stored ? bd->eps + b : bd->ring_eps + slot;
+        const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
+        const double *dist = stored ? bd->r + b : bd->ring_r + slot;
         *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
-        qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, rr, bd->nx + b,
-                           bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot, bd->tq + slot, G2, hl,
-                           S);
+        qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, dist,
+                           bd->nx + b, bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot,
+                           bd->torque + slot, G2, hl, S);
         b += cnt;
     }
     for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
         if (m->cinc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
-        mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        mca_contact *p = &m->contacts[m->cinc[q] >> 1];
         contact_force(m, p);
         *active += (size_t)p->active;
     }
@@ -245,10 +245,11 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
 static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, mca_tally *tally)
 {
     mca_bonds *bd = &m->bond;
-    int rot = m->co.rotation != 0;
-    qf_mca_bond_gather_forces(lo, hi, bd->rinc, bd->fx, bd->fy, bd->tq, m->fx, m->fy, m->tq, rot);
+    int rot = m->coeffs.rotation != 0;
+    qf_mca_bond_gather_forces(lo, hi, bd->ring_inc, bd->fx, bd->fy, bd->torque, m->fx, m->fy,
+                              m->torque, rot);
     for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        const mca_pair *p = &m->contacts[m->cinc[q] >> 1];
+        const mca_contact *p = &m->contacts[m->cinc[q] >> 1];
         if (!p->active)
             continue;
         if (m->cinc[q] & 1) {
@@ -259,7 +260,7 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
             m->fy[p->i] += p->fy;
         }
         if (rot)
-            m->tq[m->cinc[q] & 1 ? p->j : p->i] += p->tq;
+            m->torque[m->cinc[q] & 1 ? p->j : p->i] += p->torque;
     }
     if (!how->kick)
         return 0;
@@ -268,7 +269,7 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
         qf_mca_kick(a, z, m->vx, m->fx, how->hm);
         qf_mca_kick(a, z, m->vy, m->fy, how->hm);
         if (rot)
-            qf_mca_kick(a, z, m->om, m->tq, how->hj);
+            qf_mca_kick(a, z, m->omega, m->torque, how->hj);
         /* The next step's rebuild test, at the positions its drift will give. */
         qf_mca_drift_extent(a, z, m->x, m->y, m->vx, m->vy, m->fx, m->fy, how->hm, how->h, m->xref,
                             m->yref, &tally->moved2, &tally->stride2);
@@ -279,10 +280,10 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
             m->vx[i] += how->hm * m->fx[i];
             m->vy[i] += how->hm * m->fy[i];
             if (rot)
-                m->om[i] += how->hj * m->tq[i];
+                m->omega[i] += how->hj * m->torque[i];
         }
     }
-    if (how->fused && m->co.friction)
+    if (how->fused && m->coeffs.friction)
         tally->ymax = fmax(tally->ymax, qf_mca_max(lo, hi, m->y));
     return qf_mca_state_suspect(m, lo, hi, how);
 }
@@ -309,7 +310,7 @@ static void clip(int64_t p, int64_t n, size_t *lo, size_t *hi)
  */
 int64_t qf_mca_step_lag(const qf_mca *m)
 {
-    int64_t top = m->co.friction ? (int64_t)m->ntop : 0;
+    int64_t top = m->coeffs.friction ? (int64_t)m->ntop : 0;
     return 4 * (int64_t)m->reach + SWEEP_CHUNK + top;
 }
 
@@ -348,7 +349,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
     int64_t n = (int64_t)m->n, R = (int64_t)m->reach, lag = how->fused ? qf_mca_step_lag(m) : 0;
     int steps = how->fused ? how->steps : 1;
     size_t lo, hi;
-    if (m->ring_short) { /* stepping refuses to run (open_step); nothing is computed */
+    if (m->ring_too_small) { /* stepping refuses to run (open_step); nothing is computed */
         m->next.valid = 0;
         return how->fused ? -1 : 0;
     }
@@ -480,11 +481,11 @@ qf_status qf_mca_size_ring(qf_mca *m)
             total += len[k] + RING_STAGGER;
         double *block = calloc(total, sizeof(double));
         if (!block) {
-            m->ring_short = 1; /* the old ring is too small for the reach: no sweep runs */
+            m->ring_too_small = 1; /* the old ring is too small for the reach: no sweep runs */
             return QF_ERR_OUT_OF_MEMORY;
         }
         free(bd->fx); /* the block of the previous ring */
-        double **to[6] = {&bd->fx, &bd->fy, &bd->tq, &bd->reps, &bd->rut, &bd->rr};
+        double **to[6] = {&bd->fx, &bd->fy, &bd->torque, &bd->ring_eps, &bd->ring_ut, &bd->ring_r};
         double *at = block;
         for (int k = 0; k < 6; k++) {
             *to[k] = at;
@@ -497,8 +498,8 @@ qf_status qf_mca_size_ring(qf_mca *m)
     for (size_t q = 0; q < n * QF_MCA_MAX_BONDS; q++) {
         size_t e = (size_t)bd->inc[q], b = e >> 1;
         size_t slot = b == m->nbonds ? mask + 1 : b & mask;
-        bd->rinc[q] = (int32_t)(2 * slot + (e & 1));
+        bd->ring_inc[q] = (int32_t)(2 * slot + (e & 1));
     }
-    m->ring_short = 0;
+    m->ring_too_small = 0;
     return QF_OK;
 }

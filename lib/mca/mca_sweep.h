@@ -58,7 +58,7 @@ void qf_mca_pair_stresses(qf_mca *m);
  * sweep computed): what the observers read. */
 void qf_mca_measure_pairs(qf_mca *m);
 /* Sizes the ring of the sweep for the current pairs and reach (after the lists changed);
- * without the memory for it, sets ring_short (no sweep runs until a later call succeeds). */
+ * without the memory for it, sets ring_too_small (no sweep runs until a later call succeeds). */
 qf_status qf_mca_size_ring(qf_mca *m);
 /* The index distance between consecutive steps of a fused sweep. */
 int64_t qf_mca_step_lag(const qf_mca *m);

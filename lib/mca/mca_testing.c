@@ -21,16 +21,16 @@ mca_testing_info qf_mca_testing_info(const qf_mca *m)
                               .fused_steps = m->fusion.fused_steps,
                               .reruns = m->fusion.reruns,
                               .dt = m->dt,
-                              .top_y = m->sc.top_y,
-                              .lx = m->sc.lx};
+                              .top_y = m->scalars.top_y,
+                              .lx = m->scalars.lx};
 }
 
-mca_coeffs qf_mca_testing_coeffs(const qf_mca *m) { return m->co; }
+mca_coeffs qf_mca_testing_coeffs(const qf_mca *m) { return m->coeffs; }
 
 double *qf_mca_testing_array(qf_mca *m, int which)
 {
-    double *a[] = {m->x,  m->y,  m->vx, m->vy, m->th, m->om,
-                   m->fx, m->fy, m->tq, m->x0, m->y0, m->theta};
+    double *a[] = {m->x,  m->y,  m->vx,     m->vy, m->angle, m->omega,
+                   m->fx, m->fy, m->torque, m->x0, m->y0,    m->theta};
     return which >= 0 && (size_t)which < sizeof a / sizeof a[0] ? a[which] : NULL;
 }
 
@@ -47,10 +47,10 @@ uint64_t qf_mca_testing_hash(const qf_mca *m)
 {
     uint64_t h;
     qf_mca_state_hash(m, &h);
-    const double *a[] = {m->fx, m->fy, m->tq, m->theta};
+    const double *a[] = {m->fx, m->fy, m->torque, m->theta};
     for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
         h = qf_hash_bytes(h, a[k], m->n * sizeof(double));
-    return qf_hash_bytes(h, &m->sc, sizeof m->sc);
+    return qf_hash_bytes(h, &m->scalars, sizeof m->scalars);
 }
 
 void qf_mca_testing_forces(qf_mca *m) { qf_mca_forces(m); }
@@ -104,7 +104,7 @@ qf_status qf_mca_testing_keep_bonds(qf_mca *m, int (*keep)(size_t i, size_t j, v
     return status != QF_OK ? status : qf_mca_size_ring(m);
 }
 
-const mca_pair *qf_mca_testing_contacts(const qf_mca *m, size_t *count)
+const mca_contact *qf_mca_testing_contacts(const qf_mca *m, size_t *count)
 {
     *count = m->ncontacts;
     return m->contacts;
@@ -113,7 +113,7 @@ const mca_pair *qf_mca_testing_contacts(const qf_mca *m, size_t *count)
 void qf_mca_testing_isolate(qf_mca *m, double lx)
 {
     m->ncontacts = 0;
-    m->sc.lx = lx;
+    m->scalars.lx = lx;
 }
 
 /* The exact allocation sizes of lib/mca: per automaton 14 double arrays and the
@@ -130,6 +130,6 @@ double qf_mca_testing_bytes(const qf_mca *m)
     double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8;
     double ring = ((double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) + 6 * 72) * 8;
     return sizeof *m + n * per_automaton + cap * per_pair + ring +
-           2.0 * (double)m->contacts_cap * sizeof(mca_pair) + (double)m->cinc_cap * 4 +
+           2.0 * (double)m->contacts_cap * sizeof(mca_contact) + (double)m->cinc_cap * 4 +
            (double)m->cells_cap * 4;
 }

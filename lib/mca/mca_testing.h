@@ -80,7 +80,7 @@ mca_testing_bonds qf_mca_testing_bonds(qf_mca *m);
 qf_status qf_mca_testing_keep_bonds(qf_mca *m, int (*keep)(size_t i, size_t j, void *context),
                                     void *context);
 /* The contact candidates as they are. */
-const mca_pair *qf_mca_testing_contacts(const qf_mca *m, size_t *count);
+const mca_contact *qf_mca_testing_contacts(const qf_mca *m, size_t *count);
 /* Drops every contact candidate and sets the box length in x (a large one frees a body of
  * the period). */
 void qf_mca_testing_isolate(qf_mca *m, double lx);

@@ -25,10 +25,10 @@ void qf_mca_top_place(qf_mca *m, double vx)
 {
     size_t first = m->n - m->ntop;
     for (size_t k = first; k < m->n; k++) {
-        m->x[k] = m->x0[k] + m->sc.top_x;
-        m->y[k] = m->y0[k] + m->sc.top_y;
+        m->x[k] = m->x0[k] + m->scalars.top_x;
+        m->y[k] = m->y0[k] + m->scalars.top_y;
         m->vx[k] = vx;
-        m->vy[k] = m->sc.top_vy;
+        m->vy[k] = m->scalars.top_vy;
     }
 }
 
@@ -39,14 +39,14 @@ void qf_mca_top_sum_forces(qf_mca *m)
         fx += m->fx[k];
         fy += m->fy[k];
     }
-    m->sc.top_fx = fx;
-    m->sc.top_fy = fy;
+    m->scalars.top_fx = fx;
+    m->scalars.top_fy = fy;
 }
 
-/* The top's x shift over a step h from sc.time: the drive's velocity along its ramp. */
+/* The top's x shift over a step h from the current time: the drive's velocity along its ramp. */
 static double top_shift(const qf_mca *m, double h)
 {
-    double t0 = m->sc.time, t1 = t0 + h;
+    double t0 = m->scalars.time, t1 = t0 + h;
     return m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
 }
 
@@ -54,31 +54,31 @@ static double top_shift(const qf_mca *m, double h)
  * forces from the bodies against the load). */
 static double top_vy_kicked(const qf_mca *m, double h)
 {
-    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
-    return m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
+    double fn = m->drive.pressure * m->scalars.lx * m->coeffs.tz;
+    return m->scalars.top_vy + 0.5 * h * (m->scalars.top_fy - fn) / m->top_mass;
 }
 
 void qf_mca_top_open(qf_mca *m, double h)
 {
-    double x1 = m->sc.top_x + top_shift(m, h);
-    double vhalf = (x1 - m->sc.top_x) / h;
-    m->sc.top_vy = top_vy_kicked(m, h);
-    m->sc.top_y += h * m->sc.top_vy;
-    m->sc.top_x = x1;
+    double x1 = m->scalars.top_x + top_shift(m, h);
+    double vhalf = (x1 - m->scalars.top_x) / h;
+    m->scalars.top_vy = top_vy_kicked(m, h);
+    m->scalars.top_y += h * m->scalars.top_vy;
+    m->scalars.top_x = x1;
     qf_mca_top_place(m, vhalf);
 }
 
 void qf_mca_top_close(qf_mca *m, double h)
 {
     qf_mca_top_sum_forces(m);
-    m->sc.top_vy = top_vy_kicked(m, h);
-    qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, m->sc.time + h));
+    m->scalars.top_vy = top_vy_kicked(m, h);
+    qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, m->scalars.time + h));
 }
 
 void qf_mca_top_ahead(const qf_mca *m, double h, double *moved2, double *stride2)
 {
     *moved2 = *stride2 = 0.0;
-    if (!m->co.friction)
+    if (!m->coeffs.friction)
         return;
     double sx = top_shift(m, h), sy = h * top_vy_kicked(m, h);
     size_t k = m->n - 1;

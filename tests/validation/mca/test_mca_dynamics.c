@@ -102,9 +102,9 @@ static void test_m8_viscous_traction(void **state)
     qf_mca_testing_forces(m);
     double fx = 0;
     size_t ncontacts;
-    const mca_pair *contacts = qf_mca_testing_contacts(m, &ncontacts);
+    const mca_contact *contacts = qf_mca_testing_contacts(m, &ncontacts);
     for (size_t k = 0; k < ncontacts; k++) {
-        const mca_pair *p = &contacts[k];
+        const mca_contact *p = &contacts[k];
         assert_true(p->active);
         /* Per pair the viscous stress on the contact face is eta dv / r along dv; its
          * tangential part, reported as the pair's tau, is eta dv |n_y| / r. */
