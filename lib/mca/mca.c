@@ -409,7 +409,7 @@ static void save(qf_mca *m, qf_drive *drive)
     dynamic_arrays(m, a);
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
         memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
-    memcpy(m->bond.backup, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
+    qf_mca_bonds_save(m);
     if (m->ncontacts)
         memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
     m->backup_ncontacts = m->ncontacts;
@@ -425,7 +425,7 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
     dynamic_arrays(m, a);
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    memcpy(m->bond.state, m->bond.backup, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
+    qf_mca_bonds_restore(m);
     m->scalars = m->backup_scalars;
     m->drive = *drive;
 }

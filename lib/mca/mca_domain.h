@@ -48,7 +48,6 @@ struct qf_mca {
     double *xref, *yref; /* positions at the last neighbour rebuild */
     double *theta;       /* in-plane volumetric strain */
     int32_t *ncount;     /* contacting pairs */
-    int32_t *bond_of;    /* n x QF_MCA_MAX_BONDS partners, -1 padded */
     unsigned char *kind;
     int32_t *body, *row;
     mca_bonds bond;

@@ -20,7 +20,6 @@ void qf_mca_free_arrays(qf_mca *m)
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
-    free(m->bond_of);
     free(m->kind);
     free(m->body);
     free(m->row);
@@ -30,8 +29,12 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.th0);
     free(m->bond.state);
     free(m->bond.backup);
-    free(m->bond
-             .fx); /* one block with fy, torque, ring_eps, ring_ut and ring_r (qf_mca_size_ring) */
+    free(m->bond.backup_i);
+    free(m->bond.backup_j);
+    free(m->bond.backup_r0);
+    free(m->bond.backup_th0);
+    /* One block with fy, torque, ring_eps, ring_ut and ring_r (qf_mca_size_ring). */
+    free(m->bond.fx);
     free(m->bond.inc);
     free(m->bond.ring_inc);
     free(m->bond.nlinks);
@@ -77,18 +80,6 @@ static void add_bond(qf_mca *m, size_t i, size_t j)
     double r = sqrt(dx * dx + dy * dy);
     bd->nx[b] = dx / r;
     bd->ny[b] = dy / r;
-    for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
-        if (m->bond_of[i * QF_MCA_MAX_BONDS + k] < 0) {
-            m->bond_of[i * QF_MCA_MAX_BONDS + k] = (int32_t)j;
-            break;
-        }
-    }
-    for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
-        if (m->bond_of[j * QF_MCA_MAX_BONDS + k] < 0) {
-            m->bond_of[j * QF_MCA_MAX_BONDS + k] = (int32_t)i;
-            break;
-        }
-    }
     m->nbonds++;
 }
 
@@ -113,7 +104,6 @@ qf_status qf_mca_build(qf_mca *m)
     m->theta = dalloc(n, &ok);
     m->backup = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
     m->ncount = calloc(n, sizeof *m->ncount);
-    m->bond_of = malloc(n * QF_MCA_MAX_BONDS * sizeof *m->bond_of);
     m->kind = calloc(n, 1);
     m->body = calloc(n, sizeof *m->body);
     m->row = calloc(n, sizeof *m->row);
@@ -128,14 +118,12 @@ qf_status qf_mca_build(qf_mca *m)
     bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
     m->cstart = calloc(n + 1, sizeof *m->cstart);
-    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j ||
-        !bd->start || !m->cstart)
+    if (!ok || !m->ncount || !m->kind || !m->body || !m->row || !bd->i || !bd->j || !bd->start ||
+        !m->cstart)
         return QF_ERR_OUT_OF_MEMORY;
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
-    for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
-        m->bond_of[k] = -1;
     double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
     size_t half = nr / 2;
     for (size_t r = 0; r < nr; r++) {
@@ -204,14 +192,17 @@ qf_status qf_mca_index_bonds(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
     size_t n = m->n, pad = m->nbonds;
-    free(bd->inc);
-    free(bd->ring_inc);
-    free(bd->nlinks);
-    bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
-    bd->ring_inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->ring_inc);
-    bd->nlinks = calloc(n ? n : 1, sizeof *bd->nlinks);
-    if (!bd->inc || !bd->ring_inc || !bd->nlinks)
-        return QF_ERR_OUT_OF_MEMORY;
+    qf_status status = qf_mca_bonds_will_change(m);
+    if (status != QF_OK)
+        return status;
+    if (!bd->inc) { /* sized by n: allocated once, so that a rollback cannot fail */
+        bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
+        bd->ring_inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->ring_inc);
+        bd->nlinks = malloc((n ? n : 1) * sizeof *bd->nlinks);
+        if (!bd->inc || !bd->ring_inc || !bd->nlinks)
+            return QF_ERR_OUT_OF_MEMORY;
+    }
+    memset(bd->nlinks, 0, n * sizeof *bd->nlinks);
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         bd->inc[k] = (int32_t)(2 * pad);
     /* Filling in increasing pair index keeps each automaton's slots in that order. */
@@ -238,13 +229,66 @@ qf_status qf_mca_index_bonds(qf_mca *m)
     return QF_OK;
 }
 
-void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
+qf_status qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
 {
     mca_bonds *bd = &m->bond;
+    qf_status status = qf_mca_bonds_will_change(m);
+    if (status != QF_OK)
+        return status;
     bd->i[to] = bd->i[from];
     bd->j[to] = bd->j[from];
     bd->r0[to] = bd->r0[from];
     bd->th0[to] = bd->th0[from];
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         bd->state[f * bd->cap + to] = bd->state[f * bd->cap + from];
+    return QF_OK;
+}
+
+void qf_mca_bonds_save(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    memcpy(bd->backup, bd->state, MCA_BOND_FIELDS * bd->cap * sizeof *bd->state);
+    bd->backup_count = m->nbonds;
+    bd->saved = 1;
+    bd->list_saved = 0;
+}
+
+qf_status qf_mca_bonds_will_change(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    if (!bd->saved || bd->list_saved) /* nothing to roll back to, or the list is held */
+        return QF_OK;
+    if (!bd->backup_i) { /* the first edit: the arrays of the saved list */
+        bd->backup_i = malloc(bd->cap * sizeof *bd->backup_i);
+        bd->backup_j = malloc(bd->cap * sizeof *bd->backup_j);
+        bd->backup_r0 = malloc(bd->cap * sizeof *bd->backup_r0);
+        bd->backup_th0 = malloc(bd->cap * sizeof *bd->backup_th0);
+        if (!bd->backup_i || !bd->backup_j || !bd->backup_r0 || !bd->backup_th0)
+            return QF_ERR_OUT_OF_MEMORY;
+    }
+    /* The entries [0, backup_count) are as at the save: only qf_mca_bond_copy writes them,
+     * and it calls this first. */
+    size_t count = bd->backup_count;
+    memcpy(bd->backup_i, bd->i, count * sizeof *bd->i);
+    memcpy(bd->backup_j, bd->j, count * sizeof *bd->j);
+    memcpy(bd->backup_r0, bd->r0, count * sizeof *bd->r0);
+    memcpy(bd->backup_th0, bd->th0, count * sizeof *bd->th0);
+    bd->list_saved = 1;
+    return QF_OK;
+}
+
+void qf_mca_bonds_restore(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    if (bd->list_saved) {
+        size_t count = bd->backup_count;
+        memcpy(bd->i, bd->backup_i, count * sizeof *bd->i);
+        memcpy(bd->j, bd->backup_j, count * sizeof *bd->j);
+        memcpy(bd->r0, bd->backup_r0, count * sizeof *bd->r0);
+        memcpy(bd->th0, bd->backup_th0, count * sizeof *bd->th0);
+        m->nbonds = count;
+        qf_mca_index_bonds(m); /* cannot fail: a list it has indexed, its arrays in place */
+        bd->list_saved = 0;
+    }
+    memcpy(bd->state, bd->backup, MCA_BOND_FIELDS * bd->cap * sizeof *bd->state);
 }

@@ -14,12 +14,16 @@
 
 double qf_mca_min_image(double d, double l) { return d - l * nearbyint(d / l); }
 
+/* 1 when i and j are the ends of a linked pair (from i's incidence list). */
 static int linked(const qf_mca *m, size_t i, size_t j)
 {
-    const int32_t *b = m->bond_of + i * QF_MCA_MAX_BONDS;
-    for (int k = 0; k < QF_MCA_MAX_BONDS; k++)
-        if (b[k] == (int32_t)j)
+    const mca_bonds *bd = &m->bond;
+    const int32_t *s = bd->inc + i * QF_MCA_MAX_BONDS;
+    for (int k = 0; k < bd->nlinks[i]; k++) {
+        size_t b = (size_t)s[k] >> 1;
+        if ((size_t)(s[k] & 1 ? bd->i[b] : bd->j[b]) == j)
             return 1;
+    }
     return 0;
 }
 

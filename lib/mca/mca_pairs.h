@@ -42,6 +42,12 @@ typedef struct mca_bonds {
      * sweep keeps them in its ring only). */
     double *phi, *ut, *nx, *ny, *r, *eps;
     double *state, *backup; /* MCA_BOND_FIELDS x cap */
+    /* The list as the last qf_mca_bonds_save found it (saved): its count, and its entries
+     * once it is about to change (list_saved; the arrays are allocated at the first change). */
+    int32_t *backup_i, *backup_j;
+    double *backup_r0, *backup_th0;
+    size_t backup_count;
+    int saved, list_saved;
     /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
     int32_t *start;
     /* Scratch ring of the sweep (qf_mca_size_ring): for pair b in slot s = b & ring_mask,

@@ -96,11 +96,14 @@ qf_status qf_mca_testing_keep_bonds(qf_mca *m, int (*keep)(size_t i, size_t j, v
                                     void *context)
 {
     size_t kept = 0;
-    for (size_t b = 0; b < m->nbonds; b++)
+    qf_status status = QF_OK;
+    for (size_t b = 0; b < m->nbonds && status == QF_OK; b++)
         if (keep((size_t)m->bond.i[b], (size_t)m->bond.j[b], context))
-            qf_mca_bond_copy(m, kept++, b);
+            status = qf_mca_bond_copy(m, kept++, b);
+    if (status != QF_OK)
+        return status;
     m->nbonds = kept;
-    qf_status status = qf_mca_index_bonds(m);
+    status = qf_mca_index_bonds(m);
     return status != QF_OK ? status : qf_mca_size_ring(m);
 }
 
@@ -117,17 +120,17 @@ void qf_mca_testing_isolate(qf_mca *m, double lx)
 }
 
 /* The exact allocation sizes of lib/mca: per automaton 14 double arrays and the
- * MCA_BACKUP_ARRAYS-array backup, ncount, bond_of, kind, body, row, cell_next, nlinks, the two
- * sets of six incidence slots, the pair and contact offsets; per linked-pair slot i, j, r0,
- * th0, the state block and its backup; the sweep's ring (forces with both signs, torques, r,
- * eps, u_t: one block, 6 x 72 doubles of stagger); the contact list, its backup and incidence;
- * the cells. */
+ * MCA_BACKUP_ARRAYS-array backup, ncount, kind, body, row, cell_next, nlinks, the two sets of
+ * six incidence slots, the pair and contact offsets; per linked-pair slot i, j, r0, th0, the
+ * state block and its backup (and the backup of i, j, r0, th0 once the list was edited); the
+ * sweep's ring (forces with both signs, torques, r, eps, u_t: one block, 6 x 72 doubles of
+ * stagger); the contact list, its backup and incidence; the cells. */
 double qf_mca_testing_bytes(const qf_mca *m)
 {
     double n = (double)m->n, cap = (double)m->bond.cap;
-    double per_automaton = (14 + MCA_BACKUP_ARRAYS) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 +
-                           4 + 2 * QF_MCA_MAX_BONDS * 4 + 4 + 4;
-    double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8;
+    double per_automaton =
+        (14 + MCA_BACKUP_ARRAYS) * 8 + 4 + 1 + 4 + 4 + 4 + 4 + 2 * QF_MCA_MAX_BONDS * 4 + 4 + 4;
+    double per_pair = (m->bond.backup_i ? 2 : 1) * (2 * 4 + 2 * 8) + 2 * MCA_BOND_FIELDS * 8;
     double ring = ((double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) + 6 * 72) * 8;
     return sizeof *m + n * per_automaton + cap * per_pair + ring +
            2.0 * (double)m->contacts_cap * sizeof(mca_contact) + (double)m->cinc_cap * 4 +
