@@ -87,7 +87,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->stats.linked_pairs = m->nbonds;
     m->stats.dt = m->dt;
     m->stats.stable_dt = m->stable_dt;
-    m->stats.contacts = m->active_contacts;
+    m->stats.contacts = m->contacts.active;
     *out = m;
     return QF_OK;
 }
@@ -209,7 +209,7 @@ static void count_step(qf_mca *m, double h)
     m->scalars.time = m->scalars.time + h;
     m->scalars.step++;
     m->stats.steps = m->scalars.step;
-    m->stats.contacts = m->active_contacts;
+    m->stats.contacts = m->contacts.active;
 }
 
 /* The observer after a step that is due one and has not had it in this call (a call that
@@ -326,7 +326,7 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
         /* The lost test of check_state, with the top's offset of this step. */
         again |= !(tally->ymax <= m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d);
     }
-    m->active_contacts = tally->active;
+    m->contacts.active = tally->active;
     count_step(m, how->h);
     if (opens_next) {
         /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
@@ -408,14 +408,14 @@ static void save(qf_mca *m, qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
-        memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
+        memcpy(m->saved.arrays + k * m->n, a[k], m->n * sizeof(double));
     qf_mca_bonds_save(m);
-    if (m->ncontacts)
-        memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
-    m->backup_ncontacts = m->ncontacts;
-    m->backup_scalars = m->scalars;
-    m->backup_stats = m->stats;
-    m->backup_next = m->next;
+    if (m->contacts.count)
+        memcpy(m->contacts.backup, m->contacts.list, m->contacts.count * sizeof *m->contacts.list);
+    m->contacts.backup_count = m->contacts.count;
+    m->saved.scalars = m->scalars;
+    m->saved.stats = m->stats;
+    m->saved.next = m->next;
     *drive = m->drive;
 }
 
@@ -424,9 +424,9 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
-        memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
+        memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
     qf_mca_bonds_restore(m);
-    m->scalars = m->backup_scalars;
+    m->scalars = m->saved.scalars;
     m->drive = *drive;
 }
 
@@ -440,7 +440,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
-        memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
+        memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
     m->stats.steps = m->scalars.step;
 }
 
@@ -451,11 +451,12 @@ static void restore(qf_mca *m, const qf_drive *drive)
 static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
-    if (m->backup_ncontacts)
-        memcpy(m->contacts, m->backup_contacts, m->backup_ncontacts * sizeof *m->contacts);
-    m->ncontacts = m->backup_ncontacts;
-    m->stats = m->backup_stats;
-    m->next = m->backup_next;
+    if (m->contacts.backup_count)
+        memcpy(m->contacts.list, m->contacts.backup,
+               m->contacts.backup_count * sizeof *m->contacts.list);
+    m->contacts.count = m->contacts.backup_count;
+    m->stats = m->saved.stats;
+    m->next = m->saved.next;
     qf_status status = qf_mca_index_contacts(m);
     return status != QF_OK ? status : qf_mca_size_ring(m);
 }

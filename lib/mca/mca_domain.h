@@ -38,6 +38,15 @@ typedef struct mca_prediction {
     double h, moved2, stride2;
 } mca_prediction;
 
+/* What a call saves at its start to roll back to, besides the pairs (mca_pairs.h). */
+typedef struct mca_saved {
+    double *arrays; /* MCA_BACKUP_ARRAYS arrays of n: x, y, vx, vy, angle, omega, fx, fy,
+                     * torque, xref, yref */
+    mca_scalars scalars;
+    qf_mca_stats stats;
+    mca_prediction next;
+} mca_saved;
+
 struct qf_mca {
     qf_mca_config cfg; /* resolved */
     mca_coeffs coeffs;
@@ -52,30 +61,18 @@ struct qf_mca {
     int32_t *body, *row;
     mca_bonds bond;
     size_t nbonds;
-    mca_contact *contacts;
-    size_t ncontacts, contacts_cap, active_contacts;
-    /* Contacts of each automaton in list order: cinc[cstart[k] .. cstart[k + 1]) holds 2c
-     * where k is the i end of contact c, 2c + 1 where it is the j end. */
-    int32_t *cstart, *cinc;
-    size_t cinc_cap;
+    mca_contacts contacts;
     /* The largest index distance |i - j| of a linked pair (bond_reach) and of any pair
      * (reach): the lag between the stages of the sweep. */
     size_t bond_reach, reach;
     size_t min_reach; /* the stages at least this far apart (tests: n makes them separate
                        * passes over the whole domain); 0 by default */
-    int32_t *cell_head, *cell_next; /* cell lists */
-    size_t cells_cap;
+    mca_cells cells;
     size_t ntop;             /* automata in the top row */
     size_t free_lo, free_hi; /* the free automata are [free_lo, free_hi) when free_range */
     int free_range;
     double top_mass;
-    double *backup; /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
-                     * vy, angle, omega, fx, fy, torque, xref, yref */
-    mca_contact *backup_contacts;
-    size_t backup_ncontacts;
-    mca_scalars backup_scalars;
-    qf_mca_stats backup_stats;
-    mca_prediction backup_next;
+    mca_saved saved; /* the start of the current call */
     qf_drive drive;
     qf_handle core;      /* callbacks, busy flag, last error */
     mca_prediction next; /* the next step's rebuild test, as the last sweep predicted it */

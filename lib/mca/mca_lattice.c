@@ -15,8 +15,8 @@
 
 void qf_mca_free_arrays(qf_mca *m)
 {
-    double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,    m->fy,
-                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->backup};
+    double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,          m->fy,
+                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -39,12 +39,12 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.ring_inc);
     free(m->bond.nlinks);
     free(m->bond.start);
-    free(m->contacts);
-    free(m->cstart);
-    free(m->cinc);
-    free(m->backup_contacts);
-    free(m->cell_head);
-    free(m->cell_next);
+    free(m->contacts.list);
+    free(m->contacts.start);
+    free(m->contacts.inc);
+    free(m->contacts.backup);
+    free(m->cells.head);
+    free(m->cells.next);
 }
 
 static double *dalloc(size_t n, int *ok)
@@ -102,7 +102,7 @@ qf_status qf_mca_build(qf_mca *m)
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
-    m->backup = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
+    m->saved.arrays = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
     m->ncount = calloc(n, sizeof *m->ncount);
     m->kind = calloc(n, 1);
     m->body = calloc(n, sizeof *m->body);
@@ -117,9 +117,9 @@ qf_status qf_mca_build(qf_mca *m)
     bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
-    m->cstart = calloc(n + 1, sizeof *m->cstart);
+    m->contacts.start = calloc(n + 1, sizeof *m->contacts.start);
     if (!ok || !m->ncount || !m->kind || !m->body || !m->row || !bd->i || !bd->j || !bd->start ||
-        !m->cstart)
+        !m->contacts.start)
         return QF_ERR_OUT_OF_MEMORY;
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)

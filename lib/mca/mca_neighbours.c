@@ -29,19 +29,19 @@ static int linked(const qf_mca *m, size_t i, size_t j)
 
 static int push_contact(qf_mca *m, size_t i, size_t j)
 {
-    if (m->ncontacts == m->contacts_cap) {
-        size_t cap = m->contacts_cap ? 2 * m->contacts_cap : 64;
-        mca_contact *p = realloc(m->contacts, cap * sizeof *p);
-        mca_contact *b = realloc(m->backup_contacts, cap * sizeof *b);
+    if (m->contacts.count == m->contacts.cap) {
+        size_t cap = m->contacts.cap ? 2 * m->contacts.cap : 64;
+        mca_contact *p = realloc(m->contacts.list, cap * sizeof *p);
+        mca_contact *b = realloc(m->contacts.backup, cap * sizeof *b);
         if (p)
-            m->contacts = p;
+            m->contacts.list = p;
         if (b)
-            m->backup_contacts = b;
+            m->contacts.backup = b;
         if (!p || !b)
             return 0;
-        m->contacts_cap = cap;
+        m->contacts.cap = cap;
     }
-    mca_contact *p = &m->contacts[m->ncontacts++];
+    mca_contact *p = &m->contacts.list[m->contacts.count++];
     memset(p, 0, sizeof *p);
     p->i = (int32_t)i;
     p->j = (int32_t)j;
@@ -54,34 +54,34 @@ static int push_contact(qf_mca *m, size_t i, size_t j)
 qf_status qf_mca_index_contacts(qf_mca *m)
 {
     size_t n = m->n;
-    if (2 * m->ncontacts > m->cinc_cap) {
-        size_t cap = 2 * m->contacts_cap;
-        int32_t *c = realloc(m->cinc, cap * sizeof *c);
+    if (2 * m->contacts.count > m->contacts.inc_cap) {
+        size_t cap = 2 * m->contacts.cap;
+        int32_t *c = realloc(m->contacts.inc, cap * sizeof *c);
         if (!c)
             return QF_ERR_OUT_OF_MEMORY;
-        m->cinc = c;
-        m->cinc_cap = cap;
+        m->contacts.inc = c;
+        m->contacts.inc_cap = cap;
     }
-    memset(m->cstart, 0, (n + 1) * sizeof *m->cstart);
+    memset(m->contacts.start, 0, (n + 1) * sizeof *m->contacts.start);
     size_t reach = m->bond_reach;
-    for (size_t c = 0; c < m->ncontacts; c++) {
-        size_t i = (size_t)m->contacts[c].i, j = (size_t)m->contacts[c].j;
-        m->cstart[i + 1]++;
-        m->cstart[j + 1]++;
+    for (size_t c = 0; c < m->contacts.count; c++) {
+        size_t i = (size_t)m->contacts.list[c].i, j = (size_t)m->contacts.list[c].j;
+        m->contacts.start[i + 1]++;
+        m->contacts.start[j + 1]++;
         size_t dist = i > j ? i - j : j - i;
         reach = dist > reach ? dist : reach;
     }
     for (size_t k = 0; k < n; k++)
-        m->cstart[k + 1] += m->cstart[k];
+        m->contacts.start[k + 1] += m->contacts.start[k];
     /* Filled in list order with cstart[k] as the cursor of list k, which leaves it at the
      * start of list k + 1: shifted back by one afterwards. */
-    for (size_t c = 0; c < m->ncontacts; c++) {
-        m->cinc[m->cstart[m->contacts[c].i]++] = (int32_t)(2 * c);
-        m->cinc[m->cstart[m->contacts[c].j]++] = (int32_t)(2 * c + 1);
+    for (size_t c = 0; c < m->contacts.count; c++) {
+        m->contacts.inc[m->contacts.start[m->contacts.list[c].i]++] = (int32_t)(2 * c);
+        m->contacts.inc[m->contacts.start[m->contacts.list[c].j]++] = (int32_t)(2 * c + 1);
     }
     for (size_t k = n; k > 0; k--)
-        m->cstart[k] = m->cstart[k - 1];
-    m->cstart[0] = 0;
+        m->contacts.start[k] = m->contacts.start[k - 1];
+    m->contacts.start[0] = 0;
     m->reach = reach > m->min_reach ? reach : m->min_reach;
     return QF_OK;
 }
@@ -116,20 +116,20 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     }
     double wx = lx / (double)ncx, wy = coeffs->periodic_y ? ly / (double)ncy : rc;
     size_t ncell = ncx * ncy;
-    if (ncell > m->cells_cap) {
-        int32_t *h = realloc(m->cell_head, ncell * sizeof *h);
+    if (ncell > m->cells.cap) {
+        int32_t *h = realloc(m->cells.head, ncell * sizeof *h);
         if (!h)
             return QF_ERR_OUT_OF_MEMORY;
-        m->cell_head = h;
-        m->cells_cap = ncell;
+        m->cells.head = h;
+        m->cells.cap = ncell;
     }
-    if (!m->cell_next) {
-        m->cell_next = malloc(m->n * sizeof *m->cell_next);
-        if (!m->cell_next)
+    if (!m->cells.next) {
+        m->cells.next = malloc(m->n * sizeof *m->cells.next);
+        if (!m->cells.next)
             return QF_ERR_OUT_OF_MEMORY;
     }
     for (size_t c = 0; c < ncell; c++)
-        m->cell_head[c] = -1;
+        m->cells.head[c] = -1;
     /* Insert in decreasing index so that each cell lists its automata in increasing order
      * (a deterministic pair order, independent of history). */
     for (size_t k = m->n; k-- > 0;) {
@@ -141,10 +141,10 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
         if (cy >= ncy)
             cy = ncy - 1;
         size_t c = cy * ncx + cx;
-        m->cell_next[k] = m->cell_head[c];
-        m->cell_head[c] = (int32_t)k;
+        m->cells.next[k] = m->cells.head[c];
+        m->cells.head[c] = (int32_t)k;
     }
-    m->ncontacts = 0;
+    m->contacts.count = 0;
     double rc2 = rc * rc;
     for (size_t cy = 0; cy < ncy; cy++) {
         for (size_t cx = 0; cx < ncx; cx++) {
@@ -166,9 +166,9 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
                         st[ns++] = c;
                 }
             }
-            for (int32_t i = m->cell_head[cy * ncx + cx]; i >= 0; i = m->cell_next[i]) {
+            for (int32_t i = m->cells.head[cy * ncx + cx]; i >= 0; i = m->cells.next[i]) {
                 for (size_t q = 0; q < ns; q++) {
-                    for (int32_t j = m->cell_head[st[q]]; j >= 0; j = m->cell_next[j]) {
+                    for (int32_t j = m->cells.head[st[q]]; j >= 0; j = m->cells.next[j]) {
                         if (j <= i)
                             continue;
                         if (m->kind[i] != MCA_FREE && m->kind[j] != MCA_FREE)
@@ -192,7 +192,7 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     memcpy(m->xref, m->x, m->n * sizeof *m->x);
     memcpy(m->yref, m->y, m->n * sizeof *m->y);
     m->stats.neighbour_rebuilds++;
-    m->stats.candidate_pairs = m->ncontacts;
+    m->stats.candidate_pairs = m->contacts.count;
     return QF_OK;
 }
 

@@ -23,6 +23,25 @@ typedef struct mca_contact {
     int32_t active; /* 1 when touching at the last evaluation */
 } mca_contact;
 
+/* The unlinked contact candidates (mca_neighbours.c) and the list a call saved. */
+typedef struct mca_contacts {
+    mca_contact *list;
+    size_t count, cap;
+    size_t active; /* touching at the last evaluation */
+    /* Contacts of each automaton in list order: inc[start[k] .. start[k + 1]) holds 2c where
+     * k is the i end of contact c, 2c + 1 where it is the j end. */
+    int32_t *start, *inc;
+    size_t inc_cap;
+    mca_contact *backup; /* the list at the start of a call (cap entries) */
+    size_t backup_count;
+} mca_contacts;
+
+/* The cell lists of the neighbour search. */
+typedef struct mca_cells {
+    int32_t *head, *next;
+    size_t cap;
+} mca_cells;
+
 /* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
  * (saved and restored as a whole). */
 #define MCA_BOND_FIELDS 6

@@ -53,11 +53,11 @@ void qf_mca_all_stresses(const qf_mca *m, double *s)
         add_bond_stress(s + 3 * (size_t)m->bond.i[b], m, b, scale);
         add_bond_stress(s + 3 * (size_t)m->bond.j[b], m, b, scale);
     }
-    for (size_t c = 0; c < m->ncontacts; c++) {
-        if (!m->contacts[c].active)
+    for (size_t c = 0; c < m->contacts.count; c++) {
+        if (!m->contacts.list[c].active)
             continue;
-        add_stress(s + 3 * (size_t)m->contacts[c].i, &m->contacts[c], scale);
-        add_stress(s + 3 * (size_t)m->contacts[c].j, &m->contacts[c], scale);
+        add_stress(s + 3 * (size_t)m->contacts.list[c].i, &m->contacts.list[c], scale);
+        add_stress(s + 3 * (size_t)m->contacts.list[c].j, &m->contacts.list[c], scale);
     }
 }
 
@@ -69,9 +69,9 @@ double qf_mca_elastic_energy(const qf_mca *m)
     for (size_t b = 0; b < m->nbonds; b++)
         w += mca_law_pair_energy(coeffs->G, sr0, bd->eps[b]) +
              mca_law_shear_energy(coeffs->G, coeffs->S, bd->ut[b], bd->r0[b]);
-    for (size_t c = 0; c < m->ncontacts; c++)
-        if (m->contacts[c].active)
-            w += mca_law_pair_energy(coeffs->G, sr0, m->contacts[c].eps);
+    for (size_t c = 0; c < m->contacts.count; c++)
+        if (m->contacts.list[c].active)
+            w += mca_law_pair_energy(coeffs->G, sr0, m->contacts.list[c].eps);
     for (size_t i = 0; i < m->n; i++)
         w += mca_law_volumetric_energy(coeffs->lambda, sr0, (double)m->ncount[i], m->theta[i]);
     return w;

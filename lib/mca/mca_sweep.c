@@ -115,10 +115,10 @@ static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
 static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
 {
     mca_bonds *bd = &m->bond;
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        if (m->cinc[q] & 1)
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        if (m->contacts.inc[q] & 1)
             continue;
-        mca_contact *p = &m->contacts[m->cinc[q] >> 1];
+        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         geometry(m, p);
         p->active = p->r < p->r0;
     }
@@ -163,9 +163,9 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
         qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
     else
         qf_mca_bond_strain_sums(lo, hi, bd->ring_inc, bd->nlinks, bd->ring_eps, esum, m->ncount);
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        const mca_contact *p = &m->contacts[m->cinc[q] >> 1];
-        size_t k = (size_t)(m->cinc[q] & 1 ? p->j : p->i);
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        const mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        size_t k = (size_t)(m->contacts.inc[q] & 1 ? p->j : p->i);
         if (p->active) {
             esum[k - lo] += p->eps;
             m->ncount[k]++;
@@ -230,10 +230,10 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
                            bd->torque + slot, G2, hl, S);
         b += cnt;
     }
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        if (m->cinc[q] & 1)
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        if (m->contacts.inc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
-        mca_contact *p = &m->contacts[m->cinc[q] >> 1];
+        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         contact_force(m, p);
         *active += (size_t)p->active;
     }
@@ -248,11 +248,11 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
     int rot = m->coeffs.rotation != 0;
     qf_mca_bond_gather_forces(lo, hi, bd->ring_inc, bd->fx, bd->fy, bd->torque, m->fx, m->fy,
                               m->torque, rot);
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        const mca_contact *p = &m->contacts[m->cinc[q] >> 1];
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        const mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         if (!p->active)
             continue;
-        if (m->cinc[q] & 1) {
+        if (m->contacts.inc[q] & 1) {
             m->fx[p->j] -= p->fx;
             m->fy[p->j] -= p->fy;
         } else {
@@ -260,7 +260,7 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
             m->fy[p->i] += p->fy;
         }
         if (rot)
-            m->torque[m->cinc[q] & 1 ? p->j : p->i] += p->torque;
+            m->torque[m->contacts.inc[q] & 1 ? p->j : p->i] += p->torque;
     }
     if (!how->kick)
         return 0;
@@ -388,7 +388,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                                .h = how->h,
                                .moved2 = tally[steps - 1].moved2,
                                .stride2 = tally[steps - 1].stride2};
-    m->active_contacts = active;
+    m->contacts.active = active;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);
     /* The largest strain and its pair only matter beyond the blow-up strain: the screen

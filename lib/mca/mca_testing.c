@@ -13,7 +13,7 @@ mca_testing_info qf_mca_testing_info(const qf_mca *m)
 {
     return (mca_testing_info){.automata = m->n,
                               .linked_pairs = m->nbonds,
-                              .contacts = m->ncontacts,
+                              .contacts = m->contacts.count,
                               .reach = m->reach,
                               .step_lag = qf_mca_step_lag(m),
                               .free_lo = m->free_lo,
@@ -109,13 +109,13 @@ qf_status qf_mca_testing_keep_bonds(qf_mca *m, int (*keep)(size_t i, size_t j, v
 
 const mca_contact *qf_mca_testing_contacts(const qf_mca *m, size_t *count)
 {
-    *count = m->ncontacts;
-    return m->contacts;
+    *count = m->contacts.count;
+    return m->contacts.list;
 }
 
 void qf_mca_testing_isolate(qf_mca *m, double lx)
 {
-    m->ncontacts = 0;
+    m->contacts.count = 0;
     m->scalars.lx = lx;
 }
 
@@ -133,6 +133,6 @@ double qf_mca_testing_bytes(const qf_mca *m)
     double per_pair = (m->bond.backup_i ? 2 : 1) * (2 * 4 + 2 * 8) + 2 * MCA_BOND_FIELDS * 8;
     double ring = ((double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) + 6 * 72) * 8;
     return sizeof *m + n * per_automaton + cap * per_pair + ring +
-           2.0 * (double)m->contacts_cap * sizeof(mca_contact) + (double)m->cinc_cap * 4 +
-           (double)m->cells_cap * 4;
+           2.0 * (double)m->contacts.cap * sizeof(mca_contact) + (double)m->contacts.inc_cap * 4 +
+           (double)m->cells.cap * 4;
 }
