@@ -5,8 +5,8 @@
  * rotation of a bond since linking, follows du_t/dt = (r0/r) v_t with
  * v_t = (V_j - V_i).t - (r/2)(w_i + w_j): the total u_t is then the exact potential of the
  * shear force (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not,
- * docs/mca.md), and the law's Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly
- * (check M1).
+ * docs/physics-mca.md §3), and the law's Love-Weber average is sigma = 2G eps + lambda tr(eps) I
+ * exactly (check M1).
  */
 #include <float.h>
 #include <math.h>

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The elastic many-body pair law, written once (physics.md §1.3, §1.4; the shear factor
- * deviates from §1.3, see docs/mca.md) for the force kernels, the measure of the stored pair
+ * The elastic many-body pair law (docs/physics-mca.md §3 and §4; why the shear factor is
+ * 2G u_t/r0: §3 there), written once for the force kernels, the measure of the stored pair
  * values and the stress and energy readouts, which therefore give the same bits:
  *   eps_ij  = (r - r0)/r0,  theta_i = (2/N_i) sum_j eps_ij over linked and touching pairs,
  *   sigma_n = 2G eps_ij + lambda (theta_i + theta_j)/2,

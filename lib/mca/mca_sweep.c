@@ -176,7 +176,7 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
  * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
- * velocities (physics.md §1.7). */
+ * velocities (docs/physics-mca.md §4). */
 static void contact_force(const qf_mca *m, mca_contact *p)
 {
     const mca_coeffs *coeffs = &m->coeffs;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The rigid top row (physics.md §1.9): rigid in x, where it follows the prescribed sliding
+ * The rigid top row (docs/physics-mca.md §5): rigid in x, where it follows the prescribed sliding
  * velocity ramped up over ramp_time, and one rigid body in y of mass top_mass under the
  * pressure and the pair forces of the bodies, integrated by velocity Verlet like the free
  * automata (the opening half kick and drift, then the closing half kick after the forces).
