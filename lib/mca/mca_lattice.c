@@ -33,8 +33,8 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.backup_j);
     free(m->bond.backup_r0);
     free(m->bond.backup_th0);
-    /* One block with fy, torque, ring_eps, ring_ut and ring_r (qf_mca_size_ring). */
-    free(m->bond.fx);
+    /* One block with ring_fy, ring_torque, ring_eps, ring_ut and ring_r (qf_mca_size_ring). */
+    free(m->bond.ring_fx);
     free(m->bond.inc);
     free(m->bond.ring_inc);
     free(m->bond.nlinks);

@@ -70,12 +70,12 @@ typedef struct mca_bonds {
     /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
     int32_t *start;
     /* Scratch ring of the sweep (qf_mca_size_ring): for pair b in slot s = b & ring_mask,
-     * fx[2s] its force on its i end, fx[2s + 1] = -fx[2s] on its j end (likewise fy), torque[s]
-     * its torque on both ends. The ring holds the pairs between their force and their last
-     * gather (about 2 reaches of automata), so it stays in cache; with a reach of the whole
-     * domain it holds every pair. The slot after the ring (fx[2 ring], torque[ring]) holds +0
-     * for the padding pair. */
-    double *fx, *fy, *torque;
+     * ring_fx[2s] its force on its i end, ring_fx[2s + 1] = -ring_fx[2s] on its j end
+     * (likewise ring_fy), ring_torque[s] its torque on both ends. The ring holds the pairs
+     * between their force and their last gather (about 2 reaches of automata), so it stays in
+     * cache; with a reach of the whole domain it holds every pair. The slot after the ring
+     * (ring_fx[2 ring], ring_torque[ring]) holds +0 for the padding pair. */
+    double *ring_fx, *ring_fy, *ring_torque;
     double *ring_eps, *ring_ut, *ring_r; /* r, eps and u_t of pair b in slot b & ring_mask (+0 at
                                           * slot ring: the padding pair's strain) */
     size_t ring_mask;                    /* ring size - 1, a power of two minus one */

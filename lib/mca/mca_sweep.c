@@ -226,8 +226,8 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
         *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
         qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, dist,
-                           bd->nx + b, bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot,
-                           bd->torque + slot, G2, hl, S);
+                           bd->nx + b, bd->ny + b, bd->ring_fx + 2 * slot, bd->ring_fy + 2 * slot,
+                           bd->ring_torque + slot, G2, hl, S);
         b += cnt;
     }
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
@@ -246,8 +246,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
 {
     mca_bonds *bd = &m->bond;
     int rot = m->coeffs.rotation != 0;
-    qf_mca_bond_gather_forces(lo, hi, bd->ring_inc, bd->fx, bd->fy, bd->torque, m->fx, m->fy,
-                              m->torque, rot);
+    qf_mca_bond_gather_forces(lo, hi, bd->ring_inc, bd->ring_fx, bd->ring_fy, bd->ring_torque,
+                              m->fx, m->fy, m->torque, rot);
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         const mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         if (!p->active)
@@ -469,7 +469,7 @@ qf_status qf_mca_size_ring(qf_mca *m)
             break;
     }
     size_t ring = pow2_at_least(need);
-    if (ring > bd->ring_mask + 1 || !bd->fx) {
+    if (ring > bd->ring_mask + 1 || !bd->ring_fx) {
         /* One block for the six arrays, each RING_STAGGER doubles further into a page than
          * the one before: arrays of a power-of-two size would otherwise start at the same
          * offset in a page, and the sweep's stores to one and loads from another would
@@ -484,8 +484,9 @@ qf_status qf_mca_size_ring(qf_mca *m)
             m->ring_too_small = 1; /* the old ring is too small for the reach: no sweep runs */
             return QF_ERR_OUT_OF_MEMORY;
         }
-        free(bd->fx); /* the block of the previous ring */
-        double **to[6] = {&bd->fx, &bd->fy, &bd->torque, &bd->ring_eps, &bd->ring_ut, &bd->ring_r};
+        free(bd->ring_fx); /* the block of the previous ring */
+        double **to[6] = {&bd->ring_fx,  &bd->ring_fy, &bd->ring_torque,
+                          &bd->ring_eps, &bd->ring_ut, &bd->ring_r};
         double *at = block;
         for (int k = 0; k < 6; k++) {
             *to[k] = at;
