@@ -145,10 +145,6 @@ static qf_status apply_drive(qf_mca *m)
     return QF_OK;
 }
 
-/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
- * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
- * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
- * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough. */
 /* The bounds of the state screen for a step h (the top's y offset as at the screen). */
 static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
 {
@@ -158,7 +154,11 @@ static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
     how->wmax = 1.0 / h;
 }
 
-/* The automaton that failed the screen (suspect: the sweep's verdict), or -1. */
+/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
+ * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
+ * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
+ * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough.
+ * suspect is the sweep's verdict: without it only the strain is looked at. */
 static long check_state(const qf_mca *m, const mca_sweep *how, int suspect, int *lost,
                         const char **why)
 {
