@@ -7,21 +7,11 @@
 #include <string.h>
 
 #include "core/message.h"
-#include "mca_internal.h"
-
-double qf_mca_ramp(const qf_mca *m, double t)
-{
-    double tr = m->cfg.ramp_time;
-    return (tr > 0 && t < tr) ? t / tr : 1.0;
-}
-
-double qf_mca_ramp_integral(const qf_mca *m, double t)
-{
-    double tr = m->cfg.ramp_time;
-    if (tr > 0 && t < tr)
-        return 0.5 * t * t / tr;
-    return tr > 0 ? t - 0.5 * tr : t;
-}
+#include "mca_lattice.h"
+#include "mca_neighbours.h"
+#include "mca_observe.h"
+#include "mca_sweep.h"
+#include "mca_top.h"
 
 void qf_mca_destroy(qf_mca *m)
 {
@@ -31,29 +21,6 @@ void qf_mca_destroy(qf_mca *m)
         gsl_rng_free(m->rng);
     qf_mca_free_arrays(m);
     free(m);
-}
-
-/* Places the rigid top row at its prescribed x offset and its rigid-body y state. */
-static void place_top(qf_mca *m, double vx)
-{
-    size_t first = m->n - m->ntop;
-    for (size_t k = first; k < m->n; k++) {
-        m->x[k] = m->x0[k] + m->sc.top_x;
-        m->y[k] = m->y0[k] + m->sc.top_y;
-        m->vx[k] = vx;
-        m->vy[k] = m->sc.top_vy;
-    }
-}
-
-static void sum_top_forces(qf_mca *m)
-{
-    double fx = 0.0, fy = 0.0;
-    for (size_t k = m->n - m->ntop; k < m->n; k++) {
-        fx += m->fx[k];
-        fy += m->fy[k];
-    }
-    m->sc.top_fx = fx;
-    m->sc.top_fy = fy;
 }
 
 qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_t msg_size)
@@ -70,10 +37,12 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     if (m == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "out of memory for an mca");
     m->cfg = full;
-    m->fuse_steps = QF_MCA_FUSE_DEFAULT;
-    m->fuse_margin = QF_MCA_FUSE_MARGIN;
-    qf_mca_coeffs_from(&m->cfg, &m->co);
+    m->fusion.max_steps = QF_MCA_FUSE_DEFAULT;
+    m->fusion.margin = QF_MCA_FUSE_MARGIN;
+    qf_mca_coeffs_from(&m->cfg, &m->coeffs);
     status = qf_mca_build(m);
+    if (status == QF_OK)
+        status = qf_mca_size_ring(m);
     if (status == QF_OK && (m->rng = gsl_rng_alloc(gsl_rng_mt19937)) == NULL)
         status = QF_ERR_OUT_OF_MEMORY;
     if (status != QF_OK) {
@@ -95,7 +64,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
             py += m->vy[i];
             nfree++;
         }
-        if (m->co.periodic_y) /* a free block: no drift of the centre of mass */
+        if (m->coeffs.periodic_y) /* a free block: no drift of the centre of mass */
             for (size_t i = 0; i < m->n; i++) {
                 m->vx[i] -= px / (double)nfree;
                 m->vy[i] -= py / (double)nfree;
@@ -105,10 +74,10 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->drive.velocity = m->cfg.velocity;
     m->drive.pressure = m->cfg.pressure;
     m->drive.shear_stress = NAN;
-    if (m->co.friction)
-        place_top(m, m->drive.velocity * qf_mca_ramp(m, 0.0));
+    if (m->coeffs.friction)
+        qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, 0.0));
     qf_mca_forces(m);
-    sum_top_forces(m);
+    qf_mca_top_sum_forces(m);
     m->dt = m->cfg.dt;
     double elastic = qf_mca_elastic_dt(&m->cfg);
     m->stable_dt = fmin(elastic, qf_mca_viscous_dt(&m->cfg));
@@ -118,7 +87,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->stats.linked_pairs = m->nbonds;
     m->stats.dt = m->dt;
     m->stats.stable_dt = m->stable_dt;
-    m->stats.contacts = m->active_contacts;
+    m->stats.contacts = m->contacts.active;
     *out = m;
     return QF_OK;
 }
@@ -149,12 +118,12 @@ qf_status qf_mca_set_observer(qf_mca *m, qf_observe_fn fn, void *user, uint64_t 
 static qf_status apply_drive(qf_mca *m)
 {
     qf_drive d = m->drive;
-    qf_status status = qf_handle_drive(&m->core, &d, "step", m->sc.step, m->sc.time);
+    qf_status status = qf_handle_drive(&m->core, &d, "step", m->scalars.step, m->scalars.time);
     if (status != QF_OK)
         return status;
     /* The step depends on neither (the stability limits are the material's), so a drive
      * within these bounds keeps it valid. */
-    double cs = sqrt(m->co.G / m->cfg.density);
+    double cs = sqrt(m->coeffs.G / m->cfg.density);
     if (!isfinite(d.velocity) || fabs(d.velocity) > 0.1 * cs)
         return qf_handle_drive_refuse(&m->core, &d, "velocity", d.velocity, "m/s",
                                       "must be finite with |velocity| <= 0.1 c_s = %g m/s",
@@ -167,36 +136,36 @@ static qf_status apply_drive(qf_mca *m)
     return QF_OK;
 }
 
-/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
- * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
- * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
- * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough. */
 /* The bounds of the state screen for a step h (the top's y offset as at the screen). */
 static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
 {
-    how->ylo = -2.0 * m->co.d;
-    how->yhi = m->co.ly + m->sc.top_y + 2.0 * m->co.d;
-    how->vmax = 0.5 * m->co.d / h;
+    how->ylo = -2.0 * m->coeffs.d;
+    how->yhi = m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d;
+    how->vmax = 0.5 * m->coeffs.d / h;
     how->wmax = 1.0 / h;
 }
 
-/* The automaton that failed the screen (suspect: the sweep's verdict), or -1. */
+/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
+ * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
+ * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
+ * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough.
+ * suspect is the sweep's verdict: without it only the strain is looked at. */
 static long check_state(const qf_mca *m, const mca_sweep *how, int suspect, int *lost,
                         const char **why)
 {
     double ylo = how->ylo, yhi = how->yhi, vmax = how->vmax, wmax = how->wmax;
     *lost = 0;
     for (size_t i = 0; suspect && i < m->n; i++) {
-        double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->th[i] + m->om[i];
+        double s = m->x[i] + m->y[i] + m->vx[i] + m->vy[i] + m->angle[i] + m->omega[i];
         if (!isfinite(s)) {
             *why = "non-finite state";
             return (long)i;
         }
-        if (!(fabs(m->vx[i]) <= vmax && fabs(m->vy[i]) <= vmax && fabs(m->om[i]) <= wmax)) {
+        if (!(fabs(m->vx[i]) <= vmax && fabs(m->vy[i]) <= vmax && fabs(m->omega[i]) <= wmax)) {
             *why = "an automaton moving more than d/2 or turning more than 1 rad per step";
             return (long)i;
         }
-        if (m->co.friction && (m->y[i] < ylo || m->y[i] > yhi)) {
+        if (m->coeffs.friction && (m->y[i] < ylo || m->y[i] > yhi)) {
             *lost = 1;
             return (long)i;
         }
@@ -218,73 +187,44 @@ static void drift_all(qf_mca *m, double hm, double hj, double h)
         m->vy[i] += hm * m->fy[i];
         m->x[i] += h * m->vx[i];
         m->y[i] += h * m->vy[i];
-        if (m->co.rotation) {
-            m->om[i] += hj * m->tq[i];
-            m->th[i] += h * m->om[i];
+        if (m->coeffs.rotation) {
+            m->omega[i] += hj * m->torque[i];
+            m->angle[i] += h * m->omega[i];
         }
     }
-}
-
-/* The top's x shift over a step h from sc.time: the drive's velocity along its ramp. */
-static double top_shift(const qf_mca *m, double h)
-{
-    double t0 = m->sc.time, t1 = t0 + h;
-    return m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
-}
-
-/* The top's y velocity after a half kick of a step h by the net normal force (the pair
- * forces from the bodies against the load). */
-static double top_vy_kicked(const qf_mca *m, double h)
-{
-    double fn = m->drive.pressure * m->sc.lx * m->co.tz;
-    return m->sc.top_vy + 0.5 * h * (m->sc.top_fy - fn) / m->top_mass;
-}
-
-/* The top's opening update of a step h from sc.time: its x offset follows the drive, its y
- * state gets the half kick and the drift; the row is placed. */
-static void top_open(qf_mca *m, double h)
-{
-    double x1 = m->sc.top_x + top_shift(m, h);
-    double vhalf = (x1 - m->sc.top_x) / h;
-    m->sc.top_vy = top_vy_kicked(m, h);
-    m->sc.top_y += h * m->sc.top_vy;
-    m->sc.top_x = x1;
-    place_top(m, vhalf);
-}
-
-/* The top's closing update of a step h from sc.time: the forces on the row, the second half
- * kick, the velocity at the end of the step. */
-static void top_close(qf_mca *m, double h)
-{
-    sum_top_forces(m);
-    m->sc.top_vy = top_vy_kicked(m, h);
-    place_top(m, m->drive.velocity * qf_mca_ramp(m, m->sc.time + h));
 }
 
 /* A completed step h. */
 static void count_step(qf_mca *m, double h)
 {
-    m->sc.time = m->sc.time + h;
-    m->sc.step++;
-    m->stats.steps = m->sc.step;
-    m->stats.contacts = m->active_contacts;
+    m->scalars.time = m->scalars.time + h;
+    m->scalars.step++;
+    m->stats.steps = m->scalars.step;
+    m->stats.contacts = m->contacts.active;
 }
 
 /* The observer after a step that is due one and has not had it in this call (a call that
  * runs steps again after a failed fused block passes steps it has observed). */
 static qf_status observe(qf_mca *m)
 {
-    if (!qf_handle_observer_due(&m->core, m->sc.step) || m->sc.step <= m->observed)
+    if (!qf_handle_observer_due(&m->core, m->scalars.step) || m->scalars.step <= m->observed)
         return QF_OK;
-    m->observed = m->sc.step;
+    m->observed = m->scalars.step;
     qf_mca_measure_pairs(m);
     qf_observation obs;
     qf_mca_fill_observation(m, &obs);
-    return qf_handle_observe(&m->core, &obs, "step", m->sc.step);
+    return qf_handle_observe(&m->core, &obs, "step", m->scalars.step);
 }
 
 /* 1 when the last sweep predicted that the next step's drift needs a rebuild. */
 static int rebuild_predicted(const qf_mca *m) { return m->next.moved2 > qf_mca_skin_limit2(m); }
+
+/* The contacts rebuilt from the positions and the sweep's ring sized for them. */
+static qf_status rebuild_contacts(qf_mca *m)
+{
+    qf_status status = qf_mca_rebuild_contacts(m);
+    return status != QF_OK ? status : qf_mca_size_ring(m);
+}
 
 /* The opening half of a step h: the top's update and, unless the previous sweep predicted
  * that the drift moves no free automaton beyond the skin test (then it joins the sweep,
@@ -292,32 +232,32 @@ static int rebuild_predicted(const qf_mca *m) { return m->next.moved2 > qf_mca_s
  * rebuild of the contacts if the test says so. */
 static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
 {
-    const mca_coeffs *co = &m->co;
+    const mca_coeffs *coeffs = &m->coeffs;
     *how = (mca_sweep){.kinematics = 1,
                        .kick = 1,
                        .h = h,
-                       .hm = 0.5 * h / co->m,
-                       .hj = 0.5 * h / co->J,
+                       .hm = 0.5 * h / coeffs->m,
+                       .hj = 0.5 * h / coeffs->J,
                        .steps = 1};
-    if (co->friction)
-        top_open(m, h);
+    if (coeffs->friction)
+        qf_mca_top_open(m, h);
     how->drift = m->next.valid && m->next.h == h && !rebuild_predicted(m) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, 0, m->free_lo) &&
                  !qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
     if (!how->drift) {
         drift_all(m, how->hm, how->hj, h);
         if (qf_mca_needs_rebuild(m)) {
-            qf_status status = qf_mca_rebuild_contacts(m);
+            qf_status status = rebuild_contacts(m);
             if (status != QF_OK)
                 return qf_handle_fail(&m->core, status,
                                       "out of memory for the contact list in step %llu",
-                                      (unsigned long long)m->sc.step);
+                                      (unsigned long long)m->scalars.step);
         }
     }
-    if (m->ring_short && qf_mca_size_ring(m) != QF_OK)
+    if (m->ring_too_small && qf_mca_size_ring(m) != QF_OK)
         return qf_handle_fail(&m->core, QF_ERR_OUT_OF_MEMORY,
                               "out of memory for the pair values of the sweep in step %llu",
-                              (unsigned long long)m->sc.step);
+                              (unsigned long long)m->scalars.step);
     screen_bounds(m, h, how);
     return QF_OK;
 }
@@ -330,7 +270,7 @@ static qf_status step_once(qf_mca *m, double h)
         if (status != QF_OK)
             return status;
     }
-    double t0 = m->sc.time;
+    double t0 = m->scalars.time;
     mca_sweep how;
     qf_status status = open_step(m, h, &how);
     if (status != QF_OK)
@@ -338,8 +278,8 @@ static qf_status step_once(qf_mca *m, double h)
     /* The forces at the new positions, the closing half kick and the state screen in one
      * sweep; the top's state changes after it, so its row is screened again. */
     int suspect = qf_mca_sweep(m, &how);
-    if (m->co.friction) {
-        top_close(m, h);
+    if (m->coeffs.friction) {
+        qf_mca_top_close(m, h);
         screen_bounds(m, h, &how);
         suspect |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, &how);
     }
@@ -353,81 +293,70 @@ static qf_status step_once(qf_mca *m, double h)
                 "automaton %ld (row %d) left the domain through a non-periodic side in "
                 "step %llu (t = %.6g s, y = %.6g m); the state of the start of the call "
                 "is restored",
-                bad, m->row[bad], (unsigned long long)m->sc.step, t0, m->y[bad]);
+                bad, m->row[bad], (unsigned long long)m->scalars.step, t0, m->y[bad]);
         return qf_handle_fail(
             &m->core, QF_ERR_UNSTABLE,
             "mca step %llu (t = %.6g s) blew up at automaton %ld (row %d): %s; dt = "
             "%.6g s (stable limit %.6g s); the state of the start of the call is "
             "restored",
-            (unsigned long long)m->sc.step, t0, bad, m->row[bad], why, h, m->stable_dt);
+            (unsigned long long)m->scalars.step, t0, bad, m->row[bad], why, h, m->stable_dt);
     }
     count_step(m, h);
     return observe(m);
 }
 
-int qf_mca_between_steps(qf_mca *m, const mca_sweep *how, const mca_tally *tally, int open)
+/* Between the steps of a fused block (the sweep's between_steps). */
+static int between_steps(void *context, const mca_sweep *how, const mca_tally *tally,
+                         int opens_next)
 {
+    qf_mca *m = context;
     int again = 0;
-    if (m->co.friction) {
-        top_close(m, how->h);
+    if (m->coeffs.friction) {
+        qf_mca_top_close(m, how->h);
         again |= qf_mca_state_suspect(m, m->n - m->ntop, m->n, how);
         /* The lost test of check_state, with the top's offset of this step. */
-        again |= !(tally->ymax <= m->co.ly + m->sc.top_y + 2.0 * m->co.d);
+        again |= !(tally->ymax <= m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d);
     }
-    m->active_contacts = tally->active;
+    m->contacts.active = tally->active;
     count_step(m, how->h);
-    if (open) {
+    if (opens_next) {
         /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
         again |= tally->moved2 > qf_mca_skin_limit2(m);
-        if (m->co.friction) {
-            top_open(m, how->h);
+        if (m->coeffs.friction) {
+            qf_mca_top_open(m, how->h);
             again |= qf_mca_moved_beyond(m, m->x, m->y, m->free_hi, m->n);
         }
     }
     return again;
 }
 
-/* The largest displacement since the last rebuild of the top row, at its next position for
- * a step h, and that step's displacement (both squared); 0 without friction. */
-static void top_ahead(const qf_mca *m, double h, double *moved2, double *stride2)
-{
-    *moved2 = *stride2 = 0.0;
-    if (!m->co.friction)
-        return;
-    double sx = top_shift(m, h), sy = h * top_vy_kicked(m, h);
-    size_t k = m->n - 1;
-    double dx = m->x[k] + sx - m->xref[k], dy = m->y[k] + sy - m->yref[k];
-    *moved2 = dx * dx + dy * dy;
-    *stride2 = sx * sx + sy * sy;
-}
-
 /*
  * The steps of the next block (at most `left`): several only when nothing between them
  * needs the host (no drive callback; an observer only after the block's last step), the
  * free automata are one range and the last sweep's prediction is at hand; then as many as
- * keep the skin test passed with a margin of two (fuse_margin): D + 2 (T - 1) s < skin/2, D
+ * keep the skin test passed with a margin of two (fusion.margin): D + 2 (T - 1) s < skin/2, D
  * the largest displacement since the rebuild after the block's first drift (0 when it
  * rebuilds), s the largest displacement of one step. A block that still fails the test is
  * run again step by step (qf_mca_sweep_steps), so the margin only saves that work.
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fuse_steps <= 1 || m->sc.step < m->replay_until || m->core.drive_fn || !m->free_range ||
-        !m->next.valid || m->next.h != h || left < 2)
+    if (m->fusion.max_steps <= 1 || m->scalars.step < m->fusion.single_steps_until ||
+        m->core.drive_fn || !m->free_range || !m->next.valid || m->next.h != h || left < 2)
         return 1;
-    uint64_t steps = left < (uint64_t)m->fuse_steps ? left : (uint64_t)m->fuse_steps;
+    uint64_t steps = left < (uint64_t)m->fusion.max_steps ? left : (uint64_t)m->fusion.max_steps;
     if (m->core.observe_fn) {
-        uint64_t due = m->core.observe_every - m->sc.step % m->core.observe_every;
+        uint64_t due = m->core.observe_every - m->scalars.step % m->core.observe_every;
         steps = due < steps ? due : steps;
     }
     double top2, top_stride2, lim = sqrt(qf_mca_skin_limit2(m));
-    top_ahead(m, h, &top2, &top_stride2);
+    qf_mca_top_ahead(m, h, &top2, &top_stride2);
     double moved = sqrt(fmax(m->next.moved2, top2));
     double stride = sqrt(fmax(m->next.stride2, top_stride2));
     if (rebuild_predicted(m) || moved > lim)
         moved = 0.0; /* the block's first drift rebuilds the contacts */
-    if (stride > 0 && m->fuse_margin > 0) {
-        double room = floor((lim - moved) / (m->fuse_margin * stride));
+    if (stride > 0 && m->fusion.margin > 0) {
+        double room = floor((lim - moved) / (m->fusion.margin * stride));
         if (!(room + 1.0 >= (double)steps))
             steps = room > 0 ? (uint64_t)room + 1 : 1;
     }
@@ -444,19 +373,21 @@ static int run_block(qf_mca *m, double h, int steps, qf_status *status)
         return 0;
     how.fused = 1;
     how.steps = steps;
-    how.yhi = HUGE_VAL; /* the lost test runs at the end of each step (qf_mca_between_steps) */
+    how.yhi = HUGE_VAL; /* the lost test runs at the end of each step (between_steps) */
+    how.between_steps = between_steps;
+    how.context = m;
     mca_tally tally[QF_MCA_FUSE_MAX];
     if (qf_mca_sweep_steps(m, &how, tally) < 0)
         return 1;
-    m->fused_steps += (uint64_t)steps;
+    m->fusion.fused_steps += (uint64_t)steps;
     *status = observe(m);
     return 0;
 }
 
 static double **dynamic_arrays(qf_mca *m, double **a)
 {
-    a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->th;
-    a[5] = m->om, a[6] = m->fx, a[7] = m->fy, a[8] = m->tq;
+    a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->angle;
+    a[5] = m->omega, a[6] = m->fx, a[7] = m->fy, a[8] = m->torque;
     a[9] = m->xref, a[10] = m->yref;
     return a;
 }
@@ -468,14 +399,14 @@ static void save(qf_mca *m, qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
-        memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
-    memcpy(m->bond.backup, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
-    if (m->ncontacts)
-        memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
-    m->backup_ncontacts = m->ncontacts;
-    m->backup_sc = m->sc;
-    m->backup_stats = m->stats;
-    m->backup_next = m->next;
+        memcpy(m->saved.arrays + k * m->n, a[k], m->n * sizeof(double));
+    qf_mca_bonds_save(m);
+    if (m->contacts.count)
+        memcpy(m->contacts.backup, m->contacts.list, m->contacts.count * sizeof *m->contacts.list);
+    m->contacts.backup_count = m->contacts.count;
+    m->saved.scalars = m->scalars;
+    m->saved.stats = m->stats;
+    m->saved.next = m->next;
     *drive = m->drive;
 }
 
@@ -484,9 +415,9 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
-        memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    memcpy(m->bond.state, m->bond.backup, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
-    m->sc = m->backup_sc;
+        memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
+    qf_mca_bonds_restore(m);
+    m->scalars = m->saved.scalars;
     m->drive = *drive;
 }
 
@@ -495,13 +426,13 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
 static void restore(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
-    qf_mca_rebuild_contacts(m);
+    rebuild_contacts(m);
     qf_mca_forces(m);
     double *a[MCA_BACKUP_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
-        memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    m->stats.steps = m->sc.step;
+        memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
+    m->stats.steps = m->scalars.step;
 }
 
 /* Before a rerun: the start of the call exactly, the contact list and the prediction
@@ -511,26 +442,28 @@ static void restore(qf_mca *m, const qf_drive *drive)
 static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
-    if (m->backup_ncontacts)
-        memcpy(m->contacts, m->backup_contacts, m->backup_ncontacts * sizeof *m->contacts);
-    m->ncontacts = m->backup_ncontacts;
-    m->stats = m->backup_stats;
-    m->next = m->backup_next;
-    return qf_mca_index_contacts(m);
+    if (m->contacts.backup_count)
+        memcpy(m->contacts.list, m->contacts.backup,
+               m->contacts.backup_count * sizeof *m->contacts.list);
+    m->contacts.count = m->contacts.backup_count;
+    m->stats = m->saved.stats;
+    m->next = m->saved.next;
+    qf_status status = qf_mca_index_contacts(m);
+    return status != QF_OK ? status : qf_mca_size_ring(m);
 }
 
 /* The full steps of dt left before t_end that certainly precede the last step (which may be
  * shorter): the steps a block may take. */
 static uint64_t full_steps_before(const qf_mca *m, double dt, double t_end)
 {
-    double k = floor((t_end - m->sc.time) / dt) - 1.0;
+    double k = floor((t_end - m->scalars.time) / dt) - 1.0;
     return k >= 1.0 ? (k < 1e18 ? (uint64_t)k : UINT64_MAX) : 0;
 }
 
 /* 1 while the call has steps to take (count of them, or until t_end when count is NaN). */
 static int steps_left(const qf_mca *m, uint64_t first, uint64_t count, double t_end)
 {
-    return isnan(t_end) ? m->sc.step - first < count : m->sc.time < t_end;
+    return isnan(t_end) ? m->scalars.step - first < count : m->scalars.time < t_end;
 }
 
 /* Steps the call: fused blocks where plan_block allows them, single steps elsewhere. A block
@@ -543,26 +476,26 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end, const char *
      * keeps to the count (to 1/1024 of a step each), so it ends within the budget. */
     uint64_t planned;
     qf_status checked =
-        isnan(t_end) ? qf_handle_check_steps(&m->core, what, m->sc.time, count, m->dt)
-                     : qf_handle_count_steps(&m->core, what, m->sc.time, t_end, m->dt, &planned);
+        isnan(t_end) ? qf_handle_check_steps(&m->core, what, m->scalars.time, count, m->dt)
+                     : qf_handle_count_steps(&m->core, what, m->scalars.time, t_end, m->dt, &planned);
     if (checked != QF_OK)
         return checked;
     qf_drive drive;
     save(m, &drive);
     m->core.busy = 1;
-    m->replay_until = 0;
-    m->observed = m->sc.step;
-    uint64_t first = m->sc.step;
+    m->fusion.single_steps_until = 0;
+    m->observed = m->scalars.step;
+    uint64_t first = m->scalars.step;
     qf_status status = QF_OK;
     double dt = m->dt;
     for (int failures = 0;;) {
         uint64_t failed_end = 0; /* the last step + 1 of a failed block */
         while (status == QF_OK && steps_left(m, first, count, t_end)) {
             uint64_t left =
-                isnan(t_end) ? count - (m->sc.step - first) : full_steps_before(m, dt, t_end);
+                isnan(t_end) ? count - (m->scalars.step - first) : full_steps_before(m, dt, t_end);
             int steps = plan_block(m, dt, left);
             if (steps > 1) {
-                uint64_t start = m->sc.step;
+                uint64_t start = m->scalars.step;
                 if (run_block(m, dt, steps, &status)) {
                     failed_end = start + (uint64_t)steps;
                     break;
@@ -570,22 +503,22 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end, const char *
             } else if (isnan(t_end)) {
                 status = step_once(m, dt);
             } else {
-                double rest = t_end - m->sc.time;
+                double rest = t_end - m->scalars.time;
                 double h = rest <= dt * (1.0 + 1e-9) ? rest : dt;
                 status = step_once(m, h);
                 if (h == rest && status == QF_OK)
-                    m->sc.time = t_end;
+                    m->scalars.time = t_end;
             }
         }
         if (!failed_end)
             break;
-        m->fused_reruns++;
+        m->fusion.reruns++;
         status = restore_exactly(m, &drive);
         if (status != QF_OK)
             break;
-        m->replay_until = ++failures > 1 ? UINT64_MAX : failed_end;
+        m->fusion.single_steps_until = ++failures > 1 ? UINT64_MAX : failed_end;
     }
-    m->replay_until = 0;
+    m->fusion.single_steps_until = 0;
     m->core.busy = 0;
     qf_mca_measure_pairs(m);
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)
@@ -611,7 +544,7 @@ qf_status qf_mca_advance(qf_mca *m, double duration)
     status = qf_handle_check_duration(&m->core, "qf_mca_advance", duration);
     if (status != QF_OK)
         return status;
-    return run_steps(m, 0, m->sc.time + duration, "qf_mca_advance");
+    return run_steps(m, 0, m->scalars.time + duration, "qf_mca_advance");
 }
 
 qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
@@ -621,7 +554,7 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
     qf_status status = qf_handle_idle(&m->core, "qf_mca_apply_strain");
     if (status != QF_OK)
         return status;
-    if (!m->co.periodic_y)
+    if (!m->coeffs.periodic_y)
         return qf_handle_fail(
             &m->core, QF_ERR_NOT_SUPPORTED,
             "qf_mca_apply_strain: needs boundary 'periodic' (the friction set-up is "
@@ -636,9 +569,9 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
         m->x[i] *= 1.0 + exx;
         m->y[i] *= 1.0 + eyy;
     }
-    m->sc.lx *= 1.0 + exx;
-    m->sc.ly *= 1.0 + eyy;
-    status = qf_mca_rebuild_contacts(m);
+    m->scalars.lx *= 1.0 + exx;
+    m->scalars.ly *= 1.0 + eyy;
+    status = rebuild_contacts(m);
     if (status != QF_OK)
         return qf_handle_fail(&m->core, status,
                               "qf_mca_apply_strain: out of memory for the contact list");

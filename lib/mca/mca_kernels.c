@@ -1,18 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Pair kinematics and the elastic many-body pair law (docs/physics-mca.md §3 and §4; why
- * the shear factor is 2G u_t/r0: §3 there):
- *   eps_ij  = (r - r0)/r0,  theta_i = (2/N_i) sum_j eps_ij over linked and touching pairs,
- *   sigma_n = 2G eps_ij + lambda (theta_i + theta_j)/2,
- *   tau     = 2G u_t / r0,  u_t = r0 [phi_ij - (theta_i + theta_j - theta_0)/2],
- * phi_ij the rotation of the bond since linking: du_t/dt = (r0/r) v_t with
- * v_t = (V_j - V_i).t - (r/2)(w_i + w_j). The tangential force is S tau r0/r, the torques
- * (r0/2) S tau, so that the law is the exact gradient of
- *   W = S r0 [G sum eps^2 + sum_i lambda N_i theta_i^2 / 8] + sum G S u_t^2 / r0
- * (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not, docs/physics-mca.md §3),
- * and whose Love-Weber average is sigma = 2G eps + lambda tr(eps) I exactly (check M1).
- * Unlinked pairs in contact: the same normal stress, clipped to compression, and with
- * viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point velocities.
+ * The vectorised loops of the step: pair kinematics and the linked pairs' forces by the pair
+ * law of mca_law.h, the gathers onto the automata, the kicks and the screens. phi_ij, the
+ * rotation of a bond since linking, follows du_t/dt = (r0/r) v_t with
+ * v_t = (V_j - V_i).t - (r/2)(w_i + w_j): the total u_t is then the exact potential of the
+ * shear force (energy conserving: check M5; the literal increment 2G v_t dt/r0 is not,
+ * docs/physics-mca.md §3), and the law's Love-Weber average is sigma = 2G eps + lambda tr(eps) I
+ * exactly (check M1).
  */
 #include <float.h>
 #include <math.h>
@@ -20,6 +14,7 @@
 #include <string.h>
 
 #include "mca_kernels.h"
+#include "mca_law.h"
 
 #define QF_MULTIVERSIONED QF_MCA_MULTIVERSIONED
 
@@ -33,13 +28,16 @@
  * nearbyint(dy/ly) = 0 and dy is unchanged for every finite dy. Branch-free for
  * the vectoriser (gathers of the positions; sqrt and division are correctly rounded in
  * every clone, ISO C mode forbids contraction, so all clones give the same bits).
+ * The kernel takes its block and frame as structs and runs this loop, which takes the arrays
+ * as restrict parameters: GCC vectorises the loop only then (restrict on pointers read from a
+ * struct is not used; the loop then costs half as many instructions again per step).
  */
 QF_MULTIVERSIONED
-size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+static size_t bond_kinematics(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                               const double *restrict x, const double *restrict y,
-                              const double *restrict th, const double *restrict r0,
+                              const double *restrict angle, const double *restrict r0,
                               const double *restrict th0, double *restrict phi, double *restrict ut,
-                              double *restrict nx, double *restrict ny, double *restrict rr,
+                              double *restrict nx, double *restrict ny, double *restrict dist,
                               double *restrict eps, const double *restrict ox,
                               const double *restrict oy, double lx, double ly, int rot)
 {
@@ -56,34 +54,51 @@ size_t qf_mca_bond_kinematics(size_t count, const int32_t *restrict bi, const in
         double p = phi[b] + keep_if(turn, ok); /* phi is never -0: + 0 keeps its bits */
         slow += (size_t)!ok;
         phi[b] = p;
-        double spin = keep_if(th[i] + th[j] - th0[b], rot);
-        ut[b] = r0[b] * (p - 0.5 * spin);
-        rr[b] = r;
+        double spin = keep_if(angle[i] + angle[j] - th0[b], rot);
+        ut[b] = mca_law_shear_displacement(r0[b], p, spin);
+        dist[b] = r;
         nx[b] = n_x;
         ny[b] = n_y;
-        eps[b] = (r - r0[b]) / r0[b];
+        eps[b] = mca_law_strain(r, r0[b]);
     }
     return slow;
+}
+
+size_t qf_mca_bond_kinematics(const mca_bond_block *block, const mca_frame *frame)
+{
+    const mca_bond_block *b = block;
+    const mca_frame *f = frame;
+    return bond_kinematics(b->count, b->i, b->j, f->x, f->y, f->angle, b->r0, b->th0, b->phi, b->ut,
+                           b->nx, b->ny, b->r, b->eps, b->old_nx, b->old_ny, f->lx, f->ly,
+                           f->rotation);
 }
 
 /* r, eps and u_t of linked pairs [0, count) from the positions and the stored rotations: the
  * expressions of bond_kinematics, hence its bits. */
 QF_MULTIVERSIONED
-void qf_mca_bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
+static void bond_measure(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                          const double *restrict x, const double *restrict y,
-                         const double *restrict th, const double *restrict r0,
+                         const double *restrict angle, const double *restrict r0,
                          const double *restrict th0, const double *restrict phi,
-                         double *restrict ut, double *restrict rr, double *restrict eps, double lx,
-                         double ly, int rot)
+                         double *restrict ut, double *restrict dist, double *restrict eps,
+                         double lx, double ly, int rot)
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
         double dx, dy, r = pair_separation(x, y, i, j, lx, ly, &dx, &dy);
-        double spin = keep_if(th[i] + th[j] - th0[b], rot);
-        ut[b] = r0[b] * (phi[b] - 0.5 * spin);
-        rr[b] = r;
-        eps[b] = (r - r0[b]) / r0[b];
+        double spin = keep_if(angle[i] + angle[j] - th0[b], rot);
+        ut[b] = mca_law_shear_displacement(r0[b], phi[b], spin);
+        dist[b] = r;
+        eps[b] = mca_law_strain(r, r0[b]);
     }
+}
+
+void qf_mca_bond_measure(const mca_bond_block *block, const mca_frame *frame)
+{
+    const mca_bond_block *b = block;
+    const mca_frame *f = frame;
+    bond_measure(b->count, b->i, b->j, f->x, f->y, f->angle, b->r0, b->th0, b->phi, b->ut, b->r,
+                 b->eps, f->lx, f->ly, f->rotation);
 }
 
 /* Stresses of the linked pairs and their forces on the i end and torques (both ends). */
@@ -91,23 +106,21 @@ QF_MULTIVERSIONED
 void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
                         const double *restrict theta, const double *restrict r0,
                         const double *restrict eps, const double *restrict ut,
-                        const double *restrict rr, const double *restrict nx,
+                        const double *restrict dist, const double *restrict nx,
                         const double *restrict ny, double *restrict fx, double *restrict fy,
-                        double *restrict tq, double G2, double hl, double S)
+                        double *restrict torque, double G2, double hl, double S)
 {
     for (size_t b = 0; b < count; b++) {
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
-        double s_n = G2 * eps[b] + hl * (theta[i] + theta[j]);
-        double t = G2 * ut[b] / r0[b];
-        /* F on i = S (sigma_n n + tau (r0/r) t), t = (-n_y, n_x); torque (r0/2) tau S on
-         * both ends. */
-        double ft = t * r0[b] / rr[b];
-        double f_x = S * (s_n * nx[b] - ft * ny[b]), f_y = S * (s_n * ny[b] + ft * nx[b]);
+        double s_n = mca_law_normal_stress(G2, hl, eps[b], theta[i], theta[j]);
+        double t = mca_law_shear_stress(G2, ut[b], r0[b]);
+        double f_x, f_y, moment;
+        mca_law_bond_force(S, s_n, t, r0[b], dist[b], nx[b], ny[b], &f_x, &f_y, &moment);
         fx[2 * b] = f_x;
         fx[2 * b + 1] = -f_x;
         fy[2 * b] = f_y;
         fy[2 * b + 1] = -f_y;
-        tq[b] = 0.5 * r0[b] * t * S;
+        torque[b] = moment;
     }
 }
 
@@ -130,26 +143,26 @@ void qf_mca_bond_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
 
 /* Per automaton k of [lo, hi): the forces and torques of its linked pairs, added in pair
  * order (the same terms in the same order as the scatter fx[i] += f, fx[j] -= f over the
- * pairs: x - f and x + (-f) are the same number; the ring holds f and -f, rinc the ring entry
+ * pairs: x - f and x + (-f) are the same number; the ring holds f and -f, ring_inc the ring entry
  * of each incidence slot, the padding slots an entry that holds +0). */
 QF_MULTIVERSIONED
-void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict rinc,
+void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict ring_inc,
                                const double *restrict bfx, const double *restrict bfy,
-                               const double *restrict btq, double *restrict fx, double *restrict fy,
-                               double *restrict tq, int rot)
+                               const double *restrict bond_torque, double *restrict fx,
+                               double *restrict fy, double *restrict torque, int rot)
 {
     for (size_t k = lo; k < hi; k++) {
-        const int32_t *s = rinc + QF_MCA_MAX_BONDS * k;
+        const int32_t *s = ring_inc + QF_MCA_MAX_BONDS * k;
         double ax = 0.0, ay = 0.0, at = 0.0;
         for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
             int32_t e = s[q];
             ax += bfx[e];
             ay += bfy[e];
-            at += btq[e >> 1];
+            at += bond_torque[e >> 1];
         }
         fx[k] = ax;
         fy[k] = ay;
-        tq[k] = keep_if(at, rot);
+        torque[k] = keep_if(at, rot);
     }
 }
 
@@ -260,15 +273,15 @@ double qf_mca_max(size_t lo, size_t hi, const double *restrict v)
  * mca.c (isfinite(s) is |s| <= DBL_MAX); check_state then finds which and why. */
 QF_MULTIVERSIONED
 int qf_mca_screen(size_t lo, size_t hi, const double *restrict x, const double *restrict y,
-                  const double *restrict vx, const double *restrict vy, const double *restrict th,
-                  const double *restrict om, double vmax, double wmax, double ylo, double yhi,
-                  int friction)
+                  const double *restrict vx, const double *restrict vy,
+                  const double *restrict angle, const double *restrict omega, double vmax,
+                  double wmax, double ylo, double yhi, int friction)
 {
     int bad = 0;
     for (size_t i = lo; i < hi; i++) {
-        double s = x[i] + y[i] + vx[i] + vy[i] + th[i] + om[i];
+        double s = x[i] + y[i] + vx[i] + vy[i] + angle[i] + omega[i];
         bad |= !(fabs(s) <= DBL_MAX);
-        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(om[i]) <= wmax);
+        bad |= !(fabs(vx[i]) <= vmax) | !(fabs(vy[i]) <= vmax) | !(fabs(omega[i]) <= wmax);
         bad |= friction & ((y[i] < ylo) | (y[i] > yhi));
     }
     return bad;

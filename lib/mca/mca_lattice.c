@@ -10,16 +10,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca_internal.h"
+#include "mca_lattice.h"
+#include "mca_neighbours.h"
 
 void qf_mca_free_arrays(qf_mca *m)
 {
-    double *d[] = {m->x,  m->y,  m->vx, m->vy,   m->th,   m->om,    m->fx,    m->fy,
-                   m->tq, m->x0, m->y0, m->xref, m->yref, m->theta, m->backup};
+    double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,          m->fy,
+                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
-    free(m->bond_of);
     free(m->kind);
     free(m->body);
     free(m->row);
@@ -29,17 +29,22 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->bond.th0);
     free(m->bond.state);
     free(m->bond.backup);
-    free(m->bond.fx); /* one block with fy, tq, reps, rut and rr (qf_mca_size_ring) */
+    free(m->bond.backup_i);
+    free(m->bond.backup_j);
+    free(m->bond.backup_r0);
+    free(m->bond.backup_th0);
+    /* One block with ring_fy, ring_torque, ring_eps, ring_ut and ring_r (qf_mca_size_ring). */
+    free(m->bond.ring_fx);
     free(m->bond.inc);
-    free(m->bond.rinc);
+    free(m->bond.ring_inc);
     free(m->bond.nlinks);
     free(m->bond.start);
-    free(m->contacts);
-    free(m->cstart);
-    free(m->cinc);
-    free(m->backup_contacts);
-    free(m->cell_head);
-    free(m->cell_next);
+    free(m->contacts.list);
+    free(m->contacts.start);
+    free(m->contacts.inc);
+    free(m->contacts.backup);
+    free(m->cells.head);
+    free(m->cells.next);
 }
 
 static double *dalloc(size_t n, int *ok)
@@ -64,29 +69,17 @@ static void add_bond(qf_mca *m, size_t i, size_t j)
     size_t b = m->nbonds;
     bd->i[b] = (int32_t)i;
     bd->j[b] = (int32_t)j;
-    bd->r0[b] = m->co.d;
-    bd->r[b] = m->co.d;
+    bd->r0[b] = m->coeffs.d;
+    bd->r[b] = m->coeffs.d;
     bd->th0[b] = 0.0;
     bd->phi[b] = bd->ut[b] = bd->eps[b] = 0.0;
     /* The reference normal of the packing: the first evaluation measures phi from it. */
-    double dx = qf_mca_min_image(m->x[j] - m->x[i], m->sc.lx), dy = m->y[j] - m->y[i];
-    if (m->co.periodic_y)
-        dy = qf_mca_min_image(dy, m->sc.ly);
+    double dx = qf_mca_min_image(m->x[j] - m->x[i], m->scalars.lx), dy = m->y[j] - m->y[i];
+    if (m->coeffs.periodic_y)
+        dy = qf_mca_min_image(dy, m->scalars.ly);
     double r = sqrt(dx * dx + dy * dy);
     bd->nx[b] = dx / r;
     bd->ny[b] = dy / r;
-    for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
-        if (m->bond_of[i * QF_MCA_MAX_BONDS + k] < 0) {
-            m->bond_of[i * QF_MCA_MAX_BONDS + k] = (int32_t)j;
-            break;
-        }
-    }
-    for (int k = 0; k < QF_MCA_MAX_BONDS; k++) {
-        if (m->bond_of[j * QF_MCA_MAX_BONDS + k] < 0) {
-            m->bond_of[j * QF_MCA_MAX_BONDS + k] = (int32_t)i;
-            break;
-        }
-    }
     m->nbonds++;
 }
 
@@ -99,19 +92,18 @@ qf_status qf_mca_build(qf_mca *m)
     m->y = dalloc(n, &ok);
     m->vx = dalloc(n, &ok);
     m->vy = dalloc(n, &ok);
-    m->th = dalloc(n, &ok);
-    m->om = dalloc(n, &ok);
+    m->angle = dalloc(n, &ok);
+    m->omega = dalloc(n, &ok);
     m->fx = dalloc(n, &ok);
     m->fy = dalloc(n, &ok);
-    m->tq = dalloc(n, &ok);
+    m->torque = dalloc(n, &ok);
     m->x0 = dalloc(n, &ok);
     m->y0 = dalloc(n, &ok);
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
-    m->backup = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
+    m->saved.arrays = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
     m->ncount = calloc(n, sizeof *m->ncount);
-    m->bond_of = malloc(n * QF_MCA_MAX_BONDS * sizeof *m->bond_of);
     m->kind = calloc(n, 1);
     m->body = calloc(n, sizeof *m->body);
     m->row = calloc(n, sizeof *m->row);
@@ -125,16 +117,14 @@ qf_status qf_mca_build(qf_mca *m)
     bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
-    m->cstart = calloc(n + 1, sizeof *m->cstart);
-    if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j ||
-        !bd->start || !m->cstart)
+    m->contacts.start = calloc(n + 1, sizeof *m->contacts.start);
+    if (!ok || !m->ncount || !m->kind || !m->body || !m->row || !bd->i || !bd->j || !bd->start ||
+        !m->contacts.start)
         return QF_ERR_OUT_OF_MEMORY;
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
-    for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
-        m->bond_of[k] = -1;
-    double d = m->co.d, pitch = d * sqrt(3.0) / 2.0;
+    double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
     size_t half = nr / 2;
     for (size_t r = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {
@@ -142,7 +132,7 @@ qf_status qf_mca_build(qf_mca *m)
             m->x[k] = m->x0[k] = ((double)c + 0.5 * (double)(r % 2)) * d;
             m->y[k] = m->y0[k] = (double)r * pitch;
             m->row[k] = (int32_t)r;
-            if (m->co.periodic_y) {
+            if (m->coeffs.periodic_y) {
                 m->body[k] = QF_MCA_BODY_UPPER;
             } else if (r == 0) {
                 m->body[k] = QF_MCA_BODY_BASE;
@@ -155,8 +145,8 @@ qf_status qf_mca_build(qf_mca *m)
             }
         }
     }
-    m->sc.lx = m->co.lx;
-    m->sc.ly = m->co.ly;
+    m->scalars.lx = m->coeffs.lx;
+    m->scalars.ly = m->coeffs.ly;
     m->nbonds = 0;
     for (size_t r = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {
@@ -166,7 +156,7 @@ qf_status qf_mca_build(qf_mca *m)
             size_t nb[3];
             size_t cnt = 0;
             nb[cnt++] = r * nc + (c + 1) % nc;
-            if (r + 1 < nr || m->co.periodic_y) {
+            if (r + 1 < nr || m->coeffs.periodic_y) {
                 size_t ru = (r + 1) % nr;
                 size_t ca = r % 2 == 0 ? (c + nc - 1) % nc : c;
                 size_t cb = r % 2 == 0 ? c : (c + 1) % nc;
@@ -178,10 +168,10 @@ qf_status qf_mca_build(qf_mca *m)
                     add_bond(m, i, nb[q]);
         }
     }
-    m->sc.lx = m->co.lx;
-    m->sc.ly = m->co.ly;
-    m->ntop = m->co.friction ? nc : 0;
-    m->top_mass = m->cfg.top_mass_factor * (double)nc * m->co.m;
+    m->scalars.lx = m->coeffs.lx;
+    m->scalars.ly = m->coeffs.ly;
+    m->ntop = m->coeffs.friction ? nc : 0;
+    m->top_mass = m->cfg.top_mass_factor * (double)nc * m->coeffs.m;
     /* The free automata form one index range (all rows but the rigid ones at the ends):
      * the integrator's loops then run without a test per automaton. */
     size_t lo = 0, hi = n;
@@ -202,14 +192,17 @@ qf_status qf_mca_index_bonds(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
     size_t n = m->n, pad = m->nbonds;
-    free(bd->inc);
-    free(bd->rinc);
-    free(bd->nlinks);
-    bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
-    bd->rinc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->rinc);
-    bd->nlinks = calloc(n ? n : 1, sizeof *bd->nlinks);
-    if (!bd->inc || !bd->rinc || !bd->nlinks)
-        return QF_ERR_OUT_OF_MEMORY;
+    qf_status status = qf_mca_bonds_will_change(m);
+    if (status != QF_OK)
+        return status;
+    if (!bd->inc) { /* sized by n: allocated once, so that a rollback cannot fail */
+        bd->inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->inc);
+        bd->ring_inc = malloc((n ? n : 1) * QF_MCA_MAX_BONDS * sizeof *bd->ring_inc);
+        bd->nlinks = malloc((n ? n : 1) * sizeof *bd->nlinks);
+        if (!bd->inc || !bd->ring_inc || !bd->nlinks)
+            return QF_ERR_OUT_OF_MEMORY;
+    }
+    memset(bd->nlinks, 0, n * sizeof *bd->nlinks);
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         bd->inc[k] = (int32_t)(2 * pad);
     /* Filling in increasing pair index keeps each automaton's slots in that order. */
@@ -233,16 +226,69 @@ qf_status qf_mca_index_bonds(qf_mca *m)
     m->reach = reach > m->reach ? reach : m->reach;
     /* The padding pair: contributes +0 strain (the gather masks its force). */
     bd->eps[pad] = 0.0;
-    return qf_mca_size_ring(m);
+    return QF_OK;
 }
 
-void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
+qf_status qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
 {
     mca_bonds *bd = &m->bond;
+    qf_status status = qf_mca_bonds_will_change(m);
+    if (status != QF_OK)
+        return status;
     bd->i[to] = bd->i[from];
     bd->j[to] = bd->j[from];
     bd->r0[to] = bd->r0[from];
     bd->th0[to] = bd->th0[from];
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         bd->state[f * bd->cap + to] = bd->state[f * bd->cap + from];
+    return QF_OK;
+}
+
+void qf_mca_bonds_save(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    memcpy(bd->backup, bd->state, MCA_BOND_FIELDS * bd->cap * sizeof *bd->state);
+    bd->backup_count = m->nbonds;
+    bd->saved = 1;
+    bd->list_saved = 0;
+}
+
+qf_status qf_mca_bonds_will_change(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    if (!bd->saved || bd->list_saved) /* nothing to roll back to, or the list is held */
+        return QF_OK;
+    if (!bd->backup_i) { /* the first edit: the arrays of the saved list */
+        bd->backup_i = malloc(bd->cap * sizeof *bd->backup_i);
+        bd->backup_j = malloc(bd->cap * sizeof *bd->backup_j);
+        bd->backup_r0 = malloc(bd->cap * sizeof *bd->backup_r0);
+        bd->backup_th0 = malloc(bd->cap * sizeof *bd->backup_th0);
+        if (!bd->backup_i || !bd->backup_j || !bd->backup_r0 || !bd->backup_th0)
+            return QF_ERR_OUT_OF_MEMORY;
+    }
+    /* The entries [0, backup_count) are as at the save: only qf_mca_bond_copy writes them,
+     * and it calls this first. */
+    size_t count = bd->backup_count;
+    memcpy(bd->backup_i, bd->i, count * sizeof *bd->i);
+    memcpy(bd->backup_j, bd->j, count * sizeof *bd->j);
+    memcpy(bd->backup_r0, bd->r0, count * sizeof *bd->r0);
+    memcpy(bd->backup_th0, bd->th0, count * sizeof *bd->th0);
+    bd->list_saved = 1;
+    return QF_OK;
+}
+
+void qf_mca_bonds_restore(qf_mca *m)
+{
+    mca_bonds *bd = &m->bond;
+    if (bd->list_saved) {
+        size_t count = bd->backup_count;
+        memcpy(bd->i, bd->backup_i, count * sizeof *bd->i);
+        memcpy(bd->j, bd->backup_j, count * sizeof *bd->j);
+        memcpy(bd->r0, bd->backup_r0, count * sizeof *bd->r0);
+        memcpy(bd->th0, bd->backup_th0, count * sizeof *bd->th0);
+        m->nbonds = count;
+        qf_mca_index_bonds(m); /* cannot fail: a list it has indexed, its arrays in place */
+        bd->list_saved = 0;
+    }
+    memcpy(bd->state, bd->backup, MCA_BOND_FIELDS * bd->cap * sizeof *bd->state);
 }

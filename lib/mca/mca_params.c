@@ -9,7 +9,7 @@
 
 #include "core/message.h"
 #include "core/params.h"
-#include "mca_internal.h"
+#include "mca_config.h"
 
 /* The magnitudes that set the derived constants (c_s, omega_max, the pair stiffness, the
  * automaton's mass m and moment of inertia J = m d^2/8, proportional to rho d^4 t_z) lie

@@ -4,13 +4,15 @@
  * automata and keeps the per-pair values between them in a ring. It must give the bits of
  * separate passes over the whole domain (the stages forced a whole domain apart), whatever
  * the calls, callbacks and neighbour rebuilds around it; and the pair values it stores for
- * the observers must be the ones it used.
+ * the observers must be the ones it used. A call that fails brings back the domain of its
+ * start, the linked pairs included: an edit of the pair list made inside the call (by a
+ * callback through the testing seam, as switching pairs will) is undone with the rest.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca/mca_internal.h"
+#include "mca/mca_testing.h"
 #include "qf_test.h"
 #include "quasifluid/quasifluid.h"
 
@@ -42,10 +44,9 @@ static uint64_t hash_of(const qf_mca *m)
 /* The stages forced apart by the whole domain: every stage finishes before the next. */
 static void separate_passes(qf_mca *m)
 {
-    m->min_reach = m->n;
-    assert_status(qf_mca_rebuild_contacts(m), QF_OK, "rebuild");
-    qf_mca_forces(m);
-    assert_true(m->reach >= m->n);
+    size_t n = qf_mca_testing_info(m).automata;
+    assert_status(qf_mca_testing_rebuild(m, n), QF_OK, "rebuild");
+    assert_true(qf_mca_testing_info(m).reach >= n);
 }
 
 static void same_bits_as_passes(const char *boundary, int columns, int rows, int rotation,
@@ -53,8 +54,7 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
 {
     qf_mca *a = make(boundary, columns, rows, rotation, viscous);
     qf_mca *b = make(boundary, columns, rows, rotation, viscous);
-    assert_status(qf_mca_rebuild_contacts(a), QF_OK, "rebuild");
-    qf_mca_forces(a);
+    assert_status(qf_mca_testing_rebuild(a, 0), QF_OK, "rebuild");
     separate_passes(b);
     assert_int_equal(hash_of(a), hash_of(b));
     assert_status(qf_mca_step(a, steps), QF_OK, qf_mca_last_error(a));
@@ -62,9 +62,10 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
     qf_mca_stats sa = {.struct_size = sizeof sa}, sb = {.struct_size = sizeof sb};
     qf_mca_stats_get(a, &sa);
     qf_mca_stats_get(b, &sb);
+    mca_testing_info ia = qf_mca_testing_info(a);
     print_message("# %s %dx%d rotation %d viscous %d: reach %zu of %zu automata, %llu rebuilds, "
                   "%llu contacts\n",
-                  boundary, columns, rows, rotation, viscous, a->reach, a->n,
+                  boundary, columns, rows, rotation, viscous, ia.reach, ia.automata,
                   (unsigned long long)sa.neighbour_rebuilds, (unsigned long long)sa.contacts);
     assert_int_equal(hash_of(a), hash_of(b));
     assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
@@ -73,8 +74,7 @@ static void same_bits_as_passes(const char *boundary, int columns, int rows, int
     qf_mca_observe(b, &ob);
     assert_memory_equal(&oa.potential_energy, &ob.potential_energy, sizeof(double));
     assert_memory_equal(&oa.friction_coefficient, &ob.friction_coefficient, sizeof(double));
-    assert_memory_equal(a->fx, b->fx, a->n * sizeof(double));
-    assert_memory_equal(a->tq, b->tq, a->n * sizeof(double));
+    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
     qf_mca_destroy(a);
     qf_mca_destroy(b);
 }
@@ -132,7 +132,7 @@ static void test_calls_and_callbacks_keep_bits(void **state)
     static watch w;
     memset(&w, 0, sizeof w);
     w.m = cb;
-    assert_true(5 * cb->nbonds <= 5 * 500);
+    assert_true(qf_mca_testing_info(cb).linked_pairs <= 500);
     assert_status(qf_mca_set_observer(cb, record, &w, 7), QF_OK, "observer");
     assert_status(qf_mca_set_drive(cb, keep_drive, &w), QF_OK, "drive");
     assert_status(qf_mca_step(cb, steps), QF_OK, qf_mca_last_error(cb));
@@ -159,7 +159,7 @@ static int list_valid(const qf_observation *o, void *user)
     (void)o;
     watch *w = user;
     w->calls++;
-    assert_false(qf_mca_needs_rebuild(w->m));
+    assert_false(qf_mca_testing_needs_rebuild(w->m));
     return 0;
 }
 
@@ -186,7 +186,8 @@ static void test_rebuild_test_predicted(void **state)
      * hold for the full step of the next call. */
     assert_status(qf_mca_step(m, 300), QF_OK, qf_mca_last_error(m));
     for (int k = 0; k < 200; k++)
-        assert_status(qf_mca_advance(m, 1.25 * m->dt), QF_OK, qf_mca_last_error(m));
+        assert_status(qf_mca_advance(m, 1.25 * qf_mca_testing_info(m).dt), QF_OK,
+                      qf_mca_last_error(m));
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
     print_message("# %llu steps, %llu rebuilds\n", (unsigned long long)st.steps,
@@ -203,16 +204,135 @@ static void test_stored_pairs_are_the_sweeps(void **state)
      * from the stored r, eps and u_t are the ones the sweep made from its ring. */
     qf_mca *m = make("friction", 23, 17, 1, 0);
     assert_status(qf_mca_step(m, 500), QF_OK, qf_mca_last_error(m));
-    double *f = malloc(3 * m->n * sizeof *f);
-    memcpy(f, m->fx, m->n * sizeof *f);
-    memcpy(f + m->n, m->fy, m->n * sizeof *f);
-    memcpy(f + 2 * m->n, m->tq, m->n * sizeof *f);
-    qf_mca_pair_stresses(m);
-    assert_memory_equal(f, m->fx, m->n * sizeof *f);
-    assert_memory_equal(f + m->n, m->fy, m->n * sizeof *f);
-    assert_memory_equal(f + 2 * m->n, m->tq, m->n * sizeof *f);
+    size_t n = qf_mca_testing_info(m).automata;
+    const int which[3] = {QF_MCA_TESTING_FX, QF_MCA_TESTING_FY, QF_MCA_TESTING_TORQUE};
+    double *f = malloc(3 * n * sizeof *f);
+    for (int k = 0; k < 3; k++)
+        memcpy(f + (size_t)k * n, qf_mca_testing_array(m, which[k]), n * sizeof *f);
+    qf_mca_testing_pair_stresses(m);
+    for (int k = 0; k < 3; k++)
+        assert_memory_equal(f + (size_t)k * n, qf_mca_testing_array(m, which[k]), n * sizeof *f);
     free(f);
     qf_mca_destroy(m);
+}
+
+typedef struct edit {
+    qf_mca *m;
+    uint64_t edit_step, fail_step; /* the step counts at which the callback edits, then fails */
+    size_t kept;                   /* linked pairs left by the edit */
+} edit;
+
+/* Drops every third linked pair. */
+static int drop_some(size_t i, size_t j, void *context)
+{
+    size_t *seen = context;
+    (void)i;
+    (void)j;
+    return (*seen)++ % 3 != 0;
+}
+
+/* At edit_step: cuts pairs out of the list; at fail_step: a non-finite velocity, which the
+ * next step reports as a blow-up. */
+static void act(edit *e, uint64_t step)
+{
+    if (step == e->edit_step) {
+        size_t seen = 0;
+        assert_status(qf_mca_testing_keep_bonds(e->m, drop_some, &seen), QF_OK, "edit");
+        e->kept = qf_mca_testing_info(e->m).linked_pairs;
+    }
+    if (step == e->fail_step) {
+        size_t k = qf_mca_testing_info(e->m).automata / 2;
+        qf_mca_testing_array(e->m, QF_MCA_TESTING_VX)[k] = NAN;
+        qf_mca_testing_moved(e->m);
+    }
+}
+
+static int edit_in_drive(qf_drive *d, void *user)
+{
+    act(user, d->step);
+    return 0;
+}
+
+static int edit_in_observer(const qf_observation *o, void *user)
+{
+    act(user, o->step);
+    return 0;
+}
+
+/* The linked pairs of a and b: the same list, bit for bit. */
+static void assert_same_bonds(qf_mca *a, qf_mca *b)
+{
+    mca_testing_bonds ba = qf_mca_testing_bonds(a), bb = qf_mca_testing_bonds(b);
+    assert_int_equal(ba.count, bb.count);
+    assert_memory_equal(ba.i, bb.i, ba.count * sizeof *ba.i);
+    assert_memory_equal(ba.j, bb.j, ba.count * sizeof *ba.j);
+    assert_memory_equal(ba.r0, bb.r0, ba.count * sizeof *ba.r0);
+}
+
+/* The callback of e on m, in the drive or (after every step, one step per block, so that no
+ * rerun replays steps the observer has seen) in the observer. */
+static void call_back(qf_mca *m, edit *e, int in_observer)
+{
+    if (in_observer) {
+        assert_status(qf_mca_testing_set_fusion(m, 1, QF_MCA_FUSE_MARGIN), QF_OK, "fusion");
+        assert_status(qf_mca_set_observer(m, edit_in_observer, e, 1), QF_OK, "observer");
+    } else {
+        assert_status(qf_mca_set_drive(m, edit_in_drive, e), QF_OK, "drive");
+    }
+}
+
+static void no_call_back(qf_mca *m)
+{
+    assert_status(qf_mca_set_drive(m, NULL, NULL), QF_OK, "drive");
+    assert_status(qf_mca_set_observer(m, NULL, NULL, 1), QF_OK, "observer");
+    assert_status(qf_mca_testing_set_fusion(m, QF_MCA_FUSE_DEFAULT, QF_MCA_FUSE_MARGIN), QF_OK,
+                  "fusion");
+}
+
+/* a edits its pair list inside a call that then fails, b fails in the same call without the
+ * edit (a failed call restores the state, not the path: its contact list is rebuilt). */
+static void edit_then_fail(int in_observer)
+{
+    qf_mca *a = make("friction", 12, 12, 1, 1), *b = make("friction", 12, 12, 1, 1);
+    assert_status(qf_mca_step(a, 50), QF_OK, qf_mca_last_error(a));
+    assert_status(qf_mca_step(b, 50), QF_OK, qf_mca_last_error(b));
+    size_t before = qf_mca_testing_info(a).linked_pairs;
+    edit e = {.m = a, .edit_step = 60, .fail_step = 70};
+    edit f = {.m = b, .edit_step = UINT64_MAX, .fail_step = 70};
+    call_back(a, &e, in_observer);
+    call_back(b, &f, in_observer);
+    uint64_t start = hash_of(a);
+    assert_int_equal(start, hash_of(b));
+    assert_status(qf_mca_step(a, 100), QF_ERR_UNSTABLE, "the call fails");
+    assert_status(qf_mca_step(b, 100), QF_ERR_UNSTABLE, "the call fails");
+    print_message("# %s: %zu linked pairs, %zu after the edit; %s\n",
+                  in_observer ? "observer" : "drive", before, e.kept, qf_mca_last_error(a));
+    assert_true(e.kept < before); /* the edit happened inside the failed call */
+    assert_non_null(strstr(qf_mca_last_error(a), "step 70"));
+    assert_int_equal(hash_of(a), start);
+    assert_int_equal(qf_mca_testing_info(a).linked_pairs, before);
+    assert_same_bonds(a, b);
+    /* The restored domain goes on as the one without the edit. */
+    no_call_back(a);
+    no_call_back(b);
+    assert_status(qf_mca_step(a, 400), QF_OK, qf_mca_last_error(a));
+    assert_status(qf_mca_step(b, 400), QF_OK, qf_mca_last_error(b));
+    assert_int_equal(hash_of(a), hash_of(b));
+    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+static void test_edit_undone_from_drive(void **state)
+{
+    (void)state;
+    edit_then_fail(0);
+}
+
+static void test_edit_undone_from_observer(void **state)
+{
+    (void)state;
+    edit_then_fail(1);
 }
 
 int main(void)
@@ -222,6 +342,8 @@ int main(void)
         cmocka_unit_test(test_calls_and_callbacks_keep_bits),
         cmocka_unit_test(test_rebuild_test_predicted),
         cmocka_unit_test(test_stored_pairs_are_the_sweeps),
+        cmocka_unit_test(test_edit_undone_from_drive),
+        cmocka_unit_test(test_edit_undone_from_observer),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
