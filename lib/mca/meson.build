@@ -8,6 +8,8 @@ lib_sources += files(
   'mca_stress.c',
   'mca_top.c',
   'mca_testing.c',
+  'mca_hardening.c',
+  'mca_return.c',
   'mca.c',
   'mca_observe.c',
 )
