@@ -47,6 +47,17 @@ typedef enum qf_mca_body {
     QF_MCA_BODY_BASE = 3   /**< fixed bottom row */
 } qf_mca_body;
 
+/** Material response of the automata ("plasticity"). */
+typedef enum qf_mca_plasticity {
+    QF_MCA_PLASTICITY_NONE = 0,          /**< "none": elastic automata */
+    QF_MCA_PLASTICITY_RADIAL_RETURN = 1, /**< "radial_return": von Mises plasticity of each
+                                          *   automaton's averaged stress, hardening curve from
+                                          *   elastic_limit, yield_stress, yield_strain,
+                                          *   ultimate_strength, breaking_strain */
+    QF_MCA_PLASTICITY_PAIR = 2           /**< "pair": the pair-level response (refused: not
+                                          *   implemented yet) */
+} qf_mca_plasticity;
+
 /**
  * Configuration of an MCA domain. Fill with qf_mca_config_init() and change by name with
  * qf_mca_config_set() / qf_mca_config_set_string(); qf_mca_param_info() documents every field
@@ -82,6 +93,9 @@ typedef struct qf_mca_config {
     double length;             /**< L_x, m; NaN = columns x d; given: sets columns */
     double height;             /**< L_y, m; NaN = rows x row pitch; given: sets rows */
     char last_error[QF_ERROR_MESSAGE_SIZE]; /**< message of the last failed config call */
+    /* Appended after the first release's fields (older callers pass a smaller struct_size
+     * and get the defaults of these). */
+    int64_t plasticity; /**< a ::qf_mca_plasticity (default none) */
 } qf_mca_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */
@@ -181,7 +195,12 @@ typedef enum qf_mca_array {
     QF_MCA_PAIRS = 7,      /**< per linked pair: i, j, sigma_n (Pa), tau (Pa), u_t (m); 5 each */
     /** x-averaged vx in bins one row high (bin b: current y within half a row pitch of
      *  b*pitch, periodic y wrapped), m/s; `rows` values, NaN for an empty bin */
-    QF_MCA_VELOCITY_PROFILE = 8
+    QF_MCA_VELOCITY_PROFILE = 8,
+    /** equivalent (von Mises) plastic strain per automaton, 1 (0 without plasticity) */
+    QF_MCA_PLASTIC_STRAIN = 9,
+    /** out-of-plane stress sigma_zz = lambda theta - 2G eps_p,zz per automaton (plane
+     *  strain), Pa */
+    QF_MCA_STRESS_ZZ = 10
 } qf_mca_array;
 
 /**
@@ -224,7 +243,8 @@ QF_API qf_status qf_mca_stats_get(const qf_mca *mca, qf_mca_stats *stats);
 /** sizeof(qf_mca_stats) as compiled into the library. */
 QF_API size_t qf_mca_stats_size(void);
 
-/** 64-bit hash of the dynamic state (time, step, positions, velocities, angles, pairs). */
+/** 64-bit hash of the dynamic state (time, step, positions, velocities, angles, pairs; with
+ *  plasticity also the plastic strains of the automata and the pairs' plastic offsets). */
 QF_API qf_status qf_mca_state_hash(const qf_mca *mca, uint64_t *hash);
 
 #ifdef __cplusplus

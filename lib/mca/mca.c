@@ -40,6 +40,17 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->fusion.max_steps = QF_MCA_FUSE_DEFAULT;
     m->fusion.margin = QF_MCA_FUSE_MARGIN;
     qf_mca_coeffs_from(&m->cfg, &m->coeffs);
+    if (m->coeffs.plastic) {
+        /* The return needs the trial stresses of every pair before any force: the step runs
+         * its stages as separate passes over the domain (a reach of n) and one step per pass. */
+        m->fusion.max_steps = 1;
+        m->min_reach = (size_t)(full.columns * full.rows);
+        status = qf_mca_hardening_from_config(&m->curve, &m->cfg, msg, msg_size);
+        if (status != QF_OK) {
+            free(m);
+            return status;
+        }
+    }
     status = qf_mca_build(m);
     if (status == QF_OK)
         status = qf_mca_size_ring(m);
@@ -244,6 +255,7 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
     const mca_coeffs *coeffs = &m->coeffs;
     *how = (mca_sweep){.kinematics = 1,
                        .kick = 1,
+                       .plastic_return = coeffs->plastic,
                        .h = h,
                        .hm = 0.5 * h / coeffs->m,
                        .hj = 0.5 * h / coeffs->J,
@@ -350,7 +362,8 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fusion.max_steps <= 1 || m->scalars.step < m->fusion.single_steps_until ||
+    if (m->fusion.max_steps <= 1 || m->coeffs.plastic ||
+        m->scalars.step < m->fusion.single_steps_until ||
         m->core.drive_fn || !m->free_range || !m->next.valid || m->next.h != h || left < 2)
         return 1;
     uint64_t steps = left < (uint64_t)m->fusion.max_steps ? left : (uint64_t)m->fusion.max_steps;
@@ -393,23 +406,34 @@ static int run_block(qf_mca *m, double h, int steps, qf_status *status)
     return 0;
 }
 
-static double **dynamic_arrays(qf_mca *m, double **a)
+/* The arrays of n a call saves, into a; returns how many (with plasticity the automata's
+ * plastic strains too). */
+static size_t dynamic_arrays(qf_mca *m, double **a)
 {
     a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->angle;
     a[5] = m->omega, a[6] = m->fx, a[7] = m->fy, a[8] = m->torque;
     a[9] = m->xref, a[10] = m->yref;
-    return a;
+    if (!m->coeffs.plastic)
+        return MCA_BACKUP_ARRAYS;
+    a[11] = m->plastic_strain, a[12] = m->zz_plastic_strain;
+    return MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS;
+}
+
+/* The bytes of the pairs' state block (the plastic offsets included). */
+static size_t bond_state_bytes(const qf_mca *m)
+{
+    return m->bond.fields * m->bond.cap * sizeof(double);
 }
 
 /* The state at the start of a call, with what a rerun needs to take the same path (the
  * contact list as it is, the positions of its rebuild, the prediction, the statistics). */
 static void save(qf_mca *m, qf_drive *drive)
 {
-    double *a[MCA_BACKUP_ARRAYS];
-    dynamic_arrays(m, a);
-    for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
+    double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
+    size_t arrays = dynamic_arrays(m, a);
+    for (size_t k = 0; k < arrays; k++)
         memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
-    memcpy(m->bond.backup, m->bond.state, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
+    memcpy(m->bond.backup, m->bond.state, bond_state_bytes(m));
     if (m->ncontacts)
         memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
     m->backup_ncontacts = m->ncontacts;
@@ -421,11 +445,11 @@ static void save(qf_mca *m, qf_drive *drive)
 
 static void restore_arrays(qf_mca *m, const qf_drive *drive)
 {
-    double *a[MCA_BACKUP_ARRAYS];
-    dynamic_arrays(m, a);
-    for (size_t k = 0; k < MCA_BACKUP_ARRAYS; k++)
+    double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
+    size_t arrays = dynamic_arrays(m, a);
+    for (size_t k = 0; k < arrays; k++)
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    memcpy(m->bond.state, m->bond.backup, MCA_BOND_FIELDS * m->bond.cap * sizeof(double));
+    memcpy(m->bond.state, m->bond.backup, bond_state_bytes(m));
     m->scalars = m->backup_scalars;
     m->drive = *drive;
 }
@@ -437,7 +461,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     restore_arrays(m, drive);
     rebuild_contacts(m);
     qf_mca_forces(m);
-    double *a[MCA_BACKUP_ARRAYS];
+    double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
         memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
@@ -576,6 +600,8 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
     if (status != QF_OK)
         return qf_handle_fail(&m->core, status,
                               "qf_mca_apply_strain: out of memory for the contact list");
-    qf_mca_forces(m);
+    /* A loading increment: with plasticity the automata return to their yield surfaces
+     * before the forces, as in a step. */
+    qf_mca_forces_returned(m);
     return QF_OK;
 }

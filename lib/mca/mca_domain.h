@@ -9,6 +9,7 @@
 #include "core/handle.h"
 #include "mca_config.h"
 #include "mca_fusion.h"
+#include "mca_hardening.h"
 #include "mca_pairs.h"
 
 /* A linked pair stretched or squeezed beyond this strain means the step blew up (part 1
@@ -27,8 +28,10 @@ typedef struct mca_scalars {
     double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
 } mca_scalars;
 
-/* The dynamic arrays of n saved at the start of a call. */
+/* The dynamic arrays of n saved at the start of a call; with plasticity the automata's two
+ * plastic strains as well. */
 #define MCA_BACKUP_ARRAYS 11
+#define MCA_BACKUP_PLASTIC_ARRAYS 2
 /* The next step's rebuild test as the closing sweep of a step ran it on the free automata,
  * at the positions the next drift will give for a step h: the largest squared displacement
  * since the rebuild (moved2; beyond qf_mca_skin_limit2 the next step rebuilds) and of that
@@ -47,6 +50,12 @@ struct qf_mca {
     double *x0, *y0;     /* initial positions (top row reference) */
     double *xref, *yref; /* positions at the last neighbour rebuild */
     double *theta;       /* in-plane volumetric strain */
+    /* With plasticity (NULL without): the equivalent plastic strain eps_p and the out-of-plane
+     * plastic strain eps_p,zz of each automaton (state), and the scale factor M and the mean
+     * stress of its last return (scratch of the step, mca_plastic.c). */
+    double *plastic_strain, *zz_plastic_strain;
+    double *return_scale, *return_mean;
+    mca_hardening curve; /* sigma_Y(eps_p), with plasticity */
     int32_t *ncount;     /* contacting pairs */
     int32_t *bond_of;    /* n x QF_MCA_MAX_BONDS partners, -1 padded */
     unsigned char *kind;
@@ -71,7 +80,8 @@ struct qf_mca {
     int free_range;
     double top_mass;
     double *backup; /* MCA_BACKUP_ARRAYS arrays of n at the start of a call: x, y, vx,
-                     * vy, angle, omega, fx, fy, torque, xref, yref */
+                     * vy, angle, omega, fx, fy, torque, xref, yref (then, with plasticity,
+                     * plastic_strain, zz_plastic_strain) */
     mca_contact *backup_contacts;
     size_t backup_ncontacts;
     mca_scalars backup_scalars;

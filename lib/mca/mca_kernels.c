@@ -101,6 +101,20 @@ void qf_mca_bond_measure(const mca_bond_block *block, const mca_frame *frame)
                  b->eps, f->lx, f->ly, f->rotation);
 }
 
+/* The force of pair b from its stresses into the ring's entries (f on the i end, -f on j). */
+static inline void store_bond_force(size_t b, double S, double s_n, double t, double r0,
+                                    double dist, double nx, double ny, double *restrict fx,
+                                    double *restrict fy, double *restrict torque)
+{
+    double f_x, f_y, moment;
+    mca_law_bond_force(S, s_n, t, r0, dist, nx, ny, &f_x, &f_y, &moment);
+    fx[2 * b] = f_x;
+    fx[2 * b + 1] = -f_x;
+    fy[2 * b] = f_y;
+    fy[2 * b + 1] = -f_y;
+    torque[b] = moment;
+}
+
 /* Stresses of the linked pairs and their forces on the i end and torques (both ends). */
 QF_MULTIVERSIONED
 void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t *restrict bj,
@@ -114,13 +128,26 @@ void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t 
         size_t i = (size_t)bi[b], j = (size_t)bj[b];
         double s_n = mca_law_normal_stress(G2, hl, eps[b], theta[i], theta[j]);
         double t = mca_law_shear_stress(G2, ut[b], r0[b]);
-        double f_x, f_y, moment;
-        mca_law_bond_force(S, s_n, t, r0[b], dist[b], nx[b], ny[b], &f_x, &f_y, &moment);
-        fx[2 * b] = f_x;
-        fx[2 * b + 1] = -f_x;
-        fy[2 * b] = f_y;
-        fy[2 * b + 1] = -f_y;
-        torque[b] = moment;
+        store_bond_force(b, S, s_n, t, r0[b], dist[b], nx[b], ny[b], fx, fy, torque);
+    }
+}
+
+/* The same with the pairs' plastic offsets (plasticity). */
+QF_MULTIVERSIONED
+void qf_mca_bond_plastic_forces(size_t count, const int32_t *restrict bi,
+                                const int32_t *restrict bj, const double *restrict theta,
+                                const double *restrict r0, const double *restrict eps,
+                                const double *restrict ut, const double *restrict eps_p,
+                                const double *restrict u_p, const double *restrict dist,
+                                const double *restrict nx, const double *restrict ny,
+                                double *restrict fx, double *restrict fy,
+                                double *restrict torque, double G2, double hl, double S)
+{
+    for (size_t b = 0; b < count; b++) {
+        size_t i = (size_t)bi[b], j = (size_t)bj[b];
+        double s_n = mca_law_plastic_normal_stress(G2, hl, eps[b], eps_p[b], theta[i], theta[j]);
+        double t = mca_law_plastic_shear_stress(G2, ut[b], u_p[b], r0[b]);
+        store_bond_force(b, S, s_n, t, r0[b], dist[b], nx[b], ny[b], fx, fy, torque);
     }
 }
 

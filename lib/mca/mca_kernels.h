@@ -85,6 +85,14 @@ void qf_mca_bond_forces(size_t count, const int32_t *restrict bi, const int32_t 
                         const double *restrict dist, const double *restrict nx,
                         const double *restrict ny, double *restrict fx, double *restrict fy,
                         double *restrict torque, double G2, double hl, double S);
+void qf_mca_bond_plastic_forces(size_t count, const int32_t *restrict bi,
+                                const int32_t *restrict bj, const double *restrict theta,
+                                const double *restrict r0, const double *restrict eps,
+                                const double *restrict ut, const double *restrict eps_p,
+                                const double *restrict u_p, const double *restrict dist,
+                                const double *restrict nx, const double *restrict ny,
+                                double *restrict fx, double *restrict fy,
+                                double *restrict torque, double G2, double hl, double S);
 void qf_mca_bond_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
                              const int32_t *restrict nl, const double *restrict eps,
                              double *restrict esum, int32_t *restrict ncount);

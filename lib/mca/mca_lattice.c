@@ -16,7 +16,8 @@
 void qf_mca_free_arrays(qf_mca *m)
 {
     double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,    m->fy,
-                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->backup};
+                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->backup,
+                   m->plastic_strain, m->zz_plastic_strain, m->return_scale, m->return_mean};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -111,7 +112,14 @@ qf_status qf_mca_build(qf_mca *m)
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
-    m->backup = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
+    int plastic = m->coeffs.plastic != 0;
+    m->backup = dalloc((MCA_BACKUP_ARRAYS + (size_t)plastic * MCA_BACKUP_PLASTIC_ARRAYS) * n, &ok);
+    if (plastic) {
+        m->plastic_strain = dalloc(n, &ok);
+        m->zz_plastic_strain = dalloc(n, &ok);
+        m->return_scale = dalloc(n, &ok);
+        m->return_mean = dalloc(n, &ok);
+    }
     m->ncount = calloc(n, sizeof *m->ncount);
     m->bond_of = malloc(n * QF_MCA_MAX_BONDS * sizeof *m->bond_of);
     m->kind = calloc(n, 1);
@@ -124,8 +132,9 @@ qf_status qf_mca_build(qf_mca *m)
     bd->j = malloc(cap * sizeof *bd->j);
     bd->r0 = dalloc(cap, &ok);
     bd->th0 = dalloc(cap, &ok);
-    bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
-    bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
+    bd->fields = MCA_BOND_FIELDS + (size_t)plastic * MCA_BOND_PLASTIC_FIELDS;
+    bd->state = dalloc(bd->fields * cap, &ok);
+    bd->backup = dalloc(bd->fields * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
     m->cstart = calloc(n + 1, sizeof *m->cstart);
     if (!ok || !m->ncount || !m->bond_of || !m->kind || !m->body || !m->row || !bd->i || !bd->j ||
@@ -134,6 +143,10 @@ qf_status qf_mca_build(qf_mca *m)
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
+    if (plastic) {
+        bd->eps_p = bd->state + MCA_BOND_FIELDS * cap;
+        bd->u_p = bd->eps_p + cap;
+    }
     for (size_t k = 0; k < n * QF_MCA_MAX_BONDS; k++)
         m->bond_of[k] = -1;
     double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
@@ -245,6 +258,6 @@ void qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
     bd->j[to] = bd->j[from];
     bd->r0[to] = bd->r0[from];
     bd->th0[to] = bd->th0[from];
-    for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
+    for (size_t f = 0; f < bd->fields; f++)
         bd->state[f * bd->cap + to] = bd->state[f * bd->cap + from];
 }

@@ -33,6 +33,18 @@ static inline double mca_law_normal_stress(double G2, double hl, double eps, dou
     return G2 * eps + hl * (theta_i + theta_j);
 }
 
+/* The same with the plastic offsets eps_p of the strain and u_p of u_t (plasticity):
+ * sigma_n = 2G (eps - eps_p) + lambda (theta_i + theta_j)/2, tau = 2G (u_t - u_p)/r0. */
+static inline double mca_law_plastic_normal_stress(double G2, double hl, double eps, double eps_p,
+                                                   double theta_i, double theta_j)
+{
+    return G2 * (eps - eps_p) + hl * (theta_i + theta_j);
+}
+static inline double mca_law_plastic_shear_stress(double G2, double ut, double u_p, double r0)
+{
+    return G2 * (ut - u_p) / r0;
+}
+
 /* The normal stress of an unlinked pair in contact: compression only. */
 static inline double mca_law_contact_stress(double sn) { return sn < 0 ? sn : 0.0; }
 

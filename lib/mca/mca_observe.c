@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "core/sized.h"
 #include "mca_observe.h"
+#include "mca_plastic.h"
 #include "mca_stress.h"
 #include "mca_top.h"
 
@@ -96,7 +97,7 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
 {
     if (m == NULL || count == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (which < QF_MCA_POSITIONS || which > QF_MCA_VELOCITY_PROFILE)
+    if (which < QF_MCA_POSITIONS || which > QF_MCA_STRESS_ZZ)
         return QF_ERR_INVALID_ARGUMENT;
     size_t len = array_length(m, which);
     *count = len;
@@ -136,6 +137,14 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
         break;
     case QF_MCA_VELOCITY_PROFILE:
         velocity_profile(m, buffer, len);
+        break;
+    case QF_MCA_PLASTIC_STRAIN:
+        for (size_t i = 0; i < m->n; i++)
+            buffer[i] = m->plastic_strain ? m->plastic_strain[i] : 0.0;
+        break;
+    case QF_MCA_STRESS_ZZ:
+        for (size_t i = 0; i < m->n; i++)
+            buffer[i] = qf_mca_zz_stress(m, i);
         break;
     default:
         for (size_t b = 0; b < m->nbonds; b++) {
@@ -217,6 +226,12 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
     for (size_t k = 0; k < 6; k++)
         h = qf_hash_bytes(h, a[k], n * sizeof(double));
     h = qf_hash_bytes(h, m->bond.ut, m->nbonds * sizeof *m->bond.ut);
+    if (m->coeffs.plastic) { /* only then: the hashes of elastic domains stay as they were */
+        h = qf_hash_bytes(h, m->plastic_strain, n * sizeof(double));
+        h = qf_hash_bytes(h, m->zz_plastic_strain, n * sizeof(double));
+        h = qf_hash_bytes(h, m->bond.eps_p, m->nbonds * sizeof(double));
+        h = qf_hash_bytes(h, m->bond.u_p, m->nbonds * sizeof(double));
+    }
     *hash = h;
     return QF_OK;
 }

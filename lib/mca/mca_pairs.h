@@ -24,8 +24,10 @@ typedef struct mca_contact {
 } mca_contact;
 
 /* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
- * (saved and restored as a whole). */
+ * (saved and restored as a whole); with plasticity MCA_BOND_PLASTIC_FIELDS more follow in the
+ * same block (the plastic offsets), so that the saved block covers them. */
 #define MCA_BOND_FIELDS 6
+#define MCA_BOND_PLASTIC_FIELDS 2
 
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
  * vectorises them. The list is kept in increasing order of the i end (the sweep of
@@ -41,7 +43,11 @@ typedef struct mca_bonds {
      * recompute them. ut, r and eps are as of the last qf_mca_measure_pairs (the stepping
      * sweep keeps them in its ring only). */
     double *phi, *ut, *nx, *ny, *r, *eps;
-    double *state, *backup; /* MCA_BOND_FIELDS x cap */
+    /* With plasticity, views into state after the six above: the plastic offsets eps_p,ij of
+     * the strain and u_p,ij of u_t (m) of the pair law (mca_law.h); NULL without. */
+    double *eps_p, *u_p;
+    double *state, *backup; /* fields x cap */
+    size_t fields;          /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS) */
     /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
     int32_t *start;
     /* Scratch ring of the sweep (qf_mca_size_ring): for pair b in slot s = b & ring_mask,

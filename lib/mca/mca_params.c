@@ -71,6 +71,10 @@ static const qf_param_def mca_params[] = {
         "domain length L_x; given, it sets columns = round(L_x/d); auto = columns x d"),
     ROW(height, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
         "domain height L_y; given, it sets rows = round(L_y/(d sqrt(3)/2)) (even if periodic)"),
+    ROW(plasticity, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 2, "none|radial_return|pair",
+        "none: elastic automata (no cost); radial_return: von Mises plasticity of each "
+        "automaton with the hardening curve of elastic_limit ... breaking_strain; pair: not "
+        "yet available"),
 };
 
 const qf_param_table qf_mca_param_table = {
@@ -78,7 +82,7 @@ const qf_param_table qf_mca_param_table = {
     mca_params,
     sizeof mca_params / sizeof mca_params[0],
     sizeof(qf_mca_config),
-    sizeof(qf_mca_config), /* the first release's struct: nothing older exists */
+    offsetof(qf_mca_config, plasticity), /* the first release's struct: up to last_error */
     offsetof(qf_mca_config, last_error),
 };
 

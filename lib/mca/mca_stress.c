@@ -28,13 +28,45 @@ double qf_mca_bond_sn(const qf_mca *m, size_t b)
 {
     double G2 = 2.0 * m->coeffs.G, hl = 0.5 * m->coeffs.lambda;
     const mca_bonds *bd = &m->bond;
-    return mca_law_normal_stress(G2, hl, bd->eps[b], m->theta[bd->i[b]], m->theta[bd->j[b]]);
+    double ti = m->theta[bd->i[b]], tj = m->theta[bd->j[b]];
+    if (bd->eps_p)
+        return mca_law_plastic_normal_stress(G2, hl, bd->eps[b], bd->eps_p[b], ti, tj);
+    return mca_law_normal_stress(G2, hl, bd->eps[b], ti, tj);
 }
 
 double qf_mca_bond_tau(const qf_mca *m, size_t b)
 {
     double G2 = 2.0 * m->coeffs.G;
-    return mca_law_shear_stress(G2, m->bond.ut[b], m->bond.r0[b]);
+    const mca_bonds *bd = &m->bond;
+    if (bd->u_p)
+        return mca_law_plastic_shear_stress(G2, bd->ut[b], bd->u_p[b], bd->r0[b]);
+    return mca_law_shear_stress(G2, bd->ut[b], bd->r0[b]);
+}
+
+/* The elastic parts of pair b's strain and u_t (the totals without plasticity). */
+static double elastic_strain(const mca_bonds *bd, size_t b)
+{
+    return bd->eps_p ? bd->eps[b] - bd->eps_p[b] : bd->eps[b];
+}
+static double elastic_shear_displacement(const mca_bonds *bd, size_t b)
+{
+    return bd->u_p ? bd->ut[b] - bd->u_p[b] : bd->ut[b];
+}
+
+/* The energy V G eps_p,zz^2 of the out-of-plane elastic strain -eps_p,zz that plane strain
+ * locks into a yielded automaton, V the volume its return uses (mca_plastic.c). */
+static double zz_energy(const qf_mca *m)
+{
+    const mca_bonds *bd = &m->bond;
+    double w = 0.0;
+    for (size_t k = 0; m->zz_plastic_strain && k < m->n; k++) {
+        double volume = 0.0, z = m->zz_plastic_strain[k];
+        for (int q = 0; q < bd->nlinks[k]; q++)
+            volume += 0.25 * bd->r[(size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1] *
+                      m->coeffs.S;
+        w += volume * m->coeffs.G * z * z;
+    }
+    return w;
 }
 
 static void add_bond_stress(double *s, const qf_mca *m, size_t b, double scale)
@@ -67,14 +99,15 @@ double qf_mca_elastic_energy(const qf_mca *m)
     double sr0 = coeffs->S * coeffs->d, w = 0.0;
     const mca_bonds *bd = &m->bond;
     for (size_t b = 0; b < m->nbonds; b++)
-        w += mca_law_pair_energy(coeffs->G, sr0, bd->eps[b]) +
-             mca_law_shear_energy(coeffs->G, coeffs->S, bd->ut[b], bd->r0[b]);
+        w += mca_law_pair_energy(coeffs->G, sr0, elastic_strain(bd, b)) +
+             mca_law_shear_energy(coeffs->G, coeffs->S, elastic_shear_displacement(bd, b),
+                                  bd->r0[b]);
     for (size_t c = 0; c < m->ncontacts; c++)
         if (m->contacts[c].active)
             w += mca_law_pair_energy(coeffs->G, sr0, m->contacts[c].eps);
     for (size_t i = 0; i < m->n; i++)
         w += mca_law_volumetric_energy(coeffs->lambda, sr0, (double)m->ncount[i], m->theta[i]);
-    return w;
+    return w + zz_energy(m);
 }
 
 double qf_mca_kinetic_energy(const qf_mca *m)

@@ -14,6 +14,7 @@
 
 #include "mca_kernels.h"
 #include "mca_law.h"
+#include "mca_plastic.h"
 #include "mca_sweep.h"
 
 /* Geometry of contact p at the current positions. */
@@ -225,9 +226,15 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
         const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
         *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
-        qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, dist,
-                           bd->nx + b, bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot,
-                           bd->torque + slot, G2, hl, S);
+        if (bd->eps_p)
+            qf_mca_bond_plastic_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut,
+                                       bd->eps_p + b, bd->u_p + b, dist, bd->nx + b, bd->ny + b,
+                                       bd->fx + 2 * slot, bd->fy + 2 * slot, bd->torque + slot,
+                                       G2, hl, S);
+        else
+            qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, dist,
+                               bd->nx + b, bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot,
+                               bd->torque + slot, G2, hl, S);
         b += cnt;
     }
     for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
@@ -372,6 +379,10 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
             clip(q - 2 * R, n, &lo, &hi);
             if (lo < hi)
                 stage_strains(m, lo, hi, !how->kinematics);
+            /* With a reach of n (plasticity) the stages are separate passes: every trial
+             * stress is known when the forces begin, where the automata return. */
+            if (how->plastic_return && q - 3 * R <= 0 && q - 3 * R + SWEEP_CHUNK > 0)
+                qf_mca_plastic_return(m, !how->kinematics);
             clip(q - 3 * R, n, &lo, &hi);
             if (lo < hi)
                 stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
@@ -420,6 +431,12 @@ int qf_mca_sweep(qf_mca *m, const mca_sweep *how)
 void qf_mca_forces(qf_mca *m)
 {
     mca_sweep how = {.kinematics = 1};
+    qf_mca_sweep(m, &how);
+}
+
+void qf_mca_forces_returned(qf_mca *m)
+{
+    mca_sweep how = {.kinematics = 1, .plastic_return = m->coeffs.plastic};
     qf_mca_sweep(m, &how);
 }
 

@@ -31,6 +31,8 @@ struct mca_sweep {
     int kinematics; /* advance the pair kinematics from the positions (else use the stored) */
     int kick;       /* the closing half kick of velocity Verlet, the state screen and the
                      * prediction of the next step's rebuild test (free_range) */
+    int plastic_return; /* the radial return of every automaton after the trial stresses
+                         * (plasticity; needs a reach of n: the stages as separate passes) */
     double h;       /* the step, s */
     double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
@@ -52,6 +54,9 @@ int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep 
 /* Pair kinematics (advancing each bond's rotation from its last normal) and forces and
  * torques at the current positions and angles. */
 void qf_mca_forces(qf_mca *m);
+/* The same with the radial return of the automata before the forces when the domain is
+ * plastic (a loading increment); qf_mca_forces otherwise. */
+void qf_mca_forces_returned(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);
 /* Stores r, eps and u_t of every linked pair at the current positions (the same bits as the

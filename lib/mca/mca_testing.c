@@ -117,7 +117,7 @@ void qf_mca_testing_isolate(qf_mca *m, double lx)
 }
 
 /* The exact allocation sizes of lib/mca: per automaton 14 double arrays and the
- * MCA_BACKUP_ARRAYS-array backup, ncount, bond_of, kind, body, row, cell_next, nlinks, the two
+ * MCA_BACKUP_ARRAYS-array backup (with plasticity 4 more and 2 more backed up), ncount, bond_of, kind, body, row, cell_next, nlinks, the two
  * sets of six incidence slots, the pair and contact offsets; per linked-pair slot i, j, r0,
  * th0, the state block and its backup; the sweep's ring (forces with both signs, torques, r,
  * eps, u_t: one block, 6 x 72 doubles of stagger); the contact list, its backup and incidence;
@@ -125,9 +125,11 @@ void qf_mca_testing_isolate(qf_mca *m, double lx)
 double qf_mca_testing_bytes(const qf_mca *m)
 {
     double n = (double)m->n, cap = (double)m->bond.cap;
+    double plastic = m->coeffs.plastic ? 1.0 : 0.0; /* 4 + 2 arrays of n, 2 x 2 of the pairs */
     double per_automaton = (14 + MCA_BACKUP_ARRAYS) * 8 + 4 + QF_MCA_MAX_BONDS * 4 + 1 + 4 + 4 + 4 +
-                           4 + 2 * QF_MCA_MAX_BONDS * 4 + 4 + 4;
-    double per_pair = 2 * 4 + 2 * 8 + 2 * MCA_BOND_FIELDS * 8;
+                           4 + 2 * QF_MCA_MAX_BONDS * 4 + 4 + 4 +
+                           plastic * (4 + MCA_BACKUP_PLASTIC_ARRAYS) * 8;
+    double per_pair = 2 * 4 + 2 * 8 + 2 * (double)m->bond.fields * 8;
     double ring = ((double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) + 6 * 72) * 8;
     return sizeof *m + n * per_automaton + cap * per_pair + ring +
            2.0 * (double)m->contacts_cap * sizeof(mca_contact) + (double)m->cinc_cap * 4 +

@@ -29,7 +29,8 @@ class MCADomain(SteppingHandle):
     ``advance(seconds)`` integrate (there is no configured duration, so no ``run``);
     ``apply_strain(exx, eyy)`` deforms a periodic block quasi-statically; the arrays
     (``positions``, ``velocities``, ``angles``, ``omegas``, ``stress``, ``body_ids``,
-    ``origin_rows``, ``pairs``, ``velocity_profile``) are copies. The drive callback may set
+    ``origin_rows``, ``pairs``, ``velocity_profile``, ``plastic_strain``, ``stress_zz``) are
+    copies. ``plasticity='radial_return'`` makes the automata elastic-plastic. The drive callback may set
     ``d.velocity`` and ``d.pressure`` of the rigid top row (friction boundary).
     """
 
@@ -45,6 +46,8 @@ class MCADomain(SteppingHandle):
         "origin_rows": (6, 1, True),
         "pairs": (7, 5, False),
         "velocity_profile": (8, 1, False),
+        "plastic_strain": (9, 1, False),
+        "stress_zz": (10, 1, False),
     }
 
     # -- without a handle -------------------------------------------------------------------
@@ -179,6 +182,14 @@ class MCADomain(SteppingHandle):
     def velocity_profile(self, numpy=None):
         """x-averaged vx in bins one row high (``rows`` values, NaN for empty bins), m/s."""
         return self.array("velocity_profile", numpy)
+
+    def plastic_strain(self, numpy=None):
+        """Equivalent (von Mises) plastic strain per automaton (0 without plasticity)."""
+        return self.array("plastic_strain", numpy)
+
+    def stress_zz(self, numpy=None):
+        """Out-of-plane stress sigma_zz per automaton (plane strain), Pa."""
+        return self.array("stress_zz", numpy)
 
 
 def set_strength_grade(config, sigma_y2):

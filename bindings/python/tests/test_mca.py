@@ -55,6 +55,26 @@ def test_array_shapes_follow_the_counts(friction):
     assert sorted(set(friction.origin_rows(numpy=False))) == list(range(6))
 
 
+def test_plasticity_readouts():
+    # A block stretched beyond yield in plane strain (eps_yy = 0) yields homogeneously: the
+    # same plastic strain everywhere, and sigma_zz above its elastic value lambda theta (the
+    # return draws it towards the mean stress, which lies above it under this stretch).
+    with quasifluid.MCADomain(plasticity="radial_return", **BLOCK) as m:
+        assert m.config()["plasticity"] == "radial_return"
+        assert m.plastic_strain(numpy=False) == [0.0] * 24
+        m.apply_strain(4e-3, 0.0)
+        ep = m.plastic_strain(numpy=False)
+        assert min(ep) > 0 and max(ep) - min(ep) < 1e-12
+        with quasifluid.MCADomain(**BLOCK) as elastic:
+            elastic.apply_strain(4e-3, 0.0)
+            assert elastic.plastic_strain(numpy=False) == [0.0] * 24
+            szz_elastic = elastic.stress_zz(numpy=False)
+        szz = m.stress_zz(numpy=False)
+        assert all(a > b for a, b in zip(szz, szz_elastic))
+    with pytest.raises(errors.Error, match="plasticity"):
+        quasifluid.MCADomain(plasticity="pair", **BLOCK)
+
+
 def test_periodic_block_is_one_body(block):
     assert set(block.body_ids(numpy=False)) == {BODIES["upper"]}
 
