@@ -123,11 +123,13 @@ typedef struct setup {
     double wall[REPEATS], cpu[REPEATS]; /* automaton-steps per second of each call */
 } setup;
 
-static int make(setup *u, const char *boundary, int side, int rotation, int viscous)
+static int make_with(setup *u, const char *boundary, int side, int rotation, int viscous,
+                     const char *plasticity)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
     qf_mca_config_set_string(&c, "boundary", boundary);
+    qf_mca_config_set_string(&c, "plasticity", plasticity);
     c.columns = side;
     c.rows = side;
     c.rotation = rotation;
@@ -147,6 +149,11 @@ static int make(setup *u, const char *boundary, int side, int rotation, int visc
         return 1;
     }
     return 0;
+}
+
+static int make(setup *u, const char *boundary, int side, int rotation, int viscous)
+{
+    return make_with(u, boundary, side, rotation, viscous, "none");
 }
 
 /* Timed call r of set-up u. */
@@ -186,10 +193,38 @@ static void destroy_all(setup *u, int count)
         qf_mca_destroy(u[k].m);
 }
 
+/* The friction set-up at N = 2500 and 10000 with plasticity off and on (radial_return), timed
+ * round-robin in one run. */
+static int plasticity_cost(void)
+{
+    setup u[4] = {{0}};
+    const char *kinds[2] = {"none", "radial_return"};
+    int sides[2] = {50, 100}, bad = 0;
+    for (int k = 0; k < 4 && !bad; k++)
+        bad = make_with(&u[k], "friction", sides[k / 2], 1, 1, kinds[k % 2]);
+    if (bad || time_all(u, 4)) {
+        destroy_all(u, 4);
+        return 1;
+    }
+    printf("plasticity, friction set-up (automaton-steps/s, medians of %d calls, round-robin):\n",
+           REPEATS);
+    for (int k = 0; k < 4; k += 2) {
+        double off = median(u[k].cpu), on = median(u[k + 1].cpu);
+        printf("  N = %6.0f: none %.3g (wall %.3g), radial_return %.3g (wall %.3g): %.2f x, "
+               "%.0f / %.0f bytes/automaton\n",
+               u[k].n, off, median(u[k].wall), on, median(u[k + 1].wall), on / off,
+               qf_mca_testing_bytes(u[k].m) / u[k].n, qf_mca_testing_bytes(u[k + 1].m) / u[k].n);
+    }
+    destroy_all(u, 4);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1 && strcmp(argv[1], "run") == 0)
         return run_one(argc, argv);
+    if (argc > 1 && strcmp(argv[1], "plasticity") == 0)
+        return plasticity_cost();
     int sides[] = {50, 100, 200, 400};
     setup u[8] = {{0}}; /* destroying a NULL handle is a no-op */
     double lx[4], ly[4];
@@ -237,5 +272,5 @@ int main(int argc, char **argv)
         printf("  %-8s rotation %d viscous %d: %.3g (CPU %.3g)\n", b[k / 4], 1 - (k / 2) % 2,
                1 - k % 2, median(u[k].wall), median(u[k].cpu));
     destroy_all(u, count);
-    return 0;
+    return plasticity_cost();
 }
