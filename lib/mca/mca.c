@@ -98,7 +98,7 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->stats.linked_pairs = m->nbonds;
     m->stats.dt = m->dt;
     m->stats.stable_dt = m->stable_dt;
-    m->stats.contacts = m->active_contacts;
+    m->stats.contacts = m->contacts.active;
     *out = m;
     return QF_OK;
 }
@@ -156,10 +156,6 @@ static qf_status apply_drive(qf_mca *m)
     return QF_OK;
 }
 
-/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
- * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
- * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
- * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough. */
 /* The bounds of the state screen for a step h (the top's y offset as at the screen). */
 static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
 {
@@ -169,7 +165,11 @@ static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
     how->wmax = 1.0 / h;
 }
 
-/* The automaton that failed the screen (suspect: the sweep's verdict), or -1. */
+/* Blow-up and lost-automaton sweep; returns the offending automaton or -1 and says why.
+ * A blow-up is a non-finite state, an automaton moving more than d/2 (or turning more than
+ * 1 rad) in one step, or a linked pair strained beyond QF_MCA_BLOWUP_STRAIN: in a periodic
+ * box the minimum image keeps an exploded lattice finite, so finiteness alone is not enough.
+ * suspect is the sweep's verdict: without it only the strain is looked at. */
 static long check_state(const qf_mca *m, const mca_sweep *how, int suspect, int *lost,
                         const char **why)
 {
@@ -220,7 +220,7 @@ static void count_step(qf_mca *m, double h)
     m->scalars.time = m->scalars.time + h;
     m->scalars.step++;
     m->stats.steps = m->scalars.step;
-    m->stats.contacts = m->active_contacts;
+    m->stats.contacts = m->contacts.active;
 }
 
 /* The observer after a step that is due one and has not had it in this call (a call that
@@ -338,7 +338,7 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
         /* The lost test of check_state, with the top's offset of this step. */
         again |= !(tally->ymax <= m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d);
     }
-    m->active_contacts = tally->active;
+    m->contacts.active = tally->active;
     count_step(m, how->h);
     if (opens_next) {
         /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
@@ -419,12 +419,6 @@ static size_t dynamic_arrays(qf_mca *m, double **a)
     return MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS;
 }
 
-/* The bytes of the pairs' state block (the plastic offsets included). */
-static size_t bond_state_bytes(const qf_mca *m)
-{
-    return m->bond.fields * m->bond.cap * sizeof(double);
-}
-
 /* The state at the start of a call, with what a rerun needs to take the same path (the
  * contact list as it is, the positions of its rebuild, the prediction, the statistics). */
 static void save(qf_mca *m, qf_drive *drive)
@@ -432,14 +426,14 @@ static void save(qf_mca *m, qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
     size_t arrays = dynamic_arrays(m, a);
     for (size_t k = 0; k < arrays; k++)
-        memcpy(m->backup + k * m->n, a[k], m->n * sizeof(double));
-    memcpy(m->bond.backup, m->bond.state, bond_state_bytes(m));
-    if (m->ncontacts)
-        memcpy(m->backup_contacts, m->contacts, m->ncontacts * sizeof *m->contacts);
-    m->backup_ncontacts = m->ncontacts;
-    m->backup_scalars = m->scalars;
-    m->backup_stats = m->stats;
-    m->backup_next = m->next;
+        memcpy(m->saved.arrays + k * m->n, a[k], m->n * sizeof(double));
+    qf_mca_bonds_save(m);
+    if (m->contacts.count)
+        memcpy(m->contacts.backup, m->contacts.list, m->contacts.count * sizeof *m->contacts.list);
+    m->contacts.backup_count = m->contacts.count;
+    m->saved.scalars = m->scalars;
+    m->saved.stats = m->stats;
+    m->saved.next = m->next;
     *drive = m->drive;
 }
 
@@ -448,9 +442,9 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
     size_t arrays = dynamic_arrays(m, a);
     for (size_t k = 0; k < arrays; k++)
-        memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
-    memcpy(m->bond.state, m->bond.backup, bond_state_bytes(m));
-    m->scalars = m->backup_scalars;
+        memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
+    qf_mca_bonds_restore(m);
+    m->scalars = m->saved.scalars;
     m->drive = *drive;
 }
 
@@ -464,7 +458,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
     dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
-        memcpy(a[k], m->backup + k * m->n, m->n * sizeof(double));
+        memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
     m->stats.steps = m->scalars.step;
 }
 
@@ -475,11 +469,12 @@ static void restore(qf_mca *m, const qf_drive *drive)
 static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
-    if (m->backup_ncontacts)
-        memcpy(m->contacts, m->backup_contacts, m->backup_ncontacts * sizeof *m->contacts);
-    m->ncontacts = m->backup_ncontacts;
-    m->stats = m->backup_stats;
-    m->next = m->backup_next;
+    if (m->contacts.backup_count)
+        memcpy(m->contacts.list, m->contacts.backup,
+               m->contacts.backup_count * sizeof *m->contacts.list);
+    m->contacts.count = m->contacts.backup_count;
+    m->stats = m->saved.stats;
+    m->next = m->saved.next;
     qf_status status = qf_mca_index_contacts(m);
     return status != QF_OK ? status : qf_mca_size_ring(m);
 }

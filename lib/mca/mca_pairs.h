@@ -23,6 +23,25 @@ typedef struct mca_contact {
     int32_t active; /* 1 when touching at the last evaluation */
 } mca_contact;
 
+/* The unlinked contact candidates (mca_neighbours.c) and the list a call saved. */
+typedef struct mca_contacts {
+    mca_contact *list;
+    size_t count, cap;
+    size_t active; /* touching at the last evaluation */
+    /* Contacts of each automaton in list order: inc[start[k] .. start[k + 1]) holds 2c where
+     * k is the i end of contact c, 2c + 1 where it is the j end. */
+    int32_t *start, *inc;
+    size_t inc_cap;
+    mca_contact *backup; /* the list at the start of a call (cap entries) */
+    size_t backup_count;
+} mca_contacts;
+
+/* The cell lists of the neighbour search. */
+typedef struct mca_cells {
+    int32_t *head, *next;
+    size_t cap;
+} mca_cells;
+
 /* Dynamic per-pair fields of the linked pairs, stored as one block of MCA_BOND_FIELDS arrays
  * (saved and restored as a whole); with plasticity MCA_BOND_PLASTIC_FIELDS more follow in the
  * same block (the plastic offsets), so that the saved block covers them. */
@@ -48,15 +67,21 @@ typedef struct mca_bonds {
     double *eps_p, *u_p;
     double *state, *backup; /* fields x cap */
     size_t fields;          /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS) */
+    /* The list as the last qf_mca_bonds_save found it (saved): its count, and its entries
+     * once it is about to change (list_saved; the arrays are allocated at the first change). */
+    int32_t *backup_i, *backup_j;
+    double *backup_r0, *backup_th0;
+    size_t backup_count;
+    int saved, list_saved;
     /* start[k]: the first pair whose i end is >= k (n + 1 entries). */
     int32_t *start;
     /* Scratch ring of the sweep (qf_mca_size_ring): for pair b in slot s = b & ring_mask,
-     * fx[2s] its force on its i end, fx[2s + 1] = -fx[2s] on its j end (likewise fy), torque[s]
-     * its torque on both ends. The ring holds the pairs between their force and their last
-     * gather (about 2 reaches of automata), so it stays in cache; with a reach of the whole
-     * domain it holds every pair. The slot after the ring (fx[2 ring], torque[ring]) holds +0
-     * for the padding pair. */
-    double *fx, *fy, *torque;
+     * ring_fx[2s] its force on its i end, ring_fx[2s + 1] = -ring_fx[2s] on its j end
+     * (likewise ring_fy), ring_torque[s] its torque on both ends. The ring holds the pairs
+     * between their force and their last gather (about 2 reaches of automata), so it stays in
+     * cache; with a reach of the whole domain it holds every pair. The slot after the ring
+     * (ring_fx[2 ring], ring_torque[ring]) holds +0 for the padding pair. */
+    double *ring_fx, *ring_fy, *ring_torque;
     double *ring_eps, *ring_ut, *ring_r; /* r, eps and u_t of pair b in slot b & ring_mask (+0 at
                                           * slot ring: the padding pair's strain) */
     size_t ring_mask;                    /* ring size - 1, a power of two minus one */

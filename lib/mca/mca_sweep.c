@@ -116,10 +116,10 @@ static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
 static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
 {
     mca_bonds *bd = &m->bond;
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        if (m->cinc[q] & 1)
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        if (m->contacts.inc[q] & 1)
             continue;
-        mca_contact *p = &m->contacts[m->cinc[q] >> 1];
+        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         geometry(m, p);
         p->active = p->r < p->r0;
     }
@@ -164,9 +164,9 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
         qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
     else
         qf_mca_bond_strain_sums(lo, hi, bd->ring_inc, bd->nlinks, bd->ring_eps, esum, m->ncount);
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        const mca_contact *p = &m->contacts[m->cinc[q] >> 1];
-        size_t k = (size_t)(m->cinc[q] & 1 ? p->j : p->i);
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        const mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        size_t k = (size_t)(m->contacts.inc[q] & 1 ? p->j : p->i);
         if (p->active) {
             esum[k - lo] += p->eps;
             m->ncount[k]++;
@@ -177,7 +177,7 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
  * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
- * velocities (physics.md §1.7). */
+ * velocities (docs/physics-mca.md §4). */
 static void contact_force(const qf_mca *m, mca_contact *p)
 {
     const mca_coeffs *coeffs = &m->coeffs;
@@ -229,18 +229,18 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
         if (bd->eps_p)
             qf_mca_bond_plastic_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut,
                                        bd->eps_p + b, bd->u_p + b, dist, bd->nx + b, bd->ny + b,
-                                       bd->fx + 2 * slot, bd->fy + 2 * slot, bd->torque + slot,
-                                       G2, hl, S);
+                                       bd->ring_fx + 2 * slot, bd->ring_fy + 2 * slot,
+                                       bd->ring_torque + slot, G2, hl, S);
         else
             qf_mca_bond_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut, dist,
-                               bd->nx + b, bd->ny + b, bd->fx + 2 * slot, bd->fy + 2 * slot,
-                               bd->torque + slot, G2, hl, S);
+                               bd->nx + b, bd->ny + b, bd->ring_fx + 2 * slot,
+                               bd->ring_fy + 2 * slot, bd->ring_torque + slot, G2, hl, S);
         b += cnt;
     }
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        if (m->cinc[q] & 1)
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        if (m->contacts.inc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
-        mca_contact *p = &m->contacts[m->cinc[q] >> 1];
+        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         contact_force(m, p);
         *active += (size_t)p->active;
     }
@@ -253,13 +253,13 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
 {
     mca_bonds *bd = &m->bond;
     int rot = m->coeffs.rotation != 0;
-    qf_mca_bond_gather_forces(lo, hi, bd->ring_inc, bd->fx, bd->fy, bd->torque, m->fx, m->fy,
-                              m->torque, rot);
-    for (int32_t q = m->cstart[lo]; m->ncontacts && q < m->cstart[hi]; q++) {
-        const mca_contact *p = &m->contacts[m->cinc[q] >> 1];
+    qf_mca_bond_gather_forces(lo, hi, bd->ring_inc, bd->ring_fx, bd->ring_fy, bd->ring_torque,
+                              m->fx, m->fy, m->torque, rot);
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        const mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         if (!p->active)
             continue;
-        if (m->cinc[q] & 1) {
+        if (m->contacts.inc[q] & 1) {
             m->fx[p->j] -= p->fx;
             m->fy[p->j] -= p->fy;
         } else {
@@ -267,7 +267,7 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
             m->fy[p->i] += p->fy;
         }
         if (rot)
-            m->torque[m->cinc[q] & 1 ? p->j : p->i] += p->torque;
+            m->torque[m->contacts.inc[q] & 1 ? p->j : p->i] += p->torque;
     }
     if (!how->kick)
         return 0;
@@ -399,7 +399,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                                .h = how->h,
                                .moved2 = tally[steps - 1].moved2,
                                .stride2 = tally[steps - 1].stride2};
-    m->active_contacts = active;
+    m->contacts.active = active;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);
     /* The largest strain and its pair only matter beyond the blow-up strain: the screen
@@ -486,7 +486,7 @@ qf_status qf_mca_size_ring(qf_mca *m)
             break;
     }
     size_t ring = pow2_at_least(need);
-    if (ring > bd->ring_mask + 1 || !bd->fx) {
+    if (ring > bd->ring_mask + 1 || !bd->ring_fx) {
         /* One block for the six arrays, each RING_STAGGER doubles further into a page than
          * the one before: arrays of a power-of-two size would otherwise start at the same
          * offset in a page, and the sweep's stores to one and loads from another would
@@ -501,8 +501,9 @@ qf_status qf_mca_size_ring(qf_mca *m)
             m->ring_too_small = 1; /* the old ring is too small for the reach: no sweep runs */
             return QF_ERR_OUT_OF_MEMORY;
         }
-        free(bd->fx); /* the block of the previous ring */
-        double **to[6] = {&bd->fx, &bd->fy, &bd->torque, &bd->ring_eps, &bd->ring_ut, &bd->ring_r};
+        free(bd->ring_fx); /* the block of the previous ring */
+        double **to[6] = {&bd->ring_fx,  &bd->ring_fy, &bd->ring_torque,
+                          &bd->ring_eps, &bd->ring_ut, &bd->ring_r};
         double *at = block;
         for (int k = 0; k < 6; k++) {
             *to[k] = at;
