@@ -8,6 +8,7 @@
  * Defaults: the 480 MPa grade, E = 206 GPa, nu = 0.3 (docs/mca-plasticity.md).
  */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "mca/mca_testing.h"
@@ -309,6 +310,18 @@ static void test_parameter_refused(void **state)
     assert_non_null(strstr(qf_mca_config_last_error(&c), "'yield_strain' = 0.002"));
     assert_int_equal(qf_mca_create(&c, &m, msg, sizeof msg), QF_ERR_OUT_OF_RANGE);
     print_message("# %s\n", msg);
+    /* A caller built before the field existed passes the smaller struct and gets none. */
+    qf_mca_config old;
+    assert_status(qf_mca_config_init_sized(&old, offsetof(qf_mca_config, plasticity)), QF_OK,
+                  "older struct");
+    old.columns = old.rows = 6;
+    assert_status(qf_mca_create(&old, &m, msg, sizeof msg), QF_OK, msg);
+    qf_mca_config full;
+    qf_mca_config_init(&full);
+    full.plasticity = 1;
+    assert_status(qf_mca_get_config(m, &full), QF_OK, "get_config");
+    assert_int_equal(full.plasticity, QF_MCA_PLASTICITY_NONE);
+    qf_mca_destroy(m);
 }
 
 int main(void)
