@@ -21,16 +21,18 @@ static pair_values values_of(const qf_mca *m, int stored)
     return (pair_values){bd->ring_eps, bd->ring_ut, bd->ring_r, bd->ring_mask};
 }
 
-/* The trial stresses of pair b from the total law with its offsets (mca_law.h). */
-static void trial_stresses(const qf_mca *m, const pair_values *v, size_t b, double *sn,
-                           double *tau)
+/* The trial stresses of every linked pair from the total law with its offsets (mca_law.h),
+ * into trial_sn and trial_tau: each is read by both ends and by the correction. */
+static void trial_stresses(qf_mca *m, const pair_values *v)
 {
     const mca_bonds *bd = &m->bond;
     double G2 = 2.0 * m->coeffs.G, hl = 0.5 * m->coeffs.lambda;
-    size_t s = b & v->mask;
-    *sn = mca_law_plastic_normal_stress(G2, hl, v->eps[s], bd->eps_p[b], m->theta[bd->i[b]],
-                                        m->theta[bd->j[b]]);
-    *tau = mca_law_plastic_shear_stress(G2, v->ut[s], bd->u_p[b], bd->r0[b]);
+    for (size_t b = 0; b < m->nbonds; b++) {
+        size_t s = b & v->mask;
+        m->trial_sn[b] = mca_law_plastic_normal_stress(G2, hl, v->eps[s], bd->eps_p[b],
+                                                       m->theta[bd->i[b]], m->theta[bd->j[b]]);
+        m->trial_tau[b] = mca_law_plastic_shear_stress(G2, v->ut[s], bd->u_p[b], bd->r0[b]);
+    }
 }
 
 double qf_mca_zz_stress(const qf_mca *m, size_t k)
@@ -64,12 +66,14 @@ static void return_automaton(qf_mca *m, const pair_values *v, size_t k)
         end->ny = sign * bd->ny[b];
         end->normal_weight = 0.5 * r * coeffs->S;
         end->shear_weight = 0.5 * bd->r0[b] * coeffs->S;
-        trial_stresses(m, v, b, &end->sn, &end->tau);
+        end->sn = m->trial_sn[b];
+        end->tau = m->trial_tau[b];
         volume += 0.25 * r * coeffs->S;
     }
+    double per_volume = 1.0 / volume;
     for (size_t q = 0; q < count; q++) {
-        ends[q].normal_weight /= volume;
-        ends[q].shear_weight /= volume;
+        ends[q].normal_weight *= per_volume;
+        ends[q].shear_weight *= per_volume;
     }
     mca_return ret;
     qf_mca_radial_return(&m->curve, coeffs->G, m->plastic_strain[k], qf_mca_zz_stress(m, k),
@@ -83,6 +87,7 @@ static void return_automaton(qf_mca *m, const pair_values *v, size_t k)
 void qf_mca_plastic_return(qf_mca *m, int stored)
 {
     pair_values v = values_of(m, stored);
+    trial_stresses(m, &v);
     for (size_t k = 0; k < m->n; k++)
         return_automaton(m, &v, k);
     mca_bonds *bd = &m->bond;
@@ -93,10 +98,9 @@ void qf_mca_plastic_return(qf_mca *m, int stored)
         mca_return at_j = {.scale = m->return_scale[j], .mean = m->return_mean[j]};
         if (at_i.scale == 1.0 && at_j.scale == 1.0)
             continue; /* both ends elastic (a NaN is corrected: it stays NaN) */
-        double sn, tau, d_eps, d_u;
-        trial_stresses(m, &v, b, &sn, &tau);
-        qf_mca_pair_plastic_offsets(qf_mca_pair_yielding_end(&at_i, &at_j), G, bd->r0[b], sn, tau,
-                                    &d_eps, &d_u);
+        double d_eps, d_u;
+        qf_mca_pair_plastic_offsets(qf_mca_pair_yielding_end(&at_i, &at_j), G, bd->r0[b],
+                                    m->trial_sn[b], m->trial_tau[b], &d_eps, &d_u);
         bd->eps_p[b] += d_eps;
         bd->u_p[b] += d_u;
     }

@@ -123,7 +123,7 @@ void qf_mca_testing_isolate(qf_mca *m, double lx)
  * MCA_BACKUP_ARRAYS-array backup, ncount, kind, body, row, cell_next, nlinks, the two sets of
  * six incidence slots, the pair and contact offsets (with plasticity 4 arrays of n more and 2
  * more backed up); per linked-pair slot i, j, r0, th0, the state block (with plasticity 2
- * fields more) and its backup (and the backup of i, j, r0, th0 once the list was edited); the
+ * fields more, and 2 arrays of trial stresses) and its backup (and the backup of i, j, r0, th0 once the list was edited); the
  * sweep's ring (forces with both signs, torques, r, eps, u_t: one block, 6 x 72 doubles of
  * stagger); the contact list, its backup and incidence; the cells. */
 double qf_mca_testing_bytes(const qf_mca *m)
@@ -133,7 +133,8 @@ double qf_mca_testing_bytes(const qf_mca *m)
     double per_automaton =
         (14 + MCA_BACKUP_ARRAYS) * 8 + 4 + 1 + 4 + 4 + 4 + 4 + 2 * QF_MCA_MAX_BONDS * 4 + 4 + 4 +
         plastic * (4 + MCA_BACKUP_PLASTIC_ARRAYS) * 8;
-    double per_pair = (m->bond.backup_i ? 2 : 1) * (2 * 4 + 2 * 8) + 2 * (double)m->bond.fields * 8;
+    double per_pair = (m->bond.backup_i ? 2 : 1) * (2 * 4 + 2 * 8) +
+                      2 * (double)m->bond.fields * 8 + plastic * 2 * 8;
     double ring = ((double)(m->bond.ring_mask + 2) * (2 + 2 + 1 + 3) + 6 * 72) * 8;
     return sizeof *m + n * per_automaton + cap * per_pair + ring +
            2.0 * (double)m->contacts.cap * sizeof(mca_contact) + (double)m->contacts.inc_cap * 4 +
