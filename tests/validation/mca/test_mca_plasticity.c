@@ -53,6 +53,7 @@ static double mean_of(const qf_mca *m, int which)
 typedef struct block {
     qf_mca *m;
     double stretch_x, stretch_y; /* L/L0 in x and y */
+    double work; /* the work of the loading on the block, J (trapezoids of the readout) */
 } block;
 
 /* The stress (sxx, syy, sxy, szz) the return acts on. The readout averages over the volume of
@@ -75,11 +76,29 @@ static double von_mises(const double s[4])
     return sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * s[2] * s[2]);
 }
 
+/* The volume of the block's cells, m^3 (36 automata of diameter and thickness 2.5 nm). */
+#define BLOCK_VOLUME (36 * (sqrt(3.0) / 2.0) * 2.5e-9 * 2.5e-9 * 2.5e-9)
+
+/* An affine increment. Its work is the sum of the pair forces times the displacements e.r of
+ * their separations, which is e : (the readout's stress) times the cells' volume (the readout
+ * is the virial over V0): by the trapezoid over the increment. */
 static void strain(block *b, double exx, double eyy)
 {
+    double before[3], after[3];
+    assert_status(qf_mca_mean_stress(b->m, before), QF_OK, qf_mca_last_error(b->m));
     assert_status(qf_mca_apply_strain(b->m, exx, eyy), QF_OK, qf_mca_last_error(b->m));
+    assert_status(qf_mca_mean_stress(b->m, after), QF_OK, qf_mca_last_error(b->m));
+    b->work += 0.5 * BLOCK_VOLUME *
+               ((before[0] + after[0]) * exx + (before[1] + after[1]) * eyy);
     b->stretch_x *= 1.0 + exx;
     b->stretch_y *= 1.0 + eyy;
+}
+
+static double stored_energy(const qf_mca *m)
+{
+    qf_mca_energy e = {.struct_size = sizeof e};
+    assert_status(qf_mca_energy_get(m, &e), QF_OK, qf_mca_last_error(m));
+    return e.elastic;
 }
 
 /* An increment exx, then lateral corrections until |syy| < 1e-7 |sxx|. */
@@ -114,7 +133,7 @@ static double stress_at(const double *ep, const double *vm, size_t count, double
 static void test_m6_curve_through_a_b_c(void **state)
 {
     (void)state;
-    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0};
+    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0, 0.0};
     double E = 206e9, ep_b = 0.015 - 480e6 / E, ep_c = 0.04 - 552e6 / E;
     static double ep[MAX_INCREMENTS], vm[MAX_INCREMENTS];
     size_t count = 0, first_plastic = 0;
@@ -151,7 +170,7 @@ static void test_m6_curve_through_a_b_c(void **state)
 static void test_m7_unloading_from_b(void **state)
 {
     (void)state;
-    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0};
+    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0, 0.0};
     double s[4] = {0}, prev_vm = 0, prev_ep = 0, ep = 0;
     /* Load to B: the von Mises stress reaches sigma_y2 = 480 MPa. */
     for (int k = 0; k < MAX_INCREMENTS; k++) {
@@ -168,8 +187,20 @@ static void test_m7_unloading_from_b(void **state)
     double ep_at_b = prev_ep + (ep - prev_ep) * (480e6 - prev_vm) / (vm - prev_vm);
     /* Unload elastically by 0.1 % in 10 increments: sigma_xx against eps_xx = L/L0 - 1. */
     double sxx0 = s[0], exx0 = b.stretch_x - 1.0;
+    /* Along the loading the stored energy rose by less than the work (the plastic work);
+     * along the elastic unloading it falls by the work the block does, which checks that the
+     * stored energy is that of the elastic strains (with the total strains it would exceed
+     * the loading work and fall faster). */
+    double loaded = stored_energy(b.m), loading_work = b.work;
+    b.work = 0;
     for (int k = 0; k < 10; k++)
         uniaxial_increment(&b, -INCREMENT);
+    double unloaded = stored_energy(b.m);
+    print_message("# M7: loading work %.6g J, stored %.6g J; unloading: work %.6g J, change of "
+                  "the stored energy %.6g J\n",
+                  loading_work, loaded, b.work, unloaded - loaded);
+    assert_true(loaded > 0 && loaded < 0.5 * loading_work);
+    assert_close(unloaded - loaded, b.work, 0, 1e-3);
     return_stress(&b, s);
     double slope = (s[0] - sxx0) / (b.stretch_x - 1.0 - exx0);
     double ep_after = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
