@@ -16,7 +16,9 @@
 void qf_mca_free_arrays(qf_mca *m)
 {
     double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,          m->fy,
-                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays};
+                   m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays,
+                   m->plastic_strain, m->zz_plastic_strain, m->return_scale, m->return_mean,
+                   m->trial_sn, m->trial_tau};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -102,7 +104,15 @@ qf_status qf_mca_build(qf_mca *m)
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
-    m->saved.arrays = dalloc(MCA_BACKUP_ARRAYS * n, &ok);
+    int plastic = m->coeffs.plastic != 0;
+    m->saved.arrays =
+        dalloc((MCA_BACKUP_ARRAYS + (size_t)plastic * MCA_BACKUP_PLASTIC_ARRAYS) * n, &ok);
+    if (plastic) {
+        m->plastic_strain = dalloc(n, &ok);
+        m->zz_plastic_strain = dalloc(n, &ok);
+        m->return_scale = dalloc(n, &ok);
+        m->return_mean = dalloc(n, &ok);
+    }
     m->ncount = calloc(n, sizeof *m->ncount);
     m->kind = calloc(n, 1);
     m->body = calloc(n, sizeof *m->body);
@@ -114,8 +124,13 @@ qf_status qf_mca_build(qf_mca *m)
     bd->j = malloc(cap * sizeof *bd->j);
     bd->r0 = dalloc(cap, &ok);
     bd->th0 = dalloc(cap, &ok);
-    bd->state = dalloc(MCA_BOND_FIELDS * cap, &ok);
-    bd->backup = dalloc(MCA_BOND_FIELDS * cap, &ok);
+    bd->fields = MCA_BOND_FIELDS + (size_t)plastic * MCA_BOND_PLASTIC_FIELDS;
+    if (plastic) {
+        m->trial_sn = dalloc(cap, &ok);
+        m->trial_tau = dalloc(cap, &ok);
+    }
+    bd->state = dalloc(bd->fields * cap, &ok);
+    bd->backup = dalloc(bd->fields * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
     m->contacts.start = calloc(n + 1, sizeof *m->contacts.start);
     if (!ok || !m->ncount || !m->kind || !m->body || !m->row || !bd->i || !bd->j || !bd->start ||
@@ -124,6 +139,10 @@ qf_status qf_mca_build(qf_mca *m)
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
+    if (plastic) {
+        bd->eps_p = bd->state + MCA_BOND_FIELDS * cap;
+        bd->u_p = bd->eps_p + cap;
+    }
     double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
     size_t half = nr / 2;
     for (size_t r = 0; r < nr; r++) {
@@ -239,7 +258,7 @@ qf_status qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
     bd->j[to] = bd->j[from];
     bd->r0[to] = bd->r0[from];
     bd->th0[to] = bd->th0[from];
-    for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
+    for (size_t f = 0; f < bd->fields; f++)
         bd->state[f * bd->cap + to] = bd->state[f * bd->cap + from];
     return QF_OK;
 }
@@ -247,7 +266,7 @@ qf_status qf_mca_bond_copy(qf_mca *m, size_t to, size_t from)
 void qf_mca_bonds_save(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
-    memcpy(bd->backup, bd->state, MCA_BOND_FIELDS * bd->cap * sizeof *bd->state);
+    memcpy(bd->backup, bd->state, bd->fields * bd->cap * sizeof *bd->state);
     bd->backup_count = m->nbonds;
     bd->saved = 1;
     bd->list_saved = 0;
@@ -290,5 +309,5 @@ void qf_mca_bonds_restore(qf_mca *m)
         qf_mca_index_bonds(m); /* cannot fail: a list it has indexed, its arrays in place */
         bd->list_saved = 0;
     }
-    memcpy(bd->state, bd->backup, MCA_BOND_FIELDS * bd->cap * sizeof *bd->state);
+    memcpy(bd->state, bd->backup, bd->fields * bd->cap * sizeof *bd->state);
 }
