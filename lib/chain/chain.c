@@ -49,6 +49,19 @@ void qf_chain_destroy(qf_chain *c)
     free(c);
 }
 
+/* The state at creation, which only the random displacements can make non-finite (the
+ * bottom spring's energy 0.5 f0 k x_N^2 overflows first): a run could only fail in its first
+ * step, with a message that would not name the cause. */
+static int initial_state_finite(const qf_chain *c)
+{
+    if (!(isfinite(c->pe0) && isfinite(c->tau_top) && isfinite(c->p_in) && isfinite(c->p_diss)))
+        return 0;
+    for (size_t i = 0; i <= c->co.n; i++)
+        if (!isfinite(c->x[i]) || !isfinite(c->a[i]))
+            return 0;
+    return 1;
+}
+
 qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
                           size_t msg_size)
 {
@@ -113,6 +126,16 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
         c->v[0] = c->drive.velocity * qf_chain_ramp(&c->co, 0.0);
     c->pe0 = qf_chain_potential(c, c->x);
     qf_chain_verlet_prepare(c);
+    if (!initial_state_finite(c)) {
+        qf_status refused = qf_message_set(
+            msg, msg_size, QF_ERR_OUT_OF_RANGE,
+            "chain parameter 'initial_noise' = %g m gives a non-finite initial state "
+            "(potential energy %g J/m^2, top stress %g Pa; the %s bottom interface): "
+            "use a smaller initial_noise",
+            c->cfg.initial_noise, c->pe0, c->tau_top, c->co.bottom_spring ? "spring" : "sinusoid");
+        qf_chain_destroy(c);
+        return refused;
+    }
     qf_chain_ring_reset(c);
     qf_handle_init(&c->core, "chain");
     c->stats.struct_size = sizeof c->stats;
@@ -290,9 +313,32 @@ static void restore(qf_chain *c, const qf_drive *drive)
     qf_chain_ring_rollback(c);
 }
 
+/* A call refused by the step budget: the message says what made dt short (the limit and the
+ * parameters of an automatic dt, or the host's dt) and then what made the span long (the
+ * configured duration of qf_chain_run), so that the user learns which value to change. The
+ * buffer has a fixed size: the dt comes first, as the span is the culprit mostly when the dt
+ * is the usual one, whose cause is short. */
+static qf_status explain_budget(qf_chain *c, qf_status status, int whole_run)
+{
+    char *msg = c->core.last_error;
+    size_t size = sizeof c->core.last_error, used = strlen(msg);
+    if (used + 2 >= size)
+        return status;
+    used += (size_t)snprintf(msg + used, size - used, "; ");
+    int n = c->dt_auto ? qf_chain_auto_dt_cause(&c->cfg, &c->co, c->stats.stable_dt,
+                                                c->drive.velocity, msg + used, size - used)
+                       : snprintf(msg + used, size - used, "dt = %g s as configured", c->cfg.dt);
+    used += (size_t)n;
+    if (whole_run && used < size)
+        snprintf(msg + used, size - used, "; the span is duration = %g s", c->cfg.duration);
+    return status;
+}
+
 /* Runs `count` steps, or (t_end not NaN) steps of dt up to t_end, the last one landing on it;
- * a drive that derives dt again recounts the rest. */
-static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char *call)
+ * a drive that derives dt again recounts the rest. whole_run: the span is the configured
+ * duration. */
+static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char *call,
+                           int whole_run)
 {
     char what[64]; /* the call, and whether its dt is the library's */
     snprintf(what, sizeof what, "%s (%s dt)", call, c->dt_auto ? "automatic" : "fixed");
@@ -303,7 +349,7 @@ static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char
                              : qf_handle_check_steps(&c->core, what, c->st.time, count,
                                                      c->cfg.dt);
     if (status != QF_OK)
-        return status;
+        return explain_budget(c, status, whole_run);
     qf_drive drive;
     save(c, &drive);
     c->core.busy = 1;
@@ -316,8 +362,10 @@ static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char
             status = until ? qf_handle_count_steps(&c->core, what, c->st.time, t_end,
                                                    c->cfg.dt, &rest)
                            : qf_handle_check_steps(&c->core, what, c->st.time, rest, c->cfg.dt);
-            if (status != QF_OK)
+            if (status != QF_OK) {
+                explain_budget(c, status, whole_run);
                 break;
+            }
             steps = k - 1 + rest;
         }
         int last = until && k == steps;
@@ -336,7 +384,7 @@ qf_status qf_chain_step(qf_chain *c, uint64_t n)
     if (c == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_status status = qf_handle_idle(&c->core, "qf_chain_step");
-    return status != QF_OK ? status : run_steps(c, n, NAN, "qf_chain_step");
+    return status != QF_OK ? status : run_steps(c, n, NAN, "qf_chain_step", 0);
 }
 
 qf_status qf_chain_advance(qf_chain *c, double duration)
@@ -349,7 +397,7 @@ qf_status qf_chain_advance(qf_chain *c, double duration)
     status = qf_handle_check_duration(&c->core, "qf_chain_advance", duration);
     if (status != QF_OK)
         return status;
-    return run_steps(c, 0, c->st.time + duration, "qf_chain_advance");
+    return run_steps(c, 0, c->st.time + duration, "qf_chain_advance", 0);
 }
 
 qf_status qf_chain_run(qf_chain *c)
@@ -361,5 +409,5 @@ qf_status qf_chain_run(qf_chain *c)
         return status;
     if (c->st.time >= c->cfg.duration)
         return QF_OK;
-    return run_steps(c, 0, c->cfg.duration, "qf_chain_run");
+    return run_steps(c, 0, c->cfg.duration, "qf_chain_run", 1);
 }

@@ -79,6 +79,12 @@ void qf_chain_coeffs_from(const qf_chain_config *cfg, chain_coeffs *co);
 double qf_chain_stable_dt_of(const qf_chain_config *cfg);
 /* The automatic dt at a top velocity (the velocity drive), for a stability limit. */
 double qf_chain_auto_dt(const chain_coeffs *co, double limit, double velocity);
+/* The limit that sets the automatic dt (the same rule as qf_chain_auto_dt). */
+typedef enum { CHAIN_DT_OSCILLATION, CHAIN_DT_WASHBOARD, CHAIN_DT_STABILITY } chain_dt_limit;
+/* Says in buf which limit set the automatic dt and from which parameters (snprintf's
+ * return), for a message when that dt is too small for a call. */
+int qf_chain_auto_dt_cause(const qf_chain_config *cfg, const chain_coeffs *co, double limit,
+                           double velocity, char *buf, size_t size);
 
 /* chain_forces.c */
 double qf_chain_ramp(const chain_coeffs *co, double t);

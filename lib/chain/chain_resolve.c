@@ -81,21 +81,27 @@ static int stable(int integrator, double w2, double c, double h)
     return spectral_radius(m) <= 1.0 + 1e-12;
 }
 
+/* omega^2 and the damping rate of the stiffest, most damped linear mode (Gershgorin). */
+static void stiffest_mode(const chain_coeffs *co, double *w2, double *c)
+{
+    double kappa = co->f0 * co->k;
+    if (co->n == 0) { /* a single free sheet on the base */
+        *w2 = kappa * co->inv_m;
+        *c = co->alpha1 * co->inv_m;
+    } else {
+        *w2 = 4.0 * kappa * co->inv_m;
+        *c = fmax(4.0 * co->alpha, 2.0 * co->alpha + co->alpha1) * co->inv_m;
+    }
+}
+
 double qf_chain_stable_dt_of(const qf_chain_config *cfg)
 {
     if (cfg->integrator != QF_CHAIN_VERLET && cfg->integrator != QF_CHAIN_RK4)
         return HUGE_VAL;
     chain_coeffs co;
     qf_chain_coeffs_from(cfg, &co);
-    double kappa = co.f0 * co.k;
     double w2, c;
-    if (co.n == 0) { /* a single free sheet on the base */
-        w2 = kappa * co.inv_m;
-        c = co.alpha1 * co.inv_m;
-    } else {
-        w2 = 4.0 * kappa * co.inv_m;
-        c = fmax(4.0 * co.alpha, 2.0 * co.alpha + co.alpha1) * co.inv_m;
-    }
+    stiffest_mode(&co, &w2, &c);
     double lo = 1e-6 / (sqrt(w2) + c), hi = lo;
     while (stable((int)cfg->integrator, w2, c, hi)) {
         lo = hi;
@@ -113,17 +119,53 @@ double qf_chain_stable_dt_of(const qf_chain_config *cfg)
     return lo;
 }
 
+/* The fastest of: the sheet oscillation (0.02 rad per step at omega0), the top dragged
+ * across the washboard (0.25 rad of k*V*dt per step) and the stability limit (half of it);
+ * *which tells the one that set dt. */
+static double auto_dt_of(const chain_coeffs *co, double limit, double velocity,
+                         chain_dt_limit *which)
+{
+    double dt = 0.02 / sqrt(co->f0 * co->k * co->inv_m);
+    *which = CHAIN_DT_OSCILLATION;
+    if (co->velocity_drive && velocity != 0.0 && 0.25 / (co->k * fabs(velocity)) < dt) {
+        dt = 0.25 / (co->k * fabs(velocity));
+        *which = CHAIN_DT_WASHBOARD;
+    }
+    if (isfinite(limit) && 0.5 * limit < dt) {
+        dt = 0.5 * limit;
+        *which = CHAIN_DT_STABILITY;
+    }
+    return dt;
+}
+
 double qf_chain_auto_dt(const chain_coeffs *co, double limit, double velocity)
 {
-    /* The fastest of: the sheet oscillation (0.02 rad per step at omega0), the top dragged
-     * across the washboard (0.25 rad of k*V*dt per step) and the stability limit (half of
-     * it). */
-    double dt = 0.02 / sqrt(co->f0 * co->k * co->inv_m);
-    if (co->velocity_drive && velocity != 0.0)
-        dt = fmin(dt, 0.25 / (co->k * fabs(velocity)));
-    if (isfinite(limit) && 0.5 * limit < dt)
-        dt = 0.5 * limit;
-    return dt;
+    chain_dt_limit which;
+    return auto_dt_of(co, limit, velocity, &which);
+}
+
+int qf_chain_auto_dt_cause(const qf_chain_config *cfg, const chain_coeffs *co, double limit,
+                           double velocity, char *buf, size_t size)
+{
+    chain_dt_limit which;
+    double dt = auto_dt_of(co, limit, velocity, &which);
+    /* Terse: the cause follows a message of the step budget in a buffer of fixed size. */
+    if (which == CHAIN_DT_WASHBOARD)
+        return snprintf(buf, size, "automatic dt = %.3g s, 0.25 rad of k |V| from velocity = "
+                        "%.3g, period = %.3g", dt, velocity, cfg->period);
+    if (which == CHAIN_DT_OSCILLATION)
+        return snprintf(buf, size, "automatic dt = %.3g s, 0.02 rad of omega0 from amplitude = "
+                        "%.3g, period = %.3g, sheet_mass = %.3g", dt, cfg->amplitude, cfg->period,
+                        cfg->sheet_mass);
+    /* The stability limit: the larger of the stiffness and the damping rate sets it. */
+    double w2, c;
+    stiffest_mode(co, &w2, &c);
+    if (c > sqrt(w2))
+        return snprintf(buf, size, "automatic dt = %.3g s, half the stability limit of damping = "
+                        "%.3g, bottom_damping = %.3g, sheet_mass = %.3g", dt, co->alpha,
+                        co->alpha1, co->m);
+    return snprintf(buf, size, "automatic dt = %.3g s, half the stability limit of amplitude = "
+                    "%.3g, period = %.3g, sheet_mass = %.3g", dt, co->f0, cfg->period, co->m);
 }
 
 qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,

@@ -5,6 +5,8 @@
 #ifndef QF_MCA_CONFIG_H
 #define QF_MCA_CONFIG_H
 
+#include <stdint.h>
+
 #include "core/params.h"
 #include "quasifluid/qf_mca.h"
 
@@ -12,6 +14,13 @@ extern const qf_param_table qf_mca_param_table;
 
 /* Safety factor of the automatic step on the stability limit. */
 #define QF_MCA_DT_SAFETY 0.5
+
+/* The domain budget, checked before anything is allocated: 2^24 automata, about 14 GB at the
+ * measured upper end of the memory per automaton (docs/mca.md), and at ~3e7 automaton-steps
+ * per second still a few steps per second. A larger request is refused, not left to run for
+ * minutes or to exhaust the memory. */
+#define QF_MCA_MAX_AUTOMATA (INT64_C(1) << 24)
+#define QF_MCA_BYTES_PER_AUTOMATON 860
 
 /* The constants of the pair law and of the automata, from a resolved config. */
 typedef struct mca_coeffs {

@@ -192,10 +192,16 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
     }
     full->length = (double)full->columns * full->diameter;
     full->height = (double)full->rows * pitch;
-    if (full->columns * full->rows > INT32_MAX / 2)
+    if (full->columns * full->rows > QF_MCA_MAX_AUTOMATA)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                              "mca parameters 'columns' x 'rows' = %lld automata: must be <= %d",
-                              (long long)(full->columns * full->rows), INT32_MAX / 2);
+                              "mca parameters 'columns' = %lld x 'rows' = %lld = %lld automata: "
+                              "must be <= %lld, the domain budget (about %.0f GB at %d bytes "
+                              "per automaton)",
+                              (long long)full->columns, (long long)full->rows,
+                              (long long)(full->columns * full->rows),
+                              (long long)QF_MCA_MAX_AUTOMATA,
+                              QF_MCA_MAX_AUTOMATA * (double)QF_MCA_BYTES_PER_AUTOMATON / 1e9,
+                              QF_MCA_BYTES_PER_AUTOMATON);
     if (full->boundary == QF_MCA_BOUNDARY_PERIODIC && full->rows % 2 != 0)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameter 'rows' = %lld: the periodic boundary needs an even "
@@ -220,11 +226,24 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
                               "m/s, automaton mass %g kg: each must be finite",
                               full->youngs_modulus, full->poisson_ratio, full->density, co.G,
                               co.lambda, cs, co.m);
+    /* Both speeds stay far below the shear-wave speed: an automaton then moves a small
+     * fraction of its diameter per stable step (dt ~ d/c_s) and the strains stay small. */
     if (fabs(full->velocity) > 0.1 * cs)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameter 'velocity' = %g m/s: |velocity| must be <= 0.1 c_s "
-                              "= %g m/s (sliding far below the shear-wave speed)",
-                              full->velocity, 0.1 * cs);
+                              "= %g m/s (sliding far below the shear-wave speed c_s = "
+                              "sqrt(G/rho) of 'youngs_modulus' = %g Pa, 'poisson_ratio' = %g, "
+                              "'density' = %g kg/m^3)",
+                              full->velocity, 0.1 * cs, full->youngs_modulus,
+                              full->poisson_ratio, full->density);
+    if (full->velocity_noise > 0.1 * cs)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "mca parameter 'velocity_noise' = %g m/s: must be <= 0.1 c_s = %g "
+                              "m/s (random velocities far below the shear-wave speed c_s = "
+                              "sqrt(G/rho) of 'youngs_modulus' = %g Pa, 'poisson_ratio' = %g, "
+                              "'density' = %g kg/m^3)",
+                              full->velocity_noise, 0.1 * cs, full->youngs_modulus,
+                              full->poisson_ratio, full->density);
     double elastic = qf_mca_elastic_dt(full);
     if (isnan(elastic))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,

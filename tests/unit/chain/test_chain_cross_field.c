@@ -145,6 +145,33 @@ static void test_stable_dt_refuses_bad_config(void **state)
     expect_refused(&cfg, QF_ERR_OUT_OF_RANGE, "integrator");
 }
 
+/* Displacements whose bottom-spring energy 0.5 f0 k x_N^2 overflows: refused at creation,
+ * naming initial_noise (before, the first step failed with a message about dt). The
+ * sinusoidal bottom bounds every force and energy, so the same noise is a state there. */
+static void test_initial_noise_of_a_non_finite_state(void **state)
+{
+    (void)state;
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    assert_int_equal(qf_chain_config_set(&cfg, "layers", 4), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "initial_noise", 1e300), QF_OK);
+    assert_int_equal(qf_chain_config_validate(&cfg), QF_OK); /* a state, not a config, fails */
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    qf_chain *c = (qf_chain *)&cfg; /* sentinel */
+    assert_int_equal(qf_chain_create(&cfg, &c, msg, sizeof msg), QF_ERR_OUT_OF_RANGE);
+    assert_null(c);
+    assert_mentions(msg, "'initial_noise' = 1e+300 m");
+    assert_mentions(msg, "non-finite initial state");
+    assert_mentions(msg, "spring bottom interface");
+    assert_int_equal(qf_chain_config_set(&cfg, "initial_noise", 1e100), QF_OK);
+    assert_int_equal(qf_chain_create(&cfg, &c, msg, sizeof msg), QF_OK);
+    qf_chain_destroy(c);
+    assert_int_equal(qf_chain_config_set(&cfg, "initial_noise", 1e300), QF_OK);
+    assert_int_equal(qf_chain_config_set_string(&cfg, "bottom_interface", "sinusoid"), QF_OK);
+    assert_int_equal(qf_chain_create(&cfg, &c, msg, sizeof msg), QF_OK);
+    qf_chain_destroy(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -152,6 +179,7 @@ int main(void)
         cmocka_unit_test(test_msbdf_layer_limit),
         cmocka_unit_test(test_fixed_dt_beyond_stable_limit),
         cmocka_unit_test(test_stable_dt_refuses_bad_config),
+        cmocka_unit_test(test_initial_noise_of_a_non_finite_state),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -47,9 +47,33 @@ def automatic_step_made_tiny():
 
 
 @case
+def the_message_names_what_made_the_automatic_step_tiny():
+    # The limit that set dt and its parameters, the binding group of the stability limit
+    # (stiffness or damping) named by the value that made it bind.
+    causes = {
+        "amplitude=1e300": "0.02 rad of omega0 from amplitude = 1e+300",
+        "period=1e-300": "0.25 rad of k |V| from velocity = 50, period = 1e-300",
+        "velocity=1e300": "0.25 rad of k |V| from velocity = 1e+300",
+        "velocity=-1e300": "0.25 rad of k |V| from velocity = -1e+300",
+        "damping=1e300": "half the stability limit of damping = 1e+300",
+        "bottom_damping=1e300": "half the stability limit of damping = 0.1, bottom_damping = 1e+300",
+        "sheet_mass=1e-300": "half the stability limit of damping = 0.1, bottom_damping = 1e-150, "
+                             "sheet_mass = 1e-300",
+    }
+    for arg, cause in causes.items():
+        refused(["layers=4", arg], ["(automatic dt)", BUDGET, "; automatic dt = ", cause])
+
+
+@case
+def the_message_names_a_fixed_step():
+    refused(["dt=1e-300"], [BUDGET, "; dt = 1e-300 s as configured"])
+
+
+@case
 def spans_beyond_the_budget():
-    refused(["duration=1e17"], ["1e+17 s in steps of dt = 0.005 s is 2e+19 steps", BUDGET])
-    refused(["duration=1e30"], ["1e+30 s", BUDGET])
+    refused(["duration=1e17"], ["1e+17 s in steps of dt = 0.005 s is 2e+19 steps", BUDGET,
+                                "the span is duration = 1e+17 s"])
+    refused(["duration=1e30"], ["1e+30 s", BUDGET, "the span is duration = 1e+30 s"])
 
 
 @case
