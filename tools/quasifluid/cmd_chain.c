@@ -67,7 +67,7 @@ typedef struct summary {
     qf_chain_layer layer;
     uint64_t sliding, top_sliding;
     char integrator[32];
-    double residual; /* (W - D - K - U) / W */
+    double residual; /* (W - D - K - U) / max(|W|, |D|, |K|, |U|), 0 for an all-zero ledger */
     double gamma, v_star, reduced_velocity; /* docs/chain.md: gamma, V* = omega0/k, V0/V* */
     size_t n1;
     double *depth, *mean_velocity, *sliding_flags;
@@ -102,8 +102,14 @@ static int gather(qf_chain *chain, summary *s)
     for (size_t n = 0; n < s->n1; n++)
         s->depth[n] = (double)n * s->eff.spacing;
     const qf_observation *o = &s->obs;
+    /* Relative to the largest term of the ledger, not to the input alone: a run whose input
+     * is 0 (v = 1e-300, a ramp that has not started) still has a finite, meaningful residual,
+     * and an all-zero ledger closes exactly. Where the input dominates, as in any run that
+     * slides, this is the residual relative to the input. */
     double rest = o->input_work - o->dissipated_energy - o->kinetic_energy - o->potential_energy;
-    s->residual = o->input_work != 0 ? rest / o->input_work : NAN;
+    double scale = fmax(fmax(fabs(o->input_work), fabs(o->dissipated_energy)),
+                        fmax(fabs(o->kinetic_energy), fabs(o->potential_energy)));
+    s->residual = scale > 0 ? rest / scale : 0.0;
     /* The groups that alone set the dimensionless solution (with gamma1 and N). */
     double k = 2 * 3.14159265358979323846 / s->eff.period;
     double omega0 = sqrt(s->eff.amplitude * k / s->eff.sheet_mass);
@@ -207,7 +213,7 @@ static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
     printf("  friction            shear stress %.6g Pa, mu = %.6g  (P = %.6g Pa, V = %.6g m/s)\n",
            o->shear_stress, o->friction_coefficient, o->normal_stress, o->sliding_velocity);
     printf("  energy, J/m^2       input %.6g = dissipated %.6g + kinetic %.6g + potential "
-           "%.6g; residual %.2e of the input\n",
+           "%.6g; residual %.2e of the largest term\n",
            o->input_work, o->dissipated_energy, o->kinetic_energy, o->potential_energy,
            s->residual);
     if (s->stats.rejected_steps || s->eff.integrator >= QF_CHAIN_RKF45)
