@@ -174,6 +174,62 @@ static void test_combinations(void **state)
     expect_invalid(&c, QF_ERR_STEP_TOO_LARGE, "elastic");
 }
 
+/* The speeds are bounded by the shear-wave speed c_s = sqrt(G/rho), G = E/(2(1+nu)): the
+ * refusal names the speed and the three material parameters it comes from (a modulus of 1e-24
+ * Pa refused "velocity = 5" without saying why c_s was tiny), and the random initial
+ * velocities have the same bound as the sliding one (1e300 blew up in the first step). */
+static void test_speeds_below_the_shear_wave_speed(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.youngs_modulus = 1e-24;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'velocity' = 5 m/s");
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "c_s = sqrt(G/rho) of 'youngs_modulus' = 1e-24 Pa, "
+                                            "'poisson_ratio' = 0.3, 'density' = 7800 kg/m^3");
+    qf_mca_config_init(&c);
+    c.density = 1e24;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'density' = 1e+24 kg/m^3");
+    qf_mca_config_init(&c);
+    double cs = sqrt(c.youngs_modulus / (2.0 * (1.0 + c.poisson_ratio)) / c.density);
+    c.velocity_noise = 0.1 * cs * (1.0 + 1e-9);
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'velocity_noise' = 318.7");
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "must be <= 0.1 c_s = 318.71");
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'youngs_modulus' = 2.06e+11 Pa");
+    c.velocity_noise = 1e300;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'velocity_noise' = 1e+300 m/s");
+    c.velocity_noise = 0.1 * cs * (1.0 - 1e-12); /* at the bound: a domain that steps */
+    c.columns = 6;
+    c.rows = 6;
+    assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    assert_status(qf_mca_step(m, 2), QF_OK, qf_mca_last_error(m));
+    qf_mca_destroy(m);
+}
+
+/* The domain budget, 2^24 automata, is checked before anything is allocated and names both
+ * counts (1e7 columns took minutes of allocation and initialisation before). */
+static void test_domain_budget(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.columns = 4096;
+    c.rows = 4096; /* exactly 2^24: allowed (validated only, not allocated here) */
+    assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+    c.rows = 4098;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'columns' = 4096 x 'rows' = 4098 = 16785408 "
+                                            "automata: must be <= 16777216");
+    c.columns = 10000000;
+    c.rows = 6;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'columns' = 10000000");
+    qf_mca_config_init(&c); /* a domain given by its length is counted the same */
+    c.length = 1e7 * c.diameter;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'columns' = 10000000 x 'rows' = 40");
+}
+
 /* The magnitudes behind the derived constants: beyond 1e-24 .. 1e24 of their unit each is
  * refused by name with its bound (1e240 was reported as out of memory, 1e-240 named no
  * parameter); at every corner of those bounds the constants are finite and a domain steps. */
@@ -268,6 +324,8 @@ int main(void)
         cmocka_unit_test(test_combinations),
         cmocka_unit_test(test_domain_by_lengths),
         cmocka_unit_test(test_magnitudes),
+        cmocka_unit_test(test_speeds_below_the_shear_wave_speed),
+        cmocka_unit_test(test_domain_budget),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
