@@ -145,6 +145,22 @@ done:
     return result;
 }
 
+/* A speed of the domain stays far below the shear-wave speed c_s: an automaton then moves a
+ * small fraction of its diameter per stable step (dt ~ d/c_s) and the strains of a step stay
+ * small. The message names the material behind c_s, which may be what is out of place. */
+static qf_status check_speed(const qf_mca_config *full, const char *name, double speed,
+                             double cs, const char *what, char *msg, size_t msg_size)
+{
+    if (fabs(speed) <= 0.1 * cs)
+        return QF_OK;
+    return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                          "mca parameter '%s' = %g m/s: |%s| must be <= 0.1 c_s = %g m/s (%s far "
+                          "below the shear-wave speed c_s = sqrt(G/rho) of 'youngs_modulus' = %g "
+                          "Pa, 'poisson_ratio' = %g, 'density' = %g kg/m^3)",
+                          name, speed, name, 0.1 * cs, what, full->youngs_modulus,
+                          full->poisson_ratio, full->density);
+}
+
 qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg,
                          size_t msg_size)
 {
@@ -226,24 +242,14 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
                               "m/s, automaton mass %g kg: each must be finite",
                               full->youngs_modulus, full->poisson_ratio, full->density, co.G,
                               co.lambda, cs, co.m);
-    /* Both speeds stay far below the shear-wave speed: an automaton then moves a small
-     * fraction of its diameter per stable step (dt ~ d/c_s) and the strains stay small. */
-    if (fabs(full->velocity) > 0.1 * cs)
-        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                              "mca parameter 'velocity' = %g m/s: |velocity| must be <= 0.1 c_s "
-                              "= %g m/s (sliding far below the shear-wave speed c_s = "
-                              "sqrt(G/rho) of 'youngs_modulus' = %g Pa, 'poisson_ratio' = %g, "
-                              "'density' = %g kg/m^3)",
-                              full->velocity, 0.1 * cs, full->youngs_modulus,
-                              full->poisson_ratio, full->density);
-    if (full->velocity_noise > 0.1 * cs)
-        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                              "mca parameter 'velocity_noise' = %g m/s: must be <= 0.1 c_s = %g "
-                              "m/s (random velocities far below the shear-wave speed c_s = "
-                              "sqrt(G/rho) of 'youngs_modulus' = %g Pa, 'poisson_ratio' = %g, "
-                              "'density' = %g kg/m^3)",
-                              full->velocity_noise, 0.1 * cs, full->youngs_modulus,
-                              full->poisson_ratio, full->density);
+    qf_status speed = check_speed(full, "velocity", full->velocity, cs, "sliding", msg,
+                                  msg_size);
+    if (speed != QF_OK)
+        return speed;
+    speed = check_speed(full, "velocity_noise", full->velocity_noise, cs, "random velocities",
+                        msg, msg_size);
+    if (speed != QF_OK)
+        return speed;
     double elastic = qf_mca_elastic_dt(full);
     if (isnan(elastic))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY,
