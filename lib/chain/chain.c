@@ -49,15 +49,18 @@ void qf_chain_destroy(qf_chain *c)
     free(c);
 }
 
-/* The state at creation, which only the random displacements can make non-finite (the
- * bottom spring's energy 0.5 f0 k x_N^2 overflows first): a run could only fail in its first
- * step, with a message that would not name the cause. */
-static int initial_state_finite(const qf_chain *c)
+/* The random displacements at creation give a finite state: positions and their potential
+ * energy (the bottom spring's 0.5 f0 k x_N^2 overflows first). Otherwise a run could only fail
+ * in its first step, with a message that would not name the cause. Forces that overflow from
+ * the model's own scales are left to the step's check, as without noise. */
+static int noise_state_finite(const qf_chain *c)
 {
-    if (!(isfinite(c->pe0) && isfinite(c->tau_top) && isfinite(c->p_in) && isfinite(c->p_diss)))
+    if (!(c->cfg.initial_noise > 0))
+        return 1;
+    if (!isfinite(c->pe0))
         return 0;
     for (size_t i = 0; i <= c->co.n; i++)
-        if (!isfinite(c->x[i]) || !isfinite(c->a[i]))
+        if (!isfinite(c->x[i]))
             return 0;
     return 1;
 }
@@ -126,13 +129,12 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
         c->v[0] = c->drive.velocity * qf_chain_ramp(&c->co, 0.0);
     c->pe0 = qf_chain_potential(c, c->x);
     qf_chain_verlet_prepare(c);
-    if (!initial_state_finite(c)) {
+    if (!noise_state_finite(c)) {
         qf_status refused = qf_message_set(
             msg, msg_size, QF_ERR_OUT_OF_RANGE,
             "chain parameter 'initial_noise' = %g m gives a non-finite initial state "
-            "(potential energy %g J/m^2, top stress %g Pa; the %s bottom interface): "
-            "use a smaller initial_noise",
-            c->cfg.initial_noise, c->pe0, c->tau_top, c->co.bottom_spring ? "spring" : "sinusoid");
+            "(potential energy %g J/m^2; the %s bottom interface): use a smaller initial_noise",
+            c->cfg.initial_noise, c->pe0, c->co.bottom_spring ? "spring" : "sinusoid");
         qf_chain_destroy(c);
         return refused;
     }
