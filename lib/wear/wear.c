@@ -89,7 +89,8 @@ qf_status qf_wear_create(const qf_wear_config *cfg, qf_wear **out, char *msg, si
     if (full.model == QF_WEAR_MONTECARLO) {
         qf_wear_mc_result res;
         res.struct_size = sizeof res;
-        status = qf_wear_mc_run(w, &res, msg, msg_size);
+        /* the run is what model = montecarlo asks for: a refusal names that choice */
+        status = qf_wear_mc_run(w, &res, "model = montecarlo", msg, msg_size);
         if (status != QF_OK) {
             qf_wear_destroy(w);
             return status;

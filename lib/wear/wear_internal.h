@@ -64,8 +64,10 @@ qf_status qf_wear_closed_form(const qf_wear_config *cfg, double prefactor, doubl
 /* Layer depth per source at speed |v| (observed: `observed`). */
 double qf_wear_depth_for(const qf_wear_config *cfg, double speed, double observed);
 
-/* wear_mc.c */
-qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t msg_size);
+/* wear_mc.c: `who` opens every message: what asked for the run, as its caller would name it
+ * (the model choice at creation, or the function called). */
+qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, const char *who, char *msg,
+                         size_t msg_size);
 
 /* wear_engine.c */
 qf_status qf_wear_engine_init(qf_wear *w);

@@ -131,7 +131,8 @@ static double idle_times(gsl_rng *r, uint64_t k, double c)
     return lambda > POISSON_MAX ? lambda : (double)gsl_ran_poisson(r, lambda);
 }
 
-qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t n)
+qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, const char *who, char *msg,
+                         size_t n)
 {
     const qf_wear_config *cfg = &w->cfg;
     double v = cfg->velocity;
@@ -141,30 +142,30 @@ qf_status qf_wear_mc_run(qf_wear *w, qf_wear_mc_result *res, char *msg, size_t n
     double cells = floor(cfg->zone_length / h + 0.5);
     if (!(cells >= 2))
         return qf_message_set(msg, n, QF_ERR_OUT_OF_RANGE,
-                              "wear Monte Carlo: zone_length/layer_depth = %.6g gives %.0f cells: "
+                              "%s: zone_length/layer_depth = %.6g gives %.0f cells: "
                               "needs at least 2 (zone_length >= 1.5 layer_depth)",
-                              cfg->zone_length / h, cells);
+                              who, cfg->zone_length / h, cells);
     if (cells > 1e9) /* the seeding draws sites with gsl_rng_uniform_int (32-bit range) */
         return qf_message_set(msg, n, QF_ERR_NOT_SUPPORTED,
-                              "wear Monte Carlo: zone_length/layer_depth = %.6g cells: at most "
-                              "1e9 are supported",
-                              cells);
+                              "%s: zone_length/layer_depth = %.6g cells: at most 1e9 are "
+                              "supported",
+                              who, cells);
     double per_particle = cfg->dimension == 1 ? 0.25 * cells * cells : 0.3 * cells * cells;
     double expected = (double)cfg->particles * per_particle;
     if (!(expected <= cfg->max_particle_steps))
         return qf_message_set(msg, n, QF_ERR_NOT_SUPPORTED,
-                              "wear Monte Carlo: particles = %lld, M = zone_length/layer_depth "
-                              "= %.0f cells: about %.3g jumps, above max_particle_steps = %.3g; "
-                              "use fewer particles, or measure the prefactor on a smaller "
-                              "zone_length (it is independent of M >> 1) and apply it with "
+                              "%s: particles = %lld, M = zone_length/layer_depth = %.0f cells: "
+                              "about %.3g jumps, above max_particle_steps = %.3g; use fewer "
+                              "particles, or measure the prefactor on a smaller zone_length "
+                              "(it is independent of M >> 1) and apply it with "
                               "prefactor=<value>",
-                              (long long)cfg->particles, cells, expected,
+                              who, (long long)cfg->particles, cells, expected,
                               cfg->max_particle_steps);
     size_t count = (size_t)cfg->particles;
     double *times = malloc(count * sizeof *times);
     if (times == NULL)
         return qf_message_set(msg, n, QF_ERR_OUT_OF_MEMORY,
-                              "wear Monte Carlo: out of memory for %zu exit times", count);
+                              "%s: out of memory for %zu exit times", who, count);
     int64_t m = (int64_t)cells;
     double tau = h / v; /* one jump time */
     bits b = {w->rng, 0, 0};
@@ -239,7 +240,7 @@ qf_status qf_wear_monte_carlo(qf_wear *w, qf_wear_mc_result *result)
     if (idle != QF_OK)
         return idle;
     char msg[QF_ERROR_MESSAGE_SIZE];
-    qf_status status = qf_wear_mc_run(w, result, msg, sizeof msg);
+    qf_status status = qf_wear_mc_run(w, result, "qf_wear_monte_carlo", msg, sizeof msg);
     return status == QF_OK ? status : qf_handle_fail(&w->core, status, "%s", msg);
 }
 

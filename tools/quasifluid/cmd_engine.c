@@ -155,6 +155,18 @@ static int write_svg(const engine_out *o, const char *path)
     return rc;
 }
 
+/* The library names the table by what it is ("pressure table '<path>': ..."); on this command
+ * line it is the parameter pressure_table, so the message opens with that name instead. */
+static void report_table_error(const char *path, const char *message)
+{
+    char noun[QF_ERROR_MESSAGE_SIZE];
+    int n = snprintf(noun, sizeof noun, "pressure table '%s'", path);
+    if (n > 0 && (size_t)n < sizeof noun && strncmp(message, noun, (size_t)n) == 0)
+        cli_error("engine", "pressure_table = '%s'%s", path, message + n);
+    else
+        cli_error("engine", "pressure_table = '%s': %s", path, message);
+}
+
 int cmd_engine(int argc, char **argv)
 {
     cli_extra extras[EXTRA_COUNT] = {
@@ -199,13 +211,17 @@ int cmd_engine(int argc, char **argv)
     qf_wear *w = NULL;
     qf_status status = qf_wear_create(&cfg, &w, message, sizeof message);
     if (status != QF_OK) { /* the wear estimator's zone is the ring face */
-        cli_error("engine", "%s (engine: zone_length = ring_width)",
-                  message[0] ? message : qf_status_string(status));
+        /* zone_length is ring_width here: a small zone for the prefactor is the wear command's */
+        const char *where = cfg.model == QF_WEAR_MONTECARLO
+                                ? "engine: zone_length = ring_width; measure the prefactor with "
+                                  "`quasifluid wear model=montecarlo zone_length=<small>`"
+                                : "engine: zone_length = ring_width";
+        cli_error("engine", "%s (%s)", message[0] ? message : qf_status_string(status), where);
         return status == QF_ERR_OUT_OF_MEMORY ? CLI_EXIT_RUNTIME : CLI_EXIT_USAGE;
     }
     const char *table_path = extras[EXTRA_TABLE].value;
     if (table_path && qf_wear_read_pressure_table(w, table_path) != QF_OK) {
-        cli_error("engine", "%s", qf_wear_last_error(w));
+        report_table_error(table_path, qf_wear_last_error(w));
         qf_wear_destroy(w);
         return CLI_EXIT_USAGE;
     }

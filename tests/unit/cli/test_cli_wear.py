@@ -119,8 +119,13 @@ def wear_bad_values_exit_2_with_library_message():
         line = r.stderr.strip()
         assert line.startswith("quasifluid wear: ") and "\n" not in line, line
         assert name in line, (arg, line)
-    r = run("wear", "model=montecarlo")  # the default zone is 75000 cells: over the budget
-    assert r.returncode == 2 and "max_particle_steps" in r.stderr, r.stderr
+    # the default zone is 75000 cells: over the budget; the refusal names the choice that
+    # asked for the run, the budget, and the way to a prefactor for a real zone
+    r = run("wear", "model=montecarlo")
+    assert r.returncode == 2 and r.stderr.startswith("quasifluid wear: model = montecarlo: "), \
+        r.stderr
+    for named in ["max_particle_steps = 2e+09", "zone_length", "prefactor=<value>"]:
+        assert named in r.stderr, (named, r.stderr)
 
 
 @case
@@ -170,8 +175,13 @@ def engine_table_files_and_errors():
             f.write("crank_angle_deg,gas_pressure_pa\n0,1e6\n360,2e6\n200,1e6\n720,1e6\n")
         r = run("engine", "--json", f"pressure_table={bad}")
         assert r.returncode == 2 and "strictly increasing" in r.stderr, r.stderr
-        r = run("engine", "--json", f"pressure_table={os.path.join(d, 'missing.csv')}")
-        assert r.returncode == 2 and "missing.csv" in r.stderr
+        assert r.stderr.startswith(f"quasifluid engine: pressure_table = '{bad}': "), r.stderr
+        # the message names the parameter as typed, and the path once
+        for value in [os.path.join(d, "missing.csv"), "nan", "-1", "1e-300"]:
+            r = run("engine", "--json", f"pressure_table={value}")
+            assert r.returncode == 2 and r.stdout == "", (value, r.returncode)
+            assert r.stderr == f"quasifluid engine: pressure_table = '{value}': cannot open: " \
+                "No such file or directory\n", r.stderr
     for arg, name in [("rod_length=0.04", "rod_length"), ("rpm=0", "rpm"),
                       ("ring_width=-1", "ring_width"), ("stroke=nan", "stroke"),
                       ("zone_length=1e-3", "ring_width")]:
@@ -211,8 +221,11 @@ def prefactor_given_and_reported():
     r = run("wear", "model=montecarlo", "prefactor=5.9")
     assert r.returncode == 2 and "'prefactor' = 5.9" in r.stderr, r.stderr
     # the Monte Carlo's advice for a real zone names the parameter that carries its result
+    # and, as the engine sets zone_length itself, says where the small zone is run
     r = run("engine", "model=montecarlo")
     assert r.returncode == 2 and "prefactor=" in r.stderr, r.stderr
+    assert r.stderr.startswith("quasifluid engine: model = montecarlo: "), r.stderr
+    assert "`quasifluid wear model=montecarlo zone_length=<small>`" in r.stderr, r.stderr
     eng = json.loads(run("engine", "--json", "prefactor=5.9").stdout)
     ref = json.loads(run("engine", "--json").stdout)
     assert eng["prefactor_source"] == "given" and ref["prefactor_source"] == "analytic"
@@ -249,6 +262,7 @@ def pressure_tables_that_say_nothing_or_too_much_are_refused():
             r = engine_with_table(d, name, content)
             assert r.returncode == 2 and r.stdout == "", (name, r.returncode, r.stdout[:80])
             assert named in r.stderr and name in r.stderr, (name, r.stderr)
+            assert r.stderr.startswith("quasifluid engine: pressure_table = '"), r.stderr
 
 
 @case

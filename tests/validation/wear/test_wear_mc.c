@@ -244,12 +244,17 @@ static void test_budget_and_montecarlo_model(void **state)
     assert_int_equal(qf_wear_mc_result_get(w, &r), QF_ERR_INVALID_ARGUMENT);
     assert_int_equal(qf_wear_monte_carlo(w, &r), QF_ERR_NOT_SUPPORTED);
     assert_non_null(strstr(qf_wear_last_error(w), "max_particle_steps"));
+    /* the refusal opens with what asked for the run: here the function called */
+    assert_int_equal(strncmp(qf_wear_last_error(w), "qf_wear_monte_carlo: particles = ", 33), 0);
     qf_wear_estimate e = {.struct_size = sizeof e};
     assert_int_equal(qf_wear_estimate_get(w, &e), QF_OK);
     qf_wear_destroy(w);
     qf_wear_config_set_string(&cfg, "model", "montecarlo");
     assert_int_equal(qf_wear_create(&cfg, &w, msg, sizeof msg), QF_ERR_NOT_SUPPORTED);
     assert_null(w);
+    /* at creation it is the model choice: the parameter a user changes (or the budget) */
+    assert_int_equal(strncmp(msg, "model = montecarlo: particles = ", 32), 0);
+    assert_non_null(strstr(msg, "above max_particle_steps"));
     /* on a small zone the measured prefactor multiplies the estimate */
     qf_wear_config_set(&cfg, "zone_length", 32 * H);
     assert_status(qf_wear_create(&cfg, &w, msg, sizeof msg), QF_OK, msg);
