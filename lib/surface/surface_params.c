@@ -132,22 +132,43 @@ qf_status qf_surface_resolve(const qf_surface_config *cfg, qf_surface_config *fu
                               "surface parameters 'length' = %g m, 'points' = %lld give a "
                               "spacing %g m that is not a positive finite number",
                               full->length, (long long)full->points, dx);
-    if (isnan(full->long_cutoff_wavelength))
+    /* An automatic wavelength follows another one: a message names the one the user set. */
+    int long_auto = isnan(full->long_cutoff_wavelength);
+    int rolloff_auto = isnan(full->rolloff_wavelength);
+    int short_auto = isnan(full->short_cutoff_wavelength);
+    if (long_auto)
         full->long_cutoff_wavelength = full->length;
-    if (isnan(full->rolloff_wavelength))
+    if (rolloff_auto)
         full->rolloff_wavelength = full->long_cutoff_wavelength;
-    if (isnan(full->short_cutoff_wavelength))
+    if (short_auto)
         full->short_cutoff_wavelength = 2.0 * dx;
-    if (full->rolloff_wavelength > full->long_cutoff_wavelength)
+    const char *long_origin = long_auto ? " (auto: length)" : "";
+    if (full->rolloff_wavelength > full->long_cutoff_wavelength) /* rolloff_wavelength given */
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "surface parameter 'rolloff_wavelength' = %g m is out of range: "
-                              "must be <= long_cutoff_wavelength = %g m",
-                              full->rolloff_wavelength, full->long_cutoff_wavelength);
-    if (full->short_cutoff_wavelength > full->rolloff_wavelength)
+                              "must be <= long_cutoff_wavelength = %g m%s",
+                              full->rolloff_wavelength, full->long_cutoff_wavelength,
+                              long_origin);
+    if (full->short_cutoff_wavelength > full->rolloff_wavelength) {
+        if (!short_auto)
+            return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                                  "surface parameter 'short_cutoff_wavelength' = %g m is out of "
+                                  "range: must be <= rolloff_wavelength = %g m%s",
+                                  full->short_cutoff_wavelength, full->rolloff_wavelength,
+                                  rolloff_auto ? (long_auto ? " (auto: long_cutoff_wavelength "
+                                                              "= length)"
+                                                            : " (auto: long_cutoff_wavelength)")
+                                               : "");
+        /* the short cut-off is the grid's: the roll-off's wavelength, or what it follows, is
+         * below the shortest wavelength the grid resolves (long_auto cannot be: L >= 2 L/N) */
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                              "surface parameter 'short_cutoff_wavelength' = %g m is out of "
-                              "range: must be <= rolloff_wavelength = %g m",
-                              full->short_cutoff_wavelength, full->rolloff_wavelength);
+                              "surface parameter '%s' = %g m is out of range: must be >= "
+                              "short_cutoff_wavelength = %g m (auto: 2 length/points, the grid's "
+                              "Nyquist wavelength)%s",
+                              rolloff_auto ? "long_cutoff_wavelength" : "rolloff_wavelength",
+                              full->rolloff_wavelength, full->short_cutoff_wavelength,
+                              rolloff_auto ? "; rolloff_wavelength (auto) follows it" : "");
+    }
     if (full->short_cutoff_wavelength < 2.0 * dx * (1.0 - 1e-12))
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "surface parameter 'short_cutoff_wavelength' = %g m is out of "

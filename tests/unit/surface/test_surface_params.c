@@ -175,6 +175,62 @@ static void test_combinations(void **state)
     assert_null(s);
 }
 
+/* The wavelengths order short <= rolloff <= long, each automatic one following another: a
+ * refusal opens with the one the user set and says where the automatic one came from. */
+static void expect_opening(const char *const *set, const double *values, const char *opening,
+                           const char *origin)
+{
+    qf_surface_config cfg;
+    qf_surface_config_init(&cfg);
+    for (size_t i = 0; set[i] != NULL; i++)
+        assert_int_equal(qf_surface_config_set(&cfg, set[i], values[i]), QF_OK);
+    assert_status(qf_surface_config_validate(&cfg), QF_ERR_OUT_OF_RANGE, opening);
+    const char *msg = qf_surface_config_last_error(&cfg);
+    if (strncmp(msg, opening, strlen(opening)) != 0 || strstr(msg, origin) == NULL) {
+        print_error("message: %s\nexpected it to open with: %s\nand to hold: %s\n", msg,
+                    opening, origin);
+        fail();
+    }
+}
+
+static void test_wavelength_order_names_what_was_set(void **state)
+{
+    (void)state;
+    /* L = 1 um, N = 1024: the automatic short cut-off is 2 L/N = 1.953125 nm */
+    static const char *const lng[] = {"long_cutoff_wavelength", NULL};
+    static const char *const roll[] = {"rolloff_wavelength", NULL};
+    static const char *const shrt[] = {"short_cutoff_wavelength", NULL};
+    static const char *const long_short[] = {"long_cutoff_wavelength",
+                                             "short_cutoff_wavelength", NULL};
+    static const char *const roll_short[] = {"rolloff_wavelength", "short_cutoff_wavelength",
+                                             NULL};
+    expect_opening(lng, (double[]){1e-300},
+                   "surface parameter 'long_cutoff_wavelength' = 1e-300 m is out of range: "
+                   "must be >= short_cutoff_wavelength = 1.95312e-09 m",
+                   "(auto: 2 length/points, the grid's Nyquist wavelength); "
+                   "rolloff_wavelength (auto) follows it");
+    expect_opening(roll, (double[]){1e-9},
+                   "surface parameter 'rolloff_wavelength' = 1e-09 m is out of range: must be "
+                   ">= short_cutoff_wavelength = 1.95312e-09 m",
+                   "(auto: 2 length/points");
+    expect_opening(roll, (double[]){2e-6},
+                   "surface parameter 'rolloff_wavelength' = 2e-06 m is out of range: must be "
+                   "<= long_cutoff_wavelength = 1e-06 m",
+                   "(auto: length)");
+    expect_opening(shrt, (double[]){2e-6},
+                   "surface parameter 'short_cutoff_wavelength' = 2e-06 m is out of range: "
+                   "must be <= rolloff_wavelength = 1e-06 m",
+                   "(auto: long_cutoff_wavelength = length)");
+    expect_opening(long_short, (double[]){1e-7, 2e-7},
+                   "surface parameter 'short_cutoff_wavelength' = 2e-07 m is out of range: "
+                   "must be <= rolloff_wavelength = 1e-07 m",
+                   "(auto: long_cutoff_wavelength)");
+    expect_opening(roll_short, (double[]){1e-7, 2e-7},
+                   "surface parameter 'short_cutoff_wavelength' = 2e-07 m is out of range: "
+                   "must be <= rolloff_wavelength = 1e-07 m",
+                   "1e-07 m");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -182,6 +238,7 @@ int main(void)
         cmocka_unit_test(test_every_parameter_bad_values),
         cmocka_unit_test(test_fft_sizes),
         cmocka_unit_test(test_combinations),
+        cmocka_unit_test(test_wavelength_order_names_what_was_set),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
