@@ -238,14 +238,17 @@ typedef struct qf_surface_fit {
     double hurst_error;        /**< slope_error / 2 */
     double prefactor;          /**< C at q = 1/m on the fitted line (units of C) */
     double rolloff_wavevector; /**< q where the line meets the plateau below the band, 1/m */
-    double rolloff_error;      /**< its standard error, 1/m (NaN if no plateau) */
+    double rolloff_error;      /**< its standard error, 1/m (NaN with rolloff_wavevector) */
     double short_cutoff_wavevector; /**< first q above which C stays < 1e-3 x line, 1/m */
 } qf_surface_fit;
 
 /**
  * Least-squares fit (gsl_fit_linear in log-log) of C = prefactor q^slope to the points with
  * q_min <= q <= q_max and C > 0 (at least 3). The roll-off is where the fitted line meets the
- * mean log C of the points below q_min (at least 2 of them, else NaN); the short cut-off is
+ * mean log C of the points below q_min: NaN if fewer than 2 points lie below q_min (no plateau
+ * to meet), or if the meeting point lies outside the wave vectors of the points it is read from
+ * (below the lowest of the plateau or above the highest of the band: an extrapolation, not a
+ * roll-off in the data); the short cut-off is
  * the first q above q_max beyond which C stays below 1e-3 of the line (NaN if none; the
  * points must be in increasing q, as the PSD functions give them).
  */

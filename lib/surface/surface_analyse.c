@@ -401,7 +401,7 @@ qf_status qf_surface_fit_psd(const double *q, const double *c, size_t count, dou
                               "qf_surface_fit_psd: out of memory");
     double *y = x + count + 1;
     size_t n = 0;
-    double plateau = 0, plateau2 = 0;
+    double plateau = 0, plateau2 = 0, plateau_low = HUGE_VAL;
     size_t np = 0;
     for (size_t i = 0; i < count; i++) {
         if (!(q[i] > 0) || !isfinite(q[i]) || !(c[i] > 0) || !isfinite(c[i]))
@@ -414,6 +414,7 @@ qf_status qf_surface_fit_psd(const double *q, const double *c, size_t count, dou
             double l = log10(c[i]);
             plateau += l;
             plateau2 += l * l;
+            plateau_low = fmin(plateau_low, q[i]);
             np++;
         }
     }
@@ -447,8 +448,13 @@ qf_status qf_surface_fit_psd(const double *q, const double *c, size_t count, dou
                      (double)(np - 1);
         double f = (mean - c0) / c1;
         double vf = (var / (double)np + cov00 + 2.0 * f * cov01 + f * f * cov11) / (c1 * c1);
-        r.rolloff_wavevector = pow(10.0, f);
-        r.rolloff_error = r.rolloff_wavevector * log(10.0) * sqrt(fmax(vf, 0.0));
+        /* A meeting point outside the wave vectors of the points it comes from (the plateau's
+         * lowest to the band's highest) is an extrapolation of two levels, not a roll-off
+         * seen in the PSD: a line nearly flat meets the plateau anywhere. */
+        if (f >= log10(plateau_low) && f <= xmax) {
+            r.rolloff_wavevector = pow(10.0, f);
+            r.rolloff_error = r.rolloff_wavevector * log(10.0) * sqrt(fmax(vf, 0.0));
+        }
     }
     /* The short cut-off: the first point above q_max beyond which C stays below 1e-3 of the
      * line (single noisy modes below the threshold do not count). */

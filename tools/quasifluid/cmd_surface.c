@@ -22,6 +22,7 @@
 #include "cli_svg.h"
 #include "commands.h"
 #include "quasifluid/qf_surface.h"
+#include "surface_band.h"
 
 CLI_MODEL_DEFINE(surface_model, surface);
 
@@ -54,6 +55,7 @@ typedef struct result {
     double *q, *c, *modes, *model;
     double fit_min, fit_max, d;
     uint64_t steps;
+    const char *rolloff; /* what the fit says of the roll-off (surface_band_rolloff) */
 } result;
 
 /* The expectation of the PSD after `t` of evolution from a realisation of the model: the
@@ -101,23 +103,12 @@ static int analyse(qf_surface *s, result *r)
     return 0;
 }
 
-/* Default band: above the roll-off (and the lowest modes) up to half the short cut-off, or,
- * after an evolution, above 3 q_1 = 3 (2 D t)^(-1/2) where the PSD is the saturated power law. */
-static void default_band(result *r)
+/* The band the fit uses, from what the user gave and the state the analysis saw. */
+static surface_band band_of(const result *r, int min_given, int max_given)
 {
-    double q_min = 2 * PI / r->eff.length, q_nyq = PI * (double)r->eff.points / r->eff.length;
-    double q_r = 2 * PI / r->eff.rolloff_wavelength, q_s = 2 * PI / r->eff.short_cutoff_wavelength;
-    double lo = fmax(1.01 * q_r, 2 * q_min), hi = 0.5 * fmin(q_s, q_nyq);
-    if (r->obs.time > 0 && r->d > 0) {
-        double q1 = r->eff.smoothing_order == 2 ? 1 / sqrt(2 * r->d * r->obs.time)
-                                                : pow(2 * r->d * r->obs.time, -0.25);
-        lo = fmax(3 * q1, 2 * q_min);
-        hi = 0.5 * q_nyq;
-    }
-    if (isnan(r->fit_min))
-        r->fit_min = lo;
-    if (isnan(r->fit_max))
-        r->fit_max = hi;
+    surface_band b = {&r->eff, r->obs.time, r->d, r->steps, r->fit_min, r->fit_max,
+                      min_given, max_given};
+    return b;
 }
 
 static void print_json(const result *r)
@@ -147,6 +138,7 @@ static void print_json(const result *r)
     cli_json_number(&j, "fit_min", r->fit_min);
     cli_json_number(&j, "fit_max", r->fit_max);
     cli_json_uint(&j, "fit_points", r->fit.points);
+    cli_json_string(&j, "rolloff", r->rolloff);
     cli_json_number(&j, "rolloff_wavevector", r->fit.rolloff_wavevector);
     cli_json_number(&j, "rolloff_wavevector_error", r->fit.rolloff_error);
     cli_json_number(&j, "short_cutoff_wavevector", r->fit.short_cutoff_wavevector);
@@ -186,6 +178,11 @@ static void print_summary(const result *r, const char *heights, const char *csv,
     if (isfinite(r->fit.rolloff_wavevector))
         printf("  roll-off            q_r = %.4g +- %.2g 1/m\n", r->fit.rolloff_wavevector,
                r->fit.rolloff_error);
+    else if (strcmp(r->rolloff, "no_plateau") == 0)
+        printf("  roll-off            not located: fewer than 2 PSD points below the band\n");
+    else
+        printf("  roll-off            not located: the line meets the level below the band "
+               "outside the PSD\n");
     if (heights)
         printf("  wrote %s (heights)\n", heights);
     if (csv)
@@ -274,6 +271,10 @@ int cmd_surface(int argc, char **argv)
         cli_error("surface", "%s", qf_surface_config_last_error(&cfg));
         return CLI_EXIT_USAGE;
     }
+    int min_given = extras[EXTRA_FIT_MIN].value != NULL;
+    int max_given = extras[EXTRA_FIT_MAX].value != NULL;
+    if (surface_band_check_grid(&cfg, min_given, max_given) != 0)
+        return CLI_EXIT_USAGE;
     const char *heights = extras[EXTRA_HEIGHTS].value, *csv = opt.csv_path, *svg = opt.svg_path;
     if (!opt.json && !opt.no_files) {
         heights = heights ? heights : DEFAULT_HEIGHTS;
@@ -295,16 +296,18 @@ int cmd_surface(int argc, char **argv)
         cli_error("surface", "cannot read the results: %s", qf_surface_last_error(s));
         exit_code = CLI_EXIT_RUNTIME;
     } else {
-        default_band(&r);
+        surface_band band = band_of(&r, min_given, max_given);
+        surface_band_resolve(&band);
+        r.fit_min = band.fit_min;
+        r.fit_max = band.fit_max;
         status = qf_surface_fit_psd(r.q, r.c, r.count, r.fit_min, r.fit_max,
                                     (int)r.eff.dimension, &r.fit, message, sizeof message);
         if (status != QF_OK) {
-            /* name the band's ends: given ones are the user's to change */
-            cli_error("surface", "fit band fit_min = %g (%s) to fit_max = %g 1/m (%s): %s",
-                      r.fit_min, extras[EXTRA_FIT_MIN].value ? "given" : "auto", r.fit_max,
-                      extras[EXTRA_FIT_MAX].value ? "given" : "auto", message);
+            /* name what set the band's ends and why it holds no fit */
+            surface_band_report(&band, r.q, r.c, r.model, r.count, message);
             exit_code = CLI_EXIT_USAGE; /* the band or the parameters leave too few points */
         } else {
+            r.rolloff = surface_band_rolloff(&band, &r.fit, r.q, r.c, r.count);
             if (heights && qf_surface_write_file(s, heights) != QF_OK) {
                 cli_error("surface", "%s", qf_surface_last_error(s));
                 exit_code = CLI_EXIT_RUNTIME;

@@ -9,6 +9,9 @@ foreach sub : ['wear', 'engine', 'surface', 'mca']
     cli_c_args += '-DQF_CLI_HAVE_' + sub.to_upper()
   endif
 endforeach
+if fs.exists('cmd_surface.c')
+  cli_sources += files('surface_band.c')
+endif
 
 quasifluid_exe = executable('quasifluid', cli_sources,
   c_args: cli_c_args,

@@ -233,8 +233,8 @@ SURFACE_FIT_ROWS = [
     ("hurst", c_double, "1", "H = (-slope - dimension) / 2"),
     ("hurst_error", c_double, "1", "slope_error / 2"),
     ("prefactor", c_double, "units of C", "C at q = 1/m on the fitted line"),
-    ("rolloff_wavevector", c_double, "1/m", "where the line meets the plateau below the band"),
-    ("rolloff_error", c_double, "1/m", "its standard error (NaN if no plateau)"),
+    ("rolloff_wavevector", c_double, "1/m", "where the line meets the plateau below the band, or NaN"),
+    ("rolloff_error", c_double, "1/m", "its standard error (NaN with rolloff_wavevector)"),
     ("short_cutoff_wavevector", c_double, "1/m", "first q above which C stays < 1e-3 x line"),
 ]
 SurfaceFitStruct = _structure("SurfaceFitStruct", SURFACE_FIT_ROWS, "qf_surface_fit")

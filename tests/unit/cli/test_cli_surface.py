@@ -100,6 +100,74 @@ def bad_values_exit_2_with_library_message():
 
 
 @case
+def grids_that_cannot_hold_a_fit_are_refused_up_front():
+    # modes 2 ... N/4 in an automatic band, 1 ... N/2 with both ends given; 3 are needed
+    for args, least in [([], 16), (["fit_min=1e6"], 12), (["fit_max=1e10"], 8),
+                        (["fit_min=1e6", "fit_max=1e10"], 6)]:
+        too_few = {16: "14", 12: "10", 8: "6", 6: "4"}[least]
+        r = run("--json", f"points={too_few}", *args)
+        assert r.returncode == 2 and r.stdout == "", (args, r.returncode)
+        assert r.stderr.startswith(f"quasifluid surface: points = {too_few}: "), r.stderr
+        assert f"points must be >= {least}" in r.stderr, (args, r.stderr)
+        r = run("--json", f"points={least}", *args)
+        assert r.returncode == 0, (args, r.stderr)
+        assert json.loads(r.stdout)["fit_points"] >= 3
+    r = run("--json", "psd_bins=2")
+    assert r.returncode == 2 and "psd_bins = 2" in r.stderr and ">= 3" in r.stderr, r.stderr
+
+
+@case
+def a_band_without_a_fit_names_what_set_it():
+    short = ["--json", "points=64", "steps=2"]  # t = 2 ms, D = 1e-12 m^2/s: 3 q_1 = 4.7e7 1/m
+    for args, words in [
+            # 3 q_1 from D and t, beyond the q_Nyquist that points and length set
+            (["length=1e300"], ["fit_min = 4.74342e+07 1/m (auto: 3 q_1", "length = 1e+300 m",
+                                "transport_coefficient = 1e-12", "dt = 0.001 s",
+                                "fit_min is above the PSD's highest wave vector"]),
+            (["dt=1e-300"], ["dt = 1e-300 s", "fit_min is above"]),
+            (["transport_coefficient=1e-300"], ["transport_coefficient = 1e-300", "fit_min is"]),
+            # a band inside the grid where the relaxed PSD Gamma/(2 D q^2) is 0 in doubles
+            (["transport_coefficient=1e300"], ["(auto: 4 pi/length, length = 1e-06 m)",
+                                               "the PSD is 0 at 15 of the 15 wave vectors",
+                                               "transport_coefficient = 1e+300"]),
+            (["length=1e-300"], ["length = 1e-300 m", "underflows"]),
+            # given ends are the user's
+            (["fit_min=1e9", "fit_max=2e9"], ["fit_min = 1e+09 1/m (given)",
+                                              "fit_max = 2e+09 1/m (given)"])]:
+        r = run(*short, *args)
+        assert r.returncode == 2 and r.stdout == "", (args, r.returncode)
+        assert r.stderr.startswith("quasifluid surface: fit band fit_min = "), r.stderr
+        for w in words:
+            assert w in r.stderr, (args, w, r.stderr)
+    r = run("--json", "long_cutoff_wavelength=1e-300")  # the roll-off follows it
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith("quasifluid surface: surface parameter 'long_cutoff_wavelength' "
+                               "= 1e-300 m is out of range"), r.stderr
+
+
+@case
+def the_rolloff_says_where_it_is():
+    # a plateau below the band: located, at the model's q_r within 3 of its standard errors
+    out = json.loads(run("--json", "points=4096", "rolloff_wavelength=1e-7").stdout)
+    assert out["rolloff"] == "located", out
+    assert abs(out["rolloff_wavevector"] - 2 * math.pi / 1e-7) < 3 * out[
+        "rolloff_wavevector_error"], out
+    # no plateau: a roll-off at L (the default), a band from the lowest mode, a saturated
+    # evolution (its roll-off near q_1 below the lowest mode)
+    for args in [[], ["fit_min=1e-300"], ["steps=2", "dt=1e300"],
+                 ["steps=2", "points=64", "smoothing_order=4"]]:
+        out = json.loads(run("--json", *args).stdout)
+        assert out["rolloff"] == "no_plateau", (args, out["rolloff"])
+        assert out["rolloff_wavevector"] is None and out["rolloff_wavevector_error"] is None
+    # after 2 ms the points below 3 q_1 have not reached the line's level: the line, nearly
+    # flat, meets it far above the PSD, which is no roll-off
+    out = json.loads(run("--json", "points=64", "steps=2").stdout)
+    assert out["rolloff"] == "not_met" and out["rolloff_wavevector"] is None, out
+    r = run("--no-files", "points=64", "steps=2")
+    assert "roll-off            not located" in r.stdout, r.stdout
+
+
+@case
 def files_csv_svg_heights():
     with tempfile.TemporaryDirectory() as d:
         r = run("points=2048", "rolloff_wavelength=2e-7", cwd=d)
