@@ -29,7 +29,6 @@ CLI_MODEL_DEFINE(surface_model, surface);
 #define DEFAULT_HEIGHTS "surface.txt"
 #define DEFAULT_CSV "surface_psd.csv"
 #define DEFAULT_SVG "surface_psd.svg"
-#define PI 3.14159265358979323846
 
 static const char synopsis[] =
     "Generates a periodic rough profile (dimension=1) or square map (dimension=2) by Fourier\n"
