@@ -18,13 +18,9 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+from tap import case, main
+
 QF, CLI_MD, SURFACE_MD = (os.path.abspath(p) for p in sys.argv[1:4])
-results = []
-
-
-def case(fn):
-    results.append(fn)
-    return fn
 
 
 def run(*args, cwd=None):
@@ -236,21 +232,6 @@ def docs_table_is_current():
                   re.S)
     assert m, "docs/surface.md lacks the surface-help-markdown block"
     assert m.group(1) == r.stdout, "docs/surface.md's table is stale: paste --help-markdown"
-
-
-def main():
-    print(f"1..{len(results)}")
-    failed = 0
-    for i, fn in enumerate(results, 1):
-        try:
-            fn()
-            print(f"ok {i} - {fn.__name__}")
-        except Exception as e:
-            failed += 1
-            print(f"not ok {i} - {fn.__name__}")
-            for line in repr(e).splitlines():
-                print(f"# {line}")
-    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -18,13 +18,9 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+from tap import case, main
+
 QF, LIST_PARAMS, WEAR_MD, DUTY = (os.path.abspath(p) for p in sys.argv[1:5])
-results = []
-
-
-def case(fn):
-    results.append(fn)
-    return fn
 
 
 def run(*args, cwd=None):
@@ -306,21 +302,6 @@ def help_lists_every_parameter_and_docs_current():
     assert m.group(1) == r.stdout, "docs/wear.md's table is stale: paste --help-markdown again"
     r = run("--help")
     assert "wear" in r.stdout and "engine" in r.stdout
-
-
-def main():
-    print(f"1..{len(results)}")
-    failed = 0
-    for i, fn in enumerate(results, 1):
-        try:
-            fn()
-            print(f"ok {i} - {fn.__name__}")
-        except Exception as e:
-            failed += 1
-            print(f"not ok {i} - {fn.__name__}")
-            for line in repr(e).splitlines():
-                print(f"# {line}")
-    return 1 if failed else 0
 
 
 if __name__ == "__main__":
