@@ -67,8 +67,10 @@ int main(void)
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
-    /* The schedule does the ramping, and averages run over the last 1500 s. */
-    if (qf_chain_config_set(&cfg, "ramp_time", 0) != QF_OK ||
+    /* Reduced units (m = f0 = k = a = 1); the schedule does the ramping, and averages run
+     * over the last 1500 time units. */
+    if (qf_chain_config_set_string(&cfg, "units", "reduced") != QF_OK ||
+        qf_chain_config_set(&cfg, "ramp_time", 0) != QF_OK ||
         qf_chain_config_set(&cfg, "average_time", 1500) != QF_OK ||
         qf_chain_config_set_string(&cfg, "integrator", "verlet") != QF_OK) {
         fprintf(stderr, "chain_layer: %s\n", qf_chain_config_last_error(&cfg));

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Layer depth of the sheet chain against the sliding velocity (Popov & Psakhie 2006).
 
-For each velocity V0 the chain (defaults: reduced units m = f0 = k = a = 1, gamma = 0.1,
+For each velocity V0 the chain (units="reduced": m = f0 = k = a = 1, gamma = 0.1,
 N = 60) is driven over the configured duration and the sliding interfaces over the trailing
 window are counted; the expected count is M ~ gamma v (docs/chain.md). The step is set so that
 k V0 dt <= 0.25 (the washboard frequency is resolved). Writes CSV to stdout; with --plot FILE
@@ -21,8 +21,8 @@ import quasifluid
 def sweep(velocities, duration, layers):
     rows, profiles = [], {}
     for v0 in velocities:
-        params = dict(velocity=v0, layers=layers, duration=duration, ramp_time=duration / 2,
-                      average_time=duration / 2)
+        params = dict(units="reduced", velocity=v0, layers=layers, duration=duration,
+                      ramp_time=duration / 2, average_time=duration / 2)
         cfg = quasifluid.Chain.default_config(**params)
         k = 2 * math.pi / cfg["period"]
         auto_dt = quasifluid.Chain(cfg).config()["dt"]

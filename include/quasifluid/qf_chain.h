@@ -13,7 +13,9 @@
  *     s_N = f0 sin k x_N  or  f0 k x_N (unbreakable spring),   d_N = alpha1 x_N'
  *
  * with s_{-1} + d_{-1} the applied shear stress in the stress drive. All quantities are per
- * unit area (SI): m in kg/m^2, f0 in Pa, alpha in Pa*s/m. The chain reports the sliding
+ * unit area (SI): m in kg/m^2, f0 in Pa, alpha in Pa*s/m. With units = material (the
+ * default) m, f0, k, the spacing and alpha are derived from a material (docs/chain.md,
+ * "Material units"); with units = reduced they are given directly. The chain reports the sliding
  * interfaces (net slip of more than one period 2*pi/k over the averaging window), the layer
  * depth `spacing` x (sliding interfaces), the window-averaged top shear stress, the friction
  * coefficient shear/pressure, and the energy ledger
@@ -54,6 +56,15 @@ typedef enum qf_chain_drive_mode {
     QF_CHAIN_DRIVE_STRESS = 1    /**< "stress": shear_stress on a free top sheet, ramped */
 } qf_chain_drive_mode;
 
+/** The unit system of a configuration ("units"). */
+typedef enum qf_chain_units {
+    QF_CHAIN_UNITS_MATERIAL = 0, /**< "material": m, f0, k, a, alpha from diameter, density,
+                                      youngs_modulus, poisson_ratio, ultimate_strength and
+                                      viscosity (docs/chain.md, "Material units"); SI */
+    QF_CHAIN_UNITS_REDUCED = 1   /**< "reduced": the mechanical rows given directly; defaults
+                                      m = f0 = k = a = 1 (dimensionless numbers) */
+} qf_chain_units;
+
 /**
  * Configuration of a chain. Fill with qf_chain_config_init() and change by name with
  * qf_chain_config_set() / qf_chain_config_set_string(); the parameter table
@@ -84,6 +95,15 @@ typedef struct qf_chain_config {
     double initial_noise;   /**< amplitude of random initial displacements, m */
     int64_t seed;           /**< seed of the handle's random number generator */
     char last_error[QF_ERROR_MESSAGE_SIZE]; /**< message of the last failed config call */
+    /* Appended: the unit system and the material it maps (a struct without them, from a
+     * program built before, is read as units = reduced). */
+    int64_t units;            /**< a ::qf_chain_units; default material */
+    double diameter;          /**< d, size of the automata one sheet stands for, m */
+    double density;           /**< rho, kg/m^3 */
+    double youngs_modulus;    /**< E, Pa */
+    double poisson_ratio;     /**< nu, 1 */
+    double ultimate_strength; /**< sigma0, limiting shear stress of an interface, Pa */
+    double viscosity;         /**< eta, Pa*s */
 } qf_chain_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */

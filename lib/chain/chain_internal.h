@@ -71,7 +71,15 @@ struct qf_chain {
     qf_chain_stats stats;
 };
 
-/* chain_resolve.c: full validation, automatic values, stability limit. */
+/* chain_units.c: the rows that depend on the unit system, in a loaded full-size config
+ * (`caller_size`: the caller's struct_size, which tells whether it knows `units`). */
+qf_status qf_chain_units_resolve(size_t caller_size, qf_chain_config *cfg, char *msg,
+                                 size_t msg_size);
+
+/* chain_resolve.c: full validation, automatic values, stability limit. qf_chain_load is its
+ * first part: a caller's config loaded, its rows checked and its unit system resolved. */
+qf_status qf_chain_load(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
+                        size_t msg_size);
 qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
                            size_t msg_size);
 void qf_chain_coeffs_from(const qf_chain_config *cfg, chain_coeffs *co);

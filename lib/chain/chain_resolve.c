@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Whole-config validation: per-field bounds from the table, the combinations, automatic
- * values (bottom_damping, dt), and the stability limit of the fixed-step schemes
+ * Whole-config validation: per-field bounds from the table, the unit system (chain_units.c),
+ * the combinations, automatic values (bottom_damping, dt), and the stability limit of the fixed-step schemes
  * (docs/physics-chain.md §6). The limit is computed for the scheme's own amplification matrix on the
  * stiffest, most damped linear mode: omega_max^2 = 4 f0 k/m and damping rate c_max =
  * max(4 alpha, 2 alpha + alpha1)/m (Gershgorin bounds of the stiffness and damping matrices,
@@ -113,12 +113,21 @@ double qf_chain_stable_dt_of(const qf_chain_config *cfg)
     return lo;
 }
 
-qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
-                           size_t msg_size)
+qf_status qf_chain_load(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
+                        size_t msg_size)
 {
     qf_status status = qf_params_load(&qf_chain_param_table, cfg, full, msg, msg_size);
     if (status == QF_OK)
         status = qf_params_check_all(&qf_chain_param_table, full, msg, msg_size);
+    if (status == QF_OK)
+        status = qf_chain_units_resolve(cfg->struct_size, full, msg, msg_size);
+    return status;
+}
+
+qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
+                           size_t msg_size)
+{
+    qf_status status = qf_chain_load(cfg, full, msg, msg_size);
     if (status != QF_OK)
         return status;
     if (full->drive == QF_CHAIN_DRIVE_VELOCITY && full->layers < 1)
@@ -165,9 +174,7 @@ qf_status qf_chain_stable_dt(const qf_chain_config *cfg, double *dt_max)
     if (cfg == NULL || dt_max == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_chain_config full;
-    qf_status status = qf_params_load(&qf_chain_param_table, cfg, &full, NULL, 0);
-    if (status == QF_OK)
-        status = qf_params_check_all(&qf_chain_param_table, &full, NULL, 0);
+    qf_status status = qf_chain_load(cfg, &full, NULL, 0);
     if (status != QF_OK)
         return status;
     *dt_max = qf_chain_stable_dt_of(&full);

@@ -1,6 +1,7 @@
 lib_sources += files(
   'chain_params.c',
   'chain_resolve.c',
+  'chain_units.c',
   'chain_forces.c',
   'chain_verlet.c',
   'chain_ode.c',

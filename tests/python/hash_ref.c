@@ -98,6 +98,7 @@ static int run_chain(int argc, char **argv)
         return usage();
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     const char *mode = argv[2];
     int first = 3;
     double amount = 0;

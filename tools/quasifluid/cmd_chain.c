@@ -34,8 +34,11 @@ static const char synopsis[] =
     "Runs the multi-layer sheet chain of Popov & Psakhie (2006), eq. (2), over `duration`\n"
     "and reports the depth of the sliding (quasi-fluid) layer, the friction coefficient\n"
     "mu = shear_stress/pressure, the sliding interfaces (net slip of more than one period\n"
-    "over the averaging window) and the energy balance. The defaults are the underdamped\n"
-    "reduced-unit set (m = f0 = k = a = 1, gamma = 0.1, v = 50, N = 60) that forms a layer.\n"
+    "over the averaging window) and the energy balance, with eq. (1)'s estimate\n"
+    "eta V0 / sigma0 of the layer depth. The defaults (units=material) are the 92 MPa grade\n"
+    "of the paper's Table 1 steel on 40 nm sheets at 30 m/s under P = 60 MPa, an underdamped\n"
+    "chain (gamma = 0.41) that forms a layer; units=reduced gives the dimensionless set\n"
+    "m = f0 = k = a = 1 (gamma = 0.1, v = 50, N = 60).\n"
     "Without --json the observations go to " DEFAULT_CSV " and the velocity profile to\n"
     DEFAULT_SVG " in the current directory (--csv/--svg choose other paths, --no-files\n"
     "writes none); with --json only the files asked for are written.";
@@ -69,6 +72,8 @@ typedef struct summary {
     char integrator[32];
     double residual; /* (W - D - K - U) / W */
     double gamma, v_star, reduced_velocity; /* docs/chain.md: gamma, V* = omega0/k, V0/V* */
+    double estimate; /* eq. (1): eta V0 / sigma0 = alpha a V0 / f0, in either unit system */
+    int material;    /* units = material: SI quantities; else dimensionless numbers */
     size_t n1;
     double *depth, *mean_velocity, *sliding_flags;
 } summary;
@@ -110,6 +115,8 @@ static int gather(qf_chain *chain, summary *s)
     s->gamma = s->eff.damping / (s->eff.sheet_mass * omega0);
     s->v_star = omega0 / k;
     s->reduced_velocity = s->eff.velocity / s->v_star;
+    s->estimate = s->eff.damping * s->eff.spacing * fabs(s->eff.velocity) / s->eff.amplitude;
+    s->material = s->eff.units == QF_CHAIN_UNITS_MATERIAL;
     return 0;
 }
 
@@ -119,6 +126,9 @@ static void print_json(const summary *s)
     cli_json_init(&j, stdout);
     cli_json_begin_object(&j, NULL);
     cli_observation_json(&j, &s->obs);
+    cli_json_string(&j, "units", s->material ? "material" : "reduced");
+    cli_json_number(&j, "estimated_layer_depth", s->estimate);
+    cli_json_number(&j, "layer_depth_ratio", s->obs.layer_depth / s->estimate);
     cli_json_uint(&j, "sliding_interfaces", s->sliding);
     cli_json_uint(&j, "top_sliding_interfaces", s->top_sliding);
     cli_json_number(&j, "surface_layer_depth", s->layer.surface_layer_depth);
@@ -174,42 +184,87 @@ static void print_deep_planes(const summary *s)
         printf(") under locked interfaces, not part of the surface layer\n");
 }
 
+/* A quantity as the unit system has it: with SI units an engineering prefix ("160 nm",
+ * "78.3 MPa"), with reduced units the bare number (no unit: it is dimensionless). */
+typedef struct quantity {
+    char s[48];
+} quantity;
+
+static quantity q(const summary *s, double value, const char *unit)
+{
+    static const char *const prefixes[] = {"a", "f", "p", "n", "u", "m", "", "k", "M", "G", "T"};
+    quantity out;
+    if (!s->material || !isfinite(value) || value == 0.0) {
+        snprintf(out.s, sizeof out.s, s->material ? "%.6g %s" : "%.6g", value, unit);
+        return out;
+    }
+    int e = (int)floor(log10(fabs(value)) / 3.0);
+    e = e < -6 ? -6 : e > 4 ? 4 : e;
+    snprintf(out.s, sizeof out.s, "%.4g %s%s", value / pow(10.0, 3 * e), prefixes[e + 6], unit);
+    return out;
+}
+
+static void print_units(const summary *s)
+{
+    const qf_chain_config *c = &s->eff;
+    if (!s->material) {
+        printf("  units               reduced: every number below is dimensionless (m, f0, k "
+               "and a as given; defaults m = f0 = k = a = 1)\n");
+        return;
+    }
+    double g = c->youngs_modulus / (2 * (1 + c->poisson_ratio));
+    printf("  units               material, SI: sheets of d = %s, rho = %.6g kg/m^3, G = %s, "
+           "sigma0 = %s, eta = %.4g Pa s\n",
+           q(s, c->diameter, "m").s, c->density, q(s, g, "Pa").s,
+           q(s, c->ultimate_strength, "Pa").s, c->viscosity);
+    printf("                      (m = rho d, f0 = sigma0, alpha = eta/d, f0 k = G/d: "
+           "docs/chain.md, \"Material units\")\n");
+}
+
 static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
                           const char *svg_path)
 {
     const qf_observation *o = &s->obs;
-    printf("quasifluid chain: %" PRId64 " layers, integrator %s, dt = %.6g s, %" PRIu64
-           " steps, t = %.6g s\n",
-           s->eff.layers, s->integrator, s->eff.dt, s->stats.steps, o->time);
+    printf("quasifluid chain: %" PRId64 " layers, integrator %s, dt = %s, %" PRIu64
+           " steps, t = %s\n",
+           s->eff.layers, s->integrator, q(s, s->eff.dt, "s").s, s->stats.steps,
+           q(s, o->time, "s").s);
+    print_units(s);
     printf("  sliding interfaces  %" PRIu64 " in all, %" PRIu64
-           " contiguous from the top (over the last %.6g s)\n",
-           s->sliding, s->top_sliding, s->eff.average_time);
-    printf("  layer depth         %.6g m  (= spacing %.6g m x %" PRIu64
-           ", the sliding interfaces in all: eq. (1)'s thickness)\n",
-           o->layer_depth, s->eff.spacing, s->sliding);
-    printf("  surface layer       %.6g m  (= spacing x %" PRIu64 ", the block contiguous from the "
+           " contiguous from the top (over the last %s)\n",
+           s->sliding, s->top_sliding, q(s, s->eff.average_time, "s").s);
+    printf("  layer depth         %s  (= spacing %s x %" PRIu64
+           ", the sliding interfaces in all)\n",
+           q(s, o->layer_depth, "m").s, q(s, s->eff.spacing, "m").s, s->sliding);
+    printf("  eq. (1)             eta V0 / sigma0 = %s%s; layer depth / eq. (1) = %.3g\n",
+           q(s, s->estimate, "m").s, s->material ? "" : " (eta = alpha a, sigma0 = f0)",
+           o->layer_depth / s->estimate);
+    printf("  surface layer       %s  (= spacing x %" PRIu64 ", the block contiguous from the "
            "top)\n",
-           s->layer.surface_layer_depth, s->top_sliding);
-    printf("  moving depth        %.6g m  (mean velocity profile: at rest from there down)\n",
-           s->layer.moving_depth);
+           q(s, s->layer.surface_layer_depth, "m").s, s->top_sliding);
+    printf("  moving depth        %s  (mean velocity profile: at rest from there down)\n",
+           q(s, s->layer.moving_depth, "m").s);
     print_deep_planes(s);
     /* 1.19: the edge of the interface law's bistability (docs/chain.md) */
     const char *regime = s->gamma < 1.19
                              ? "eq. (1) expects about gamma v sliding interfaces"
                              : "overdamped (gamma >= 1.19), not bistable: no layer expected";
     if (s->eff.drive == QF_CHAIN_DRIVE_VELOCITY)
-        printf("  dimensionless       gamma = %.4g, v = V/V* = %.4g (V* = omega0/k = %.4g m/s), "
+        printf("  dimensionless       gamma = %.4g, v = V/V* = %.4g (V* = omega0/k = %s), "
                "gamma v = %.4g: %s\n",
-               s->gamma, s->reduced_velocity, s->v_star, s->gamma * s->reduced_velocity, regime);
+               s->gamma, s->reduced_velocity, q(s, s->v_star, "m/s").s,
+               s->gamma * s->reduced_velocity, regime);
     else
         printf("  dimensionless       gamma = %.4g%s\n", s->gamma,
                s->gamma < 1.19 ? "" : ": overdamped (gamma >= 1.19), not bistable");
-    printf("  friction            shear stress %.6g Pa, mu = %.6g  (P = %.6g Pa, V = %.6g m/s)\n",
-           o->shear_stress, o->friction_coefficient, o->normal_stress, o->sliding_velocity);
-    printf("  energy, J/m^2       input %.6g = dissipated %.6g + kinetic %.6g + potential "
+    printf("  friction            shear stress %s, mu = %.6g  (= shear stress / P, P = %s, "
+           "V = %s; P does not enter eq. (2))\n",
+           q(s, o->shear_stress, "Pa").s, o->friction_coefficient, q(s, o->normal_stress, "Pa").s,
+           q(s, o->sliding_velocity, "m/s").s);
+    printf("  energy%s  input %.6g = dissipated %.6g + kinetic %.6g + potential "
            "%.6g; residual %.2e of the input\n",
-           o->input_work, o->dissipated_energy, o->kinetic_energy, o->potential_energy,
-           s->residual);
+           s->material ? ", J/m^2     " : "            ", o->input_work, o->dissipated_energy,
+           o->kinetic_energy, o->potential_energy, s->residual);
     if (s->stats.rejected_steps || s->eff.integrator >= QF_CHAIN_RKF45)
         printf("  work                %" PRIu64 " internal steps, %" PRIu64
                " force evaluations, %" PRIu64 " rejected\n",

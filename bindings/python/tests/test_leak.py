@@ -95,7 +95,8 @@ def test_keyword_construction_callbacks_and_garbage_collection():
     iterations = max(1, ITERATIONS // 5)
 
     def body():
-        c = quasifluid.Chain(layers=60, damping=0.2, integrator="verlet")
+        c = quasifluid.Chain(layers=60, units="reduced", damping=0.2,
+                             integrator="verlet")
         c.set_drive(lambda d: None)
         c.set_observer(lambda obs: None)
         c.step(1)

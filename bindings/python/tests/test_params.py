@@ -124,8 +124,8 @@ def test_every_choice_by_name_and_by_index(model, row):
 
 
 def test_keyword_arguments_reach_the_handle():
-    with quasifluid.Chain(layers=7, damping=0.25, integrator="rk4", dt="0.01",
-                          bottom_damping="auto") as c:
+    with quasifluid.Chain(layers=7, units="reduced", damping=0.25, integrator="rk4",
+                          dt="0.01", bottom_damping="auto") as c:
         cfg = c.config()
     assert cfg["layers"] == 7 and cfg["damping"] == 0.25 and cfg["integrator"] == "rk4"
     assert cfg["dt"] == 0.01
@@ -134,12 +134,13 @@ def test_keyword_arguments_reach_the_handle():
 
 def test_numpy_scalars_are_numbers():
     np = pytest.importorskip("numpy")
-    cfg = quasifluid.Chain.default_config(layers=np.int64(9), damping=np.float32(0.5))
+    cfg = quasifluid.Chain.default_config(layers=np.int64(9), units="reduced",
+                                               damping=np.float32(0.5))
     assert cfg["layers"] == 9 and cfg["damping"] == 0.5
 
 
 def test_config_objects_and_dicts():
-    base = quasifluid.Chain.default_config(layers=5)
+    base = quasifluid.Chain.default_config(layers=5, units="reduced")
     copy = base.copy()
     copy["layers"] = 6
     assert base["layers"] == 5 and copy["layers"] == 6

@@ -72,6 +72,7 @@ static qf_chain *make_chain(const char *integrator, long layers, double dt, doub
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     int bad = 0;
     bad |= qf_chain_config_set(&cfg, "layers", (double)layers) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "damping", case_damping) != QF_OK;
@@ -585,6 +586,7 @@ static int hash(const char *level)
         for (int mode = 0; mode < 4; mode++) {
             qf_chain_config cfg;
             qf_chain_config_init(&cfg);
+            cfg.units = QF_CHAIN_UNITS_REDUCED;
             int bad = qf_chain_config_set(&cfg, "layers", (double)sizes[i]) != QF_OK;
             bad |= qf_chain_config_set_string(&cfg, "drive",
                                               mode & 1 ? "stress" : "velocity") != QF_OK;

@@ -81,6 +81,7 @@ static inline void qf_test_mentions(const char *msg, const char *needle, const c
 static inline void small_config(qf_chain_config *cfg, long layers)
 {
     assert_int_equal(qf_chain_config_init(cfg), QF_OK);
+    cfg->units = QF_CHAIN_UNITS_REDUCED; /* the reduced reference set, m = f0 = k = a = 1 */
     assert_int_equal(qf_chain_config_set(cfg, "layers", (double)layers), QF_OK);
     assert_int_equal(qf_chain_config_set(cfg, "ramp_time", 0), QF_OK);
     assert_int_equal(qf_chain_config_set(cfg, "average_time", 5), QF_OK);

@@ -8,6 +8,7 @@ chain_contract_tests = [
   'test_chain_reproducible',
   'test_chain_ledger',
   'test_chain_rollback',
+  'test_chain_units',
 ]
 foreach t : chain_contract_tests
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),

@@ -51,6 +51,7 @@ static void try_value(const qf_param_def *d, double v)
 {
     qf_chain_config cfg, before;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     /* a non-default starting point, so that "unchanged" is not "reset to default" */
     qf_chain_config_set(&cfg, "damping", 0.25);
     before = cfg;
@@ -126,6 +127,7 @@ static void test_every_parameter_bad_text(void **state)
         for (size_t k = 0; k < count; k++) {
             qf_chain_config cfg, before;
             qf_chain_config_init(&cfg);
+            cfg.units = QF_CHAIN_UNITS_REDUCED;
             before = cfg;
             qf_status s = qf_chain_config_set_string(&cfg, d->name, list[k]);
             qf_status want = choice ? QF_ERR_OUT_OF_RANGE : QF_ERR_WRONG_TYPE;
@@ -148,6 +150,7 @@ static void test_every_parameter_bad_text(void **state)
             for (size_t k = 0; k < sizeof texts / sizeof *texts; k++) {
                 qf_chain_config cfg, before;
                 qf_chain_config_init(&cfg);
+                cfg.units = QF_CHAIN_UNITS_REDUCED;
                 before = cfg;
                 double v = strtod(texts[k], NULL);
                 qf_status s = qf_chain_config_set_string(&cfg, d->name, texts[k]);
@@ -170,6 +173,7 @@ static void test_unknown_names(void **state)
                            "struct_size", "integrator\n", "sheet-mass"};
     qf_chain_config cfg, before;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     before = cfg;
     for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
         double v = 0;
@@ -210,6 +214,7 @@ static void test_null_arguments(void **state)
     (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     qf_chain_config_set(&cfg, "layers", 4);
     qf_chain *c = make_chain(&cfg);
     double v;
@@ -291,11 +296,12 @@ static void test_wrong_struct_size(void **state)
 {
     (void)state;
     const size_t sizes[] = {0, 1, sizeof(size_t), offsetof(qf_chain_config, last_error),
-                            sizeof(qf_chain_config) - 1, sizeof(qf_chain_config) + 8,
+                            offsetof(qf_chain_config, units) - 1, sizeof(qf_chain_config) + 8,
                             (size_t)-1};
     for (size_t k = 0; k < sizeof sizes / sizeof *sizes; k++) {
         qf_chain_config cfg;
         qf_chain_config_init(&cfg);
+        cfg.units = QF_CHAIN_UNITS_REDUCED;
         cfg.struct_size = sizes[k];
         qf_chain_config before = cfg;
         double v;
@@ -319,6 +325,7 @@ static void test_wrong_struct_size(void **state)
     /* get_config into a record of an unknown size */
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     qf_chain_config_set(&cfg, "layers", 4);
     /* a failed set leaves a message in the caller's config, which create must not carry */
     assert_int_equal(qf_chain_config_set(&cfg, "layers", -3), QF_ERR_OUT_OF_RANGE);

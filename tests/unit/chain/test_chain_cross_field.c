@@ -42,6 +42,7 @@ static void test_velocity_drive_needs_a_layer(void **state)
     (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     assert_int_equal(qf_chain_config_set(&cfg, "layers", 0), QF_OK); /* row allows 0 */
     expect_refused(&cfg, QF_ERR_OUT_OF_RANGE, "layers");
     assert_mentions(qf_chain_config_last_error(&cfg), "velocity");
@@ -58,6 +59,7 @@ static void test_msbdf_layer_limit(void **state)
     (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     assert_int_equal(qf_chain_config_set_string(&cfg, "integrator", "msbdf"), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "layers", QF_CHAIN_MSBDF_MAX_LAYERS + 1), QF_OK);
     expect_refused(&cfg, QF_ERR_NOT_SUPPORTED, "msbdf");
@@ -135,6 +137,7 @@ static void test_stable_dt_refuses_bad_config(void **state)
     (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     cfg.sheet_mass = -1.0; /* written directly, past config_set's check */
     double limit = 42;
     assert_int_equal(qf_chain_stable_dt(&cfg, &limit), QF_ERR_OUT_OF_RANGE);

@@ -18,6 +18,7 @@ static qf_chain *ledger_chain(const char *integrator, const char *drive, double 
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 5), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "velocity", 5), QF_OK);
@@ -105,6 +106,7 @@ static double relative_residual_at(const char *integrator, double velocity)
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 5), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "velocity", velocity), QF_OK);
@@ -166,6 +168,7 @@ static void test_layer_depth(void **state)
                 qf_chain_destroy(c);
                 qf_chain_config cfg;
                 qf_chain_config_init(&cfg);
+                cfg.units = QF_CHAIN_UNITS_REDUCED;
                 qf_chain_config_set(&cfg, "layers", 10);
                 qf_chain_config_set(&cfg, "ramp_time", 5);
                 qf_chain_config_set(&cfg, "velocity", velocities[v]);
@@ -246,6 +249,7 @@ static qf_chain *layer_case(double velocity, double spacing)
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
     assert_int_equal(qf_chain_config_set(&cfg, "layers", 10), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "velocity", velocity), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "ramp_time", 20), QF_OK);

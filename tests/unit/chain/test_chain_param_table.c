@@ -14,7 +14,8 @@ static int by_offset(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* struct_size + one 8-byte field per row + last_error tile the struct: no gap, no overlap. */
+/* struct_size + one 8-byte field per row + last_error + the appended rows tile the struct:
+ * no gap, no overlap; the smallest struct accepted is the first one, ending at last_error. */
 static void test_rows_tile_the_struct(void **state)
 {
     (void)state;
@@ -22,7 +23,8 @@ static void test_rows_tile_the_struct(void **state)
     assert_int_equal(t->config_size, sizeof(qf_chain_config));
     assert_int_equal(t->error_offset, offsetof(qf_chain_config, last_error));
     assert_true(t->min_size <= t->config_size);
-    assert_true(t->min_size >= t->error_offset + QF_ERROR_MESSAGE_SIZE);
+    assert_int_equal(t->min_size, t->error_offset + QF_ERROR_MESSAGE_SIZE);
+    assert_int_equal(t->min_size, offsetof(qf_chain_config, units));
     assert_int_equal(offsetof(qf_chain_config, struct_size), 0);
     assert_int_equal(sizeof(((qf_chain_config *)0)->struct_size), 8);
 
@@ -39,9 +41,10 @@ static void test_rows_tile_the_struct(void **state)
             fail();
         }
         next += 8;
+        if (next == t->error_offset)
+            next += QF_ERROR_MESSAGE_SIZE;
     }
-    assert_int_equal(next, t->error_offset);
-    assert_int_equal(t->error_offset + QF_ERROR_MESSAGE_SIZE, sizeof(qf_chain_config));
+    assert_int_equal(next, sizeof(qf_chain_config));
 }
 
 /* Each row's kind matches the C type of the field it names (double for REAL, int64_t
@@ -86,6 +89,13 @@ static void test_kinds_match_field_types(void **state)
     CHECK_(average_time);
     CHECK_(initial_noise);
     CHECK_(seed);
+    CHECK_(units);
+    CHECK_(diameter);
+    CHECK_(density);
+    CHECK_(youngs_modulus);
+    CHECK_(poisson_ratio);
+    CHECK_(ultimate_strength);
+    CHECK_(viscosity);
 #undef CHECK_
 #undef KIND_OF_
     assert_int_equal(checked, qf_chain_param_count());

@@ -20,7 +20,7 @@ import xml.etree.ElementTree as ET
 
 QF, LIST_PARAMS, CLI_MD, CHAIN_MD = (os.path.abspath(p) for p in sys.argv[1:5])
 # A small chain that still forms a layer quickly: enough for the file and contract checks.
-SMALL = ["layers=12", "duration=400", "ramp_time=100", "average_time=100"]
+SMALL = ["units=reduced", "layers=12", "duration=400", "ramp_time=100", "average_time=100"]
 
 results = []
 
@@ -94,6 +94,9 @@ def json_contract():
     assert obj["surface_layer_depth"] <= obj["moving_depth"] <= obj["spacing"] * 13
     # reduced-unit defaults (m = f0 = k = 1): gamma = damping, v = velocity, exactly
     assert obj["gamma"] == 0.1 and obj["reduced_velocity"] == 50
+    assert obj["units"] == "reduced"
+    assert obj["estimated_layer_depth"] == 5  # alpha a V0 / f0 = 0.1 x 1 x 50 / 1
+    assert obj["layer_depth_ratio"] == obj["layer_depth"] / 5
     assert abs(obj["friction_coefficient"] * obj["normal_stress"] - obj["shear_stress"]) <= \
         1e-12 * abs(obj["shear_stress"])
     assert obj["time"] == 400 and obj["integrator"] == "verlet"
@@ -109,7 +112,7 @@ def json_contract():
 def deep_slip_plane_is_not_a_surface_layer():
     # N = 10, V0 = 10 ramped over 20 s: interfaces 0 and 4 slide (docs/chain.md, "Where the
     # sliding interfaces sit"); the JSON names the three measures, the summary the deep plane.
-    args = ("layers=10", "velocity=10", "ramp_time=20", "duration=220", "average_time=100")
+    args = ("units=reduced", "layers=10", "velocity=10", "ramp_time=20", "duration=220", "average_time=100")
     obj = json.loads(run("chain", "--json", *args).stdout)
     assert (obj["sliding_interfaces"], obj["top_sliding_interfaces"]) == (2, 1)
     assert (obj["layer_depth"], obj["surface_layer_depth"], obj["moving_depth"]) == (2, 1, 5)
@@ -117,8 +120,9 @@ def deep_slip_plane_is_not_a_surface_layer():
     assert r.returncode == 0, r.stderr
     assert "deep slip planes    1 (interface 4) under locked interfaces, not part of the " \
         "surface layer" in r.stdout
-    assert "surface layer       1 m" in r.stdout
-    assert "dimensionless       gamma = 0.1, v = V/V* = 10 (V* = omega0/k = 1 m/s), " \
+    assert "surface layer       1  (" in r.stdout  # reduced: no unit on the numbers
+    assert "units               reduced: every number below is dimensionless" in r.stdout
+    assert "dimensionless       gamma = 0.1, v = V/V* = 10 (V* = omega0/k = 1), " \
         "gamma v = 1: eq. (1) expects" in r.stdout
 
 
@@ -139,6 +143,34 @@ def json_follows_parameters():
 
 
 @case
+def material_default():
+    # The default run (units = material): SI quantities, eq. (1)'s estimate next to the layer
+    # depth; the layer depth itself is checked against eq. (1) by the validation suite.
+    r = run("chain", "--json", "layers=20")
+    assert r.returncode == 0, r.stderr
+    obj = json.loads(r.stdout)
+    assert obj["units"] == "material" and obj["spacing"] == 40e-9
+    assert math.isclose(obj["estimated_layer_depth"], 0.41 * 30 / 92e6, rel_tol=1e-12)
+    assert math.isclose(obj["layer_depth_ratio"],
+                        obj["layer_depth"] / obj["estimated_layer_depth"], rel_tol=1e-12)
+    assert obj["normal_stress"] == 60e6 and obj["sliding_velocity"] == 30
+    r = run("chain", "--no-files", "layers=20")
+    assert "units               material, SI: sheets of d = 40 nm" in r.stdout, r.stdout
+    assert "eq. (1)             eta V0 / sigma0 = 133.7 nm; layer depth / eq. (1) = " \
+        in r.stdout, r.stdout
+
+
+@case
+def derived_row_given_with_material_units():
+    r = run("chain", "--json", "sheet_mass=2")
+    assert r.returncode == 2 and r.stdout == "", (r.returncode, r.stdout)
+    assert "'sheet_mass' = 2 is given with units = material" in r.stderr, r.stderr
+    assert "density x diameter" in r.stderr and "units=reduced" in r.stderr, r.stderr
+    r = run("chain", "--json", "units=reduced", "density=7800")
+    assert r.returncode == 2 and "'density' = 7800 is given with units = reduced" in r.stderr
+
+
+@case
 def unknown_name_exits_2():
     r = run("chain", "--json", "no_such_parameter=1")
     assert r.returncode == 2, r.returncode
@@ -150,7 +182,7 @@ def bad_values_exit_2_with_library_message():
     for arg, name, value in [("damping=-1", "damping", "-1"),
                              ("integrator=foo", "integrator", "foo"),
                              ("layers=abc", "layers", "abc"),
-                             ("duration=nan", "duration", "nan"),
+                             ("duration=inf", "duration", "inf"),
                              ("dt=10", "dt", "10")]:
         r = run("chain", "--json", arg)
         assert r.returncode == 2, (arg, r.returncode)

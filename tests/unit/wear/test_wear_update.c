@@ -68,6 +68,7 @@ static void test_chain_observation(void **state)
     (void)state;
     qf_chain_config cc;
     qf_chain_config_init(&cc);
+    cc.units = QF_CHAIN_UNITS_REDUCED;
     qf_chain_config_set(&cc, "layers", 20);
     qf_chain_config_set(&cc, "ramp_time", 0);
     qf_chain_config_set(&cc, "average_time", 100);

@@ -17,6 +17,7 @@ static inline qf_chain_config cv_config(void)
 {
     qf_chain_config cfg;
     assert_status(qf_chain_config_init(&cfg), QF_OK, "config_init");
+    cfg.units = QF_CHAIN_UNITS_REDUCED; /* the reduced reference set, m = f0 = k = a = 1 */
     return cfg;
 }
 
