@@ -4,7 +4,7 @@
  * observed layer depth h and sliding velocity v drive the surface's stochastic transport
  * through the drive callback (transport = layer: D = h |v| / 2, docs/physics-surface.md §4, a proposal). The
  * surface starts flat and roughens; the program prints h, D and h_rms as the run goes.
- * Reduced units as in the chain's defaults (m = f0 = k = a = 1).
+ * Reduced units (the chain's units = reduced: m = f0 = k = a = 1).
  *
  * Out of tree: cc -std=c11 surface_on_chain.c $(pkg-config --cflags --libs libquasifluid)
  */
@@ -30,6 +30,7 @@ int main(void)
     char msg[QF_ERROR_MESSAGE_SIZE];
     qf_chain_config ccfg;
     qf_chain_config_init(&ccfg);
+    qf_chain_config_set_string(&ccfg, "units", "reduced");
     qf_chain *chain = NULL;
     if (qf_chain_create(&ccfg, &chain, msg, sizeof msg) != QF_OK) {
         fprintf(stderr, "chain: %s\n", msg);

@@ -160,14 +160,13 @@ qf_status qf_chain_units_resolve(size_t caller_size, qf_chain_config *cfg, char 
         cfg->average_time = REF_WINDOW / omega0;
     if (isnan(cfg->atol))
         cfg->atol = REF_ATOL / k;
-    double times[3] = {cfg->ramp_time, cfg->duration, cfg->average_time};
-    for (int i = 0; i < 3; i++)
-        if (!isfinite(times[i]) || !isfinite(cfg->atol) || !(cfg->atol > 0))
-            return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
-                                  "chain automatic times (ramp_time %g s, duration %g s, "
-                                  "average_time %g s) or atol %g m are not finite: omega0 = %g "
-                                  "1/s, k = %g 1/m; give them explicitly",
-                                  cfg->ramp_time, cfg->duration, cfg->average_time, cfg->atol,
-                                  omega0, k);
+    if (!isfinite(cfg->ramp_time) || !isfinite(cfg->duration) || !isfinite(cfg->average_time) ||
+        !isfinite(cfg->atol) || !(cfg->atol > 0))
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "chain automatic times (ramp_time %g s, duration %g s, "
+                              "average_time %g s) or atol %g m are not finite: omega0 = %g "
+                              "1/s, k = %g 1/m; give them explicitly",
+                              cfg->ramp_time, cfg->duration, cfg->average_time, cfg->atol,
+                              omega0, k);
     return QF_OK;
 }

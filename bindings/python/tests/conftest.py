@@ -10,7 +10,7 @@ import pytest
 import quasifluid
 
 #: A small chain that steps fast but still forms a layer (defaults otherwise).
-SMALL = dict(layers=12, ramp_time=0.0, velocity=5.0, average_time=20.0)
+SMALL = dict(units="reduced", layers=12, ramp_time=0.0, velocity=5.0, average_time=20.0)
 
 
 def source_root():

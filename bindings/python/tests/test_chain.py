@@ -45,7 +45,7 @@ def test_step_advance_run(chain):
     assert chain.advance(0.123) is quasifluid.Status.OK
     assert chain.observe().time == pytest.approx(10 * dt + 0.123, rel=1e-12)
     assert chain.step(0) is quasifluid.Status.OK and chain.advance(0.0) is quasifluid.Status.OK
-    with quasifluid.Chain(layers=4, duration=3.0) as c:
+    with quasifluid.Chain(units="reduced", layers=4, duration=3.0) as c:
         assert c.run() is quasifluid.Status.OK
         assert c.observe().time == 3.0  # lands exactly on the configured duration
         assert c.run() is quasifluid.Status.OK and c.observe().time == 3.0
@@ -100,7 +100,7 @@ def test_stats_and_sliding_interfaces(chain):
 def test_layer_measures_with_a_deep_slip_plane():
     # N = 10, V0 = 10 ramped over 20 s: interfaces 0 and 4 slide at the end, a block of one at
     # the surface and a deep plane under three locked interfaces (the C test's case A).
-    with quasifluid.Chain(layers=10, velocity=10, ramp_time=20, duration=220,
+    with quasifluid.Chain(units="reduced", layers=10, velocity=10, ramp_time=20, duration=220,
                           average_time=100, spacing=0.25) as c:
         c.run()
         layer = c.layer()
@@ -129,7 +129,7 @@ def test_effective_config_resolves_automatic_values(chain):
 
 def test_state_hash_is_a_deterministic_function_of_the_seed():
     def run(seed):
-        with quasifluid.Chain(layers=8, initial_noise=0.3, seed=seed) as c:
+        with quasifluid.Chain(units="reduced", layers=8, initial_noise=0.3, seed=seed) as c:
             c.step(300)
             return c.state_hash()
     assert run(3) == run(3)
@@ -156,3 +156,18 @@ def test_every_model_s_common_shape(model):
         handle.set_drive(None)
     with pytest.raises(errors.ClosedError):
         handle.observe()
+
+
+def test_material_units_by_keyword():
+    # units = material (the default): the mechanical rows follow the material rows
+    with quasifluid.Chain(layers=4, diameter=25e-9, ultimate_strength=552e6) as c:
+        cfg = c.config()
+    assert cfg["units"] == "material"
+    assert cfg["spacing"] == 25e-9 and cfg["amplitude"] == 552e6
+    assert math.isclose(cfg["sheet_mass"], 7800 * 25e-9, rel_tol=1e-15)
+    assert math.isclose(cfg["damping"], 0.41 / 25e-9, rel_tol=1e-15)
+    # a mechanical row given as well names itself and its source
+    with pytest.raises(quasifluid.errors.OutOfRangeError, match="'damping'.*viscosity"):
+        quasifluid.Chain(layers=4, damping=0.3)
+    with quasifluid.Chain(layers=4, units="reduced", damping=0.3) as c:
+        assert c.config()["damping"] == 0.3 and c.config()["spacing"] == 1

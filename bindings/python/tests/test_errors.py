@@ -78,7 +78,7 @@ def test_errors_raised_by_real_calls_carry_the_library_message(chain):
     assert info.value.message == chain.last_error()
     assert "duration = -1" in info.value.message
     with pytest.raises(errors.StepTooLargeError) as info:
-        quasifluid.Chain(layers=5, dt=100.0)
+        quasifluid.Chain(units="reduced", layers=5, dt=100.0)
     assert "'dt' = 100" in info.value.message and "stability limit" in info.value.message
     with pytest.raises(errors.NotSupportedError) as info:
         quasifluid.Chain(layers=5000, integrator="msbdf")

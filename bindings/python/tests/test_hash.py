@@ -34,7 +34,7 @@ def reference(mode, amount, params, model="chain"):
 
 
 def python(mode, amount, params, observe=False, drive=False):
-    with quasifluid.Chain(**params) as c:
+    with quasifluid.Chain(units="reduced", **params) as c:
         if observe:
             c.set_observer(lambda obs: None, 7)  # read-only: must not change a bit
         if drive:

@@ -42,7 +42,7 @@ def test_sigint_during_a_bare_run_without_callbacks():
     """No Python callback registered: a read-only sentinel observer checks the flag every
     INTERRUPT_CHECK_EVERY steps, so a long C loop still stops."""
     every = _callbacks.INTERRUPT_CHECK_EVERY
-    with quasifluid.Chain(layers=60, duration=1e9) as c:  # ~5e10 steps: hours uninterrupted
+    with quasifluid.Chain(units="reduced", layers=60, duration=1e9) as c:  # ~5e10 steps: hours uninterrupted
         timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
         start = time.monotonic()
         timer.start()

@@ -57,7 +57,7 @@ def test_update_from_explicit_inputs_accumulates(wear):
 def test_update_from_chain_observations():
     interval = []
     # sheets 2 nm apart: a layer of a few sheets is far thinner than the zone (1.5 mm)
-    with quasifluid.Chain(**dict(SMALL, units="reduced", spacing=2e-9)) as chain, \
+    with quasifluid.Chain(**dict(SMALL, spacing=2e-9)) as chain, \
             quasifluid.WearEstimator(layer_depth_source="observed") as wear:
         every = 50
         dt = every * chain.config()["dt"]
