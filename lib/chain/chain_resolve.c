@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Whole-config validation: per-field bounds from the table, the unit system (chain_units.c),
- * the combinations, automatic values (bottom_damping, dt), and the stability limit of the fixed-step schemes
- * (docs/physics-chain.md §6). The limit is computed for the scheme's own amplification matrix on the
+ * the combinations, automatic values (bottom_damping, dt), and the stability limit of the
+ * fixed-step schemes (docs/physics-chain.md §6). The limit is computed for the scheme's own amplification matrix on the
  * stiffest, most damped linear mode: omega_max^2 = 4 f0 k/m and damping rate c_max =
  * max(4 alpha, 2 alpha + alpha1)/m (Gershgorin bounds of the stiffness and damping matrices,
  * bottom dashpot included), so a dt at or below it is stable for the linearised chain.
