@@ -282,8 +282,10 @@ static int write_svg(const summary *s, const char *path)
              " sliding interfaces", s->eff.layers, s->sliding);
     cli_svg_series series = {"mean velocity of sheet n", s->depth, s->mean_velocity, s->n1,
                              CLI_SVG_LINE | CLI_SVG_MARKERS, NULL};
-    cli_svg_plot plot = {title, "depth n*spacing, m", "window-averaged velocity, m/s", 0, 0,
-                         &series, 1, 0, 0};
+    cli_svg_plot plot = {title, s->material ? "depth n*spacing, m" : "depth n*spacing (reduced)",
+                         s->material ? "window-averaged velocity, m/s"
+                                     : "window-averaged velocity (reduced)",
+                         0, 0, &series, 1, 0, 0};
     if (cli_svg_write(path, &plot, message, sizeof message) != 0) {
         cli_error("chain", "%s", message);
         return 1;
