@@ -74,18 +74,22 @@ static const qf_param_def chain_params[] = {
     ROW(units, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 1, "material|reduced",
         "material: the mechanical rows derived from the material rows below (SI); reduced: "
         "given directly, defaults m = f0 = k = a = 1"),
-    ROW(diameter, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+    /* The material rows are bounded to the range of real solids on the scale the mapping is
+     * for (an atomic layer to a micrometre): outside it the derived chain has no finite rate
+     * or needs more steps than a call may take, and the error would name a derived row. */
+    ROW(diameter, "m", QF_PARAM_REAL, QF_GE_LE | QF_PARAM_NAN_IS_AUTO, NAN, 1e-10, 1e-6, NULL,
         "size d of the automata one sheet stands for (units=material); auto = 40e-9"),
-    ROW(density, "kg/m^3", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+    ROW(density, "kg/m^3", QF_PARAM_REAL, QF_GE_LE | QF_PARAM_NAN_IS_AUTO, NAN, 100, 1e5, NULL,
         "mass density rho (units=material); auto = 7800"),
-    ROW(youngs_modulus, "Pa", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+    ROW(youngs_modulus, "Pa", QF_PARAM_REAL, QF_GE_LE | QF_PARAM_NAN_IS_AUTO, NAN, 1e6, 1e13,
+        NULL,
         "Young's modulus E (units=material); auto = 206e9"),
     ROW(poisson_ratio, "1", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, -1, 0.5, NULL,
         "Poisson's ratio nu (units=material); auto = 0.3"),
-    ROW(ultimate_strength, "Pa", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF,
+    ROW(ultimate_strength, "Pa", QF_PARAM_REAL, QF_GE_LE | QF_PARAM_NAN_IS_AUTO, NAN, 1e6, 1e11,
         NULL, "ultimate strength sigma0, the interfaces' limiting shear stress (units=material); "
         "auto = 92e6"),
-    ROW(viscosity, "Pa*s", QF_PARAM_REAL, QF_GE | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+    ROW(viscosity, "Pa*s", QF_PARAM_REAL, QF_GE_LE | QF_PARAM_NAN_IS_AUTO, NAN, 0, 100, NULL,
         "effective viscosity eta between sheets (units=material); auto = 0.41"),
 };
 

@@ -156,6 +156,7 @@ static void test_initial_noise_of_a_non_finite_state(void **state)
     (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    assert_int_equal(qf_chain_config_set_string(&cfg, "units", "reduced"), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "layers", 4), QF_OK);
     assert_int_equal(qf_chain_config_set(&cfg, "initial_noise", 1e300), QF_OK);
     assert_int_equal(qf_chain_config_validate(&cfg), QF_OK); /* a state, not a config, fails */

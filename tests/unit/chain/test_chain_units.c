@@ -85,25 +85,31 @@ static void test_material_row_in_reduced(void **state)
     (void)state;
     const char *rows[] = {"diameter", "density", "youngs_modulus", "poisson_ratio",
                           "ultimate_strength", "viscosity"};
+    const double values[] = {20e-9, 2700, 70e9, 0.25, 300e6, 1}; /* each within its bounds */
     for (size_t i = 0; i < 6; i++) {
         qf_chain_config cfg = material_config();
         assert_int_equal(qf_chain_config_set_string(&cfg, "units", "reduced"), QF_OK);
-        assert_int_equal(qf_chain_config_set(&cfg, rows[i], 0.25), QF_OK);
+        assert_int_equal(qf_chain_config_set(&cfg, rows[i], values[i]), QF_OK);
         assert_int_equal(qf_chain_config_validate(&cfg), QF_ERR_OUT_OF_RANGE);
         assert_mentions(qf_chain_config_last_error(&cfg), rows[i]);
         assert_mentions(qf_chain_config_last_error(&cfg), "units = reduced");
     }
 }
 
-/* A material that derives a non-finite mechanical row is refused, naming the row. */
+/* A material beyond the range of real solids is refused at its own row, naming it and the
+ * bound, before a derived row could overflow; written into the struct directly, it is refused
+ * by the validation the same way. */
 static void test_material_overflow(void **state)
 {
     (void)state;
     qf_chain_config cfg = material_config();
-    assert_int_equal(qf_chain_config_set(&cfg, "density", 1e300), QF_OK);
-    assert_int_equal(qf_chain_config_set(&cfg, "diameter", 1e300), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "density", 1e300), QF_ERR_OUT_OF_RANGE);
+    assert_mentions(qf_chain_config_last_error(&cfg), "density");
+    assert_mentions(qf_chain_config_last_error(&cfg), "1e+05");
+    cfg = material_config();
+    cfg.diameter = 1e300;
     assert_int_equal(qf_chain_config_validate(&cfg), QF_ERR_OUT_OF_RANGE);
-    assert_mentions(qf_chain_config_last_error(&cfg), "sheet_mass");
+    assert_mentions(qf_chain_config_last_error(&cfg), "diameter");
 }
 
 /* units = reduced resolves to the reduced reference set: the same bits as that set given

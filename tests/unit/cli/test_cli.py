@@ -122,7 +122,7 @@ def energy_residual_relative_to_the_largest_term():
     # potential energy, dissipated. The residual relative to W was 0/0 or huge; relative to the
     # largest term it is the integrator's error: measured 2.8e-4 for verlet (second order,
     # trapezoid ledger) and 3.2e-8 for rk4 at the automatic dt 0.005 s of this run.
-    base = ("layers=4", "duration=120", "velocity=1e-300", "initial_noise=0.3")
+    base = ("units=reduced", "layers=4", "duration=120", "velocity=1e-300", "initial_noise=0.3")
     for integrator, bound in (("verlet", 1e-3), ("rk4", 1e-6)):
         obj = json.loads(run("chain", "--json", *base, f"integrator={integrator}").stdout)
         assert obj["input_work"] < 1e-300 and obj["dissipated_energy"] > 0.1, obj
@@ -130,10 +130,10 @@ def energy_residual_relative_to_the_largest_term():
         assert abs(obj["energy_residual"]) < bound, (integrator, obj["energy_residual"])
     # Nothing moves at all: every term is 0 and the ledger closes exactly.
     for arg in ("velocity=1e-300", "duration=1e-300", "ramp_time=1e300"):
-        obj = json.loads(run("chain", "--json", "layers=4", "duration=120", arg).stdout)
+        obj = json.loads(run("chain", "--json", "units=reduced", "layers=4", "duration=120", arg).stdout)
         assert obj["input_work"] == 0 and obj["energy_residual"] == 0, (arg, obj)
     # A sliding run: the input is the largest term, the residual the one relative to it.
-    obj = json.loads(run("chain", "--json", "layers=4", "duration=120").stdout)
+    obj = json.loads(run("chain", "--json", "units=reduced", "layers=4", "duration=120").stdout)
     rest = obj["input_work"] - obj["dissipated_energy"] - obj["kinetic_energy"] - \
         obj["potential_energy"]
     assert obj["energy_residual"] == rest / obj["input_work"], obj

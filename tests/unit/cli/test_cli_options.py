@@ -27,7 +27,7 @@ ENGINE_WEAR, DUTY = (os.path.abspath(p) for p in sys.argv[2:4]) if len(sys.argv)
 SVG = "{http://www.w3.org/2000/svg}"
 # Short runs of each command.
 SMALL = {
-    "chain": ["layers=4", "duration=400", "ramp_time=100", "average_time=100"],
+    "chain": ["units=reduced", "layers=4", "duration=400", "ramp_time=100", "average_time=100"],
     "wear": [],
     "engine": ["crank_steps=360", "profile_points=41"],
     "surface": ["points=64"],

@@ -24,7 +24,7 @@ def run(*args):
 
 
 def refused(args, needles):
-    r = run("chain", *args, "--json")
+    r = run("chain", "units=reduced", *args, "--json")
     assert r.returncode != 0, f"{args}: exit 0 with {r.stdout[:200]}"
     assert r.stdout.strip() == "", f"{args}: printed a result {r.stdout[:200]}"
     for needle in needles:
@@ -41,9 +41,10 @@ def fixed_tiny_step():
 
 @case
 def automatic_step_made_tiny():
-    # period, bottom damping and sheet mass that make the automatic dt ~1e-300 s
+    # period, bottom damping and sheet mass that make the automatic dt ~1e-300 s, over the
+    # default reduced span (the automatic one follows 1/omega0, so it is given)
     for arg in ["period=1e-300", "bottom_damping=1e300", "sheet_mass=1e-300", "velocity=1e300"]:
-        refused([arg], ["(automatic dt)", "12000 s in steps of dt = ", BUDGET])
+        refused(["duration=12000", arg], ["(automatic dt)", "12000 s in steps of dt = ", BUDGET])
 
 
 @case
@@ -61,7 +62,8 @@ def the_message_names_what_made_the_automatic_step_tiny():
                              "sheet_mass = 1e-300",
     }
     for arg, cause in causes.items():
-        refused(["layers=4", arg], ["(automatic dt)", BUDGET, "; automatic dt = ", cause])
+        refused(["layers=4", "duration=12000", arg],
+                ["(automatic dt)", BUDGET, "; automatic dt = ", cause])
 
 
 @case
@@ -78,7 +80,7 @@ def spans_beyond_the_budget():
 
 @case
 def a_span_within_the_budget_still_runs():
-    r = run("chain", "layers=4", "duration=2", "average_time=1", "ramp_time=0", "--json")
+    r = run("chain", "units=reduced", "layers=4", "duration=2", "average_time=1", "ramp_time=0", "--json")
     assert r.returncode == 0, r.stderr
     obj = json.loads(r.stdout)
     assert obj["steps"] == 400 and obj["time"] == 2, (obj["steps"], obj["time"])

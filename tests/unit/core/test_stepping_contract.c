@@ -42,6 +42,7 @@ static void *chain_create(void)
 {
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    qf_chain_config_set_string(&cfg, "units", "reduced"); /* dt and spans of the reduced set */
     qf_chain_config_set(&cfg, "layers", 4);
     qf_chain *c = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
@@ -192,6 +193,7 @@ static void test_chain_tiny_step(void **state)
     (void)state;
     qf_chain_config cfg;
     qf_chain_config_init(&cfg);
+    qf_chain_config_set_string(&cfg, "units", "reduced"); /* dt and spans of the reduced set */
     qf_chain_config_set(&cfg, "layers", 4);
     qf_chain_config_set(&cfg, "dt", 1e-300);
     qf_chain *c = NULL;
