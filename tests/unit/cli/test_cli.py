@@ -18,16 +18,11 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+from tap import case, main
+
 QF, LIST_PARAMS, CLI_MD, CHAIN_MD = (os.path.abspath(p) for p in sys.argv[1:5])
 # A small chain that still forms a layer quickly: enough for the file and contract checks.
 SMALL = ["units=reduced", "layers=12", "duration=400", "ramp_time=100", "average_time=100"]
-
-results = []
-
-
-def case(fn):
-    results.append(fn)
-    return fn
 
 
 def run(*args, cwd=None):
@@ -319,21 +314,6 @@ def docs_table_is_current():
     assert m.group(1) == r.stdout, "docs/chain.md's table is stale: paste --help-markdown again"
     for name in library_params():
         assert f"| `{name}` |" in r.stdout, name
-
-
-def main():
-    print(f"1..{len(results)}")
-    failed = 0
-    for i, fn in enumerate(results, 1):
-        try:
-            fn()
-            print(f"ok {i} - {fn.__name__}")
-        except Exception as e:  # report and go on: one TAP line per check
-            failed += 1
-            print(f"not ok {i} - {fn.__name__}")
-            for line in repr(e).splitlines():
-                print(f"# {line}")
-    return 1 if failed else 0
 
 
 if __name__ == "__main__":
