@@ -284,13 +284,9 @@ qf_status qf_wear_step(qf_wear *w, uint64_t n, double dt)
             status = qf_handle_drive(&w->core, &d, "update", w->st.step, w->st.time);
             if (status != QF_OK)
                 return status;
-            /* Checked by the update; the inputs are taken only when it succeeds. */
+            /* Checked by the update, which takes them as the inputs only when it succeeds. */
             status = update_once(w, d.velocity, d.pressure, w->in.layer_depth, dt,
                                  w->in.layer_depth == 0);
-            if (status == QF_OK || status == QF_STOPPED) {
-                w->in.velocity = d.velocity;
-                w->in.pressure = d.pressure;
-            }
         } else {
             status = update_once(w, w->in.velocity, w->in.pressure, w->in.layer_depth, dt,
                                  w->in.layer_depth == 0);

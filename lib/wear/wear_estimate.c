@@ -110,5 +110,4 @@ qf_status qf_wear_closed_form(const qf_wear_config *cfg, double prefactor, doubl
     e->sensitivity_ultimate_strength = eq1 ? -2.0 : 0.0;
     e->sensitivity_contact_fraction = auto_c ? 0.0 : 1.0;
     return check_finite(e, msg, n);
-    return QF_OK;
 }
