@@ -41,6 +41,16 @@ double qf_mca_zz_stress(const qf_mca *m, size_t k)
     return m->coeffs.lambda * m->theta[k] - 2.0 * m->coeffs.G * zz;
 }
 
+double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, size_t k)
+{
+    const mca_bonds *bd = &m->bond;
+    double volume = 0.0;
+    for (int q = 0; q < bd->nlinks[k]; q++)
+        volume += 0.25 * r[((size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1) & mask] *
+                  m->coeffs.S;
+    return volume;
+}
+
 /* The return of automaton k: its pairs as it sees them (normal towards the neighbour; the
  * shear stress is the same at both ends), weighted as the Love-Weber average of the stress
  * readout, (r/2) S/V for the normal and (r0/2) S/V for the shear traction, over the volume V
@@ -56,7 +66,6 @@ static void return_automaton(qf_mca *m, const pair_values *v, size_t k)
     if (count == 0)
         return;
     mca_pair_end ends[QF_MCA_MAX_BONDS];
-    double volume = 0.0;
     for (size_t q = 0; q < count; q++) {
         int32_t e = bd->inc[QF_MCA_MAX_BONDS * k + q];
         size_t b = (size_t)e >> 1;
@@ -68,9 +77,8 @@ static void return_automaton(qf_mca *m, const pair_values *v, size_t k)
         end->shear_weight = 0.5 * bd->r0[b] * coeffs->S;
         end->sn = m->trial_sn[b];
         end->tau = m->trial_tau[b];
-        volume += 0.25 * r * coeffs->S;
     }
-    double per_volume = 1.0 / volume;
+    double per_volume = 1.0 / qf_mca_automaton_volume(m, v->r, v->mask, k);
     for (size_t q = 0; q < count; q++) {
         ends[q].normal_weight *= per_volume;
         ends[q].shear_weight *= per_volume;

@@ -14,6 +14,12 @@
  * (a reach of n). */
 void qf_mca_plastic_return(qf_mca *m, int stored);
 
+/* The volume V that automaton k's contact faces enclose, sum of (r/2) S/2 over its linked
+ * pairs in incidence order, with the pair distances r[b & mask] (the sweep's ring, or the
+ * stored distances with mask = SIZE_MAX): the volume its return averages over and its
+ * out-of-plane energy is counted in, so that the two agree bit for bit. */
+double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, size_t k);
+
 /* The out-of-plane stress lambda theta - 2G eps_p,zz of automaton k, Pa (plane strain; the
  * elastic value lambda theta without plasticity). */
 double qf_mca_zz_stress(const qf_mca *m, size_t k);

@@ -2,9 +2,11 @@
 /* What the observers compute from the pair state: the pair stresses, the homogenised
  * (Love-Weber) stress of every automaton and the energies (the pair law: mca_law.h). */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "mca_law.h"
+#include "mca_plastic.h"
 #include "mca_stress.h"
 
 static void add_stress_of(double *s, double nx, double ny, double r, double r0, double sn,
@@ -60,11 +62,8 @@ static double zz_energy(const qf_mca *m)
     const mca_bonds *bd = &m->bond;
     double w = 0.0;
     for (size_t k = 0; m->zz_plastic_strain && k < m->n; k++) {
-        double volume = 0.0, z = m->zz_plastic_strain[k];
-        for (int q = 0; q < bd->nlinks[k]; q++)
-            volume += 0.25 * bd->r[(size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1] *
-                      m->coeffs.S;
-        w += volume * m->coeffs.G * z * z;
+        double z = m->zz_plastic_strain[k];
+        w += qf_mca_automaton_volume(m, bd->r, SIZE_MAX, k) * m->coeffs.G * z * z;
     }
     return w;
 }
