@@ -46,7 +46,10 @@ TIMEOUT = 120  # s
 SWEEP = ["nan", "inf", "-inf", "0", "-1", "1e300", "-1e300", "1e-300", "-1e-300"]
 # Short runs: sizes named here, durations a fraction of their defaults (see short_run).
 SIZES = {
-    "chain": {"layers": "4"},
+    # The chain's times default to auto (multiples of 1/omega0): a hundredth of the default
+    # material run's 150.6 ns, 37.6 ns and 37.6 ns, given explicitly.
+    "chain": {"layers": "4", "duration": "1.5e-9", "ramp_time": "3.8e-10",
+              "average_time": "3.8e-10"},
     "engine": {"crank_steps": "360", "profile_points": "41"},
     "surface": {"points": "64", "steps": "2"},
     "mca": {"columns": "6", "rows": "6", "steps": "2"},
