@@ -54,8 +54,10 @@ typedef enum qf_mca_plasticity {
                                           *   automaton's averaged stress, hardening curve from
                                           *   elastic_limit, yield_stress, yield_strain,
                                           *   ultimate_strength, breaking_strain */
-    QF_MCA_PLASTICITY_PAIR = 2           /**< "pair": the pair-level response (refused: not
-                                          *   implemented yet) */
+    QF_MCA_PLASTICITY_PAIR = 2           /**< "pair": each linked pair a bar of the material
+                                          *   whose elastic strain times E follows the same
+                                          *   uniaxial curve, with its own plastic strain;
+                                          *   the pair's shear stays elastic */
 } qf_mca_plasticity;
 
 /**
@@ -196,7 +198,8 @@ typedef enum qf_mca_array {
     /** x-averaged vx in bins one row high (bin b: current y within half a row pitch of
      *  b*pitch, periodic y wrapped), m/s; `rows` values, NaN for an empty bin */
     QF_MCA_VELOCITY_PROFILE = 8,
-    /** equivalent (von Mises) plastic strain per automaton, 1 (0 without plasticity) */
+    /** equivalent (von Mises) plastic strain per automaton, 1 (0 without plasticity); with
+     *  plasticity = pair the mean accumulated plastic strain of the automaton's linked pairs */
     QF_MCA_PLASTIC_STRAIN = 9,
     /** out-of-plane stress sigma_zz = lambda theta - 2G eps_p,zz per automaton (plane
      *  strain), Pa */

@@ -42,9 +42,13 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     qf_mca_coeffs_from(&m->cfg, &m->coeffs);
     if (m->coeffs.plastic) {
         /* The return needs the trial stresses of every pair before any force: the step runs
-         * its stages as separate passes over the domain (a reach of n) and one step per pass. */
+         * its stages as separate passes over the domain (a reach of n) and one step per pass.
+         * Pair plasticity is local to each pair (the sweep updates it in its force stage):
+         * its steps keep their fused blocks. */
         m->fusion.max_steps = 1;
         m->min_reach = (size_t)(full.columns * full.rows);
+    }
+    if (m->coeffs.plastic || m->coeffs.pair_plastic) {
         status = qf_mca_hardening_from_config(&m->curve, &m->cfg, msg, msg_size);
         if (status != QF_OK) {
             free(m);
@@ -247,6 +251,7 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
     *how = (mca_sweep){.kinematics = 1,
                        .kick = 1,
                        .plastic_return = coeffs->plastic,
+                       .pair_return = coeffs->pair_plastic,
                        .h = h,
                        .hm = 0.5 * h / coeffs->m,
                        .hj = 0.5 * h / coeffs->J,

@@ -26,7 +26,8 @@ extern const qf_param_table qf_mca_param_table;
 typedef struct mca_coeffs {
     double G, lambda, eta, d, tz, S, m, J, lx, ly, rc;
     int periodic_y, viscous, rotation, friction;
-    int plastic; /* plasticity = radial_return */
+    int plastic;      /* plasticity = radial_return */
+    int pair_plastic; /* plasticity = pair */
 } mca_coeffs;
 
 qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg, size_t msg_size);

@@ -124,7 +124,10 @@ qf_status qf_mca_build(qf_mca *m)
     bd->j = malloc(cap * sizeof *bd->j);
     bd->r0 = dalloc(cap, &ok);
     bd->th0 = dalloc(cap, &ok);
-    bd->fields = MCA_BOND_FIELDS + (size_t)plastic * MCA_BOND_PLASTIC_FIELDS;
+    /* Both plasticities offset the pair law; the pairs' own also keep their kappa. */
+    int pair_plastic = m->coeffs.pair_plastic != 0, offsets = plastic || pair_plastic;
+    bd->fields = MCA_BOND_FIELDS + (size_t)offsets * MCA_BOND_PLASTIC_FIELDS +
+                 (size_t)pair_plastic * MCA_BOND_PAIR_PLASTIC_FIELDS;
     if (plastic) {
         m->trial_sn = dalloc(cap, &ok);
         m->trial_tau = dalloc(cap, &ok);
@@ -139,10 +142,12 @@ qf_status qf_mca_build(qf_mca *m)
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
-    if (plastic) {
+    if (offsets) {
         bd->eps_p = bd->state + MCA_BOND_FIELDS * cap;
         bd->u_p = bd->eps_p + cap;
     }
+    if (pair_plastic)
+        bd->kappa = bd->u_p + cap;
     double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
     size_t half = nr / 2;
     for (size_t r = 0; r < nr; r++) {

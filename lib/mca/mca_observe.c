@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "core/sized.h"
 #include "mca_observe.h"
+#include "mca_pair_plastic.h"
 #include "mca_plastic.h"
 #include "mca_stress.h"
 #include "mca_top.h"
@@ -132,7 +133,9 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
         break;
     case QF_MCA_PLASTIC_STRAIN:
         for (size_t i = 0; i < m->n; i++)
-            buffer[i] = m->plastic_strain ? m->plastic_strain[i] : 0.0;
+            buffer[i] = m->plastic_strain ? m->plastic_strain[i]
+                        : m->bond.kappa   ? qf_mca_pair_plastic_strain(m, i)
+                                          : 0.0;
         break;
     case QF_MCA_STRESS_ZZ:
         for (size_t i = 0; i < m->n; i++)
@@ -223,6 +226,10 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
         h = qf_hash_bytes(h, m->zz_plastic_strain, n * sizeof(double));
         h = qf_hash_bytes(h, m->bond.eps_p, m->nbonds * sizeof(double));
         h = qf_hash_bytes(h, m->bond.u_p, m->nbonds * sizeof(double));
+    }
+    if (m->coeffs.pair_plastic) {
+        h = qf_hash_bytes(h, m->bond.eps_p, m->nbonds * sizeof(double));
+        h = qf_hash_bytes(h, m->bond.kappa, m->nbonds * sizeof(double));
     }
     *hash = h;
     return QF_OK;

@@ -47,6 +47,8 @@ typedef struct mca_cells {
  * same block (the plastic offsets), so that the saved block covers them. */
 #define MCA_BOND_FIELDS 6
 #define MCA_BOND_PLASTIC_FIELDS 2
+/* With plasticity = pair one more: the pairs' accumulated plastic strains. */
+#define MCA_BOND_PAIR_PLASTIC_FIELDS 1
 
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
  * vectorises them. The list is kept in increasing order of the i end (the sweep of
@@ -65,8 +67,12 @@ typedef struct mca_bonds {
     /* With plasticity, views into state after the six above: the plastic offsets eps_p,ij of
      * the strain and u_p,ij of u_t (m) of the pair law (mca_law.h); NULL without. */
     double *eps_p, *u_p;
+    /* With plasticity = pair, a view after those: the accumulated plastic strain kappa_ij
+     * of the pair's response (mca_pair_plastic.h); NULL otherwise. */
+    double *kappa;
     double *state, *backup; /* fields x cap */
-    size_t fields;          /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS) */
+    size_t fields; /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS, + MCA_BOND_
+                    * PAIR_PLASTIC_FIELDS) */
     /* The list as the last qf_mca_bonds_save found it (saved): its count, and its entries
      * once it is about to change (list_saved; the arrays are allocated at the first change). */
     int32_t *backup_i, *backup_j;

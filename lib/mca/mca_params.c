@@ -83,8 +83,8 @@ static const qf_param_def mca_params[] = {
         "domain height L_y; given, it sets rows = round(L_y/(d sqrt(3)/2)) (even if periodic)"),
     ROW(plasticity, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 2, "none|radial_return|pair",
         "none: elastic automata (no cost); radial_return: von Mises plasticity of each "
-        "automaton with the hardening curve of elastic_limit ... breaking_strain; pair: not "
-        "yet available"),
+        "automaton with the hardening curve of elastic_limit ... breaking_strain; pair: each "
+        "linked pair a bar of the material on the same uniaxial curve (shear elastic)"),
 };
 
 const qf_param_table qf_mca_param_table = {

@@ -41,6 +41,7 @@ void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co)
     co->viscous = cfg->viscous_forces != 0 && cfg->viscosity > 0;
     co->rotation = cfg->rotation != 0;
     co->plastic = cfg->plasticity == QF_MCA_PLASTICITY_RADIAL_RETURN;
+    co->pair_plastic = cfg->plasticity == QF_MCA_PLASTICITY_PAIR;
 }
 
 double qf_mca_viscous_dt(const qf_mca_config *cfg)
@@ -175,11 +176,7 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
         return qf_message_set(msg, msg_size, QF_ERR_NOT_SUPPORTED,
                               "mca parameter 'pair_switching' = 1: pair switching (fracture, "
                               "welding) is not implemented yet (part 2); use 0");
-    if (full->plasticity == QF_MCA_PLASTICITY_PAIR)
-        return qf_message_set(msg, msg_size, QF_ERR_NOT_SUPPORTED,
-                              "mca parameter 'plasticity' = pair: the pair-level response is not "
-                              "implemented yet; use none or radial_return");
-    if (full->plasticity == QF_MCA_PLASTICITY_RADIAL_RETURN) {
+    if (full->plasticity != QF_MCA_PLASTICITY_NONE) {
         /* The hardening curve must harden (docs/mca-plasticity.md); checked only when used. */
         mca_hardening curve;
         status = qf_mca_hardening_from_config(&curve, full, msg, msg_size);

@@ -14,6 +14,7 @@
 
 #include "mca_kernels.h"
 #include "mca_law.h"
+#include "mca_pair_plastic.h"
 #include "mca_plastic.h"
 #include "mca_sweep.h"
 
@@ -211,8 +212,10 @@ static void contact_force(const qf_mca *m, mca_contact *p)
 }
 
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
- * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs. */
-static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyond, size_t *active)
+ * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs;
+ * with pair_return the pairs' plastic update before their forces. */
+static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_return, int *beyond,
+                         size_t *active)
 {
     const mca_coeffs *coeffs = &m->coeffs;
     mca_bonds *bd = &m->bond;
@@ -226,6 +229,9 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
         const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
         *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
+        if (pair_return)
+            qf_mca_pair_plastic_update(&m->curve, m->cfg.youngs_modulus, cnt, eps, bd->eps_p + b,
+                                       bd->kappa + b);
         if (bd->eps_p)
             qf_mca_bond_plastic_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut,
                                        bd->eps_p + b, bd->u_p + b, dist, bd->nx + b, bd->ny + b,
@@ -385,7 +391,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 qf_mca_plastic_return(m, !how->kinematics);
             clip(q - 3 * R, n, &lo, &hi);
             if (lo < hi)
-                stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
+                stage_forces(m, lo, hi, !how->kinematics, how->pair_return, &k->beyond,
+                             &k->active);
             clip(q - 4 * R, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
@@ -436,7 +443,9 @@ void qf_mca_forces(qf_mca *m)
 
 void qf_mca_forces_returned(qf_mca *m)
 {
-    mca_sweep how = {.kinematics = 1, .plastic_return = m->coeffs.plastic};
+    mca_sweep how = {.kinematics = 1,
+                     .plastic_return = m->coeffs.plastic,
+                     .pair_return = m->coeffs.pair_plastic};
     qf_mca_sweep(m, &how);
 }
 

@@ -33,6 +33,7 @@ struct mca_sweep {
                      * prediction of the next step's rebuild test (free_range) */
     int plastic_return; /* the radial return of every automaton after the trial stresses
                          * (plasticity; needs a reach of n: the stages as separate passes) */
+    int pair_return; /* the pairs' plastic update before their forces (plasticity = pair) */
     double h;       /* the step, s */
     double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */

@@ -11,6 +11,7 @@ lib_sources += files(
   'mca_hardening.c',
   'mca_return.c',
   'mca_plastic.c',
+  'mca_pair_plastic.c',
   'mca.c',
   'mca_observe.c',
 )

@@ -323,24 +323,23 @@ static void test_parameter_refused(void **state)
     assert_int_not_equal(qf_mca_config_set_string(&c, "plasticity", "plastic"), QF_OK);
     assert_non_null(strstr(qf_mca_config_last_error(&c), "plasticity"));
     assert_int_equal(c.plasticity, 1);
-    /* pair: not implemented, refused at creation naming it. */
-    assert_status(qf_mca_config_set_string(&c, "plasticity", "pair"), QF_OK, c.last_error);
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
-    assert_int_equal(qf_mca_create(&c, &m, msg, sizeof msg), QF_ERR_NOT_SUPPORTED);
-    assert_null(m);
-    assert_non_null(strstr(msg, "'plasticity' = pair"));
-    /* A curve that does not harden matters only with plasticity on: the yield point inside
-     * the elastic line (yield_strain < yield_stress / E = 0.00233). */
-    qf_mca_config_init(&c);
-    c.columns = c.rows = 6;
-    c.yield_strain = 0.002;
-    assert_status(qf_mca_config_validate(&c), QF_OK, c.last_error);
-    qf_mca_config_set_string(&c, "plasticity", "radial_return");
-    assert_int_equal(qf_mca_config_validate(&c), QF_ERR_OUT_OF_RANGE);
-    assert_non_null(strstr(qf_mca_config_last_error(&c), "'yield_strain' = 0.002"));
-    assert_int_equal(qf_mca_create(&c, &m, msg, sizeof msg), QF_ERR_OUT_OF_RANGE);
-    print_message("# %s\n", msg);
+    /* A curve that does not harden matters only with plasticity on (either kind): the yield
+     * point inside the elastic line (yield_strain < yield_stress / E = 0.00233). */
+    const char *kinds[] = {"radial_return", "pair"};
+    for (int k = 0; k < 2; k++) {
+        qf_mca_config_init(&c);
+        c.columns = c.rows = 6;
+        c.yield_strain = 0.002;
+        assert_status(qf_mca_config_validate(&c), QF_OK, c.last_error);
+        qf_mca_config_set_string(&c, "plasticity", kinds[k]);
+        assert_int_equal(qf_mca_config_validate(&c), QF_ERR_OUT_OF_RANGE);
+        assert_non_null(strstr(qf_mca_config_last_error(&c), "'yield_strain' = 0.002"));
+        assert_int_equal(qf_mca_create(&c, &m, msg, sizeof msg), QF_ERR_OUT_OF_RANGE);
+        assert_null(m);
+        print_message("# %s: %s\n", kinds[k], msg);
+    }
     /* A caller built before the field existed passes the smaller struct and gets none. */
     qf_mca_config old;
     assert_status(qf_mca_config_init_sized(&old, offsetof(qf_mca_config, plasticity)), QF_OK,
