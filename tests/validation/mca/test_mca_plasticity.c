@@ -5,10 +5,15 @@
  * its equivalent plastic strain passes through A, B and C of the hardening curve), M7
  * (unloading from B: the M2 slope, eps_p at B), the elastic response below yield unchanged,
  * the parameter refused when bad, and a blow-up with plasticity on reported and rolled back.
+ * plasticity = pair: the homogenised curve of the same block (its x pairs on the uniaxial
+ * curve; the figures against radial return's), the plastic work of an increment as the drop
+ * of the stored energy against an elastic twin, fused, single and split steps bit-identical
+ * while pairs yield, and the same elastic bits below yield, refusals and rollback.
  * Defaults: the 480 MPa grade, E = 206 GPa, nu = 0.3 (docs/mca-plasticity.md).
  */
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mca/mca_testing.h"
@@ -41,6 +46,21 @@ static double mean_of(const qf_mca *m, int which)
     for (size_t k = 0; k < count; k++)
         s += buffer[k];
     return s / (double)count;
+}
+
+/* The mean plastic strain of a domain of any size. */
+static double mean_of_all(const qf_mca *m)
+{
+    size_t count = 0;
+    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, NULL, 0, &count), QF_OK, "size");
+    double *buffer = malloc(count * sizeof *buffer), sum = 0;
+    assert_non_null(buffer);
+    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, buffer, count, &count), QF_OK,
+                  "copy");
+    for (size_t k = 0; k < count; k++)
+        sum += buffer[k];
+    free(buffer);
+    return sum / (double)count;
 }
 
 /*
@@ -223,10 +243,10 @@ static void test_m7_unloading_from_b(void **state)
 static void test_elastic_below_yield(void **state)
 {
     (void)state;
-    qf_mca *elastic[2];
-    const char *kinds[2] = {"none", "radial_return"};
-    double x[2][2 * 64];
-    for (int k = 0; k < 2; k++) {
+    qf_mca *elastic[3];
+    const char *kinds[3] = {"none", "radial_return", "pair"};
+    double x[3][2 * 64];
+    for (int k = 0; k < 3; k++) {
         qf_mca_config c;
         qf_mca_config_init(&c);
         qf_mca_config_set_string(&c, "boundary", "periodic");
@@ -242,8 +262,10 @@ static void test_elastic_below_yield(void **state)
                       "positions");
     }
     assert_memory_equal(x[0], x[1], sizeof x[0]);
+    assert_memory_equal(x[0], x[2], sizeof x[0]);
     assert_true(mean_of(elastic[1], QF_MCA_PLASTIC_STRAIN) == 0.0);
-    for (int k = 0; k < 2; k++)
+    assert_true(mean_of(elastic[2], QF_MCA_PLASTIC_STRAIN) == 0.0);
+    for (int k = 0; k < 3; k++)
         qf_mca_destroy(elastic[k]);
 }
 
@@ -278,10 +300,9 @@ static void test_steps_split_with_yielding(void **state)
 
 /* A blow-up with plasticity on is reported with its step and automaton, and the state of the
  * start of the call (plastic strains and offsets included) is restored. */
-static void test_blow_up_restored(void **state)
+static void blow_up_restored(const char *plasticity)
 {
-    (void)state;
-    qf_mca *m = create("periodic", "radial_return", 8, 8);
+    qf_mca *m = create("periodic", plasticity, 8, 8);
     assert_status(qf_mca_apply_strain(m, 4e-3, 0), QF_OK, qf_mca_last_error(m));
     assert_status(qf_mca_step(m, 5), QF_OK, qf_mca_last_error(m));
     double ep0 = mean_of(m, QF_MCA_PLASTIC_STRAIN);
@@ -305,6 +326,13 @@ static void test_blow_up_restored(void **state)
     qf_mca_testing_moved(m);
     assert_status(qf_mca_step(m, 2), QF_OK, qf_mca_last_error(m));
     qf_mca_destroy(m);
+}
+
+static void test_blow_up_restored(void **state)
+{
+    (void)state;
+    blow_up_restored("radial_return");
+    blow_up_restored("pair");
 }
 
 /* Bad values of the parameter are refused naming it; the config keeps its value. */
@@ -354,12 +382,217 @@ static void test_parameter_refused(void **state)
     qf_mca_destroy(m);
 }
 
+/* ----------------------------------------------------------------------------------------- */
+/* plasticity = pair: each linked pair a bar on the uniaxial curve (docs/mca-plasticity.md)     */
+
+#define E_DEFAULT 206e9
+
+/* The uniaxial curve of the defaults at total strain eps >= 0 (monotonic loading): O, A, B, C
+ * joined linearly, flat beyond C. */
+static double uniaxial_curve(double eps)
+{
+    const double strain[4] = {0, 306e6 / E_DEFAULT, 0.015, 0.04};
+    const double stress[4] = {0, 306e6, 480e6, 552e6};
+    for (int k = 1; k < 4; k++)
+        if (eps <= strain[k])
+            return stress[k - 1] +
+                   (stress[k] - stress[k - 1]) * (eps - strain[k - 1]) / (strain[k] - strain[k - 1]);
+    return stress[3];
+}
+
+/*
+ * The periodic block of M6 with plasticity = pair, in uniaxial in-plane stress. The pairs
+ * along x (two of each automaton's six) carry the load alone until they reach the elastic
+ * limit: the block yields first in the increment whose strain e_xx passes sigma_y1/E, and
+ * from then on, while the diagonal pairs stay elastic, each x pair is a bar on the curve at
+ * its strain e_xx: E (e_xx - kappa_x) = the uniaxial curve at e_xx, with kappa_x three times
+ * the readout (the mean over six pairs). The homogenised curve is reported against the von
+ * Mises one of radial return (it is not that curve: see the documentation).
+ */
+static void test_pair_block_homogenised_curve(void **state)
+{
+    (void)state;
+    block b = {create("periodic", "pair", 6, 6), 1.0, 1.0, 0.0};
+    double limit = 306e6 / E_DEFAULT, ep_b = 0.015 - 480e6 / E_DEFAULT,
+           ep_c = 0.04 - 552e6 / E_DEFAULT;
+    static double ep[700], vm[700], sxx[700], exx[700];
+    size_t count = 0, first_plastic = 0, checked = 0, diagonal_yield = 0;
+    ep[count] = vm[count] = sxx[count] = exx[count] = 0;
+    count++;
+    while (count < 700 && exx[count - 1] < 0.06) {
+        uniaxial_increment(&b, INCREMENT);
+        double s[4];
+        return_stress(&b, s);
+        exx[count] = b.stretch_x - 1.0;
+        ep[count] = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
+        vm[count] = von_mises(s);
+        sxx[count] = s[0];
+        if (!first_plastic && ep[count] > 0) {
+            first_plastic = count;
+            assert_true(exx[count - 1] < limit && exx[count] >= limit);
+        }
+        /* The diagonal pairs' strain from the stretches (their length over d, minus 1). */
+        double e2 = sqrt(0.25 * b.stretch_x * b.stretch_x + 0.75 * b.stretch_y * b.stretch_y) - 1;
+        if (!diagonal_yield && fabs(E_DEFAULT * e2) > 306e6)
+            diagonal_yield = count;
+        if (first_plastic && !diagonal_yield) {
+            assert_close(E_DEFAULT * (exx[count] - 3.0 * ep[count]), uniaxial_curve(exx[count]), 0,
+                         1e-6);
+            checked++;
+        }
+        count++;
+    }
+    assert_true(first_plastic > 0 && checked > 100);
+    print_message("# pair: first yield at increment %zu (e_xx %.5f): sigma_xx %.2f MPa, "
+                  "sigma_vM %.2f MPa (radial return: 306 MPa)\n",
+                  first_plastic, exx[first_plastic], sxx[first_plastic] / 1e6,
+                  vm[first_plastic] / 1e6);
+    if (diagonal_yield)
+        print_message("# pair: the diagonal pairs yield at increment %zu (e_xx %.5f)\n",
+                      diagonal_yield, exx[diagonal_yield]);
+    else
+        print_message("# pair: the diagonal pairs stay elastic up to e_xx %.4f\n",
+                      exx[count - 1]);
+    print_message("# pair: x pairs on the bar curve at %zu increments\n", checked);
+    for (size_t k = 1; k < count; k++) {
+        int at_b = ep[k - 1] < ep_b && ep[k] >= ep_b, at_c = ep[k - 1] < ep_c && ep[k] >= ep_c;
+        if (at_b || at_c || k % 100 == 0 || k == count - 1)
+            print_message("# pair: e_xx %.4f  sigma_xx %7.2f MPa  sigma_vM %7.2f MPa  eps_p %.5f%s\n",
+                          exx[k], sxx[k] / 1e6, vm[k] / 1e6, ep[k],
+                          at_b ? "  (radial return's eps_p at B: 480 MPa)"
+                               : at_c ? "  (radial return's eps_p at C: 552 MPa)" : "");
+    }
+    double buffer[36];
+    size_t n = 0;
+    assert_status(qf_mca_copy_array(b.m, QF_MCA_PLASTIC_STRAIN, buffer, 36, &n), QF_OK, "copy");
+    for (size_t k = 0; k < n; k++)
+        assert_close(buffer[k], ep[count - 1], 1e-12, 0);
+    qf_mca_destroy(b.m);
+}
+
+/*
+ * One loading increment of a perfect block from rest, exx = 3e-3 with eyy = 0: the x pairs
+ * (one per automaton) yield, the diagonals (E e_2 = 155 MPa) do not. Their offset d solves
+ * E (exx - d) = sigma_y1 + H d (H the modulus on A-B) and the stored energy is that of the
+ * elastic twin (plasticity = none, the same positions) less the plastic work of the update,
+ * 36 S d G d (2 exx - d): exactly the drop of the pairs' own term S d G (eps - eps_p)^2.
+ */
+static void test_pair_plastic_work_is_the_energy_drop(void **state)
+{
+    (void)state;
+    qf_mca *elastic = create("periodic", "none", 6, 6), *plastic = create("periodic", "pair", 6, 6);
+    double e = 3e-3;
+    assert_status(qf_mca_apply_strain(elastic, e, 0), QF_OK, qf_mca_last_error(elastic));
+    assert_status(qf_mca_apply_strain(plastic, e, 0), QF_OK, qf_mca_last_error(plastic));
+    double E = E_DEFAULT, G = E / 2.6, d = 2.5e-9, S = d * d / sqrt(3.0);
+    double H = (480e6 - 306e6) / (0.015 - 480e6 / E);
+    double offset = (E * e - 306e6) / (E + H);
+    double work = 36 * S * d * G * offset * (2 * e - offset);
+    double drop = stored_energy(elastic) - stored_energy(plastic);
+    print_message("# pair: one increment to exx = %g: offset %.6g, stored %.6g J (elastic twin "
+                  "%.6g J), drop %.9g J, plastic work %.9g J\n",
+                  e, offset, stored_energy(plastic), stored_energy(elastic), drop, work);
+    assert_close(drop, work, 0, 1e-9);
+    /* The readout: the x pairs' kappa over six pairs. */
+    assert_close(mean_of(plastic, QF_MCA_PLASTIC_STRAIN), offset / 3, 0, 1e-12);
+    qf_mca_destroy(elastic);
+    qf_mca_destroy(plastic);
+}
+
+/* A periodic block stretched beyond the elastic limit and set moving, and a friction domain
+ * under a high pressure, with plasticity = pair: one call of many steps (fused blocks), one
+ * step per call without fusion and advance calls that end in a shorter step give the same
+ * bits, and the pairs yield during the fused blocks. */
+static qf_mca *moving_block(int fuse)
+{
+    qf_mca *m = create("periodic", "pair", 8, 8);
+    assert_status(qf_mca_apply_strain(m, 2e-3, 0), QF_OK, qf_mca_last_error(m));
+    double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
+    for (size_t k = 0; k < 64; k++)
+        vx[k] = 20.0 * sin(0.7 * (double)k);
+    qf_mca_testing_moved(m);
+    assert_status(qf_mca_testing_set_fusion(m, fuse, QF_MCA_FUSE_MARGIN), QF_OK, "fusion");
+    return m;
+}
+
+static qf_mca *pressed_friction(int fuse)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set_string(&c, "plasticity", "pair"), QF_OK, c.last_error);
+    c.columns = 23;
+    c.rows = 17;
+    c.velocity = 10;
+    c.ramp_time = 0;
+    c.velocity_noise = 5;
+    c.pressure = 900e6;
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    assert_status(qf_mca_testing_set_fusion(m, fuse, QF_MCA_FUSE_MARGIN), QF_OK, "fusion");
+    return m;
+}
+
+static uint64_t hash_of(const qf_mca *m)
+{
+    uint64_t h;
+    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
+    return h;
+}
+
+static void same_bits_with_yielding(qf_mca *(*make)(int), uint64_t steps, const char *what)
+{
+    qf_mca *fused = make(QF_MCA_FUSE_DEFAULT), *single = make(1);
+    qf_mca *advanced = make(QF_MCA_FUSE_DEFAULT), *advanced_single = make(1);
+    /* The first step is single in every run (no prediction after the set-up). */
+    assert_status(qf_mca_step(fused, 1), QF_OK, qf_mca_last_error(fused));
+    double before = mean_of_all(fused);
+    assert_status(qf_mca_step(fused, steps - 1), QF_OK, qf_mca_last_error(fused));
+    for (uint64_t k = 0; k < steps; k++)
+        assert_status(qf_mca_step(single, 1), QF_OK, qf_mca_last_error(single));
+    double dt = qf_mca_testing_info(advanced).dt;
+    for (int k = 0; k < 4; k++) {
+        assert_status(qf_mca_advance(advanced, 30.4 * dt), QF_OK, qf_mca_last_error(advanced));
+        assert_status(qf_mca_advance(advanced_single, 30.4 * dt), QF_OK,
+                      qf_mca_last_error(advanced_single));
+    }
+    double after = mean_of_all(fused);
+    mca_testing_info info = qf_mca_testing_info(fused);
+    print_message("# pair, %s: %llu of %llu steps fused (advance: %llu), mean eps_p %.6g after "
+                  "step 1, %.6g after %llu\n",
+                  what, (unsigned long long)info.fused_steps, (unsigned long long)steps,
+                  (unsigned long long)qf_mca_testing_info(advanced).fused_steps, before, after,
+                  (unsigned long long)steps);
+    assert_true(after > before); /* the pairs yielded in the fused steps */
+    assert_true(info.fused_steps > steps / 2);
+    assert_true(qf_mca_testing_info(advanced).fused_steps > 60);
+    assert_int_equal(qf_mca_testing_info(single).fused_steps, 0);
+    assert_true(hash_of(fused) == hash_of(single));
+    assert_true(qf_mca_testing_hash(fused) == qf_mca_testing_hash(single));
+    assert_true(hash_of(advanced) == hash_of(advanced_single));
+    assert_true(qf_mca_testing_hash(advanced) == qf_mca_testing_hash(advanced_single));
+    qf_mca_destroy(fused);
+    qf_mca_destroy(single);
+    qf_mca_destroy(advanced);
+    qf_mca_destroy(advanced_single);
+}
+
+static void test_pair_fused_single_split_same_bits(void **state)
+{
+    (void)state;
+    same_bits_with_yielding(moving_block, 120, "periodic block");
+    same_bits_with_yielding(pressed_friction, 200, "friction at 900 MPa");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_m6_curve_through_a_b_c), cmocka_unit_test(test_m7_unloading_from_b),
         cmocka_unit_test(test_elastic_below_yield),    cmocka_unit_test(test_steps_split_with_yielding),
         cmocka_unit_test(test_blow_up_restored),       cmocka_unit_test(test_parameter_refused),
+        cmocka_unit_test(test_pair_block_homogenised_curve),
+        cmocka_unit_test(test_pair_plastic_work_is_the_energy_drop),
+        cmocka_unit_test(test_pair_fused_single_split_same_bits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
