@@ -4,6 +4,8 @@
 
 #include <math.h>
 
+#include "mca_kernels.h"
+
 double qf_mca_pair_response(const mca_hardening *curve, double E, double eps, double *eps_p,
                             double *kappa)
 {
@@ -17,9 +19,25 @@ double qf_mca_pair_response(const mca_hardening *curve, double E, double eps, do
     return E * (eps - *eps_p);
 }
 
+/* 1 when some pair's |E (eps - eps_p)| exceeds limit or is NaN: a loop without branches, which
+ * the compiler vectorises. */
+QF_MCA_MULTIVERSIONED
+static int any_beyond(size_t count, const double *restrict eps, const double *restrict eps_p,
+                      double E, double limit)
+{
+    int any = 0;
+    for (size_t b = 0; b < count; b++)
+        any |= !(fabs(E * (eps[b] - eps_p[b])) <= limit);
+    return any;
+}
+
 void qf_mca_pair_plastic_update(const mca_hardening *curve, double E, size_t count,
                                 const double *eps, double *eps_p, double *kappa)
 {
+    /* The curve rises from A: a pair below the elastic limit is elastic whatever its kappa,
+     * so a stretch of pairs that all are needs no search on the curve. */
+    if (!any_beyond(count, eps, eps_p, E, curve->yield_stress[MCA_HARDENING_AB]))
+        return;
     for (size_t b = 0; b < count; b++)
         qf_mca_pair_response(curve, E, eps[b], &eps_p[b], &kappa[b]);
 }

@@ -193,29 +193,35 @@ static void destroy_all(setup *u, int count)
         qf_mca_destroy(u[k].m);
 }
 
-/* The friction set-up at N = 2500 and 10000 with plasticity off and on (radial_return), timed
- * round-robin in one run. */
+/* The friction set-up at N = 2500 and 10000 with plasticity off and on (radial_return, pair),
+ * timed round-robin in one run. */
+#define PLASTICITY_KINDS 3
 static int plasticity_cost(void)
 {
-    setup u[4] = {{0}};
-    const char *kinds[2] = {"none", "radial_return"};
-    int sides[2] = {50, 100}, bad = 0;
-    for (int k = 0; k < 4 && !bad; k++)
-        bad = make_with(&u[k], "friction", sides[k / 2], 1, 1, kinds[k % 2]);
-    if (bad || time_all(u, 4)) {
-        destroy_all(u, 4);
+    setup u[2 * PLASTICITY_KINDS] = {{0}};
+    const char *kinds[PLASTICITY_KINDS] = {"none", "radial_return", "pair"};
+    int sides[2] = {50, 100}, bad = 0, count = 2 * PLASTICITY_KINDS;
+    for (int k = 0; k < count && !bad; k++)
+        bad = make_with(&u[k], "friction", sides[k / PLASTICITY_KINDS], 1, 1,
+                        kinds[k % PLASTICITY_KINDS]);
+    if (bad || time_all(u, count)) {
+        destroy_all(u, count);
         return 1;
     }
     printf("plasticity, friction set-up (automaton-steps/s, medians of %d calls, round-robin):\n",
            REPEATS);
-    for (int k = 0; k < 4; k += 2) {
-        double off = median(u[k].cpu), on = median(u[k + 1].cpu);
-        printf("  N = %6.0f: none %.3g (wall %.3g), radial_return %.3g (wall %.3g): %.2f x, "
-               "%.0f / %.0f bytes/automaton\n",
-               u[k].n, off, median(u[k].wall), on, median(u[k + 1].wall), on / off,
-               qf_mca_testing_bytes(u[k].m) / u[k].n, qf_mca_testing_bytes(u[k + 1].m) / u[k].n);
+    for (int k = 0; k < count; k += PLASTICITY_KINDS) {
+        double off = median(u[k].cpu);
+        printf("  N = %6.0f: none %.3g (wall %.3g), %.0f bytes/automaton\n", u[k].n, off,
+               median(u[k].wall), qf_mca_testing_bytes(u[k].m) / u[k].n);
+        for (int q = 1; q < PLASTICITY_KINDS; q++) {
+            setup *on = &u[k + q];
+            printf("    %-13s %.3g (wall %.3g): %.2f x, %.0f bytes/automaton\n", kinds[q],
+                   median(on->cpu), median(on->wall), median(on->cpu) / off,
+                   qf_mca_testing_bytes(on->m) / on->n);
+        }
     }
-    destroy_all(u, 4);
+    destroy_all(u, count);
     return 0;
 }
 
