@@ -444,9 +444,9 @@ static void test_pair_block_homogenised_curve(void **state)
     }
     assert_true(first_plastic > 0 && checked > 100);
     print_message("# pair: first yield at increment %zu (e_xx %.5f): sigma_xx %.2f MPa, "
-                  "sigma_vM %.2f MPa (radial return: 306 MPa)\n",
+                  "sigma_vM %.2f MPa (radial return: 306 MPa), eps_p %.3g\n",
                   first_plastic, exx[first_plastic], sxx[first_plastic] / 1e6,
-                  vm[first_plastic] / 1e6);
+                  vm[first_plastic] / 1e6, ep[first_plastic]);
     if (diagonal_yield)
         print_message("# pair: the diagonal pairs yield at increment %zu (e_xx %.5f)\n",
                       diagonal_yield, exx[diagonal_yield]);
