@@ -30,8 +30,10 @@ class MCADomain(SteppingHandle):
     ``apply_strain(exx, eyy)`` deforms a periodic block quasi-statically; the arrays
     (``positions``, ``velocities``, ``angles``, ``omegas``, ``stress``, ``body_ids``,
     ``origin_rows``, ``pairs``, ``velocity_profile``, ``plastic_strain``, ``stress_zz``) are
-    copies. ``plasticity='radial_return'`` makes the automata elastic-plastic. The drive callback may set
-    ``d.velocity`` and ``d.pressure`` of the rigid top row (friction boundary).
+    copies. ``plasticity='radial_return'`` makes the automata elastic-plastic (the von Mises
+    return of each automaton), ``plasticity='pair'`` makes each linked pair a bar on the same
+    uniaxial curve. The drive callback may set ``d.velocity`` and ``d.pressure`` of the rigid top
+    row (friction boundary).
     """
 
     MODEL = "mca"

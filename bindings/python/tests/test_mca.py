@@ -71,8 +71,21 @@ def test_plasticity_readouts():
             szz_elastic = elastic.stress_zz(numpy=False)
         szz = m.stress_zz(numpy=False)
         assert all(a > b for a, b in zip(szz, szz_elastic))
+    # plasticity = pair: the x pairs (two of each automaton's six) are bars on the uniaxial
+    # curve and yield, the diagonals do not; their offset d solves E (exx - d) = sigma_y1 + H d
+    # on the A-B segment, and the readout is the mean over the six pairs, d / 3. No
+    # out-of-plane plastic strain: sigma_zz is the elastic lambda theta.
+    with quasifluid.MCADomain(plasticity="pair", **BLOCK) as m:
+        c = m.config()
+        E, s1, s2 = c["youngs_modulus"], c["elastic_limit"], c["yield_stress"]
+        hardening = (s2 - s1) / (c["yield_strain"] - s2 / E)
+        m.apply_strain(4e-3, 0.0)
+        ep = m.plastic_strain(numpy=False)
+        expected = (E * 4e-3 - s1) / (E + hardening) / 3
+        assert all(abs(v - expected) < 1e-9 * expected for v in ep)
+        assert m.stress_zz(numpy=False) == szz_elastic
     with pytest.raises(errors.Error, match="plasticity"):
-        quasifluid.MCADomain(plasticity="pair", **BLOCK)
+        quasifluid.MCADomain(plasticity="plastic", **BLOCK)
 
 
 def test_periodic_block_is_one_body(block):

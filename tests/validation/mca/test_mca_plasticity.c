@@ -137,6 +137,17 @@ static void uniaxial_increment(block *b, double exx)
     assert_true(fabs(s[1]) <= 1e-7 * fabs(s[0]));
 }
 
+/* Every automaton of the 6 x 6 block has the plastic strain ep: the block stays homogeneous
+ * (no force, no motion). */
+static void assert_homogeneous(const qf_mca *m, double ep)
+{
+    double buffer[36];
+    size_t n = 0;
+    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, buffer, 36, &n), QF_OK, "copy");
+    for (size_t k = 0; k < n; k++)
+        assert_close(buffer[k], ep, 1e-12, 0);
+}
+
 /* sigma_vM where the recorded eps_p reaches target (linear between increments). */
 static double stress_at(const double *ep, const double *vm, size_t count, double target)
 {
@@ -178,12 +189,7 @@ static void test_m6_curve_through_a_b_c(void **state)
     assert_close(a, 306e6, 0, 0.01);
     assert_close(at_b, 480e6, 0, 0.01);
     assert_close(at_c, 552e6, 0, 0.01);
-    /* Every automaton alike: the block stays homogeneous (no force, no motion). */
-    double buffer[36];
-    size_t n = 0;
-    assert_status(qf_mca_copy_array(b.m, QF_MCA_PLASTIC_STRAIN, buffer, 36, &n), QF_OK, "copy");
-    for (size_t k = 0; k < n; k++)
-        assert_close(buffer[k], ep[count - 1], 1e-12, 0);
+    assert_homogeneous(b.m, ep[count - 1]);
     qf_mca_destroy(b.m);
 }
 
@@ -462,11 +468,7 @@ static void test_pair_block_homogenised_curve(void **state)
                           at_b ? "  (radial return's eps_p at B: 480 MPa)"
                                : at_c ? "  (radial return's eps_p at C: 552 MPa)" : "");
     }
-    double buffer[36];
-    size_t n = 0;
-    assert_status(qf_mca_copy_array(b.m, QF_MCA_PLASTIC_STRAIN, buffer, 36, &n), QF_OK, "copy");
-    for (size_t k = 0; k < n; k++)
-        assert_close(buffer[k], ep[count - 1], 1e-12, 0);
+    assert_homogeneous(b.m, ep[count - 1]);
     qf_mca_destroy(b.m);
 }
 
