@@ -5,7 +5,8 @@
  * its equivalent plastic strain passes through A, B and C of the hardening curve), M7
  * (unloading from B: the M2 slope, eps_p at B), the elastic response below yield unchanged,
  * the parameter refused when bad, and a blow-up with plasticity on reported and rolled back.
- * plasticity = pair: the homogenised curve of the same block (its x pairs on the uniaxial
+ * plasticity = pair: one pair alone in a domain through A, B, C, unloading with slope E;
+ * the homogenised curve of the same block (its x pairs on the uniaxial
  * curve; the figures against radial return's), the plastic work of an increment as the drop
  * of the stored energy against an elastic twin, fused, single and split steps bit-identical
  * while pairs yield, and the same elastic bits below yield, refusals and rollback.
@@ -406,6 +407,78 @@ static double uniaxial_curve(double eps)
     return stress[3];
 }
 
+/* Keeps the pair of automata 0 and 1 (along x in the first row) only. */
+static int first_pair_only(size_t i, size_t j, void *context)
+{
+    (void)context;
+    return i == 0 && j == 1;
+}
+
+/* The strain of the single pair (automata 0 and 1 on one row) from the positions. */
+static double pair_strain(const qf_mca *m)
+{
+    double x[72];
+    size_t n = 0;
+    assert_status(qf_mca_copy_array(m, QF_MCA_POSITIONS, x, 72, &n), QF_OK, "positions");
+    assert_true(x[1] == x[3]);
+    return (x[2] - x[0]) / 2.5e-9 - 1.0;
+}
+
+/* Strains the domain affinely in x so that the single pair reaches eps; returns its response
+ * E (eps - kappa), kappa = the readout of automaton 0 (its one linked pair; in tension the
+ * offset equals kappa). */
+static double pair_to(qf_mca *m, double eps, double *kappa)
+{
+    double now = pair_strain(m);
+    assert_status(qf_mca_apply_strain(m, (1.0 + eps) / (1.0 + now) - 1.0, 0), QF_OK,
+                  qf_mca_last_error(m));
+    double buffer[36];
+    size_t n = 0;
+    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, buffer, 36, &n), QF_OK, "copy");
+    *kappa = buffer[0];
+    assert_true(buffer[1] == buffer[0] && buffer[2] == 0.0); /* automata without pairs: 0 */
+    return E_DEFAULT * (pair_strain(m) - *kappa);
+}
+
+/* One pair in a domain (every other link cut; unlinked neighbours out of contact), loaded in
+ * tension through the step's own update (qf_mca_apply_strain): A, B and C of the uniaxial
+ * curve within round-off, unloading from B with slope E and no plastic strain, on the curve
+ * again after reloading, flat at sigma_0 beyond C. */
+static void test_pair_single_pair_in_a_domain(void **state)
+{
+    (void)state;
+    qf_mca *m = create("periodic", "pair", 6, 6);
+    assert_status(qf_mca_testing_keep_bonds(m, first_pair_only, NULL), QF_OK, "keep one pair");
+    double kappa, eps_a = 306e6 / E_DEFAULT, eps_b = 0.015, eps_c = 0.04;
+    assert_close(pair_to(m, eps_a, &kappa), 306e6, 0, 1e-10);
+    assert_true(kappa <= 1e-15);
+    double s = 0;
+    for (int k = 1; k <= 50; k++) {
+        double eps = eps_a + (eps_b - eps_a) * k / 50;
+        s = pair_to(m, eps, &kappa);
+        assert_close(s, uniaxial_curve(pair_strain(m)), 0, 1e-10);
+    }
+    assert_close(s, 480e6, 0, 1e-10);
+    double at_b = s, kappa_b = kappa, strain_b = pair_strain(m);
+    for (int k = 1; k <= 4; k++) {
+        s = pair_to(m, eps_b - 5e-4 * k, &kappa);
+        assert_close((s - at_b) / (pair_strain(m) - strain_b), E_DEFAULT, 0, 1e-9);
+        assert_true(kappa == kappa_b);
+    }
+    for (int k = 0; k <= 50; k++) {
+        double eps = eps_b + (eps_c - eps_b) * k / 50;
+        s = pair_to(m, eps, &kappa);
+        assert_close(s, uniaxial_curve(pair_strain(m)), 0, 1e-10);
+    }
+    assert_close(s, 552e6, 0, 1e-10);
+    s = pair_to(m, 0.045, &kappa);
+    assert_close(s, 552e6, 0, 1e-10);
+    print_message("# pair alone in a domain: s at B %.9g Pa (kappa %.6f), at C and beyond "
+                  "%.9g Pa (kappa %.6f)\n",
+                  at_b, kappa_b, s, kappa);
+    qf_mca_destroy(m);
+}
+
 /*
  * The periodic block of M6 with plasticity = pair, in uniaxial in-plane stress. The pairs
  * along x (two of each automaton's six) carry the load alone until they reach the elastic
@@ -592,6 +665,7 @@ int main(void)
         cmocka_unit_test(test_m6_curve_through_a_b_c), cmocka_unit_test(test_m7_unloading_from_b),
         cmocka_unit_test(test_elastic_below_yield),    cmocka_unit_test(test_steps_split_with_yielding),
         cmocka_unit_test(test_blow_up_restored),       cmocka_unit_test(test_parameter_refused),
+        cmocka_unit_test(test_pair_single_pair_in_a_domain),
         cmocka_unit_test(test_pair_block_homogenised_curve),
         cmocka_unit_test(test_pair_plastic_work_is_the_energy_drop),
         cmocka_unit_test(test_pair_fused_single_split_same_bits),
