@@ -276,6 +276,18 @@ static void test_elastic_below_yield(void **state)
         qf_mca_destroy(elastic[k]);
 }
 
+/* A periodic 8 x 8 block stretched by 2e-3 in x (beyond the elastic limit) and set moving. */
+static qf_mca *stretched_moving_block(const char *plasticity)
+{
+    qf_mca *m = create("periodic", plasticity, 8, 8);
+    assert_status(qf_mca_apply_strain(m, 2e-3, 0), QF_OK, qf_mca_last_error(m));
+    double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
+    for (size_t k = 0; k < 64; k++)
+        vx[k] = 20.0 * sin(0.7 * (double)k);
+    qf_mca_testing_moved(m);
+    return m;
+}
+
 /* Yielding in steps: a stretched periodic block set moving yields in the step's return; one
  * call of n steps and n calls of one give the same state. */
 static void test_steps_split_with_yielding(void **state)
@@ -284,12 +296,7 @@ static void test_steps_split_with_yielding(void **state)
     uint64_t hash[2];
     double ep[2];
     for (int split = 0; split < 2; split++) {
-        qf_mca *m = create("periodic", "radial_return", 8, 8);
-        assert_status(qf_mca_apply_strain(m, 2e-3, 0), QF_OK, qf_mca_last_error(m));
-        double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
-        for (size_t k = 0; k < 64; k++)
-            vx[k] = 20.0 * sin(0.7 * (double)k);
-        qf_mca_testing_moved(m);
+        qf_mca *m = stretched_moving_block("radial_return");
         double before = mean_of(m, QF_MCA_PLASTIC_STRAIN);
         if (split)
             for (int s = 0; s < 60; s++)
@@ -580,12 +587,7 @@ static void test_pair_plastic_work_is_the_energy_drop(void **state)
  * bits, and the pairs yield during the fused blocks. */
 static qf_mca *moving_block(int fuse)
 {
-    qf_mca *m = create("periodic", "pair", 8, 8);
-    assert_status(qf_mca_apply_strain(m, 2e-3, 0), QF_OK, qf_mca_last_error(m));
-    double *vx = qf_mca_testing_array(m, QF_MCA_TESTING_VX);
-    for (size_t k = 0; k < 64; k++)
-        vx[k] = 20.0 * sin(0.7 * (double)k);
-    qf_mca_testing_moved(m);
+    qf_mca *m = stretched_moving_block("pair");
     assert_status(qf_mca_testing_set_fusion(m, fuse, QF_MCA_FUSE_MARGIN), QF_OK, "fusion");
     return m;
 }
