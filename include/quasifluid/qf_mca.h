@@ -213,16 +213,40 @@ QF_API qf_status qf_mca_copy_array(const qf_mca *mca, int which, double *buffer,
 /** Block-averaged homogenised stress (sxx, syy, sxy) over the mobile automata, Pa. */
 QF_API qf_status qf_mca_mean_stress(const qf_mca *mca, double stress[3]);
 
-/** Energies and momentum of the domain (absolute, not per area). */
+/**
+ * Energies and momentum of the domain (absolute, not per area) and its energy ledger since
+ * creation (docs/physics-mca.md, "Energy ledger"): what the loading put in, what was
+ * dissipated, and the residual
+ *
+ *     residual = input_work - (kinetic + elastic - start_energy) - dissipated_energy,
+ *
+ * zero for an exact balance. The kinetic energy counts the free automata and the rigid top's
+ * motion in y; the top's prescribed motion in x is the drive, not kinetic energy.
+ */
 typedef struct qf_mca_energy {
     size_t struct_size; /**< caller sets sizeof(qf_mca_energy) */
     double kinetic;     /**< translational + rotational kinetic energy, J */
     double elastic;     /**< elastic energy of the pairs, J */
     double momentum_x;  /**< total linear momentum, kg m/s */
     double momentum_y;  /**< total linear momentum, kg m/s */
+    /* Appended after the first release's fields (older callers pass a smaller struct_size). */
+    double input_work;  /**< drive_work + normal_work + strain_work, J */
+    double drive_work;  /**< work of the top row's prescribed motion in x on the bodies, the
+                         *   trapezoidal sum of -F_x,top dx over the steps, J */
+    double normal_work; /**< work of the normal load on the top, sum of -F_N dy_top, J */
+    double strain_work; /**< work of the strains applied by qf_mca_apply_strain: the pairs'
+                         *   virial integrated along each affine path (trapezoidal rule), J */
+    double dissipated_energy;   /**< viscous_dissipation + plastic_work + released_energy, J */
+    double viscous_dissipation; /**< sum over steps of dt eta (S/r) |relative contact-point
+                                 *   velocity|^2 of the touching unlinked pairs, J */
+    double plastic_work;    /**< the drop of stored elastic energy at every radial return, J */
+    double released_energy; /**< elastic energy released by breaking bonds, J (0: no pair
+                             *   switches in this version) */
+    double start_energy;    /**< kinetic + elastic at creation, J */
+    double residual;        /**< the ledger's residual (above), J */
 } qf_mca_energy;
 
-/** Copies the energies (set energy->struct_size first). */
+/** Copies the energies and the ledger (set energy->struct_size first). */
 QF_API qf_status qf_mca_energy_get(const qf_mca *mca, qf_mca_energy *energy);
 
 /** Work counters. */

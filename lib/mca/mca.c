@@ -7,10 +7,13 @@
 #include <string.h>
 
 #include "core/message.h"
+#include "mca_energy.h"
 #include "mca_lattice.h"
 #include "mca_neighbours.h"
+#include "mca_plastic.h"
 #include "mca_observe.h"
 #include "mca_sweep.h"
+#include "mca_stress.h"
 #include "mca_top.h"
 
 void qf_mca_destroy(qf_mca *m)
@@ -99,6 +102,8 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->stats.dt = m->dt;
     m->stats.stable_dt = m->stable_dt;
     m->stats.contacts = m->contacts.active;
+    m->scalars.ledger.start_kinetic = qf_mca_kinetic_energy(m);
+    m->scalars.ledger.start_elastic = qf_mca_elastic_energy(m);
     *out = m;
     return QF_OK;
 }
@@ -212,6 +217,7 @@ static void count_step(qf_mca *m, double h)
     m->scalars.step++;
     m->stats.steps = m->scalars.step;
     m->stats.contacts = m->contacts.active;
+    m->scalars.ledger.viscous += h * m->scalars.ledger.viscous_power;
 }
 
 /* The observer after a step that is due one and has not had it in this call (a call that
@@ -330,6 +336,7 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
         again |= !(tally->ymax <= m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d);
     }
     m->contacts.active = tally->active;
+    m->scalars.ledger.viscous_power = tally->viscous_power;
     count_step(m, how->h);
     if (opens_next) {
         /* Step t + 1 keeps the contacts of the block: the block stops when it would not. */
@@ -582,6 +589,10 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
                               "qf_mca_apply_strain: exx = %g, eyy = %g: each must be finite with "
                               "magnitude <= 0.1",
                               exx, eyy);
+    /* The ledger's strain work: the pairs' virial at both ends of the affine path, the end
+     * with the trial (elastic) stresses, before any return. */
+    double before[2], after[2];
+    qf_mca_virial(m, before);
     /* The pairs' rotations (hence u_t) follow from the new positions in qf_mca_forces. */
     for (size_t i = 0; i < m->n; i++) {
         m->x[i] *= 1.0 + exx;
@@ -594,7 +605,12 @@ qf_status qf_mca_apply_strain(qf_mca *m, double exx, double eyy)
         return qf_handle_fail(&m->core, status,
                               "qf_mca_apply_strain: out of memory for the contact list");
     /* A loading increment: with plasticity the automata return to their yield surfaces
-     * before the forces, as in a step. */
-    qf_mca_forces_returned(m);
+     * before the forces, as in a step (the trial stresses first, for the strain work; the
+     * return from the stored pair values gives the bits of the return in the sweep). */
+    qf_mca_forces(m);
+    qf_mca_virial(m, after);
+    m->scalars.ledger.strain_work += qf_mca_stretch_work(exx, eyy, before, after);
+    if (m->coeffs.plastic)
+        qf_mca_pair_stresses_returned(m);
     return QF_OK;
 }

@@ -10,6 +10,7 @@
 #include "mca_config.h"
 #include "mca_fusion.h"
 #include "mca_hardening.h"
+#include "mca_ledger.h"
 #include "mca_pairs.h"
 
 /* A linked pair stretched or squeezed beyond this strain means the step blew up (part 1
@@ -26,6 +27,7 @@ typedef struct mca_scalars {
     double top_x, top_y, top_vy; /* rigid top: x offset, y offset, y velocity */
     double top_fx, top_fy;       /* pair forces on the top row from the bodies, N */
     double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
+    mca_ledger ledger;           /* the energy ledger's sums */
 } mca_scalars;
 
 /* The dynamic arrays of n saved at the start of a call; with plasticity the automata's two

@@ -7,6 +7,7 @@
 
 #include "core/hash.h"
 #include "core/sized.h"
+#include "mca_energy.h"
 #include "mca_observe.h"
 #include "mca_plastic.h"
 #include "mca_stress.h"
@@ -14,9 +15,11 @@
 
 void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
 {
+    /* Energies per unit area of the x-z plane, L_x t_z: per length of the domain and per unit
+     * thickness (with L_x as it is now). */
     double area = m->scalars.lx * m->coeffs.tz;
-    /* NaN for what the domain does not know: the layer depth (part 2), the wear, the
-     * ledgers (part 2) and, in the periodic block, the loading */
+    /* NaN for what the domain does not know: the layer depth, the wear and, in the periodic
+     * block, the loading */
     qf_handle_blank_observation(o);
     o->step = m->scalars.step;
     o->time = m->scalars.time;
@@ -28,8 +31,13 @@ void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
         o->shear_stress = shear;
         o->friction_coefficient = shear / m->drive.pressure;
     }
-    o->kinetic_energy = qf_mca_kinetic_energy(m) / area;
-    o->potential_energy = qf_mca_elastic_energy(m) / area;
+    qf_mca_energy e;
+    qf_mca_ledger_read(m, &e);
+    o->kinetic_energy = e.kinetic / area;
+    /* The stored elastic energy relative to the start (the packing as built stores none). */
+    o->potential_energy = (e.elastic - m->scalars.ledger.start_elastic) / area;
+    o->input_work = e.input_work / area;
+    o->dissipated_energy = e.dissipated_energy / area;
 }
 
 qf_status qf_mca_observe(const qf_mca *m, qf_observation *obs)
@@ -180,8 +188,7 @@ qf_status qf_mca_energy_get(const qf_mca *m, qf_mca_energy *e)
     if (m == NULL || e == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_mca_energy full;
-    full.kinetic = qf_mca_kinetic_energy(m);
-    full.elastic = qf_mca_elastic_energy(m);
+    qf_mca_ledger_read(m, &full);
     double px = 0, py = 0;
     for (size_t i = 0; i < m->n; i++) {
         if (m->kind[i] != MCA_FREE)

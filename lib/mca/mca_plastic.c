@@ -51,6 +51,11 @@ double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, si
     return volume;
 }
 
+double qf_mca_reference_volume(const qf_mca *m, size_t k)
+{
+    return qf_mca_automaton_volume(m, m->bond.r0, SIZE_MAX, k);
+}
+
 /* The return of automaton k: its pairs as it sees them (normal towards the neighbour; the
  * shear stress is the same at both ends), weighted as the Love-Weber average of the stress
  * readout, (r/2) S/V for the normal and (r0/2) S/V for the shear traction, over the volume V
@@ -88,6 +93,10 @@ static void return_automaton(qf_mca *m, const pair_values *v, size_t k)
                          count, ends, &ret);
     m->return_scale[k] = ret.scale;
     m->return_mean[k] = ret.mean;
+    if (ret.scale != 1.0) /* the ledger: the drop of the out-of-plane energy (mca_return.h) */
+        m->scalars.ledger.plastic += qf_mca_zz_plastic_work(
+            coeffs->G, qf_mca_reference_volume(m, k), -2.0 * coeffs->G * m->zz_plastic_strain[k],
+            ret.zz_plastic_increment);
     m->plastic_strain[k] += ret.plastic_increment;
     m->zz_plastic_strain[k] += ret.zz_plastic_increment;
 }
@@ -99,7 +108,7 @@ void qf_mca_plastic_return(qf_mca *m, int stored)
     for (size_t k = 0; k < m->n; k++)
         return_automaton(m, &v, k);
     mca_bonds *bd = &m->bond;
-    double G = m->coeffs.G;
+    double G = m->coeffs.G, hl = 0.5 * m->coeffs.lambda, work = 0.0;
     for (size_t b = 0; b < m->nbonds; b++) {
         size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
         mca_return at_i = {.scale = m->return_scale[i], .mean = m->return_mean[i]};
@@ -111,5 +120,10 @@ void qf_mca_plastic_return(qf_mca *m, int stored)
                                     m->trial_sn[b], m->trial_tau[b], &d_eps, &d_u);
         bd->eps_p[b] += d_eps;
         bd->u_p[b] += d_u;
+        /* The ledger: the drop of the pair's stored energy (mca_return.h). */
+        double sn_elastic = m->trial_sn[b] - hl * (m->theta[i] + m->theta[j]);
+        work += qf_mca_pair_plastic_work(G, m->coeffs.S, bd->r0[b], sn_elastic, m->trial_tau[b],
+                                         d_eps, d_u);
     }
+    m->scalars.ledger.plastic += work;
 }

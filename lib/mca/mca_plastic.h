@@ -20,6 +20,13 @@ void qf_mca_plastic_return(qf_mca *m, int stored);
  * out-of-plane energy is counted in, so that the two agree bit for bit. */
 double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, size_t k);
 
+/* The same volume at the pairs' reference distances r0: the volume the out-of-plane elastic
+ * energy V G eps_p,zz^2 of automaton k is counted in, constant between changes of its pairs
+ * like the factor S r0 of the pair terms, so that the stored energy is a potential of the pair
+ * forces (the energy ledger; the current volume would change the energy with no force doing
+ * work). */
+double qf_mca_reference_volume(const qf_mca *m, size_t k);
+
 /* The out-of-plane stress lambda theta - 2G eps_p,zz of automaton k, Pa (plane strain; the
  * elastic value lambda theta without plasticity). */
 double qf_mca_zz_stress(const qf_mca *m, size_t k);

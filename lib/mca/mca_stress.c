@@ -56,14 +56,13 @@ static double elastic_shear_displacement(const mca_bonds *bd, size_t b)
 }
 
 /* The energy V G eps_p,zz^2 of the out-of-plane elastic strain -eps_p,zz that plane strain
- * locks into a yielded automaton, V the volume its return uses (mca_plastic.c). */
+ * locks into a yielded automaton, V its reference volume (mca_plastic.h). */
 static double zz_energy(const qf_mca *m)
 {
-    const mca_bonds *bd = &m->bond;
     double w = 0.0;
     for (size_t k = 0; m->zz_plastic_strain && k < m->n; k++) {
         double z = m->zz_plastic_strain[k];
-        w += qf_mca_automaton_volume(m, bd->r, SIZE_MAX, k) * m->coeffs.G * z * z;
+        w += qf_mca_reference_volume(m, k) * m->coeffs.G * z * z;
     }
     return w;
 }

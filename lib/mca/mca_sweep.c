@@ -178,7 +178,7 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
  * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
  * velocities (docs/physics-mca.md §4). */
-static void contact_force(const qf_mca *m, mca_contact *p)
+static void contact_force(const qf_mca *m, mca_contact *p, double *viscous_power)
 {
     const mca_coeffs *coeffs = &m->coeffs;
     p->fx = p->fy = p->torque = 0.0;
@@ -198,6 +198,9 @@ static void contact_force(const qf_mca *m, mca_contact *p)
             wy -= w * p->nx;
         }
         double damping = coeffs->eta * S / p->r;
+        /* The power the viscous force dissipates, damping |w|^2 (torques included: the
+         * energy ledger's viscous term). */
+        *viscous_power += damping * (wx * wx + wy * wy);
         double vfx = damping * wx, vfy = damping * wy;
         fx += vfx;
         fy += vfy;
@@ -212,7 +215,8 @@ static void contact_force(const qf_mca *m, mca_contact *p)
 
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
  * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs. */
-static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyond, size_t *active)
+static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyond, size_t *active,
+                         double *viscous_power)
 {
     const mca_coeffs *coeffs = &m->coeffs;
     mca_bonds *bd = &m->bond;
@@ -241,7 +245,7 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
         if (m->contacts.inc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
         mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
-        contact_force(m, p);
+        contact_force(m, p, viscous_power);
         *active += (size_t)p->active;
     }
 }
@@ -385,7 +389,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 qf_mca_plastic_return(m, !how->kinematics);
             clip(q - 3 * R, n, &lo, &hi);
             if (lo < hi)
-                stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
+                stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active,
+                             &k->viscous_power);
             clip(q - 4 * R, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
@@ -400,6 +405,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                                .moved2 = tally[steps - 1].moved2,
                                .stride2 = tally[steps - 1].stride2};
     m->contacts.active = active;
+    m->scalars.ledger.viscous_power = tally[steps - 1].viscous_power;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);
     /* The largest strain and its pair only matter beyond the blow-up strain: the screen
@@ -434,9 +440,9 @@ void qf_mca_forces(qf_mca *m)
     qf_mca_sweep(m, &how);
 }
 
-void qf_mca_forces_returned(qf_mca *m)
+void qf_mca_pair_stresses_returned(qf_mca *m)
 {
-    mca_sweep how = {.kinematics = 1, .plastic_return = m->coeffs.plastic};
+    mca_sweep how = {.kinematics = 0, .plastic_return = m->coeffs.plastic};
     qf_mca_sweep(m, &how);
 }
 

@@ -17,6 +17,7 @@ typedef struct mca_tally {
     double moved2;       /* the largest squared displacement since the rebuild at the
                           * positions the next step's drift will give (free automata) */
     double stride2;      /* the largest squared displacement of that drift */
+    double viscous_power; /* dissipated by the viscous forces at this step's evaluation, W */
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
@@ -54,11 +55,12 @@ int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep 
 /* Pair kinematics (advancing each bond's rotation from its last normal) and forces and
  * torques at the current positions and angles. */
 void qf_mca_forces(qf_mca *m);
-/* The same with the radial return of the automata before the forces when the domain is
- * plastic (a loading increment); qf_mca_forces otherwise. */
-void qf_mca_forces_returned(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);
+/* The same with the radial return of the automata before the forces when the domain is
+ * plastic (a loading increment after qf_mca_forces: the same bits as a return in a step);
+ * qf_mca_pair_stresses otherwise. */
+void qf_mca_pair_stresses_returned(qf_mca *m);
 /* Stores r, eps and u_t of every linked pair at the current positions (the same bits as the
  * sweep computed): what the observers read. */
 void qf_mca_measure_pairs(qf_mca *m);

@@ -50,19 +50,31 @@ static double top_shift(const qf_mca *m, double h)
     return m->drive.velocity * (qf_mca_ramp_integral(m, t1) - qf_mca_ramp_integral(m, t0));
 }
 
+/* The normal load on the top, N. */
+static double normal_force(const qf_mca *m)
+{
+    return m->drive.pressure * m->scalars.lx * m->coeffs.tz;
+}
+
 /* The top's y velocity after a half kick of a step h by the net normal force (the pair
  * forces from the bodies against the load). */
 static double top_vy_kicked(const qf_mca *m, double h)
 {
-    double fn = m->drive.pressure * m->scalars.lx * m->coeffs.tz;
-    return m->scalars.top_vy + 0.5 * h * (m->scalars.top_fy - fn) / m->top_mass;
+    return m->scalars.top_vy + 0.5 * h * (m->scalars.top_fy - normal_force(m)) / m->top_mass;
 }
 
+/* The ledger's input over a step (mca_ledger.h): the load does -F_N dy on the top; the top
+ * row moved by dx does -F_x dx on the bodies, F_x the force of the bodies on it, taken as the
+ * mean of its values at both ends of the step (half at the opening, half at the closing). */
 void qf_mca_top_open(qf_mca *m, double h)
 {
+    mca_ledger *ledger = &m->scalars.ledger;
     double x1 = m->scalars.top_x + top_shift(m, h);
     double vhalf = (x1 - m->scalars.top_x) / h;
+    ledger->top_shift = x1 - m->scalars.top_x;
+    ledger->drive_work -= 0.5 * m->scalars.top_fx * ledger->top_shift;
     m->scalars.top_vy = top_vy_kicked(m, h);
+    ledger->normal_work -= normal_force(m) * (h * m->scalars.top_vy);
     m->scalars.top_y += h * m->scalars.top_vy;
     m->scalars.top_x = x1;
     qf_mca_top_place(m, vhalf);
@@ -71,6 +83,7 @@ void qf_mca_top_open(qf_mca *m, double h)
 void qf_mca_top_close(qf_mca *m, double h)
 {
     qf_mca_top_sum_forces(m);
+    m->scalars.ledger.drive_work -= 0.5 * m->scalars.top_fx * m->scalars.ledger.top_shift;
     m->scalars.top_vy = top_vy_kicked(m, h);
     qf_mca_top_place(m, m->drive.velocity * qf_mca_ramp(m, m->scalars.time + h));
 }

@@ -263,10 +263,21 @@ MCA_ENERGY_ROWS = [
     ("elastic", c_double, "J", "elastic energy of the pairs"),
     ("momentum_x", c_double, "kg m/s", "total linear momentum, x"),
     ("momentum_y", c_double, "kg m/s", "total linear momentum, y"),
+    ("input_work", c_double, "J", "drive_work + normal_work + strain_work"),
+    ("drive_work", c_double, "J", "work of the top row's prescribed motion in x"),
+    ("normal_work", c_double, "J", "work of the normal load on the top"),
+    ("strain_work", c_double, "J", "work of the applied strains"),
+    ("dissipated_energy", c_double, "J", "viscous_dissipation + plastic_work + released_energy"),
+    ("viscous_dissipation", c_double, "J", "dissipated by the viscous forces"),
+    ("plastic_work", c_double, "J", "drop of stored elastic energy at the radial returns"),
+    ("released_energy", c_double, "J", "released by breaking bonds"),
+    ("start_energy", c_double, "J", "kinetic + elastic at creation"),
+    ("residual", c_double, "J", "input_work - (kinetic + elastic - start_energy) - "
+     "dissipated_energy"),
 ]
 MCAEnergyStruct = _structure("MCAEnergyStruct", MCA_ENERGY_ROWS, "qf_mca_energy")
 MCAEnergy = _record("MCAEnergy", MCA_ENERGY_ROWS,
-                    "Energies and momentum of an MCA domain, absolute (qf_mca_energy).")
+                    "Energies and energy ledger of an MCA domain, absolute (qf_mca_energy).")
 # qf_mca.h has no qf_mca_energy_size(): this mirror cannot be checked at load (the library
 # checks struct_size on each call); qf_mca_stats is checked with qf_mca_stats_size().
 

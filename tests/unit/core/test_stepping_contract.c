@@ -283,8 +283,8 @@ static size_t unknown_fields(size_t k, size_t *at)
     case 0: /* chain */
         F(wear_velocity), F(worn_depth);
         break;
-    case 1: /* mca (friction set-up): the layer (part 2), the wear, the ledgers */
-        F(layer_depth), F(wear_velocity), F(worn_depth), F(input_work), F(dissipated_energy);
+    case 1: /* mca (friction set-up): the layer, the wear */
+        F(layer_depth), F(wear_velocity), F(worn_depth);
         break;
     case 2: /* surface */
         F(normal_stress), F(shear_stress), F(friction_coefficient), F(wear_velocity),

@@ -1,0 +1,196 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The energy ledger of the MCA domain (qf_mca_energy, docs/physics-mca.md "Energy ledger"):
+ *  - quasi-static cyclic shear of a plastic periodic block at eta = 0: the work of the applied
+ *    strains equals the stored energy plus the plastic work to 1e-9 of the input, and the
+ *    residual is the trapezoidal rule's (it falls as the square of the increment);
+ *  - one radial return: the plastic work equals the drop of stored energy to round-off;
+ *  - the friction set-up under its normal load: the residual is velocity Verlet's, O(dt^2);
+ *  - the observation's energies are the ledger's per unit area L_x t_z.
+ */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "qf_test.h"
+#include "quasifluid/quasifluid.h"
+
+static qf_mca_config block_config(const char *plasticity)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set_string(&c, "boundary", "periodic"), QF_OK, c.last_error);
+    assert_status(qf_mca_config_set_string(&c, "plasticity", plasticity), QF_OK, c.last_error);
+    c.columns = 6;
+    c.rows = 6;
+    c.viscous_forces = 0; /* eta = 0 */
+    return c;
+}
+
+static qf_mca *create(const qf_mca_config *c)
+{
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(c, &m, msg, sizeof msg), QF_OK, msg);
+    return m;
+}
+
+static qf_mca_energy energy_of(const qf_mca *m)
+{
+    qf_mca_energy e = {.struct_size = sizeof e};
+    assert_status(qf_mca_energy_get(m, &e), QF_OK, qf_mca_last_error(m));
+    return e;
+}
+
+/* Pure shear: stretches 1 + g in x and 1 - g in y of the block as built, reached from g in
+ * increments of at most `increment` (each an affine step of qf_mca_apply_strain). */
+static void shear_to(qf_mca *m, double *g, double target, double increment)
+{
+    while (*g != target) {
+        double next = target > *g ? fmin(*g + increment, target) : fmax(*g - increment, target);
+        double exx = (1.0 + next) / (1.0 + *g) - 1.0, eyy = (1.0 - next) / (1.0 - *g) - 1.0;
+        assert_status(qf_mca_apply_strain(m, exx, eyy), QF_OK, qf_mca_last_error(m));
+        *g = next;
+    }
+}
+
+/* Two cycles of pure shear to +-4e-3 (about 3.6 times the strain of first yield, 1.1e-3 at
+ * the 480 MPa grade) and back to 0, in increments of `increment`. */
+static qf_mca_energy cyclic_shear(double increment)
+{
+    qf_mca_config c = block_config("radial_return");
+    qf_mca *m = create(&c);
+    double g = 0.0;
+    for (int cycle = 0; cycle < 2; cycle++) {
+        shear_to(m, &g, 4e-3, increment);
+        shear_to(m, &g, -4e-3, increment);
+    }
+    shear_to(m, &g, 0.0, increment);
+    qf_mca_energy e = energy_of(m);
+    qf_mca_destroy(m);
+    return e;
+}
+
+/*
+ * What is exact: the perfect periodic packing stays homogeneous, so the forces vanish by
+ * symmetry and nothing moves (kinetic energy 0); each return removes exactly the energy its
+ * offsets take out of the stored energy (to round-off); between returns the stored energy is
+ * an exact potential of the pair forces. What is not: the strain work is the virial integrated
+ * by the trapezoidal rule along each affine increment, whose error is O(increment^2) per unit
+ * work: 7.8e-11 of the input at increments of 5e-5, 3.1e-10 at 1e-4 (measured).
+ */
+static void test_cyclic_shear_closes(void **state)
+{
+    (void)state;
+    qf_mca_energy fine = cyclic_shear(5e-5), coarse = cyclic_shear(1e-4);
+    double relative = fine.residual / fine.input_work;
+    print_message("# cyclic shear: input %.6g J, stored %.6g J, plastic %.6g J, residual %.3g "
+                  "(relative %.3g; %.3g at twice the increment)\n",
+                  fine.input_work, fine.elastic, fine.plastic_work, fine.residual, relative,
+                  coarse.residual / coarse.input_work);
+    assert_true(fine.kinetic == 0.0 && fine.viscous_dissipation == 0.0);
+    assert_true(fine.input_work == fine.strain_work && fine.drive_work == 0.0);
+    /* The cycles are plastic: the hysteresis takes most of the input. */
+    assert_true(fine.plastic_work > 0.5 * fine.input_work);
+    assert_true(fabs(relative) < 1e-9);
+    /* The residual is the quadrature's: twice the increment, about four times the residual. */
+    double ratio = coarse.residual / fine.residual;
+    assert_true(ratio > 3.0 && ratio < 5.0);
+}
+
+/* One return, in uniaxial strain (the out-of-plane plastic strain takes part): the plastic
+ * domain and an elastic twin take the same affine increments, so before the return the
+ * plastic one is in the elastic twin's state, and the energy the return takes out is the
+ * difference of the two stored energies. */
+static void test_plastic_work_of_one_return(void **state)
+{
+    (void)state;
+    qf_mca_config cp = block_config("radial_return"), ce = block_config("none");
+    qf_mca *plastic = create(&cp), *elastic = create(&ce);
+    const double strains[2] = {1e-3, 2e-3}; /* below first yield, then beyond it */
+    for (int k = 0; k < 2; k++) {
+        assert_status(qf_mca_apply_strain(plastic, strains[k], 0.0), QF_OK, "plastic block");
+        assert_status(qf_mca_apply_strain(elastic, strains[k], 0.0), QF_OK, "elastic block");
+        qf_mca_energy p = energy_of(plastic), e = energy_of(elastic);
+        /* The same path to the trial state: the same strain work, to the bit. */
+        assert_memory_equal(&p.strain_work, &e.strain_work, sizeof(double));
+        if (k == 0) {
+            assert_true(p.plastic_work == 0.0 && p.elastic == e.elastic);
+            continue;
+        }
+        double drop = e.elastic - p.elastic;
+        print_message("# one return: trial energy %.9g J, drop %.9g J, plastic work %.9g J, "
+                      "difference %.3g J\n",
+                      e.elastic, drop, p.plastic_work, p.plastic_work - drop);
+        assert_true(drop > 0.1 * e.elastic); /* a real return, not round-off */
+        /* Round-off: a few units in the last place of the energies subtracted. */
+        assert_true(fabs(p.plastic_work - drop) <= 16 * 2.2e-16 * e.elastic);
+    }
+    qf_mca_destroy(plastic);
+    qf_mca_destroy(elastic);
+}
+
+/* The friction set-up (12 x 12, elastic, no viscosity) under its normal load, started
+ * abruptly: the top falls onto the bodies and rings. Run for 20 ps at dt = `fraction` of the
+ * stability limit; the ledger's residual relative to the input. */
+static double loaded_residual(double fraction, qf_mca_energy *out)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set_string(&c, "boundary", "friction"), QF_OK, c.last_error);
+    c.columns = 12;
+    c.rows = 12;
+    c.viscous_forces = 0;
+    c.velocity = 0.0;
+    double elastic, viscous;
+    assert_status(qf_mca_stable_dt(&c, &elastic, &viscous), QF_OK, "stable dt");
+    c.dt = fraction * fmin(elastic, viscous);
+    qf_mca *m = create(&c);
+    assert_status(qf_mca_advance(m, 2e-11), QF_OK, qf_mca_last_error(m));
+    *out = energy_of(m);
+    qf_observation o = {.struct_size = sizeof o};
+    assert_status(qf_mca_observe(m, &o), QF_OK, qf_mca_last_error(m));
+    /* The observation: the ledger per unit area of the x-z plane. */
+    double area = 12 * c.diameter * c.diameter; /* L_x t_z, t_z = d */
+    assert_true(fabs(o.input_work * area - out->input_work) <= 1e-14 * out->input_work);
+    assert_true(fabs(o.kinetic_energy * area - out->kinetic) <= 1e-14 * out->kinetic);
+    assert_true(fabs(o.potential_energy * area - (out->elastic - out->start_energy)) <=
+                1e-14 * out->elastic);
+    assert_true(o.dissipated_energy == 0.0);
+    qf_mca_destroy(m);
+    return out->residual / out->input_work;
+}
+
+/*
+ * Velocity Verlet's energy error is O(dt^2): halving dt quarters the residual. Measured:
+ * 8.2e-5, 2.0e-5 and 5.1e-6 of the input at 0.4, 0.2 and 0.1 of the stability limit (ratios
+ * 4.0 and 4.0). The bounds: ratios within [3.5, 4.5] (order 1.8 to 2.2), and the finest
+ * residual below 1e-5 (twice the measured one: the run is deterministic, the margin is for
+ * changes of the set-up's defaults).
+ */
+static void test_loaded_friction_residual_is_verlets(void **state)
+{
+    (void)state;
+    qf_mca_energy e[3];
+    double r[3] = {loaded_residual(0.4, &e[0]), loaded_residual(0.2, &e[1]),
+                   loaded_residual(0.1, &e[2])};
+    print_message("# loaded friction set-up, 20 ps: input %.6g J (normal load), residual "
+                  "%.3g / %.3g / %.3g of it at dt = 0.4 / 0.2 / 0.1 of the limit\n",
+                  e[2].input_work, r[0], r[1], r[2]);
+    assert_true(e[2].normal_work > 0.0 && e[2].drive_work == 0.0);
+    for (int k = 0; k < 2; k++) {
+        double ratio = r[k] / r[k + 1];
+        assert_true(ratio > 3.5 && ratio < 4.5);
+    }
+    assert_true(fabs(r[2]) < 1e-5);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_cyclic_shear_closes),
+        cmocka_unit_test(test_plastic_work_of_one_return),
+        cmocka_unit_test(test_loaded_friction_residual_is_verlets),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
