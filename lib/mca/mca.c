@@ -217,7 +217,7 @@ static void count_step(qf_mca *m, double h)
     m->scalars.step++;
     m->stats.steps = m->scalars.step;
     m->stats.contacts = m->contacts.active;
-    m->scalars.ledger.viscous += h * m->scalars.ledger.viscous_power;
+    m->scalars.ledger.viscous += 0.5 * h * m->scalars.ledger.viscous_power;
 }
 
 /* The observer after a step that is due one and has not had it in this call (a call that
@@ -243,6 +243,16 @@ static qf_status rebuild_contacts(qf_mca *m)
     return status != QF_OK ? status : qf_mca_size_ring(m);
 }
 
+/* Before a rebuild of the contacts, which forgets their forces: the energy the last forces
+ * dissipate at the opening half kick of a step h (the sweep counts it otherwise). */
+static void viscous_opening(qf_mca *m, double h)
+{
+    double power = 0.0;
+    for (size_t c = 0; m->coeffs.viscous && c < m->contacts.count; c++)
+        power += qf_mca_viscous_opening_power(m, &m->contacts.list[c]);
+    m->scalars.ledger.viscous += 0.5 * h * power;
+}
+
 /* The opening half of a step h: the top's update and, unless the previous sweep predicted
  * that the drift moves no free automaton beyond the skin test (then it joins the sweep,
  * how->drift) and the rigid ones have not moved beyond it either, the drift and the
@@ -265,6 +275,7 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
     if (!how->drift) {
         drift_all(m, how->hm, how->hj, h);
         if (qf_mca_needs_rebuild(m)) {
+            viscous_opening(m, h);
             qf_status status = rebuild_contacts(m);
             if (status != QF_OK)
                 return qf_handle_fail(&m->core, status,

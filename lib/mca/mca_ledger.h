@@ -18,7 +18,7 @@ typedef struct mca_ledger {
     double released;    /* released by breaking bonds, J (no pair breaks without switching) */
     double start_kinetic, start_elastic; /* kinetic and stored elastic energy at creation, J */
     /* Within a step: the top's x shift (its closing half of the drive work) and the power the
-     * viscous forces of the last force evaluation dissipate, W. */
+     * viscous forces dissipate at the step's two half kicks (mca_sweep.h), W. */
     double top_shift, viscous_power;
 } mca_ledger;
 

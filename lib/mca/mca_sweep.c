@@ -112,14 +112,32 @@ static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
         qf_mca_kick_drift(a, z, m->angle, m->omega, m->torque, how->hj, how->h);
 }
 
-/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi). */
-static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
+double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
+{
+    if (!p->active)
+        return 0.0;
+    const mca_coeffs *coeffs = &m->coeffs;
+    size_t i = (size_t)p->i, j = (size_t)p->j;
+    /* The viscous part of the force on the i end (the rest is the normal stress's). */
+    double vfx = p->fx - coeffs->S * p->sn * p->nx, vfy = p->fy - coeffs->S * p->sn * p->ny;
+    double power = vfx * (m->vx[j] - m->vx[i]) + vfy * (m->vy[j] - m->vy[i]);
+    if (coeffs->rotation)
+        power -= p->torque * (m->omega[i] + m->omega[j]);
+    return power;
+}
+
+/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi); in a step
+ * with viscous forces (viscous_power not NULL), the power of the contacts' forces of the last
+ * evaluation at the velocities of the step's opening half kick, before the new geometry. */
+static void stage_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_power)
 {
     mca_bonds *bd = &m->bond;
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         if (m->contacts.inc[q] & 1)
             continue;
         mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        if (viscous_power)
+            *viscous_power += qf_mca_viscous_opening_power(m, p);
         geometry(m, p);
         p->active = p->r < p->r0;
     }
@@ -379,7 +397,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 stage_drift(m, lo, hi, how);
             clip(q - R, n, &lo, &hi);
             if (how->kinematics && lo < hi)
-                stage_kinematics(m, lo, hi);
+                stage_kinematics(m, lo, hi,
+                                 how->kick && m->coeffs.viscous ? &k->viscous_power : NULL);
             clip(q - 2 * R, n, &lo, &hi);
             if (lo < hi)
                 stage_strains(m, lo, hi, !how->kinematics);

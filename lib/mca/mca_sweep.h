@@ -17,7 +17,11 @@ typedef struct mca_tally {
     double moved2;       /* the largest squared displacement since the rebuild at the
                           * positions the next step's drift will give (free automata) */
     double stride2;      /* the largest squared displacement of that drift */
-    double viscous_power; /* dissipated by the viscous forces at this step's evaluation, W */
+    /* The power the viscous forces dissipate at the two half kicks of the step: the new
+     * forces at the velocities they were formed from (the closing kick's), the last step's at
+     * the velocities after the opening kick (before a rebuild: qf_mca_viscous_opening_power),
+     * W; the step dissipates h/2 times it. */
+    double viscous_power;
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
@@ -43,6 +47,9 @@ struct mca_sweep {
     mca_between_steps *between_steps; /* fused: called with context between the steps */
     void *context;
 };
+/* The power contact p's viscous force of the last evaluation dissipates at the current
+ * velocities, W (0 when it is not touching). */
+double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p);
 /* Runs a sweep; returns 1 when the state screen found an automaton to look at. */
 int qf_mca_sweep(qf_mca *m, const mca_sweep *how);
 /* Runs how->steps steps in one pass when how->fused (else one sweep), tally[t] what step t

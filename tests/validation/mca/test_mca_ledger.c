@@ -5,7 +5,9 @@
  *    strains equals the stored energy plus the plastic work to 1e-9 of the input, and the
  *    residual is the trapezoidal rule's (it falls as the square of the increment);
  *  - one radial return: the plastic work equals the drop of stored energy to round-off;
- *  - the friction set-up under its normal load: the residual is velocity Verlet's, O(dt^2);
+ *  - the friction set-up under its normal load: the residual is velocity Verlet's, O(dt^2),
+ *    viscous forces included; O(dt) with plasticity (the return's splitting); sliding with
+ *    everything on, bounded;
  *  - the observation's energies are the ledger's per unit area L_x t_z.
  */
 #include <math.h>
@@ -130,59 +132,136 @@ static void test_plastic_work_of_one_return(void **state)
     qf_mca_destroy(elastic);
 }
 
-/* The friction set-up (12 x 12, elastic, no viscosity) under its normal load, started
- * abruptly: the top falls onto the bodies and rings. Run for 20 ps at dt = `fraction` of the
- * stability limit; the ledger's residual relative to the input. */
-static double loaded_residual(double fraction, qf_mca_energy *out)
+/* A run of the friction set-up: `side` x `side` automata at the default material with the
+ * viscous forces, `plasticity`, the top driven at `velocity` (ramped up over a quarter of the
+ * run) under the default load, started abruptly (the top falls onto the bodies and rings),
+ * for `duration` at dt = `fraction` of the stability limit (here the viscous one). Returns the
+ * ledger's residual relative to the input. */
+typedef struct friction_run {
+    int side;
+    const char *plasticity;
+    double velocity, duration;
+} friction_run;
+
+static double friction_residual(const friction_run *run, double fraction, qf_mca_energy *out)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
     assert_status(qf_mca_config_set_string(&c, "boundary", "friction"), QF_OK, c.last_error);
-    c.columns = 12;
-    c.rows = 12;
-    c.viscous_forces = 0;
-    c.velocity = 0.0;
+    assert_status(qf_mca_config_set_string(&c, "plasticity", run->plasticity), QF_OK,
+                  c.last_error);
+    c.columns = run->side;
+    c.rows = run->side;
+    c.velocity = run->velocity;
+    c.ramp_time = 0.25 * run->duration;
     double elastic, viscous;
     assert_status(qf_mca_stable_dt(&c, &elastic, &viscous), QF_OK, "stable dt");
     c.dt = fraction * fmin(elastic, viscous);
     qf_mca *m = create(&c);
-    assert_status(qf_mca_advance(m, 2e-11), QF_OK, qf_mca_last_error(m));
+    assert_status(qf_mca_advance(m, run->duration), QF_OK, qf_mca_last_error(m));
     *out = energy_of(m);
     qf_observation o = {.struct_size = sizeof o};
     assert_status(qf_mca_observe(m, &o), QF_OK, qf_mca_last_error(m));
-    /* The observation: the ledger per unit area of the x-z plane. */
-    double area = 12 * c.diameter * c.diameter; /* L_x t_z, t_z = d */
+    /* The observation: the ledger per unit area of the x-z plane, L_x t_z (t_z = d). */
+    double area = run->side * c.diameter * c.diameter;
     assert_true(fabs(o.input_work * area - out->input_work) <= 1e-14 * out->input_work);
+    assert_true(fabs(o.dissipated_energy * area - out->dissipated_energy) <=
+                1e-14 * out->dissipated_energy);
     assert_true(fabs(o.kinetic_energy * area - out->kinetic) <= 1e-14 * out->kinetic);
     assert_true(fabs(o.potential_energy * area - (out->elastic - out->start_energy)) <=
                 1e-14 * out->elastic);
-    assert_true(o.dissipated_energy == 0.0);
     qf_mca_destroy(m);
     return out->residual / out->input_work;
 }
 
+/* The residuals at `count` steps, each half the one before, from `fraction`. */
+static void residuals(const friction_run *run, double fraction, int count, double *r,
+                      qf_mca_energy *last)
+{
+    for (int k = 0; k < count; k++, fraction *= 0.5)
+        r[k] = friction_residual(run, fraction, last);
+}
+
 /*
- * Velocity Verlet's energy error is O(dt^2): halving dt quarters the residual. Measured:
- * 8.2e-5, 2.0e-5 and 5.1e-6 of the input at 0.4, 0.2 and 0.1 of the stability limit (ratios
- * 4.0 and 4.0). The bounds: ratios within [3.5, 4.5] (order 1.8 to 2.2), and the finest
- * residual below 1e-5 (twice the measured one: the run is deterministic, the margin is for
- * changes of the set-up's defaults).
+ * Elastic, under the load only (the contacts between the bodies stay the same ones): the
+ * residual is velocity Verlet's, O(dt^2): halving dt quarters it. The viscous forces count
+ * exactly what they take at the two half kicks around their evaluation (docs/physics-mca.md),
+ * so they keep the order. Measured: 1.02e-6, 2.55e-7 and 6.4e-8 of the input at 0.4, 0.2 and
+ * 0.1 of the limit (ratios 4.0 and 4.0). Bounds: ratios within [3.5, 4.5] (order 1.8 to 2.2);
+ * the finest residual below 1.3e-7 (twice the measured one: the run is deterministic, the
+ * margin is for changes of the set-up's defaults).
  */
 static void test_loaded_friction_residual_is_verlets(void **state)
 {
     (void)state;
-    qf_mca_energy e[3];
-    double r[3] = {loaded_residual(0.4, &e[0]), loaded_residual(0.2, &e[1]),
-                   loaded_residual(0.1, &e[2])};
-    print_message("# loaded friction set-up, 20 ps: input %.6g J (normal load), residual "
-                  "%.3g / %.3g / %.3g of it at dt = 0.4 / 0.2 / 0.1 of the limit\n",
-                  e[2].input_work, r[0], r[1], r[2]);
-    assert_true(e[2].normal_work > 0.0 && e[2].drive_work == 0.0);
+    friction_run run = {.side = 12, .plasticity = "none", .velocity = 0.0, .duration = 2e-11};
+    qf_mca_energy e;
+    double r[3];
+    residuals(&run, 0.4, 3, r, &e);
+    print_message("# loaded friction set-up, 20 ps: input %.6g J (normal load), viscous %.3g J, "
+                  "residual %.3g / %.3g / %.3g of the input at dt = 0.4 / 0.2 / 0.1 of the "
+                  "limit\n",
+                  e.input_work, e.viscous_dissipation, r[0], r[1], r[2]);
+    assert_true(e.normal_work > 0.0 && e.drive_work == 0.0 && e.viscous_dissipation > 0.0);
     for (int k = 0; k < 2; k++) {
         double ratio = r[k] / r[k + 1];
         assert_true(ratio > 3.5 && ratio < 4.5);
     }
-    assert_true(fabs(r[2]) < 1e-5);
+    assert_true(fabs(r[2]) < 1.3e-7);
+}
+
+/*
+ * With plasticity the residual is O(dt): the return at the end of each step splits the plastic
+ * flow from the motion, and the kicks use the returned forces where the stored energy rose along
+ * the trial path (a first-order splitting). Measured under the load only: -2.42e-4, -1.22e-4 and
+ * -6.14e-5 at 0.4, 0.2 and 0.1 of the limit, ratios 1.98 and 1.99. Bounds: ratios within
+ * [1.7, 2.3] (order 0.77 to 1.2).
+ */
+static void test_plastic_friction_residual_is_first_order(void **state)
+{
+    (void)state;
+    friction_run run = {
+        .side = 12, .plasticity = "radial_return", .velocity = 0.0, .duration = 2e-11};
+    qf_mca_energy e;
+    double r[3];
+    residuals(&run, 0.4, 3, r, &e);
+    print_message("# loaded plastic friction set-up, 20 ps: plastic work %.3g of the input, "
+                  "residual %.3g / %.3g / %.3g\n",
+                  e.plastic_work / e.input_work, r[0], r[1], r[2]);
+    assert_true(e.plastic_work > 0.1 * e.input_work);
+    for (int k = 0; k < 2; k++) {
+        double ratio = r[k] / r[k + 1];
+        assert_true(ratio > 1.7 && ratio < 2.3);
+    }
+}
+
+/*
+ * Everything on and sliding (8 x 8, 20 m/s, plastic, viscous, rotating, 50 ps): the residual
+ * has the return's O(dt) part and a part that does not fall with dt: when an automaton's count
+ * of touching pairs changes, its volumetric strain theta = (2/N) sum eps jumps, and so does the
+ * stored energy, with no force doing the work (in an elastic sliding run of 12 x 12 over 0.2 ns
+ * this is 1.35 % of the input at any dt; crediting the jumps, the residual falls to 0.07 %).
+ * Measured here: -5.5e-3 and -3.3e-3 of the input at 0.5 (the default) and 0.25 of the limit.
+ * Bounds: below 1e-2 at the default step, and falling with dt by a factor within [1.3, 2.3]:
+ * an input or dissipation term counted wrongly (half the drive work is 50 % of the input) or a
+ * term that grows as dt falls would fail them.
+ */
+static void test_sliding_friction_residual_is_bounded(void **state)
+{
+    (void)state;
+    friction_run run = {
+        .side = 8, .plasticity = "radial_return", .velocity = 20.0, .duration = 5e-11};
+    qf_mca_energy e;
+    double r[2];
+    residuals(&run, 0.5, 2, r, &e);
+    print_message("# sliding friction set-up, everything on: input %.4g J (drive %.4g J), "
+                  "viscous %.3g, plastic %.3g of it; residual %.3g / %.3g at 0.5 / 0.25\n",
+                  e.input_work, e.drive_work, e.viscous_dissipation / e.input_work,
+                  e.plastic_work / e.input_work, r[0], r[1]);
+    assert_true(e.drive_work > 0.5 * e.input_work && e.viscous_dissipation > 0.0);
+    assert_true(fabs(r[0]) < 1e-2);
+    double ratio = r[0] / r[1];
+    assert_true(ratio > 1.3 && ratio < 2.3);
 }
 
 int main(void)
@@ -191,6 +270,8 @@ int main(void)
         cmocka_unit_test(test_cyclic_shear_closes),
         cmocka_unit_test(test_plastic_work_of_one_return),
         cmocka_unit_test(test_loaded_friction_residual_is_verlets),
+        cmocka_unit_test(test_plastic_friction_residual_is_first_order),
+        cmocka_unit_test(test_sliding_friction_residual_is_bounded),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
