@@ -30,6 +30,8 @@ enum { EXTRA_STRAIN, EXTRA_STEPS, EXTRA_COUNT };
 typedef struct result {
     double modulus, poisson, sxx, syy, sxx_after, syy_after, rate, dt, stable_dt;
     uint64_t automata, steps;
+    qf_observation energies; /* the ledger of the loaded and stepped block, J/m^2 */
+    double residual;         /* the ledger's residual, J/m^2 */
 } result;
 
 static qf_status strained_stress(const qf_mca_config *cfg, double exx, double eyy, double s[3],
@@ -83,8 +85,19 @@ static qf_status measure(const qf_mca_config *cfg, double e, uint64_t steps, res
     qf_mca_stats_get(m, &stats);
     if (st == QF_OK)
         st = qf_mca_mean_stress(m, s);
+    qf_mca_energy energy = {.struct_size = sizeof energy};
+    r->energies.struct_size = sizeof r->energies;
+    if (st == QF_OK)
+        st = qf_mca_energy_get(m, &energy);
+    if (st == QF_OK)
+        st = qf_mca_observe(m, &r->energies);
     if (st != QF_OK)
         snprintf(msg, size, "%s", qf_mca_last_error(m));
+    /* Per unit area L_x t_z of the strained block, as the observation's energies. */
+    qf_mca_config resolved;
+    qf_mca_config_init(&resolved);
+    qf_mca_get_config(m, &resolved);
+    r->residual = energy.residual / (resolved.length * (1.0 + e) * resolved.thickness);
     r->sxx_after = s[0];
     r->syy_after = s[1];
     r->automata = stats.automata;
@@ -158,6 +171,11 @@ int cmd_mca(int argc, char **argv)
         cli_json_number(&j, "stable_dt", res.stable_dt);
         if (steps > 0) /* no steps, nothing timed: no key rather than a null */
             cli_json_number(&j, "automaton_steps_per_second", res.rate);
+        cli_json_number(&j, "input_work", res.energies.input_work);
+        cli_json_number(&j, "dissipated_energy", res.energies.dissipated_energy);
+        cli_json_number(&j, "kinetic_energy", res.energies.kinetic_energy);
+        cli_json_number(&j, "potential_energy", res.energies.potential_energy);
+        cli_json_number(&j, "energy_residual", res.residual);
         cli_json_end_object(&j);
     } else if (!opt.quiet) {
         printf("quasifluid mca: periodic block of %llu automata, uniaxial strain %g\n",

@@ -140,6 +140,12 @@ def test_uniaxial_strain_energy_and_stress(block):
     energy = block.energy()
     assert energy.kinetic == 0.0 and energy.momentum_x == 0.0 and energy.momentum_y == 0.0
     assert energy.elastic == pytest.approx(0.5 * stress.sxx * e * volume, rel=1e-3)
+    # The ledger: the strain's work is what the block stores, up to the trapezoidal rule of
+    # the one increment (about e/12 of it); nothing else comes in or goes out.
+    assert energy.input_work == energy.strain_work and energy.dissipated_energy == 0.0
+    assert energy.residual == pytest.approx(
+        energy.input_work - energy.elastic + energy.start_energy, abs=1e-15 * energy.elastic)
+    assert abs(energy.residual) < e / 12 * 2 * energy.input_work
     # sigma_xx = (lambda + 2G) e in plane strain; the hexagonal lattice is isotropic
     E, nu = cfg["youngs_modulus"], cfg["poisson_ratio"]
     c11 = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))
