@@ -237,8 +237,9 @@ typedef struct qf_mca_energy {
     double strain_work; /**< work of the strains applied by qf_mca_apply_strain: the pairs'
                          *   virial integrated along each affine path (trapezoidal rule), J */
     double dissipated_energy;   /**< viscous_dissipation + plastic_work + released_energy, J */
-    double viscous_dissipation; /**< sum over steps of dt eta (S/r) |relative contact-point
-                                 *   velocity|^2 of the touching unlinked pairs, J */
+    double viscous_dissipation; /**< work taken out by the viscous forces of the touching
+                                 *   unlinked pairs: each force's power at the velocities of
+                                 *   the two half kicks it acts in, times dt/2, J */
     double plastic_work;    /**< the drop of stored elastic energy at every radial return, J */
     double released_energy; /**< elastic energy released by breaking bonds, J (0: no pair
                              *   switches in this version) */

@@ -10,10 +10,9 @@
 #include "mca_energy.h"
 #include "mca_lattice.h"
 #include "mca_neighbours.h"
-#include "mca_plastic.h"
 #include "mca_observe.h"
-#include "mca_sweep.h"
 #include "mca_stress.h"
+#include "mca_sweep.h"
 #include "mca_top.h"
 
 void qf_mca_destroy(qf_mca *m)

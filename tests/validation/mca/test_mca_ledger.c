@@ -182,6 +182,15 @@ static void residuals(const friction_run *run, double fraction, int count, doubl
         r[k] = friction_residual(run, fraction, last);
 }
 
+/* Each residual over the next (dt halved) within [lo, hi]: 2^order. */
+static void assert_ratios(const double *r, int count, double lo, double hi)
+{
+    for (int k = 0; k + 1 < count; k++) {
+        double ratio = r[k] / r[k + 1];
+        assert_true(ratio > lo && ratio < hi);
+    }
+}
+
 /*
  * Elastic, under the load only (the contacts between the bodies stay the same ones): the
  * residual is velocity Verlet's, O(dt^2): halving dt quarters it. The viscous forces count
@@ -203,10 +212,7 @@ static void test_loaded_friction_residual_is_verlets(void **state)
                   "limit\n",
                   e.input_work, e.viscous_dissipation, r[0], r[1], r[2]);
     assert_true(e.normal_work > 0.0 && e.drive_work == 0.0 && e.viscous_dissipation > 0.0);
-    for (int k = 0; k < 2; k++) {
-        double ratio = r[k] / r[k + 1];
-        assert_true(ratio > 3.5 && ratio < 4.5);
-    }
+    assert_ratios(r, 3, 3.5, 4.5);
     assert_true(fabs(r[2]) < 1.3e-7);
 }
 
@@ -229,10 +235,7 @@ static void test_plastic_friction_residual_is_first_order(void **state)
                   "residual %.3g / %.3g / %.3g\n",
                   e.plastic_work / e.input_work, r[0], r[1], r[2]);
     assert_true(e.plastic_work > 0.1 * e.input_work);
-    for (int k = 0; k < 2; k++) {
-        double ratio = r[k] / r[k + 1];
-        assert_true(ratio > 1.7 && ratio < 2.3);
-    }
+    assert_ratios(r, 3, 1.7, 2.3);
 }
 
 /*
@@ -260,8 +263,7 @@ static void test_sliding_friction_residual_is_bounded(void **state)
                   e.plastic_work / e.input_work, r[0], r[1]);
     assert_true(e.drive_work > 0.5 * e.input_work && e.viscous_dissipation > 0.0);
     assert_true(fabs(r[0]) < 1e-2);
-    double ratio = r[0] / r[1];
-    assert_true(ratio > 1.3 && ratio < 2.3);
+    assert_ratios(r, 2, 1.3, 2.3);
 }
 
 int main(void)
