@@ -243,7 +243,8 @@ static void test_plastic_friction_residual_is_first_order(void **state)
  * has the return's O(dt) part and a part that does not fall with dt: when an automaton's count
  * of touching pairs changes, its volumetric strain theta = (2/N) sum eps jumps, and so does the
  * stored energy, with no force doing the work (in an elastic sliding run of 12 x 12 over 0.2 ns
- * this is 1.35 % of the input at any dt; crediting the jumps, the residual falls to 0.07 %).
+ * this is 1.35 % of the input at any dt; an estimate of the jumps' energy, credited, leaves
+ * 0.04-0.25 %).
  * Measured here: -5.5e-3 and -3.3e-3 of the input at 0.5 (the default) and 0.25 of the limit.
  * Bounds: below 1e-2 at the default step, and falling with dt by a factor within [1.3, 2.3]:
  * an input or dissipation term counted wrongly (half the drive work is 50 % of the input) or a
