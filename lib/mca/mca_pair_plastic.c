@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "mca_kernels.h"
+#include "mca_return.h"
 
 double qf_mca_pair_response(const mca_hardening *curve, double E, double eps, double *eps_p,
                             double *kappa)
@@ -31,15 +32,23 @@ static int any_beyond(size_t count, const double *restrict eps, const double *re
     return any;
 }
 
-void qf_mca_pair_plastic_update(const mca_hardening *curve, double E, size_t count,
-                                const double *eps, double *eps_p, double *kappa)
+double qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G, double area,
+                                  size_t count, const double *eps, const double *r0,
+                                  double *eps_p, double *kappa)
 {
     /* The curve rises from A: a pair below the elastic limit is elastic whatever its kappa,
      * so a stretch of pairs that all are needs no search on the curve. */
     if (!any_beyond(count, eps, eps_p, E, curve->yield_stress[MCA_HARDENING_AB]))
-        return;
-    for (size_t b = 0; b < count; b++)
+        return 0.0;
+    double work = 0.0;
+    for (size_t b = 0; b < count; b++) {
+        double before = eps_p[b];
         qf_mca_pair_response(curve, E, eps[b], &eps_p[b], &kappa[b]);
+        if (eps_p[b] != before) /* the pair's own term 2G (eps - eps_p) of the law */
+            work += qf_mca_pair_plastic_work(G, area, r0[b], 2.0 * G * (eps[b] - before), 0.0,
+                                             eps_p[b] - before, 0.0);
+    }
+    return work;
 }
 
 double qf_mca_pair_plastic_strain(const qf_mca *m, size_t k)

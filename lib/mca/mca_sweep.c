@@ -113,14 +113,32 @@ static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
         qf_mca_kick_drift(a, z, m->angle, m->omega, m->torque, how->hj, how->h);
 }
 
-/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi). */
-static void stage_kinematics(qf_mca *m, size_t lo, size_t hi)
+double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
+{
+    if (!p->active)
+        return 0.0;
+    const mca_coeffs *coeffs = &m->coeffs;
+    size_t i = (size_t)p->i, j = (size_t)p->j;
+    /* The viscous part of the force on the i end (the rest is the normal stress's). */
+    double vfx = p->fx - coeffs->S * p->sn * p->nx, vfy = p->fy - coeffs->S * p->sn * p->ny;
+    double power = vfx * (m->vx[j] - m->vx[i]) + vfy * (m->vy[j] - m->vy[i]);
+    if (coeffs->rotation)
+        power -= p->torque * (m->omega[i] + m->omega[j]);
+    return power;
+}
+
+/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi); in a step
+ * with viscous forces (viscous_power not NULL), the power of the contacts' forces of the last
+ * evaluation at the velocities of the step's opening half kick, before the new geometry. */
+static void stage_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_power)
 {
     mca_bonds *bd = &m->bond;
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         if (m->contacts.inc[q] & 1)
             continue;
         mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        if (viscous_power)
+            *viscous_power += qf_mca_viscous_opening_power(m, p);
         geometry(m, p);
         p->active = p->r < p->r0;
     }
@@ -179,7 +197,7 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
  * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
  * velocities (docs/physics-mca.md §4). */
-static void contact_force(const qf_mca *m, mca_contact *p)
+static void contact_force(const qf_mca *m, mca_contact *p, double *viscous_power)
 {
     const mca_coeffs *coeffs = &m->coeffs;
     p->fx = p->fy = p->torque = 0.0;
@@ -199,6 +217,9 @@ static void contact_force(const qf_mca *m, mca_contact *p)
             wy -= w * p->nx;
         }
         double damping = coeffs->eta * S / p->r;
+        /* The power the viscous force dissipates, damping |w|^2 (torques included: the
+         * energy ledger's viscous term). */
+        *viscous_power += damping * (wx * wx + wy * wy);
         double vfx = damping * wx, vfy = damping * wy;
         fx += vfx;
         fy += vfy;
@@ -214,8 +235,8 @@ static void contact_force(const qf_mca *m, mca_contact *p)
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
  * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs;
  * with pair_return the pairs' plastic update before their forces. */
-static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_return, int *beyond,
-                         size_t *active)
+static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_return,
+                         mca_tally *tally)
 {
     const mca_coeffs *coeffs = &m->coeffs;
     mca_bonds *bd = &m->bond;
@@ -228,10 +249,11 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_r
         const double *eps = stored ? bd->eps + b : bd->ring_eps + slot;
         const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
-        *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
+        tally->beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
         if (pair_return)
-            qf_mca_pair_plastic_update(&m->curve, m->cfg.youngs_modulus, cnt, eps, bd->eps_p + b,
-                                       bd->kappa + b);
+            tally->pair_plastic_work += qf_mca_pair_plastic_update(
+                &m->curve, m->cfg.youngs_modulus, coeffs->G, S, cnt, eps, bd->r0 + b,
+                bd->eps_p + b, bd->kappa + b);
         if (bd->eps_p)
             qf_mca_bond_plastic_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut,
                                        bd->eps_p + b, bd->u_p + b, dist, bd->nx + b, bd->ny + b,
@@ -247,8 +269,8 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_r
         if (m->contacts.inc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
         mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
-        contact_force(m, p);
-        *active += (size_t)p->active;
+        contact_force(m, p, &tally->viscous_power);
+        tally->active += (size_t)p->active;
     }
 }
 
@@ -381,7 +403,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 stage_drift(m, lo, hi, how);
             clip(q - R, n, &lo, &hi);
             if (how->kinematics && lo < hi)
-                stage_kinematics(m, lo, hi);
+                stage_kinematics(m, lo, hi,
+                                 how->kick && m->coeffs.viscous ? &k->viscous_power : NULL);
             clip(q - 2 * R, n, &lo, &hi);
             if (lo < hi)
                 stage_strains(m, lo, hi, !how->kinematics);
@@ -391,8 +414,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 qf_mca_plastic_return(m, !how->kinematics);
             clip(q - 3 * R, n, &lo, &hi);
             if (lo < hi)
-                stage_forces(m, lo, hi, !how->kinematics, how->pair_return, &k->beyond,
-                             &k->active);
+                stage_forces(m, lo, hi, !how->kinematics, how->pair_return, k);
             clip(q - 4 * R, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
@@ -407,6 +429,9 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                                .moved2 = tally[steps - 1].moved2,
                                .stride2 = tally[steps - 1].stride2};
     m->contacts.active = active;
+    m->scalars.ledger.viscous_power = tally[steps - 1].viscous_power;
+    if (!how->fused) /* a fused block books each step's work between its steps */
+        m->scalars.ledger.plastic += tally[0].pair_plastic_work;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);
     /* The largest strain and its pair only matter beyond the blow-up strain: the screen
@@ -441,9 +466,9 @@ void qf_mca_forces(qf_mca *m)
     qf_mca_sweep(m, &how);
 }
 
-void qf_mca_forces_returned(qf_mca *m)
+void qf_mca_pair_stresses_returned(qf_mca *m)
 {
-    mca_sweep how = {.kinematics = 1,
+    mca_sweep how = {.kinematics = 0,
                      .plastic_return = m->coeffs.plastic,
                      .pair_return = m->coeffs.pair_plastic};
     qf_mca_sweep(m, &how);

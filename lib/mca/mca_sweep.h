@@ -17,6 +17,13 @@ typedef struct mca_tally {
     double moved2;       /* the largest squared displacement since the rebuild at the
                           * positions the next step's drift will give (free automata) */
     double stride2;      /* the largest squared displacement of that drift */
+    /* The power the viscous forces dissipate at the two half kicks of the step: the new
+     * forces at the velocities they were formed from (the closing kick's), the last step's at
+     * the velocities after the opening kick (before a rebuild: qf_mca_viscous_opening_power),
+     * W; the step dissipates h/2 times it. */
+    double viscous_power;
+    /* The plastic work of the step's pair updates (plasticity = pair), J. */
+    double pair_plastic_work;
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
@@ -43,6 +50,9 @@ struct mca_sweep {
     mca_between_steps *between_steps; /* fused: called with context between the steps */
     void *context;
 };
+/* The power contact p's viscous force of the last evaluation dissipates at the current
+ * velocities, W (0 when it is not touching). */
+double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p);
 /* Runs a sweep; returns 1 when the state screen found an automaton to look at. */
 int qf_mca_sweep(qf_mca *m, const mca_sweep *how);
 /* Runs how->steps steps in one pass when how->fused (else one sweep), tally[t] what step t
@@ -55,11 +65,12 @@ int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep 
 /* Pair kinematics (advancing each bond's rotation from its last normal) and forces and
  * torques at the current positions and angles. */
 void qf_mca_forces(qf_mca *m);
-/* The same with the radial return of the automata before the forces when the domain is
- * plastic (a loading increment); qf_mca_forces otherwise. */
-void qf_mca_forces_returned(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);
+/* The same with the radial return of the automata before the forces when the domain is
+ * plastic (a loading increment after qf_mca_forces: the same bits as a return in a step);
+ * qf_mca_pair_stresses otherwise. */
+void qf_mca_pair_stresses_returned(qf_mca *m);
 /* Stores r, eps and u_t of every linked pair at the current positions (the same bits as the
  * sweep computed): what the observers read. */
 void qf_mca_measure_pairs(qf_mca *m);

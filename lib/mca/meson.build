@@ -14,4 +14,5 @@ lib_sources += files(
   'mca_pair_plastic.c',
   'mca.c',
   'mca_observe.c',
+  'mca_energy.c',
 )
