@@ -85,7 +85,7 @@ typedef struct qf_mca_config {
     int64_t boundary;          /**< a ::qf_mca_boundary */
     int64_t viscous_forces;    /**< 1: viscous forces between unlinked contacting pairs */
     int64_t rotation;          /**< 1: rotational degrees of freedom and torques */
-    int64_t pair_switching;    /**< 1: linked/unlinked switching (part 2; 1 is refused now) */
+    int64_t pair_switching;    /**< 1: linked pairs break and unlinked pairs weld */
     double top_mass_factor;    /**< mass of the rigid top as a multiple of one row's mass */
     int64_t seed;              /**< seed of the handle's random number generator */
     double skin;               /**< Verlet skin of the neighbour lists, m; NaN = 0.1 d */
@@ -96,6 +96,8 @@ typedef struct qf_mca_config {
     /* Appended after the first release's fields (older callers pass a smaller struct_size
      * and get the defaults of these). */
     int64_t plasticity; /**< a ::qf_mca_plasticity (default none) */
+    double weld_overlap; /**< welding overlap h_w as a fraction of r0 (pair_switching), 1 */
+    double weld_stress;  /**< welding compressive normal stress sigma_w, Pa; NaN = elastic_limit */
 } qf_mca_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */
@@ -200,7 +202,12 @@ typedef enum qf_mca_array {
     QF_MCA_PLASTIC_STRAIN = 9,
     /** out-of-plane stress sigma_zz = lambda theta - 2G eps_p,zz per automaton (plane
      *  strain), Pa */
-    QF_MCA_STRESS_ZZ = 10
+    QF_MCA_STRESS_ZZ = 10,
+    /** break events (linked -> unlinked) of the pairs of each automaton since creation
+     *  (pair_switching; 0 without) */
+    QF_MCA_PAIR_BREAKS = 11,
+    /** weld events (unlinked -> linked) of the pairs of each automaton since creation */
+    QF_MCA_PAIR_WELDS = 12
 } qf_mca_array;
 
 /**
@@ -231,11 +238,14 @@ typedef struct qf_mca_stats {
     uint64_t steps;             /**< steps taken */
     uint64_t neighbour_rebuilds; /**< rebuilds of the unlinked-contact candidate lists */
     uint64_t automata;          /**< automata in the domain */
-    uint64_t linked_pairs;      /**< linked pairs */
+    uint64_t linked_pairs;      /**< pairs linked now (fixed without pair_switching) */
     uint64_t candidate_pairs;   /**< unlinked pairs within cut-off + skin at the last rebuild */
     uint64_t contacts;          /**< unlinked pairs in contact at the last force evaluation */
     double dt;                  /**< time step, s */
     double stable_dt;           /**< stability limit, min(elastic, viscous), s */
+    /* Appended after the first release's fields. */
+    uint64_t pair_breaks;       /**< break events since creation (pair_switching) */
+    uint64_t pair_welds;        /**< weld events since creation (pair_switching) */
 } qf_mca_stats;
 
 /** Copies the work counters (set stats->struct_size first). */

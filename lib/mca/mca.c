@@ -247,6 +247,7 @@ static qf_status open_step(qf_mca *m, double h, mca_sweep *how)
     *how = (mca_sweep){.kinematics = 1,
                        .kick = 1,
                        .plastic_return = coeffs->plastic,
+                       .decide = coeffs->switching,
                        .h = h,
                        .hm = 0.5 * h / coeffs->m,
                        .hj = 0.5 * h / coeffs->J,
@@ -398,23 +399,30 @@ static int run_block(qf_mca *m, double h, int steps, qf_status *status)
 }
 
 /* The arrays of n a call saves, into a; returns how many (with plasticity the automata's
- * plastic strains too). */
+ * plastic strains too, with pair switching their event counters). */
+#define MCA_BACKUP_MOST (MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS + MCA_BACKUP_SWITCH_ARRAYS)
 static size_t dynamic_arrays(qf_mca *m, double **a)
 {
     a[0] = m->x, a[1] = m->y, a[2] = m->vx, a[3] = m->vy, a[4] = m->angle;
     a[5] = m->omega, a[6] = m->fx, a[7] = m->fy, a[8] = m->torque;
     a[9] = m->xref, a[10] = m->yref;
-    if (!m->coeffs.plastic)
-        return MCA_BACKUP_ARRAYS;
-    a[11] = m->plastic_strain, a[12] = m->zz_plastic_strain;
-    return MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS;
+    size_t count = MCA_BACKUP_ARRAYS;
+    if (m->coeffs.plastic) {
+        a[count++] = m->plastic_strain;
+        a[count++] = m->zz_plastic_strain;
+    }
+    if (m->coeffs.switching) {
+        a[count++] = m->pair_breaks;
+        a[count++] = m->pair_welds;
+    }
+    return count;
 }
 
 /* The state at the start of a call, with what a rerun needs to take the same path (the
  * contact list as it is, the positions of its rebuild, the prediction, the statistics). */
 static void save(qf_mca *m, qf_drive *drive)
 {
-    double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
+    double *a[MCA_BACKUP_MOST];
     size_t arrays = dynamic_arrays(m, a);
     for (size_t k = 0; k < arrays; k++)
         memcpy(m->saved.arrays + k * m->n, a[k], m->n * sizeof(double));
@@ -430,7 +438,7 @@ static void save(qf_mca *m, qf_drive *drive)
 
 static void restore_arrays(qf_mca *m, const qf_drive *drive)
 {
-    double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
+    double *a[MCA_BACKUP_MOST];
     size_t arrays = dynamic_arrays(m, a);
     for (size_t k = 0; k < arrays; k++)
         memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));
@@ -446,7 +454,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
     restore_arrays(m, drive);
     rebuild_contacts(m);
     qf_mca_forces(m);
-    double *a[MCA_BACKUP_ARRAYS + MCA_BACKUP_PLASTIC_ARRAYS];
+    double *a[MCA_BACKUP_MOST];
     dynamic_arrays(m, a);
     for (size_t k = 6; k < 9; k++) /* the forces exactly as they were */
         memcpy(a[k], m->saved.arrays + k * m->n, m->n * sizeof(double));

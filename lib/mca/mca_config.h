@@ -27,6 +27,11 @@ typedef struct mca_coeffs {
     double G, lambda, eta, d, tz, S, m, J, lx, ly, rc;
     int periodic_y, viscous, rotation, friction;
     int plastic; /* plasticity = radial_return */
+    /* pair_switching: a linked pair breaks beyond breaking_strain (or, plastic, at
+     * ultimate_strength with an end beyond point C), an unlinked one welds at a strain
+     * <= weld_strain (= -weld_overlap) under a compressive stress >= weld_stress. */
+    int switching;
+    double breaking_strain, ultimate_strength, weld_strain, weld_stress;
 } mca_coeffs;
 
 qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *msg, size_t msg_size);

@@ -26,12 +26,18 @@ typedef struct mca_scalars {
     double top_x, top_y, top_vy; /* rigid top: x offset, y offset, y velocity */
     double top_fx, top_fy;       /* pair forces on the top row from the bodies, N */
     double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
+    /* Pair switching (mca_switch.h): events since creation, the pairs of the linked list
+     * unlinked now and the stored energy of the pairs at their breaks, J. */
+    uint64_t breaks, welds, unlinked_pairs;
+    double released_energy;
 } mca_scalars;
 
 /* The dynamic arrays of n saved at the start of a call; with plasticity the automata's two
  * plastic strains as well. */
 #define MCA_BACKUP_ARRAYS 11
 #define MCA_BACKUP_PLASTIC_ARRAYS 2
+/* and with pair switching the automata's break and weld counters */
+#define MCA_BACKUP_SWITCH_ARRAYS 2
 /* The next step's rebuild test as the closing sweep of a step ran it on the free automata,
  * at the positions the next drift will give for a step h: the largest squared displacement
  * since the rebuild (moved2; beyond qf_mca_skin_limit2 the next step rebuilds) and of that
@@ -45,7 +51,8 @@ typedef struct mca_prediction {
 typedef struct mca_saved {
     double *arrays; /* MCA_BACKUP_ARRAYS arrays of n: x, y, vx, vy, angle, omega, fx, fy,
                      * torque, xref, yref (then, with plasticity, MCA_BACKUP_PLASTIC_ARRAYS:
-                     * plastic_strain, zz_plastic_strain) */
+                     * plastic_strain, zz_plastic_strain; then, with pair switching,
+                     * MCA_BACKUP_SWITCH_ARRAYS: pair_breaks, pair_welds) */
     mca_scalars scalars;
     qf_mca_stats stats;
     mca_prediction next;
@@ -67,6 +74,9 @@ struct qf_mca {
     double *plastic_strain, *zz_plastic_strain;
     double *return_scale, *return_mean;
     double *trial_sn, *trial_tau;
+    /* With pair switching (NULL without): the break and weld events of each automaton's
+     * pairs since creation (state; doubles, as copied out). */
+    double *pair_breaks, *pair_welds;
     mca_hardening curve; /* sigma_Y(eps_p), with plasticity */
     int32_t *ncount;     /* contacting pairs */
     unsigned char *kind;

@@ -18,7 +18,7 @@ void qf_mca_free_arrays(qf_mca *m)
     double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,          m->fy,
                    m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays,
                    m->plastic_strain, m->zz_plastic_strain, m->return_scale, m->return_mean,
-                   m->trial_sn, m->trial_tau};
+                   m->trial_sn, m->trial_tau, m->pair_breaks, m->pair_welds};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -104,9 +104,15 @@ qf_status qf_mca_build(qf_mca *m)
     m->xref = dalloc(n, &ok);
     m->yref = dalloc(n, &ok);
     m->theta = dalloc(n, &ok);
-    int plastic = m->coeffs.plastic != 0;
-    m->saved.arrays =
-        dalloc((MCA_BACKUP_ARRAYS + (size_t)plastic * MCA_BACKUP_PLASTIC_ARRAYS) * n, &ok);
+    int plastic = m->coeffs.plastic != 0, switching = m->coeffs.switching != 0;
+    m->saved.arrays = dalloc((MCA_BACKUP_ARRAYS + (size_t)plastic * MCA_BACKUP_PLASTIC_ARRAYS +
+                              (size_t)switching * MCA_BACKUP_SWITCH_ARRAYS) *
+                                 n,
+                             &ok);
+    if (switching) {
+        m->pair_breaks = dalloc(n, &ok);
+        m->pair_welds = dalloc(n, &ok);
+    }
     if (plastic) {
         m->plastic_strain = dalloc(n, &ok);
         m->zz_plastic_strain = dalloc(n, &ok);
@@ -124,7 +130,8 @@ qf_status qf_mca_build(qf_mca *m)
     bd->j = malloc(cap * sizeof *bd->j);
     bd->r0 = dalloc(cap, &ok);
     bd->th0 = dalloc(cap, &ok);
-    bd->fields = MCA_BOND_FIELDS + (size_t)plastic * MCA_BOND_PLASTIC_FIELDS;
+    bd->fields = MCA_BOND_FIELDS + (size_t)plastic * MCA_BOND_PLASTIC_FIELDS +
+                 (size_t)switching * MCA_BOND_SWITCH_FIELDS;
     if (plastic) {
         m->trial_sn = dalloc(cap, &ok);
         m->trial_tau = dalloc(cap, &ok);
@@ -143,6 +150,8 @@ qf_status qf_mca_build(qf_mca *m)
         bd->eps_p = bd->state + MCA_BOND_FIELDS * cap;
         bd->u_p = bd->eps_p + cap;
     }
+    if (switching) /* all linked (0), the padding pair too */
+        bd->unlinked = bd->state + (bd->fields - MCA_BOND_SWITCH_FIELDS) * cap;
     double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
     size_t half = nr / 2;
     for (size_t r = 0; r < nr; r++) {

@@ -89,7 +89,7 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
 {
     if (m == NULL || count == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    if (which < QF_MCA_POSITIONS || which > QF_MCA_STRESS_ZZ)
+    if (which < QF_MCA_POSITIONS || which > QF_MCA_PAIR_WELDS)
         return QF_ERR_INVALID_ARGUMENT;
     size_t len = array_length(m, which);
     *count = len;
@@ -138,6 +138,13 @@ qf_status qf_mca_copy_array(const qf_mca *m, int which, double *buffer, size_t c
         for (size_t i = 0; i < m->n; i++)
             buffer[i] = qf_mca_zz_stress(m, i);
         break;
+    case QF_MCA_PAIR_BREAKS:
+    case QF_MCA_PAIR_WELDS: {
+        const double *events = which == QF_MCA_PAIR_BREAKS ? m->pair_breaks : m->pair_welds;
+        for (size_t i = 0; i < m->n; i++)
+            buffer[i] = events ? events[i] : 0.0;
+        break;
+    }
     default:
         for (size_t b = 0; b < m->nbonds; b++) {
             double *o = buffer + 5 * b;
@@ -200,7 +207,11 @@ qf_status qf_mca_stats_get(const qf_mca *m, qf_mca_stats *stats)
 {
     if (m == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
-    return qf_sized_copy_out(stats, &m->stats, sizeof m->stats);
+    qf_mca_stats full = m->stats;
+    full.linked_pairs = m->nbonds - m->scalars.unlinked_pairs; /* pair switching */
+    full.pair_breaks = m->scalars.breaks;
+    full.pair_welds = m->scalars.welds;
+    return qf_sized_copy_out(stats, &full, sizeof full);
 }
 
 qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
@@ -223,6 +234,12 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
         h = qf_hash_bytes(h, m->zz_plastic_strain, n * sizeof(double));
         h = qf_hash_bytes(h, m->bond.eps_p, m->nbonds * sizeof(double));
         h = qf_hash_bytes(h, m->bond.u_p, m->nbonds * sizeof(double));
+    }
+    if (m->coeffs.switching) { /* the pairs' states and the event counters */
+        h = qf_hash_bytes(h, m->bond.unlinked, m->nbonds * sizeof(double));
+        h = qf_hash_bytes(h, m->pair_breaks, n * sizeof(double));
+        h = qf_hash_bytes(h, m->pair_welds, n * sizeof(double));
+        h = qf_hash_bytes(h, &m->scalars.released_energy, sizeof m->scalars.released_energy);
     }
     *hash = h;
     return QF_OK;

@@ -47,12 +47,16 @@ typedef struct mca_cells {
  * same block (the plastic offsets), so that the saved block covers them. */
 #define MCA_BOND_FIELDS 6
 #define MCA_BOND_PLASTIC_FIELDS 2
+/* With pair switching one more array follows in the block: the state column. */
+#define MCA_BOND_SWITCH_FIELDS 1
 
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
  * vectorises them. The list is kept in increasing order of the i end (the sweep of
- * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). Part 1
- * never switches a pair, so the list, its order and the incidence lists are fixed once
- * qf_mca_build (or qf_mca_index_bonds after an edit) has run. */
+ * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). The
+ * list, its order and the incidence lists are fixed once qf_mca_build (or qf_mca_index_bonds
+ * after an edit) has run: with pair switching a pair of the list breaks and welds in place
+ * (its state column, mca_switch.h), so the pairs that were ever linked stay in the list with
+ * their history, linked or not, and the sweep's structure never changes. */
 typedef struct mca_bonds {
     int32_t *i, *j;   /* the ends */
     double *r0, *th0; /* reference distance; theta_i + theta_j at linking, rad */
@@ -65,8 +69,12 @@ typedef struct mca_bonds {
     /* With plasticity, views into state after the six above: the plastic offsets eps_p,ij of
      * the strain and u_p,ij of u_t (m) of the pair law (mca_law.h); NULL without. */
     double *eps_p, *u_p;
+    /* With pair switching, the view into state after those: 1 where the pair is unlinked
+     * (broken; it then acts as an unlinked contact), 0 where it is linked; NULL without. */
+    double *unlinked;
     double *state, *backup; /* fields x cap */
-    size_t fields;          /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS) */
+    size_t fields; /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS)
+                    * (+ MCA_BOND_SWITCH_FIELDS) */
     /* The list as the last qf_mca_bonds_save found it (saved): its count, and its entries
      * once it is about to change (list_saved; the arrays are allocated at the first change). */
     int32_t *backup_i, *backup_j;

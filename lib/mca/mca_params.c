@@ -68,7 +68,8 @@ static const qf_param_def mca_params[] = {
     ROW(rotation, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 0, 1, NULL,
         "1: rotational degrees of freedom and torques; 0: automata do not rotate"),
     ROW(pair_switching, "1", QF_PARAM_INTEGER, QF_GE_LE, 0, 0, 1, NULL,
-        "1: linked/unlinked switching (fracture, welding: part 2, not yet available)"),
+        "1: linked pairs break (breaking_strain; with plasticity also ultimate_strength) and "
+        "unlinked pairs weld (weld_overlap, weld_stress); 0: fixed pairs (no cost)"),
     ROW(top_mass_factor, "1", QF_PARAM_REAL, QF_GT, 10, 0, QF_INF, NULL,
         "mass of the rigid top row in y as a multiple of one row's mass"),
     ROW(seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
@@ -85,6 +86,12 @@ static const qf_param_def mca_params[] = {
         "none: elastic automata (no cost); radial_return: von Mises plasticity of each "
         "automaton with the hardening curve of elastic_limit ... breaking_strain; pair: not "
         "yet available"),
+    ROW(weld_overlap, "1", QF_PARAM_REAL, QF_GT, 0.005, 0, 0.5, NULL,
+        "pair_switching: an unlinked pair welds when its overlap r0 - r is at least this "
+        "fraction h_w/r0 of r0 (and weld_stress holds)"),
+    ROW(weld_stress, "Pa", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
+        "pair_switching: an unlinked pair welds when its compressive normal stress is at least "
+        "sigma_w (and weld_overlap holds); auto = elastic_limit"),
 };
 
 const qf_param_table qf_mca_param_table = {

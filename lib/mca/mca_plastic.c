@@ -32,6 +32,10 @@ static void trial_stresses(qf_mca *m, const pair_values *v)
         m->trial_sn[b] = mca_law_plastic_normal_stress(G2, hl, v->eps[s], bd->eps_p[b],
                                                        m->theta[bd->i[b]], m->theta[bd->j[b]]);
         m->trial_tau[b] = mca_law_plastic_shear_stress(G2, v->ut[s], bd->u_p[b], bd->r0[b]);
+        if (bd->unlinked && bd->unlinked[b] != 0) { /* broken: an unlinked contact's stress */
+            m->trial_sn[b] = v->eps[s] < 0 ? mca_law_contact_stress(m->trial_sn[b]) : 0.0;
+            m->trial_tau[b] = 0.0;
+        }
     }
 }
 
@@ -106,6 +110,8 @@ void qf_mca_plastic_return(qf_mca *m, int stored)
         mca_return at_j = {.scale = m->return_scale[j], .mean = m->return_mean[j]};
         if (at_i.scale == 1.0 && at_j.scale == 1.0)
             continue; /* both ends elastic (a NaN is corrected: it stays NaN) */
+        if (bd->unlinked && bd->unlinked[b] != 0)
+            continue; /* broken: no plastic flow of its own (pair switching) */
         double d_eps, d_u;
         qf_mca_pair_plastic_offsets(qf_mca_pair_yielding_end(&at_i, &at_j), G, bd->r0[b],
                                     m->trial_sn[b], m->trial_tau[b], &d_eps, &d_u);

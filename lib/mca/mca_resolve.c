@@ -41,6 +41,11 @@ void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co)
     co->viscous = cfg->viscous_forces != 0 && cfg->viscosity > 0;
     co->rotation = cfg->rotation != 0;
     co->plastic = cfg->plasticity == QF_MCA_PLASTICITY_RADIAL_RETURN;
+    co->switching = cfg->pair_switching != 0;
+    co->breaking_strain = cfg->breaking_strain;
+    co->ultimate_strength = cfg->ultimate_strength;
+    co->weld_strain = -cfg->weld_overlap;
+    co->weld_stress = isnan(cfg->weld_stress) ? cfg->elastic_limit : cfg->weld_stress;
 }
 
 double qf_mca_viscous_dt(const qf_mca_config *cfg)
@@ -171,10 +176,8 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
         status = qf_params_check_all(&qf_mca_param_table, full, msg, msg_size);
     if (status != QF_OK)
         return status;
-    if (full->pair_switching)
-        return qf_message_set(msg, msg_size, QF_ERR_NOT_SUPPORTED,
-                              "mca parameter 'pair_switching' = 1: pair switching (fracture, "
-                              "welding) is not implemented yet (part 2); use 0");
+    if (isnan(full->weld_stress))
+        full->weld_stress = full->elastic_limit;
     if (full->plasticity == QF_MCA_PLASTICITY_PAIR)
         return qf_message_set(msg, msg_size, QF_ERR_NOT_SUPPORTED,
                               "mca parameter 'plasticity' = pair: the pair-level response is not "

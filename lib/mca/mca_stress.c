@@ -26,20 +26,27 @@ static void add_stress(double *s, const mca_contact *p, double scale)
     add_stress_of(s, p->nx, p->ny, p->r, p->r0, p->sn, p->tau, scale);
 }
 
+/* 1 when pair b of the linked list has broken (pair switching). */
+static int broken(const mca_bonds *bd, size_t b) { return bd->unlinked && bd->unlinked[b] != 0; }
+
 double qf_mca_bond_sn(const qf_mca *m, size_t b)
 {
     double G2 = 2.0 * m->coeffs.G, hl = 0.5 * m->coeffs.lambda;
     const mca_bonds *bd = &m->bond;
     double ti = m->theta[bd->i[b]], tj = m->theta[bd->j[b]];
-    if (bd->eps_p)
-        return mca_law_plastic_normal_stress(G2, hl, bd->eps[b], bd->eps_p[b], ti, tj);
-    return mca_law_normal_stress(G2, hl, bd->eps[b], ti, tj);
+    double sn = bd->eps_p ? mca_law_plastic_normal_stress(G2, hl, bd->eps[b], bd->eps_p[b], ti, tj)
+                          : mca_law_normal_stress(G2, hl, bd->eps[b], ti, tj);
+    if (broken(bd, b)) /* the law of an unlinked contact (mca_switch.h) */
+        return bd->eps[b] < 0 ? mca_law_contact_stress(sn) : 0.0;
+    return sn;
 }
 
 double qf_mca_bond_tau(const qf_mca *m, size_t b)
 {
     double G2 = 2.0 * m->coeffs.G;
     const mca_bonds *bd = &m->bond;
+    if (broken(bd, b))
+        return 0.0; /* no elastic shear (the viscous traction is not stored) */
     if (bd->u_p)
         return mca_law_plastic_shear_stress(G2, bd->ut[b], bd->u_p[b], bd->r0[b]);
     return mca_law_shear_stress(G2, bd->ut[b], bd->r0[b]);
@@ -97,10 +104,16 @@ double qf_mca_elastic_energy(const qf_mca *m)
     const mca_coeffs *coeffs = &m->coeffs;
     double sr0 = coeffs->S * coeffs->d, w = 0.0;
     const mca_bonds *bd = &m->bond;
-    for (size_t b = 0; b < m->nbonds; b++)
+    for (size_t b = 0; b < m->nbonds; b++) {
+        if (broken(bd, b)) { /* as an unlinked contact: its normal term while it touches */
+            if (bd->eps[b] < 0)
+                w += mca_law_pair_energy(coeffs->G, sr0, elastic_strain(bd, b));
+            continue;
+        }
         w += mca_law_pair_energy(coeffs->G, sr0, elastic_strain(bd, b)) +
              mca_law_shear_energy(coeffs->G, coeffs->S, elastic_shear_displacement(bd, b),
                                   bd->r0[b]);
+    }
     for (size_t c = 0; c < m->contacts.count; c++)
         if (m->contacts.list[c].active)
             w += mca_law_pair_energy(coeffs->G, sr0, m->contacts.list[c].eps);

@@ -15,7 +15,9 @@
 #include "mca_kernels.h"
 #include "mca_law.h"
 #include "mca_plastic.h"
+#include "mca_switch.h"
 #include "mca_sweep.h"
+#include "mca_unlinked_law.h"
 
 /* Geometry of contact p at the current positions. */
 static inline void geometry(const qf_mca *m, mca_contact *p)
@@ -160,7 +162,10 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 {
     mca_bonds *bd = &m->bond;
     double esum[SWEEP_CHUNK];
-    if (stored)
+    if (bd->unlinked) /* pair switching: broken pairs count only while they touch */
+        qf_mca_switch_strain_sums(lo, hi, bd->inc, stored ? bd->inc : bd->ring_inc, bd->nlinks,
+                                  stored ? bd->eps : bd->ring_eps, bd->unlinked, esum, m->ncount);
+    else if (stored)
         qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
     else
         qf_mca_bond_strain_sums(lo, hi, bd->ring_inc, bd->nlinks, bd->ring_eps, esum, m->ncount);
@@ -176,8 +181,7 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 }
 
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
- * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
- * velocities (docs/physics-mca.md §4). */
+ * (mca_law.h) and with viscous_forces the viscous force (mca_unlinked_law.h). */
 static void contact_force(const qf_mca *m, mca_contact *p)
 {
     const mca_coeffs *coeffs = &m->coeffs;
@@ -185,35 +189,22 @@ static void contact_force(const qf_mca *m, mca_contact *p)
     p->sn = p->tau = 0.0;
     if (!p->active)
         return;
-    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda;
     double sn = mca_law_normal_stress(G2, hl, p->eps, m->theta[p->i], m->theta[p->j]);
     p->sn = mca_law_contact_stress(sn);
-    double fx = S * p->sn * p->nx, fy = S * p->sn * p->ny, torque = 0.0;
-    if (coeffs->viscous) {
-        size_t i = (size_t)p->i, j = (size_t)p->j;
-        double wx = m->vx[j] - m->vx[i], wy = m->vy[j] - m->vy[i];
-        if (coeffs->rotation) {
-            double w = 0.5 * p->r * (m->omega[i] + m->omega[j]);
-            wx += w * p->ny; /* - w t */
-            wy -= w * p->nx;
-        }
-        double damping = coeffs->eta * S / p->r;
-        double vfx = damping * wx, vfy = damping * wy;
-        fx += vfx;
-        fy += vfy;
-        double ft = -vfx * p->ny + vfy * p->nx;
-        p->tau = ft / S; /* the tangential viscous traction, reported as the pair's tau */
-        torque = 0.5 * p->r * ft;
-    }
-    p->fx = fx;
-    p->fy = fy;
-    p->torque = torque;
+    mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, (size_t)p->i, (size_t)p->j, p->sn, p->r,
+                       p->nx, p->ny, &p->fx, &p->fy, &p->torque, &p->tau);
 }
 
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
- * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs. */
-static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyond, size_t *active)
+ * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs; with
+ * pair switching the pairs of the linked list by their state, and with decide the switches
+ * of those pairs (mca_switch.h). */
+static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int decide,
+                         mca_tally *tally)
 {
+    int *beyond = &tally->beyond;
+    size_t *active = &tally->active;
     const mca_coeffs *coeffs = &m->coeffs;
     mca_bonds *bd = &m->bond;
     double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
@@ -225,6 +216,11 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int *beyon
         const double *eps = stored ? bd->eps + b : bd->ring_eps + slot;
         const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
+        if (bd->unlinked) {
+            qf_mca_switch_forces(m, b, cnt, slot, stored, decide, tally);
+            b += cnt;
+            continue;
+        }
         *beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
         if (bd->eps_p)
             qf_mca_bond_plastic_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut,
@@ -385,10 +381,12 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 qf_mca_plastic_return(m, !how->kinematics);
             clip(q - 3 * R, n, &lo, &hi);
             if (lo < hi)
-                stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
+                stage_forces(m, lo, hi, !how->kinematics, how->decide, k);
             clip(q - 4 * R, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
+            if (how->decide && hi == (size_t)n && lo < hi)
+                qf_mca_switch_commit(m, k); /* the step's switches, in step order */
             if (how->fused && hi == (size_t)n && lo < hi && end_step(how, k, t))
                 return -1;
         }
@@ -409,6 +407,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
     int32_t worst_i = -1;
     mca_bonds *bd = &m->bond;
     for (size_t b = 0; beyond && b < m->nbonds; b++) {
+        if (bd->unlinked && bd->unlinked[b] != 0)
+            continue; /* a broken pair may be far apart */
         if (!(fabs(bd->eps[b]) <= worst)) { /* NaN counts as worst */
             worst = fabs(bd->eps[b]);
             worst_i = bd->i[b];
@@ -436,7 +436,8 @@ void qf_mca_forces(qf_mca *m)
 
 void qf_mca_forces_returned(qf_mca *m)
 {
-    mca_sweep how = {.kinematics = 1, .plastic_return = m->coeffs.plastic};
+    mca_sweep how = {
+        .kinematics = 1, .plastic_return = m->coeffs.plastic, .decide = m->coeffs.switching};
     qf_mca_sweep(m, &how);
 }
 

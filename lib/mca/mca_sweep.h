@@ -17,6 +17,10 @@ typedef struct mca_tally {
     double moved2;       /* the largest squared displacement since the rebuild at the
                           * positions the next step's drift will give (free automata) */
     double stride2;      /* the largest squared displacement of that drift */
+    /* Pair switching: the events the step decided and the stored energy of the pairs it
+     * broke, in pair order (added to the domain's totals when the step ends). */
+    uint64_t breaks, welds;
+    double released;
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
@@ -33,6 +37,8 @@ struct mca_sweep {
                      * prediction of the next step's rebuild test (free_range) */
     int plastic_return; /* the radial return of every automaton after the trial stresses
                          * (plasticity; needs a reach of n: the stages as separate passes) */
+    int decide;     /* pair switching: decide breaks and welds from this sweep's forces
+                     * (a step or a loading increment; they act from the next sweep) */
     double h;       /* the step, s */
     double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
@@ -55,7 +61,7 @@ int qf_mca_state_suspect(const qf_mca *m, size_t lo, size_t hi, const mca_sweep 
  * torques at the current positions and angles. */
 void qf_mca_forces(qf_mca *m);
 /* The same with the radial return of the automata before the forces when the domain is
- * plastic (a loading increment); qf_mca_forces otherwise. */
+ * plastic, and with pair switching the switches of the pairs (a loading increment). */
 void qf_mca_forces_returned(qf_mca *m);
 /* Pair stresses, forces and torques from the stored pair kinematics (eps, n, ut, r). */
 void qf_mca_pair_stresses(qf_mca *m);

@@ -6,6 +6,7 @@ lib_sources += files(
   'mca_kernels.c',
   'mca_sweep.c',
   'mca_stress.c',
+  'mca_switch.c',
   'mca_top.c',
   'mca_testing.c',
   'mca_hardening.c',

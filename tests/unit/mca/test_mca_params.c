@@ -30,7 +30,7 @@ static void test_defaults_and_table(void **state)
                            "breaking_strain", "viscosity", "diameter", "columns", "rows",
                            "thickness", "velocity", "ramp_time", "pressure", "dt", "boundary",
                            "viscous_forces", "rotation", "pair_switching", "top_mass_factor",
-                           "seed", "skin"};
+                           "seed", "skin", "weld_overlap", "weld_stress"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         size_t index;
         assert_status(qf_mca_param_find(names[k], &index), QF_OK, names[k]);
@@ -151,8 +151,8 @@ static void test_combinations(void **state)
     c.rows = 7;
     expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "even");
     qf_mca_config_init(&c);
-    c.pair_switching = 1;
-    expect_invalid(&c, QF_ERR_NOT_SUPPORTED, "pair_switching");
+    c.pair_switching = 1; /* available: its thresholds are checked in test_mca_switch.c */
+    assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
     qf_mca_config_init(&c);
     c.skin = 0.6 * c.diameter;
     expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "skin");

@@ -1,0 +1,135 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Pair switching: the pairs of the linked list by their state, their breaks and welds
+ * (mca_switch.h) and the energy the breaks release (mca_released_energy.h). */
+#include "mca_switch.h"
+
+#include <math.h>
+
+#include "mca_kernels.h"
+#include "mca_law.h"
+#include "mca_released_energy.h"
+#include "mca_unlinked_law.h"
+
+QF_MCA_MULTIVERSIONED
+void qf_mca_switch_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc,
+                               const int32_t *restrict value_inc, const int32_t *restrict nl,
+                               const double *restrict eps, const double *restrict unlinked,
+                               double *restrict esum, int32_t *restrict ncount)
+{
+    for (size_t k = lo; k < hi; k++) {
+        const int32_t *s = inc + QF_MCA_MAX_BONDS * k, *v = value_inc + QF_MCA_MAX_BONDS * k;
+        double acc = 0.0;
+        int32_t count = 0;
+        for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
+            double e = eps[v[q] >> 1];
+            int counts = (q < nl[k]) & ((unlinked[s[q] >> 1] == 0) | (e < 0));
+            acc += keep_if(e, counts); /* +0 for the padding slots, as their strain */
+            count += counts;
+        }
+        esum[k - lo] = acc;
+        ncount[k] = count;
+    }
+}
+
+/* 1 when linked pair b between i and j breaks at strain e and stresses sn, tau. */
+static int breaks(const qf_mca *m, size_t i, size_t j, double e, double sn, double tau)
+{
+    const mca_coeffs *coeffs = &m->coeffs;
+    if (e > coeffs->breaking_strain)
+        return 1;
+    if (!m->plastic_strain)
+        return 0;
+    double at_c = m->curve.plastic_strain[MCA_HARDENING_BEYOND_C];
+    return (m->plastic_strain[i] >= at_c || m->plastic_strain[j] >= at_c) &&
+           sqrt(sn * sn + 3.0 * tau * tau) >= coeffs->ultimate_strength;
+}
+
+/* u_t of pair b and its plastic offset to 0: phi = spin/2, so that r0 (phi - spin/2) is 0
+ * exactly at the angles of this step (mca_law_shear_displacement). */
+static void zero_shear(qf_mca *m, size_t b, size_t i, size_t j)
+{
+    mca_bonds *bd = &m->bond;
+    double spin = m->coeffs.rotation ? m->angle[i] + m->angle[j] - bd->th0[b] : 0.0;
+    bd->phi[b] = 0.5 * spin;
+    if (bd->u_p)
+        bd->u_p[b] = 0.0;
+}
+
+/* The stored energy the break of pair b (strain e, u_t u) takes away: its shear term and,
+ * out of contact, its normal term (in contact the pair keeps its normal stress). */
+static double break_energy(const qf_mca *m, size_t b, double e, double u)
+{
+    const mca_coeffs *coeffs = &m->coeffs;
+    const mca_bonds *bd = &m->bond;
+    double e_el = bd->eps_p ? e - bd->eps_p[b] : e, u_el = bd->u_p ? u - bd->u_p[b] : u;
+    double w = mca_law_shear_energy(coeffs->G, coeffs->S, u_el, bd->r0[b]);
+    if (!(e < 0))
+        w += mca_law_pair_energy(coeffs->G, coeffs->S * coeffs->d, e_el);
+    return w;
+}
+
+void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int stored, int decide,
+                          mca_tally *tally)
+{
+    const mca_coeffs *coeffs = &m->coeffs;
+    mca_bonds *bd = &m->bond;
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
+    const double *eps = stored ? bd->eps + b0 : bd->ring_eps + slot;
+    const double *ut = stored ? bd->ut + b0 : bd->ring_ut + slot;
+    const double *dist = stored ? bd->r + b0 : bd->ring_r + slot;
+    double *fx = bd->ring_fx + 2 * slot, *fy = bd->ring_fy + 2 * slot;
+    double *torque = bd->ring_torque + slot;
+    int beyond = 0;
+    for (size_t k = 0; k < count; k++) {
+        size_t b = b0 + k, i = (size_t)bd->i[b], j = (size_t)bd->j[b];
+        double e = eps[k], u = ut[k], r = dist[k], nx = bd->nx[b], ny = bd->ny[b];
+        double sn = bd->eps_p ? mca_law_plastic_normal_stress(G2, hl, e, bd->eps_p[b],
+                                                              m->theta[i], m->theta[j])
+                              : mca_law_normal_stress(G2, hl, e, m->theta[i], m->theta[j]);
+        double f_x, f_y, moment;
+        if (bd->unlinked[b] == 0) {
+            double tau = bd->u_p ? mca_law_plastic_shear_stress(G2, u, bd->u_p[b], bd->r0[b])
+                                 : mca_law_shear_stress(G2, u, bd->r0[b]);
+            beyond |= !(fabs(e) <= QF_MCA_BLOWUP_STRAIN);
+            mca_law_bond_force(S, sn, tau, bd->r0[b], r, nx, ny, &f_x, &f_y, &moment);
+            if (decide && breaks(m, i, j, e, sn, tau)) {
+                tally->released += break_energy(m, b, e, u);
+                bd->unlinked[b] = 1.0;
+                zero_shear(m, b, i, j);
+                m->pair_breaks[i] += 1.0;
+                m->pair_breaks[j] += 1.0;
+                tally->breaks++;
+            }
+        } else {
+            double contact = e < 0 ? mca_law_contact_stress(sn) : 0.0, traction;
+            f_x = f_y = moment = 0.0;
+            if (e < 0)
+                mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, i, j, contact, r, nx, ny, &f_x,
+                                   &f_y, &moment, &traction);
+            if (decide && e <= coeffs->weld_strain && -contact >= coeffs->weld_stress) {
+                bd->unlinked[b] = 0.0;
+                zero_shear(m, b, i, j);
+                m->pair_welds[i] += 1.0;
+                m->pair_welds[j] += 1.0;
+                tally->welds++;
+            }
+        }
+        fx[2 * k] = f_x;
+        fx[2 * k + 1] = -f_x;
+        fy[2 * k] = f_y;
+        fy[2 * k + 1] = -f_y;
+        torque[k] = moment;
+    }
+    tally->beyond |= beyond;
+}
+
+void qf_mca_switch_commit(qf_mca *m, const mca_tally *tally)
+{
+    m->scalars.breaks += tally->breaks;
+    m->scalars.welds += tally->welds;
+    m->scalars.unlinked_pairs += tally->breaks;
+    m->scalars.unlinked_pairs -= tally->welds;
+    m->scalars.released_energy += tally->released;
+}
+
+double qf_mca_released_energy(const qf_mca *m) { return m->scalars.released_energy; }
