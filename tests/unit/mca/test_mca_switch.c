@@ -12,6 +12,7 @@
  * - the new parameters refused out of their bounds, naming themselves and the bound.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -182,10 +183,208 @@ static void test_break_and_weld_under_uniaxial_strain(void **state)
     qf_mca_destroy(m);
 }
 
+/* A friction domain with switching whose pairs break at a small strain, so that a short run
+ * has breaks and welds (the noise shakes the bonds). */
+static qf_mca *friction(int columns, int rows, int fuse, double margin)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.columns = columns;
+    c.rows = rows;
+    c.velocity = 10.0;
+    c.ramp_time = 0;
+    c.velocity_noise = 20.0;
+    c.pair_switching = 1;
+    c.yield_strain = 0.002;
+    c.breaking_strain = 0.003;
+    c.weld_overlap = 0.001;
+    c.weld_stress = 50e6;
+    qf_mca *m = create(&c);
+    assert_status(qf_mca_testing_set_fusion(m, fuse, margin), QF_OK, "fuse steps");
+    return m;
+}
+
+/* a and b hold the same state bit for bit (the pair states, counters and released energy
+ * are in the state hash) with the same events. */
+static void assert_same(const qf_mca *a, const qf_mca *b)
+{
+    assert_int_equal(hash_of(a), hash_of(b));
+    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
+    qf_mca_stats sa = stats_of(a), sb = stats_of(b);
+    assert_int_equal(sa.steps, sb.steps);
+    assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
+    assert_int_equal(sa.pair_breaks, sb.pair_breaks);
+    assert_int_equal(sa.pair_welds, sb.pair_welds);
+    assert_int_equal(sa.linked_pairs, sb.linked_pairs);
+    double ea = qf_mca_released_energy(a), eb = qf_mca_released_energy(b);
+    assert_memory_equal(&ea, &eb, sizeof ea);
+}
+
+static void test_fused_single_split_same_bits_with_events(void **state)
+{
+    (void)state;
+    /* Wide enough that the steps of a block overlap (step lag < automata). */
+    const int columns = 60, rows = 40;
+    const uint64_t steps = 240;
+    qf_mca *a = friction(columns, rows, 8, 2.0);  /* one call, fused blocks */
+    qf_mca *b = friction(columns, rows, 1, 2.0);  /* one call, single steps */
+    qf_mca *c = friction(columns, rows, 8, 2.0);  /* calls of 7 and 1 steps, fused */
+    assert_status(qf_mca_step(a, steps), QF_OK, qf_mca_last_error(a));
+    assert_status(qf_mca_step(b, steps), QF_OK, qf_mca_last_error(b));
+    for (uint64_t done = 0; done < steps;) {
+        uint64_t k = done % 8 == 0 ? 7 : 1;
+        assert_status(qf_mca_step(c, k), QF_OK, qf_mca_last_error(c));
+        done += k;
+    }
+    mca_testing_info ia = qf_mca_testing_info(a);
+    qf_mca_stats sa = stats_of(a);
+    print_message("# %llu breaks, %llu welds in %llu steps; %llu fused, %llu reruns, step lag "
+                  "%lld of %zu automata\n",
+                  (unsigned long long)sa.pair_breaks, (unsigned long long)sa.pair_welds,
+                  (unsigned long long)steps, (unsigned long long)ia.fused_steps,
+                  (unsigned long long)ia.reruns, (long long)ia.step_lag, ia.automata);
+    assert_true(sa.pair_breaks > 0 && sa.pair_welds > 0);
+    assert_true(ia.step_lag < (int64_t)ia.automata);
+    /* the events happen inside fused blocks and do not end them */
+    assert_true(ia.fused_steps > steps / 2);
+    assert_int_equal(qf_mca_testing_info(b).fused_steps, 0);
+    assert_same(a, b);
+    assert_same(a, c);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+    qf_mca_destroy(c);
+}
+
+/* The domain of the rollback test after 60 steps, free automaton k then thrown down at
+ * 0.4 d per step (below the screen's d/2): its bonds break at once, and it blows up a few
+ * steps later against its neighbours. */
+static qf_mca *thrown(size_t *k)
+{
+    qf_mca *m = friction(30, 20, 8, 2.0);
+    assert_status(qf_mca_step(m, 60), QF_OK, qf_mca_last_error(m));
+    mca_testing_info info = qf_mca_testing_info(m);
+    *k = info.free_lo + 10 * 30 + 7;
+    qf_mca_testing_array(m, QF_MCA_TESTING_VY)[*k] =
+        -0.4 * qf_mca_testing_coeffs(m).d / info.dt;
+    qf_mca_testing_moved(m);
+    return m;
+}
+
+static void test_blow_up_restores_the_pair_states(void **state)
+{
+    (void)state;
+    size_t k;
+    qf_mca *m = thrown(&k);
+    qf_mca_stats before = stats_of(m);
+    uint64_t hash = hash_of(m), full = qf_mca_testing_hash(m);
+    double released = qf_mca_released_energy(m);
+    size_t count;
+    double *breaks = copy_of(m, QF_MCA_PAIR_BREAKS, &count);
+    /* The same state one step on: that step broke pairs of the thrown automaton. */
+    qf_mca *probe = thrown(&k);
+    assert_status(qf_mca_step(probe, 2), QF_OK, qf_mca_last_error(probe));
+    double *probe_breaks = copy_of(probe, QF_MCA_PAIR_BREAKS, &count);
+    assert_true(probe_breaks[k] > breaks[k]);
+    assert_true(qf_mca_released_energy(probe) > released);
+    qf_mca_destroy(probe);
+    free(probe_breaks);
+    /* The call that breaks them and then blows up gives the state back as it was. */
+    qf_status s = qf_mca_step(m, 50);
+    print_message("# %s | %s\n", qf_status_name(s), qf_mca_last_error(m));
+    assert_int_equal(s, QF_ERR_UNSTABLE);
+    assert_int_equal(hash_of(m), hash);
+    assert_int_equal(qf_mca_testing_hash(m), full);
+    qf_mca_stats after = stats_of(m);
+    assert_int_equal(after.pair_breaks, before.pair_breaks);
+    assert_int_equal(after.pair_welds, before.pair_welds);
+    assert_int_equal(after.linked_pairs, before.linked_pairs);
+    assert_true(qf_mca_released_energy(m) == released);
+    double *again = copy_of(m, QF_MCA_PAIR_BREAKS, &count);
+    assert_memory_equal(again, breaks, count * sizeof *again);
+    /* and the handle steps on as it would have without the call */
+    assert_status(qf_mca_step(m, 1), QF_OK, qf_mca_last_error(m));
+    free(again);
+    free(breaks);
+    qf_mca_destroy(m);
+}
+
+static void test_parameters_refused_naming_the_bound(void **state)
+{
+    (void)state;
+    const char *names[] = {"weld_overlap", "weld_stress"};
+    const double bad[][4] = {{NAN, INFINITY, 0.0, 0.6}, {INFINITY, -INFINITY, 0.0, -1e6}};
+    const char *bound[] = {"0.5", "0"};
+    for (int p = 0; p < 2; p++) {
+        for (int b = 0; b < 4; b++) {
+            qf_mca_config c, copy;
+            qf_mca_config_init(&c);
+            copy = c;
+            assert_status(qf_mca_config_set(&c, names[p], bad[p][b]), QF_ERR_OUT_OF_RANGE,
+                          names[p]);
+            const char *msg = qf_mca_config_last_error(&c);
+            assert_non_null(strstr(msg, names[p]));
+            if (b == 3)
+                assert_non_null(strstr(msg, bound[p]));
+            assert_memory_equal(&c, &copy, offsetof(qf_mca_config, last_error));
+        }
+    }
+    /* NaN is the automatic weld stress: the elastic limit */
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set(&c, "weld_stress", NAN), QF_OK, "auto");
+    c.pair_switching = 1;
+    c.elastic_limit = 200e6;
+    c.columns = 6;
+    c.rows = 6;
+    qf_mca *m = create(&c);
+    qf_mca_config got = {.struct_size = sizeof got};
+    assert_status(qf_mca_get_config(m, &got), QF_OK, "config");
+    assert_true(got.weld_stress == 200e6);
+    qf_mca_destroy(m);
+}
+
+/* Switching on without a switch changes nothing: the bits of switching off. */
+static void test_no_switch_same_bits_as_off(void **state)
+{
+    (void)state;
+    qf_mca *on = NULL, *off = NULL;
+    for (int k = 0; k < 2; k++) {
+        qf_mca_config c;
+        qf_mca_config_init(&c);
+        c.columns = 30;
+        c.rows = 20;
+        c.velocity = 10.0;
+        c.velocity_noise = 5.0;
+        c.pair_switching = k;
+        *(k ? &on : &off) = create(&c);
+    }
+    assert_status(qf_mca_step(on, 120), QF_OK, qf_mca_last_error(on));
+    assert_status(qf_mca_step(off, 120), QF_OK, qf_mca_last_error(off));
+    assert_int_equal(stats_of(on).pair_breaks, 0);
+    assert_int_equal(stats_of(on).pair_welds, 0);
+    assert_true(qf_mca_testing_info(on).fused_steps > 60);
+    const int arrays[] = {QF_MCA_POSITIONS, QF_MCA_VELOCITIES, QF_MCA_ANGLES, QF_MCA_OMEGAS,
+                          QF_MCA_PAIRS, QF_MCA_STRESS};
+    for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++) {
+        size_t na, nb;
+        double *x = copy_of(on, arrays[a], &na), *y = copy_of(off, arrays[a], &nb);
+        assert_int_equal(na, nb);
+        assert_memory_equal(x, y, na * sizeof *x);
+        free(x);
+        free(y);
+    }
+    qf_mca_destroy(on);
+    qf_mca_destroy(off);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_break_and_weld_under_uniaxial_strain),
+        cmocka_unit_test(test_fused_single_split_same_bits_with_events),
+        cmocka_unit_test(test_blow_up_restores_the_pair_states),
+        cmocka_unit_test(test_parameters_refused_naming_the_bound),
+        cmocka_unit_test(test_no_switch_same_bits_as_off),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
