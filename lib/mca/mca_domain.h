@@ -26,8 +26,9 @@ typedef struct mca_scalars {
     double top_x, top_y, top_vy; /* rigid top: x offset, y offset, y velocity */
     double top_fx, top_fy;       /* pair forces on the top row from the bodies, N */
     double lx, ly;               /* box lengths (changed by qf_mca_apply_strain) */
-    /* Pair switching (mca_switch.h): events since creation, the pairs of the linked list
-     * unlinked now and the stored energy of the pairs at their breaks, J. */
+    /* Pair switching (mca_switch.h): events since creation and the stored energy of the
+     * pairs at their breaks, J (added at the end of each step), and the pairs of the linked
+     * list unlinked now (changed at each switch). */
     uint64_t breaks, welds, unlinked_pairs;
     double released_energy;
 } mca_scalars;

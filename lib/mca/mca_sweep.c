@@ -162,7 +162,10 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 {
     mca_bonds *bd = &m->bond;
     double esum[SWEEP_CHUNK];
-    if (bd->unlinked) /* pair switching: broken pairs count only while they touch */
+    /* Pair switching: broken pairs count only while they touch. With none unlinked (now: a
+     * pair this step's strains read has its state of this step) the kernel of switching off
+     * gives the same bits. */
+    if (bd->unlinked && m->scalars.unlinked_pairs)
         qf_mca_switch_strain_sums(lo, hi, bd->inc, stored ? bd->inc : bd->ring_inc, bd->nlinks,
                                   stored ? bd->eps : bd->ring_eps, bd->unlinked, esum, m->ncount);
     else if (stored)

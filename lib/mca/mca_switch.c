@@ -68,6 +68,74 @@ static double break_energy(const qf_mca *m, size_t b, double e, double u)
     return w;
 }
 
+/* 1 when some pair of [0, count) is unlinked or strained beyond `strain` (the breaking
+ * strain, or +Inf without decisions); *beyond |= a linked pair beyond the blow-up strain. */
+QF_MCA_MULTIVERSIONED
+static int any_to_switch(size_t count, const double *restrict eps, const double *restrict unlinked,
+                         double strain, int *beyond)
+{
+    int any = 0, far = 0;
+    for (size_t k = 0; k < count; k++) {
+        int linked = unlinked[k] == 0;
+        any |= !linked | (eps[k] > strain);
+        far |= linked & !(fabs(eps[k]) <= QF_MCA_BLOWUP_STRAIN);
+    }
+    *beyond |= far;
+    return any;
+}
+
+/* Pair b (k in the block) by its state, and its switch with decide. */
+static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int decide,
+                        mca_tally *tally, double *fx, double *fy, double *torque)
+{
+    const mca_coeffs *coeffs = &m->coeffs;
+    mca_bonds *bd = &m->bond;
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
+    size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
+    double nx = bd->nx[b], ny = bd->ny[b];
+    double sn = bd->eps_p ? mca_law_plastic_normal_stress(G2, hl, e, bd->eps_p[b], m->theta[i],
+                                                          m->theta[j])
+                          : mca_law_normal_stress(G2, hl, e, m->theta[i], m->theta[j]);
+    double f_x, f_y, moment;
+    if (bd->unlinked[b] == 0) {
+        double tau = bd->u_p ? mca_law_plastic_shear_stress(G2, u, bd->u_p[b], bd->r0[b])
+                             : mca_law_shear_stress(G2, u, bd->r0[b]);
+        mca_law_bond_force(S, sn, tau, bd->r0[b], r, nx, ny, &f_x, &f_y, &moment);
+        if (decide && breaks(m, i, j, e, sn, tau)) {
+            tally->released += break_energy(m, b, e, u);
+            bd->unlinked[b] = 1.0;
+            zero_shear(m, b, i, j);
+            m->pair_breaks[i] += 1.0;
+            m->pair_breaks[j] += 1.0;
+            tally->breaks++;
+            m->scalars.unlinked_pairs++;
+        }
+    } else {
+        double contact = e < 0 ? mca_law_contact_stress(sn) : 0.0, traction;
+        f_x = f_y = moment = 0.0;
+        if (e < 0)
+            mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, i, j, contact, r, nx, ny, &f_x,
+                               &f_y, &moment, &traction);
+        if (decide && e <= coeffs->weld_strain && -contact >= coeffs->weld_stress) {
+            bd->unlinked[b] = 0.0;
+            zero_shear(m, b, i, j);
+            m->pair_welds[i] += 1.0;
+            m->pair_welds[j] += 1.0;
+            tally->welds++;
+            m->scalars.unlinked_pairs--;
+        }
+    }
+    fx[0] = f_x;
+    fx[1] = -f_x;
+    fy[0] = f_y;
+    fy[1] = -f_y;
+    *torque = moment;
+}
+
+/* The forces of every pair as linked by the kernels of switching off (their bits), then the
+ * few pairs that are unlinked or may switch again one by one. Without plasticity a linked
+ * pair can only break beyond the breaking strain; with it the stress criterion is looked at
+ * for every pair (plastic domains run one step per pass anyway). */
 void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int stored, int decide,
                           mca_tally *tally)
 {
@@ -79,56 +147,31 @@ void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int s
     const double *dist = stored ? bd->r + b0 : bd->ring_r + slot;
     double *fx = bd->ring_fx + 2 * slot, *fy = bd->ring_fy + 2 * slot;
     double *torque = bd->ring_torque + slot;
-    int beyond = 0;
+    int plastic = bd->eps_p != NULL;
+    if (plastic)
+        qf_mca_bond_plastic_forces(count, bd->i + b0, bd->j + b0, m->theta, bd->r0 + b0, eps, ut,
+                                   bd->eps_p + b0, bd->u_p + b0, dist, bd->nx + b0, bd->ny + b0,
+                                   fx, fy, torque, G2, hl, S);
+    else
+        qf_mca_bond_forces(count, bd->i + b0, bd->j + b0, m->theta, bd->r0 + b0, eps, ut, dist,
+                           bd->nx + b0, bd->ny + b0, fx, fy, torque, G2, hl, S);
+    double strain = decide ? coeffs->breaking_strain : HUGE_VAL;
+    if (!any_to_switch(count, eps, bd->unlinked + b0, strain, &tally->beyond) &&
+        !(decide && plastic))
+        return;
     for (size_t k = 0; k < count; k++) {
-        size_t b = b0 + k, i = (size_t)bd->i[b], j = (size_t)bd->j[b];
-        double e = eps[k], u = ut[k], r = dist[k], nx = bd->nx[b], ny = bd->ny[b];
-        double sn = bd->eps_p ? mca_law_plastic_normal_stress(G2, hl, e, bd->eps_p[b],
-                                                              m->theta[i], m->theta[j])
-                              : mca_law_normal_stress(G2, hl, e, m->theta[i], m->theta[j]);
-        double f_x, f_y, moment;
-        if (bd->unlinked[b] == 0) {
-            double tau = bd->u_p ? mca_law_plastic_shear_stress(G2, u, bd->u_p[b], bd->r0[b])
-                                 : mca_law_shear_stress(G2, u, bd->r0[b]);
-            beyond |= !(fabs(e) <= QF_MCA_BLOWUP_STRAIN);
-            mca_law_bond_force(S, sn, tau, bd->r0[b], r, nx, ny, &f_x, &f_y, &moment);
-            if (decide && breaks(m, i, j, e, sn, tau)) {
-                tally->released += break_energy(m, b, e, u);
-                bd->unlinked[b] = 1.0;
-                zero_shear(m, b, i, j);
-                m->pair_breaks[i] += 1.0;
-                m->pair_breaks[j] += 1.0;
-                tally->breaks++;
-            }
-        } else {
-            double contact = e < 0 ? mca_law_contact_stress(sn) : 0.0, traction;
-            f_x = f_y = moment = 0.0;
-            if (e < 0)
-                mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, i, j, contact, r, nx, ny, &f_x,
-                                   &f_y, &moment, &traction);
-            if (decide && e <= coeffs->weld_strain && -contact >= coeffs->weld_stress) {
-                bd->unlinked[b] = 0.0;
-                zero_shear(m, b, i, j);
-                m->pair_welds[i] += 1.0;
-                m->pair_welds[j] += 1.0;
-                tally->welds++;
-            }
-        }
-        fx[2 * k] = f_x;
-        fx[2 * k + 1] = -f_x;
-        fy[2 * k] = f_y;
-        fy[2 * k + 1] = -f_y;
-        torque[k] = moment;
+        size_t b = b0 + k;
+        if (bd->unlinked[b] == 0 && !(eps[k] > strain) && !(decide && plastic))
+            continue; /* linked and staying so: the kernel's force */
+        switch_pair(m, b, eps[k], ut[k], dist[k], decide, tally, fx + 2 * k, fy + 2 * k,
+                    torque + k);
     }
-    tally->beyond |= beyond;
 }
 
 void qf_mca_switch_commit(qf_mca *m, const mca_tally *tally)
 {
     m->scalars.breaks += tally->breaks;
     m->scalars.welds += tally->welds;
-    m->scalars.unlinked_pairs += tally->breaks;
-    m->scalars.unlinked_pairs -= tally->welds;
     m->scalars.released_energy += tally->released;
 }
 

@@ -11,7 +11,8 @@
  *
  * `bench_mca run COLUMNS ROWS STEPS [name=value ...]` runs one friction set-up (5 nm
  * automata, 5 m/s, no ramp, unless overridden) for STEPS steps after a short warm-up and prints
- * `automata=N steps=S wall=T cpu=C` (seconds): the measurement compare_lammps.py uses.
+ * `automata=N steps=S wall=T cpu=C ...` (seconds; the breaks and welds counted since creation
+ * with pair_switching=1): the measurement compare_lammps.py uses.
  */
 #include <math.h>
 #include <stdio.h>
@@ -97,11 +98,12 @@ static int run_one(int argc, char **argv)
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
     printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f "
-           "rebuilds=%llu reruns=%llu fused_steps=%llu\n",
+           "rebuilds=%llu reruns=%llu fused_steps=%llu breaks=%llu welds=%llu\n",
            info.automata, (unsigned long long)steps, wall, cpu,
            qf_mca_testing_bytes(m) / (double)info.automata,
            (unsigned long long)st.neighbour_rebuilds, (unsigned long long)info.reruns,
-           (unsigned long long)info.fused_steps);
+           (unsigned long long)info.fused_steps, (unsigned long long)st.pair_breaks,
+           (unsigned long long)st.pair_welds);
     qf_mca_destroy(m);
     return 0;
 }
