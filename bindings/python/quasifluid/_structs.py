@@ -274,12 +274,14 @@ MCA_STATS_ROWS = [
     ("steps", c_uint64, "1", "steps taken"),
     ("neighbour_rebuilds", c_uint64, "1", "rebuilds of the unlinked-contact candidate lists"),
     ("automata", c_uint64, "1", "automata in the domain"),
-    ("linked_pairs", c_uint64, "1", "linked pairs"),
+    ("linked_pairs", c_uint64, "1", "pairs linked now (fixed without pair_switching)"),
     ("candidate_pairs", c_uint64, "1", "unlinked pairs within cut-off + skin at the last "
      "rebuild"),
     ("contacts", c_uint64, "1", "unlinked pairs in contact at the last force evaluation"),
     ("dt", c_double, "s", "time step"),
     ("stable_dt", c_double, "s", "stability limit, min(elastic, viscous)"),
+    ("pair_breaks", c_uint64, "1", "break events since creation (pair_switching)"),
+    ("pair_welds", c_uint64, "1", "weld events since creation (pair_switching)"),
 ]
 MCAStatsStruct = _structure("MCAStatsStruct", MCA_STATS_ROWS, "qf_mca_stats")
 MCAStats = _record("MCAStats", MCA_STATS_ROWS, "Work counters of an MCA domain (qf_mca_stats).")

@@ -29,9 +29,10 @@ class MCADomain(SteppingHandle):
     ``advance(seconds)`` integrate (there is no configured duration, so no ``run``);
     ``apply_strain(exx, eyy)`` deforms a periodic block quasi-statically; the arrays
     (``positions``, ``velocities``, ``angles``, ``omegas``, ``stress``, ``body_ids``,
-    ``origin_rows``, ``pairs``, ``velocity_profile``, ``plastic_strain``, ``stress_zz``) are
-    copies. ``plasticity='radial_return'`` makes the automata elastic-plastic. The drive callback may set
-    ``d.velocity`` and ``d.pressure`` of the rigid top row (friction boundary).
+    ``origin_rows``, ``pairs``, ``velocity_profile``, ``plastic_strain``, ``stress_zz``,
+    ``pair_breaks``, ``pair_welds``) are copies. ``plasticity='radial_return'`` makes the
+    automata elastic-plastic, ``pair_switching=1`` lets pairs break and weld. The drive
+    callback may set ``d.velocity`` and ``d.pressure`` of the rigid top row (friction boundary).
     """
 
     MODEL = "mca"
@@ -48,6 +49,8 @@ class MCADomain(SteppingHandle):
         "velocity_profile": (8, 1, False),
         "plastic_strain": (9, 1, False),
         "stress_zz": (10, 1, False),
+        "pair_breaks": (11, 1, True),
+        "pair_welds": (12, 1, True),
     }
 
     # -- without a handle -------------------------------------------------------------------
@@ -190,6 +193,14 @@ class MCADomain(SteppingHandle):
     def stress_zz(self, numpy=None):
         """Out-of-plane stress sigma_zz per automaton (plane strain), Pa."""
         return self.array("stress_zz", numpy)
+
+    def pair_breaks(self, numpy=None):
+        """Break events of each automaton's pairs since creation (pair_switching; else 0)."""
+        return self.array("pair_breaks", numpy)
+
+    def pair_welds(self, numpy=None):
+        """Weld events of each automaton's pairs since creation (pair_switching; else 0)."""
+        return self.array("pair_welds", numpy)
 
 
 def set_strength_grade(config, sigma_y2):
