@@ -2,7 +2,8 @@
 /*
  * Pair switching (pair_switching = 1, lib/mca/mca_switch.h; docs/mca.md):
  * - a periodic block stretched in x in increments: every pair along x breaks in the increment
- *   whose strain first exceeds breaking_strain, and no pair before it or at 60 degrees;
+ *   whose strain first exceeds breaking_strain, and no pair before it or at 60 degrees; with
+ *   plasticity too;
  * - compressed back: the broken pairs weld in the first increment with an overlap of at least
  *   weld_overlap, and their normal stress goes on without a jump across the weld;
  * - with switching on and nothing switching, the step gives the bits of switching off;
@@ -180,6 +181,51 @@ static void test_break_and_weld_under_uniaxial_strain(void **state)
     x_pairs(m, (size_t)columns, &sn, &tau, &nx);
     assert_true(sn > 0);
     assert_int_equal(stats_of(m).pair_breaks, n);
+    qf_mca_destroy(m);
+}
+
+static double max_of(const qf_mca *m, int which)
+{
+    size_t count;
+    double *a = copy_of(m, which, &count), top = -HUGE_VAL;
+    for (size_t k = 0; k < count; k++)
+        top = fmax(top, a[k]);
+    free(a);
+    return top;
+}
+
+/* With plasticity a pair breaks beyond eps_c or by its stress once an end is at point C of
+ * the hardening curve: a plastic block stretched in x breaks in the first increment in which
+ * either holds, and not before. (In uniaxial strain the strain comes first: eps_p is 0.032 at
+ * eps_c, short of eps_p(C) = 0.0373.) */
+static void test_plastic_block_breaks_within_one_increment(void **state)
+{
+    (void)state;
+    const int columns = 6, rows = 6;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    qf_mca_config_set_string(&c, "boundary", "periodic");
+    qf_mca_config_set_string(&c, "plasticity", "radial_return");
+    c.columns = columns;
+    c.rows = rows;
+    c.pair_switching = 1;
+    qf_mca *m = create(&c);
+    double E = c.youngs_modulus, ep_c = c.breaking_strain - c.ultimate_strength / E;
+    double stretch = 1.0, de = 0.001;
+    int broke = 0;
+    for (int k = 0; k < 80 && !broke; k++) {
+        assert_status(qf_mca_apply_strain(m, de, 0), QF_OK, qf_mca_last_error(m));
+        stretch *= 1.0 + de;
+        double ep = max_of(m, QF_MCA_PLASTIC_STRAIN);
+        qf_mca_stats s = stats_of(m);
+        int due = ep >= ep_c || stretch - 1.0 > c.breaking_strain;
+        if (s.pair_breaks > 0 || due)
+            print_message("# increment %d: strain %.4f, max eps_p %.5f (C: %.5f), %llu breaks\n",
+                          k, stretch - 1.0, ep, ep_c, (unsigned long long)s.pair_breaks);
+        assert_int_equal(s.pair_breaks > 0, due);
+        broke = s.pair_breaks > 0;
+    }
+    assert_true(broke);
     qf_mca_destroy(m);
 }
 
@@ -381,6 +427,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_break_and_weld_under_uniaxial_strain),
+        cmocka_unit_test(test_plastic_block_breaks_within_one_increment),
         cmocka_unit_test(test_fused_single_split_same_bits_with_events),
         cmocka_unit_test(test_blow_up_restores_the_pair_states),
         cmocka_unit_test(test_parameters_refused_naming_the_bound),
