@@ -3,6 +3,7 @@
 #include "mca_energy.h"
 
 #include "mca_law.h"
+#include "mca_released_energy.h"
 #include "mca_stress.h"
 
 void qf_mca_ledger_read(const qf_mca *m, qf_mca_energy *e)
@@ -16,9 +17,8 @@ void qf_mca_ledger_read(const qf_mca *m, qf_mca_energy *e)
     e->input_work = l->drive_work + l->normal_work + l->strain_work;
     e->viscous_dissipation = l->viscous;
     e->plastic_work = l->plastic;
-    /* Pair switching would add the energy its breaks release here; no pair breaks without it. */
-    e->released_energy = l->released;
-    e->dissipated_energy = l->viscous + l->plastic + l->released;
+    e->released_energy = qf_mca_released_energy(m); /* 0 without pair switching */
+    e->dissipated_energy = l->viscous + l->plastic + e->released_energy;
     e->start_energy = l->start_kinetic + l->start_elastic;
     e->residual =
         e->input_work - (e->kinetic + e->elastic - e->start_energy) - e->dissipated_energy;

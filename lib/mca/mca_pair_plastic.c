@@ -34,7 +34,7 @@ static int any_beyond(size_t count, const double *restrict eps, const double *re
 
 double qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G, double area,
                                   size_t count, const double *eps, const double *r0,
-                                  double *eps_p, double *kappa)
+                                  const double *unlinked, double *eps_p, double *kappa)
 {
     /* The curve rises from A: a pair below the elastic limit is elastic whatever its kappa,
      * so a stretch of pairs that all are needs no search on the curve. */
@@ -42,6 +42,8 @@ double qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G
         return 0.0;
     double work = 0.0;
     for (size_t b = 0; b < count; b++) {
+        if (unlinked && unlinked[b] != 0.0)
+            continue; /* a broken pair carries no bar stress: its offsets wait for a weld */
         double before = eps_p[b];
         qf_mca_pair_response(curve, E, eps[b], &eps_p[b], &kappa[b]);
         if (eps_p[b] != before) /* the pair's own term 2G (eps - eps_p) of the law */

@@ -49,12 +49,16 @@ typedef struct mca_cells {
 #define MCA_BOND_PLASTIC_FIELDS 2
 /* With plasticity = pair one more: the pairs' accumulated plastic strains. */
 #define MCA_BOND_PAIR_PLASTIC_FIELDS 1
+/* With pair switching one more array follows in the block: the state column. */
+#define MCA_BOND_SWITCH_FIELDS 1
 
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
  * vectorises them. The list is kept in increasing order of the i end (the sweep of
- * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). Part 1
- * never switches a pair, so the list, its order and the incidence lists are fixed once
- * qf_mca_build (or qf_mca_index_bonds after an edit) has run. */
+ * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). The
+ * list, its order and the incidence lists are fixed once qf_mca_build (or qf_mca_index_bonds
+ * after an edit) has run: with pair switching a pair of the list breaks and welds in place
+ * (its state column, mca_switch.h), so the pairs that were ever linked stay in the list with
+ * their history, linked or not, and the sweep's structure never changes. */
 typedef struct mca_bonds {
     int32_t *i, *j;   /* the ends */
     double *r0, *th0; /* reference distance; theta_i + theta_j at linking, rad */
@@ -70,9 +74,12 @@ typedef struct mca_bonds {
     /* With plasticity = pair, a view after those: the accumulated plastic strain kappa_ij
      * of the pair's response (mca_pair_plastic.h); NULL otherwise. */
     double *kappa;
+    /* With pair switching, the view into state after those: 1 where the pair is unlinked
+     * (broken; it then acts as an unlinked contact), 0 where it is linked; NULL without. */
+    double *unlinked;
     double *state, *backup; /* fields x cap */
     size_t fields; /* arrays in state: MCA_BOND_FIELDS (+ MCA_BOND_PLASTIC_FIELDS, + MCA_BOND_
-                    * PAIR_PLASTIC_FIELDS) */
+                    * PAIR_PLASTIC_FIELDS, + MCA_BOND_SWITCH_FIELDS) */
     /* The list as the last qf_mca_bonds_save found it (saved): its count, and its entries
      * once it is about to change (list_saved; the arrays are allocated at the first change). */
     int32_t *backup_i, *backup_j;

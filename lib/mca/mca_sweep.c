@@ -16,7 +16,9 @@
 #include "mca_law.h"
 #include "mca_pair_plastic.h"
 #include "mca_plastic.h"
+#include "mca_switch.h"
 #include "mca_sweep.h"
+#include "mca_unlinked_law.h"
 
 /* Geometry of contact p at the current positions. */
 static inline void geometry(const qf_mca *m, mca_contact *p)
@@ -179,7 +181,13 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 {
     mca_bonds *bd = &m->bond;
     double esum[SWEEP_CHUNK];
-    if (stored)
+    /* Pair switching: broken pairs count only while they touch. With none unlinked (now: a
+     * pair this step's strains read has its state of this step) the kernel of switching off
+     * gives the same bits. */
+    if (bd->unlinked && m->scalars.unlinked_pairs)
+        qf_mca_switch_strain_sums(lo, hi, bd->inc, stored ? bd->inc : bd->ring_inc, bd->nlinks,
+                                  stored ? bd->eps : bd->ring_eps, bd->unlinked, esum, m->ncount);
+    else if (stored)
         qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
     else
         qf_mca_bond_strain_sums(lo, hi, bd->ring_inc, bd->nlinks, bd->ring_eps, esum, m->ncount);
@@ -195,8 +203,8 @@ static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
 }
 
 /* Stress, force and torque of contact p: the pair law's normal stress clipped to compression
- * (mca_law.h) and with viscous_forces the force eta (S/r) (v_cj - v_ci) of the contact-point
- * velocities (docs/physics-mca.md §4). */
+ * (mca_law.h) and with viscous_forces the viscous force (mca_unlinked_law.h), whose power
+ * goes to viscous_power (the energy ledger's viscous term). */
 static void contact_force(const qf_mca *m, mca_contact *p, double *viscous_power)
 {
     const mca_coeffs *coeffs = &m->coeffs;
@@ -204,38 +212,18 @@ static void contact_force(const qf_mca *m, mca_contact *p, double *viscous_power
     p->sn = p->tau = 0.0;
     if (!p->active)
         return;
-    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda;
     double sn = mca_law_normal_stress(G2, hl, p->eps, m->theta[p->i], m->theta[p->j]);
     p->sn = mca_law_contact_stress(sn);
-    double fx = S * p->sn * p->nx, fy = S * p->sn * p->ny, torque = 0.0;
-    if (coeffs->viscous) {
-        size_t i = (size_t)p->i, j = (size_t)p->j;
-        double wx = m->vx[j] - m->vx[i], wy = m->vy[j] - m->vy[i];
-        if (coeffs->rotation) {
-            double w = 0.5 * p->r * (m->omega[i] + m->omega[j]);
-            wx += w * p->ny; /* - w t */
-            wy -= w * p->nx;
-        }
-        double damping = coeffs->eta * S / p->r;
-        /* The power the viscous force dissipates, damping |w|^2 (torques included: the
-         * energy ledger's viscous term). */
-        *viscous_power += damping * (wx * wx + wy * wy);
-        double vfx = damping * wx, vfy = damping * wy;
-        fx += vfx;
-        fy += vfy;
-        double ft = -vfx * p->ny + vfy * p->nx;
-        p->tau = ft / S; /* the tangential viscous traction, reported as the pair's tau */
-        torque = 0.5 * p->r * ft;
-    }
-    p->fx = fx;
-    p->fy = fy;
-    p->torque = torque;
+    mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, (size_t)p->i, (size_t)p->j, p->sn, p->r,
+                       p->nx, p->ny, &p->fx, &p->fy, &p->torque, &p->tau, viscous_power);
 }
 
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
- * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs;
- * with pair_return the pairs' plastic update before their forces. */
-static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_return,
+ * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs; with
+ * pair_return the pairs' plastic update before their forces; with pair switching the pairs of
+ * the linked list by their state, and with decide the switches of those pairs (mca_switch.h). */
+static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_return, int decide,
                          mca_tally *tally)
 {
     const mca_coeffs *coeffs = &m->coeffs;
@@ -249,11 +237,16 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_r
         const double *eps = stored ? bd->eps + b : bd->ring_eps + slot;
         const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
-        tally->beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
         if (pair_return)
             tally->pair_plastic_work += qf_mca_pair_plastic_update(
                 &m->curve, m->cfg.youngs_modulus, coeffs->G, S, cnt, eps, bd->r0 + b,
-                bd->eps_p + b, bd->kappa + b);
+                bd->unlinked ? bd->unlinked + b : NULL, bd->eps_p + b, bd->kappa + b);
+        if (bd->unlinked) {
+            qf_mca_switch_forces(m, b, cnt, slot, stored, decide, tally);
+            b += cnt;
+            continue;
+        }
+        tally->beyond |= qf_mca_strain_beyond(cnt, eps, QF_MCA_BLOWUP_STRAIN);
         if (bd->eps_p)
             qf_mca_bond_plastic_forces(cnt, bd->i + b, bd->j + b, m->theta, bd->r0 + b, eps, ut,
                                        bd->eps_p + b, bd->u_p + b, dist, bd->nx + b, bd->ny + b,
@@ -414,10 +407,16 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                 qf_mca_plastic_return(m, !how->kinematics);
             clip(q - 3 * R, n, &lo, &hi);
             if (lo < hi)
-                stage_forces(m, lo, hi, !how->kinematics, how->pair_return, k);
+                stage_forces(m, lo, hi, !how->kinematics, how->pair_return, how->decide, k);
             clip(q - 4 * R, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
+            if (hi == (size_t)n && lo < hi) { /* the step's end: its sums, in step order */
+                m->scalars.ledger.plastic += k->pair_plastic_work;
+                m->scalars.ledger.viscous += how->h * k->broken_viscous_power;
+                if (how->decide)
+                    qf_mca_switch_commit(m, k); /* the step's switches */
+            }
             if (how->fused && hi == (size_t)n && lo < hi && end_step(how, k, t))
                 return -1;
         }
@@ -429,9 +428,9 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
                                .moved2 = tally[steps - 1].moved2,
                                .stride2 = tally[steps - 1].stride2};
     m->contacts.active = active;
-    m->scalars.ledger.viscous_power = tally[steps - 1].viscous_power;
-    if (!how->fused) /* a fused block books each step's work between its steps */
-        m->scalars.ledger.plastic += tally[0].pair_plastic_work;
+    if (how->kick) /* a step: its closing power, which the caller books (a sweep of forces
+                    * alone, as after a rollback, leaves the ledger as it was) */
+        m->scalars.ledger.viscous_power = tally[steps - 1].viscous_power;
     if (how->kinematics && (beyond || !how->kick))
         qf_mca_measure_pairs(m);
     /* The largest strain and its pair only matter beyond the blow-up strain: the screen
@@ -441,6 +440,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
     int32_t worst_i = -1;
     mca_bonds *bd = &m->bond;
     for (size_t b = 0; beyond && b < m->nbonds; b++) {
+        if (bd->unlinked && bd->unlinked[b] != 0)
+            continue; /* a broken pair may be far apart */
         if (!(fabs(bd->eps[b]) <= worst)) { /* NaN counts as worst */
             worst = fabs(bd->eps[b]);
             worst_i = bd->i[b];
@@ -470,7 +471,8 @@ void qf_mca_pair_stresses_returned(qf_mca *m)
 {
     mca_sweep how = {.kinematics = 0,
                      .plastic_return = m->coeffs.plastic,
-                     .pair_return = m->coeffs.pair_plastic};
+                     .pair_return = m->coeffs.pair_plastic,
+                     .decide = m->coeffs.switching};
     qf_mca_sweep(m, &how);
 }
 

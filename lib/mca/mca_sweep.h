@@ -24,6 +24,13 @@ typedef struct mca_tally {
     double viscous_power;
     /* The plastic work of the step's pair updates (plasticity = pair), J. */
     double pair_plastic_work;
+    /* The power the viscous forces of the broken pairs of the linked list dissipate at the
+     * step's closing kick, in pair order, W; the step dissipates h times it. */
+    double broken_viscous_power;
+    /* Pair switching: the events the step decided and the stored energy of the pairs it
+     * broke, in pair order (added to the domain's totals when the step ends). */
+    uint64_t breaks, welds;
+    double released;
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
@@ -41,6 +48,8 @@ struct mca_sweep {
     int plastic_return; /* the radial return of every automaton after the trial stresses
                          * (plasticity; needs a reach of n: the stages as separate passes) */
     int pair_return; /* the pairs' plastic update before their forces (plasticity = pair) */
+    int decide;     /* pair switching: decide breaks and welds from this sweep's forces
+                     * (a step or a loading increment; they act from the next sweep) */
     double h;       /* the step, s */
     double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */
