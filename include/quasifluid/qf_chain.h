@@ -41,7 +41,9 @@ typedef enum qf_chain_integrator {
     QF_CHAIN_RK4 = 1,    /**< "rk4": classic explicit Runge-Kutta, 4th order, fixed step */
     QF_CHAIN_RKF45 = 2,  /**< "rkf45": GSL odeiv2 adaptive Runge-Kutta-Fehlberg 4(5) */
     QF_CHAIN_RK8PD = 3,  /**< "rk8pd": GSL odeiv2 adaptive Prince-Dormand 8(9) */
-    QF_CHAIN_MSBDF = 4   /**< "msbdf": GSL odeiv2 implicit multistep BDF (stiff damping) */
+    QF_CHAIN_MSBDF = 4,  /**< "msbdf": GSL odeiv2 implicit multistep BDF (stiff damping) */
+    QF_CHAIN_DOP853 = 5  /**< "dop853": adaptive Dormand-Prince 8(5,3), vectorised (fastest
+                              for errors below about 1e-4) */
 } qf_chain_integrator;
 
 /** The interface between the last sheet and the rigid base ("bottom_interface"). */

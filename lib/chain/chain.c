@@ -11,7 +11,7 @@
 
 static const char *integrator_name(const qf_chain *c)
 {
-    static const char *const names[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
+    static const char *const names[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf", "dop853"};
     return names[c->cfg.integrator];
 }
 
@@ -19,6 +19,12 @@ static int uses_gsl(const qf_chain *c)
 {
     return c->cfg.integrator == QF_CHAIN_RKF45 || c->cfg.integrator == QF_CHAIN_RK8PD ||
            c->cfg.integrator == QF_CHAIN_MSBDF;
+}
+
+/* The integrators that choose their own steps. */
+static int adaptive(const qf_chain_config *cfg)
+{
+    return cfg->integrator != QF_CHAIN_VERLET && cfg->integrator != QF_CHAIN_RK4;
 }
 
 static double *alloc_array(size_t count, int *ok)
@@ -32,7 +38,7 @@ static double *alloc_array(size_t count, int *ok)
 static void free_arrays(qf_chain *c)
 {
     double *arrays[] = {c->x, c->v, c->a, c->s, c->c, c->vs, c->backup,
-                        c->y, c->k1, c->k2, c->k3, c->k4, c->ytmp};
+                        c->y, c->k1, c->k2, c->k3, c->k4, c->ytmp, c->dop_work};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
         free(arrays[i]);
 }
@@ -83,10 +89,12 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     double asked_dt = NAN;
     qf_chain_config_get(cfg, "dt", &asked_dt);
     c->dt_auto = isnan(asked_dt);
+    c->free_steps = adaptive(&c->cfg) && c->dt_auto;
     /* the caller's config may carry the message of an earlier failed set; the effective
      * config handed back by qf_chain_get_config must not */
     c->cfg.last_error[0] = '\0';
     qf_chain_coeffs_from(&c->cfg, &c->co);
+    c->time_scale = qf_chain_auto_dt(&c->co, qf_chain_stable_dt_of(&c->cfg), c->cfg.velocity);
     size_t n1 = c->co.n + 1;
     c->dim = 2 * n1 + 3;
     int ok = 1;
@@ -97,7 +105,7 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
     c->c = alloc_array(n1, &ok);
     c->vs = alloc_array(n1, &ok);
     c->backup = alloc_array(3 * n1 + 3, &ok); /* x, v, a, then p_in, p_diss, tau_top */
-    if (c->cfg.integrator != QF_CHAIN_VERLET) {
+    if (c->cfg.integrator != QF_CHAIN_VERLET && c->cfg.integrator != QF_CHAIN_DOP853) {
         c->y = alloc_array(c->dim, &ok);
         c->k1 = alloc_array(c->dim, &ok);
         c->k2 = alloc_array(c->dim, &ok);
@@ -111,6 +119,8 @@ qf_status qf_chain_create(const qf_chain_config *cfg, qf_chain **out, char *msg,
         ok = qf_chain_ring_init(c) == QF_OK;
     if (ok && uses_gsl(c))
         ok = qf_chain_gsl_init(c) == QF_OK;
+    if (ok && c->cfg.integrator == QF_CHAIN_DOP853)
+        ok = qf_chain_dop853_init(c) == QF_OK;
     if (ok)
         ok = (c->rng = gsl_rng_alloc(gsl_rng_mt19937)) != NULL;
     if (!ok) {
@@ -177,7 +187,7 @@ qf_status qf_chain_set_observer(qf_chain *c, qf_observe_fn fn, void *user,
  * 0.25 rad or the configured velocity's, whichever is larger. */
 static qf_status follow_velocity(qf_chain *c, const qf_drive *d)
 {
-    if (!c->co.velocity_drive)
+    if (!c->co.velocity_drive || c->free_steps)
         return QF_OK;
     double dt = c->cfg.dt, speed = fabs(d->velocity);
     if (c->dt_auto) {
@@ -225,12 +235,34 @@ static qf_status apply_drive(qf_chain *c)
             c->v[0] = c->drive.velocity * qf_chain_ramp(&c->co, c->st.time);
         qf_chain_verlet_prepare(c);
         qf_chain_gsl_reset(c);
+        qf_chain_dop853_reset(c);
     }
     return QF_OK;
 }
 
-/* One step of length h (after the drive, which may have changed dt). */
-static qf_status step_once(qf_chain *c, double h)
+/* Says what sets the steps, for a message: the dt and whether it is the library's. */
+static int describe_dt(const qf_chain *c, char *buf, size_t size)
+{
+    if (c->free_steps)
+        return snprintf(buf, size, "no dt (the integrator's own steps)");
+    return snprintf(buf, size, "%s dt = %.6g s", c->dt_auto ? "automatic" : "fixed", c->cfg.dt);
+}
+
+/* dop853 over [t, t1], in as many accepted steps as it needs (an output interval). */
+static qf_status dop853_span(qf_chain *c, double t1)
+{
+    double t = c->st.time;
+    qf_status status = QF_OK;
+    for (unsigned long k = 0; status == QF_OK && t < t1; k++)
+        status = k < QF_CHAIN_MAX_INTERNAL_STEPS
+                     ? qf_chain_dop853_step(c, t, t1, c->time_scale, &t)
+                     : QF_ERR_SOLVER;
+    return status;
+}
+
+/* One step of length h (after the drive, which may have changed dt); with free steps, one
+ * accepted step of the integrator of at most t_bound - t (h is ignored). */
+static qf_status step_once(qf_chain *c, double h, double t_bound)
 {
     double t1 = c->st.time + h;
     c->st.x0_ref = c->x[0];
@@ -244,23 +276,36 @@ static qf_status step_once(qf_chain *c, double h)
     case QF_CHAIN_RK4:
         qf_chain_rk4_step(c, h);
         break;
+    case QF_CHAIN_DOP853:
+        status = c->free_steps
+                     ? qf_chain_dop853_step(c, c->st.time, t_bound, c->time_scale, &t1)
+                     : dop853_span(c, t1);
+        break;
     default:
-        status = qf_chain_gsl_step(c, h);
+        status = c->free_steps ? qf_chain_gsl_free_step(c, t_bound, &t1)
+                               : qf_chain_gsl_step(c, h);
         break;
     }
-    if (status == QF_OK && c->cfg.integrator != QF_CHAIN_VERLET && c->co.velocity_drive)
+    if (status == QF_OK && c->free_steps)
+        h = t1 - c->st.time;
+    /* dop853 prescribes the top itself, at the end of each of its steps */
+    if (status == QF_OK && c->cfg.integrator != QF_CHAIN_VERLET &&
+        c->cfg.integrator != QF_CHAIN_DOP853 && c->co.velocity_drive)
         qf_chain_set_top(c, t1, &c->x[0], &c->v[0]);
     if (status == QF_OK && !(isfinite(c->st.w_diss) && isfinite(c->st.tau_int) &&
                              isfinite(c->x[c->co.n]) && isfinite(c->v[c->co.n])))
         status = QF_ERR_UNSTABLE;
-    if (status == QF_ERR_UNSTABLE)
+    if (status == QF_ERR_UNSTABLE) {
+        char dt[96];
+        describe_dt(c, dt, sizeof dt);
         return qf_handle_fail(
             &c->core, status,
             "chain state became non-finite in step %llu (t = %.6g s, a step of %.6g s), "
-            "integrator '%s', %s dt = %.6g s (stable limit %.6g s); the state of the "
-            "start of the call is restored",
-            (unsigned long long)c->st.step, c->st.time, h, integrator_name(c),
-            c->dt_auto ? "automatic" : "fixed", c->cfg.dt, c->stats.stable_dt);
+            "integrator '%s', %s (stable limit %.6g s); the state of the start of the call "
+            "is restored",
+            (unsigned long long)c->st.step, c->st.time, h, integrator_name(c), dt,
+            c->stats.stable_dt);
+    }
     if (status == QF_ERR_SOLVER)
         return qf_handle_fail(
             &c->core, status,
@@ -290,6 +335,7 @@ static void save(qf_chain *c, qf_drive *drive)
     c->backup[3 * n1 + 1] = c->p_diss;
     c->backup[3 * n1 + 2] = c->tau_top;
     c->backup_st = c->st;
+    c->backup_adapt = c->adapt;
     *drive = c->drive;
     qf_chain_ring_mark(c);
 }
@@ -307,11 +353,13 @@ static void restore(qf_chain *c, const qf_drive *drive)
     c->p_diss = c->backup[3 * n1 + 1];
     c->tau_top = c->backup[3 * n1 + 2];
     c->st = c->backup_st;
+    c->adapt = c->backup_adapt;
     c->drive = *drive;
-    if (c->dt_auto) /* as it was for the restored drive */
+    if (c->dt_auto && !c->free_steps) /* as it was for the restored drive */
         c->cfg.dt = c->stats.dt = qf_chain_auto_dt(&c->co, c->stats.stable_dt, c->drive.velocity);
     c->stats.steps = c->st.step;
     qf_chain_gsl_reset(c);
+    qf_chain_dop853_reset(c);
     qf_chain_ring_rollback(c);
 }
 
@@ -327,7 +375,8 @@ static qf_status explain_budget(qf_chain *c, qf_status status, int whole_run)
     if (used + 2 >= size)
         return status;
     used += (size_t)snprintf(msg + used, size - used, "; ");
-    int n = c->dt_auto ? qf_chain_auto_dt_cause(&c->cfg, &c->co, c->stats.stable_dt,
+    int n = c->free_steps ? describe_dt(c, msg + used, size - used)
+            : c->dt_auto ? qf_chain_auto_dt_cause(&c->cfg, &c->co, c->stats.stable_dt,
                                                 c->drive.velocity, msg + used, size - used)
                        : snprintf(msg + used, size - used, "dt = %g s as configured", c->cfg.dt);
     used += (size_t)n;
@@ -339,9 +388,17 @@ static qf_status explain_budget(qf_chain *c, qf_status status, int whole_run)
 /* Runs `count` steps, or (t_end not NaN) steps of dt up to t_end, the last one landing on it;
  * a drive that derives dt again recounts the rest. whole_run: the span is the configured
  * duration. */
+static qf_status run_free_steps(qf_chain *c, uint64_t count, double t_end, const char *what,
+                                int whole_run);
+
 static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char *call,
                            int whole_run)
 {
+    if (c->free_steps) {
+        char what[64];
+        snprintf(what, sizeof what, "%s (no dt)", call);
+        return run_free_steps(c, count, t_end, what, whole_run);
+    }
     char what[64]; /* the call, and whether its dt is the library's */
     snprintf(what, sizeof what, "%s (%s dt)", call, c->dt_auto ? "automatic" : "fixed");
     int until = !isnan(t_end);
@@ -371,9 +428,42 @@ static qf_status run_steps(qf_chain *c, uint64_t count, double t_end, const char
             steps = k - 1 + rest;
         }
         int last = until && k == steps;
-        status = step_once(c, last ? t_end - c->st.time : c->cfg.dt);
+        status = step_once(c, last ? t_end - c->st.time : c->cfg.dt, NAN);
         if (last && status == QF_OK)
             c->st.time = t_end;
+    }
+    c->core.busy = 0;
+    if (status == QF_ERR_UNSTABLE || status == QF_ERR_SOLVER)
+        restore(c, &drive);
+    return status;
+}
+
+/* Free steps: `count` accepted steps, or (t_end not NaN) steps up to t_end, the last landing
+ * on it; a call takes at most QF_MAX_STEPS_PER_CALL of them. */
+static qf_status run_free_steps(qf_chain *c, uint64_t count, double t_end, const char *what,
+                                int whole_run)
+{
+    int until = !isnan(t_end);
+    qf_status status = until ? QF_OK
+                             : qf_handle_check_steps(&c->core, what, c->st.time, count, 0.0);
+    if (status != QF_OK)
+        return explain_budget(c, status, whole_run);
+    qf_drive drive;
+    save(c, &drive);
+    c->core.busy = 1;
+    for (uint64_t k = 1; status == QF_OK && (until ? c->st.time < t_end : k <= count); k++) {
+        if (k > QF_MAX_STEPS_PER_CALL) {
+            status = qf_handle_fail(&c->core, QF_ERR_OUT_OF_RANGE,
+                                    "%s: reaching t = %g s from t = %g s takes more than 2^42 "
+                                    "= %llu steps: advance in shorter spans",
+                                    what, t_end, c->backup_st.time,
+                                    (unsigned long long)QF_MAX_STEPS_PER_CALL);
+            explain_budget(c, status, whole_run);
+            break;
+        }
+        if (c->core.drive_fn && (status = apply_drive(c)) != QF_OK)
+            break;
+        status = step_once(c, NAN, until ? t_end : INFINITY);
     }
     c->core.busy = 0;
     if (status == QF_ERR_UNSTABLE || status == QF_ERR_SOLVER)

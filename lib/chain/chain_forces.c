@@ -116,9 +116,7 @@ static inline double interaction_energy(const chain_coeffs *co, double dx)
 double qf_chain_potential(const qf_chain *c, const double *x)
 {
     const chain_coeffs *co = &c->co;
-    double pe = 0.0;
-    for (size_t i = 0; i < co->n; i++)
-        pe += interaction_energy(co, x[i] - x[i + 1]);
+    double pe = qf_chain_interface_energy(x, co->n, co->f0, co->k);
     double xn = x[co->n];
     pe += co->bottom_spring ? 0.5 * co->f0 * co->k * xn * xn : interaction_energy(co, xn);
     return pe;

@@ -14,6 +14,10 @@ extern const qf_param_table qf_chain_param_table;
 
 /* Largest chain the dense-Jacobian implicit integrator accepts (2N x 2N doubles). */
 #define QF_CHAIN_MSBDF_MAX_LAYERS 1000
+/* Internal steps allowed for one output interval before the solver is declared stuck. */
+#define QF_CHAIN_MAX_INTERNAL_STEPS 10000000ul
+/* Finest rtol of dop853: 100 x DBL_EPSILON, below which rounding exceeds the tolerance. */
+#define QF_CHAIN_DOP853_MIN_RTOL 2.220446049250313e-14
 /* Snapshots of the trailing averaging window: resolution average_time / slots. */
 #define QF_CHAIN_RING_SLOTS 16
 
@@ -49,6 +53,14 @@ typedef struct chain_state {
     double x0_ref;       /* prescribed top position at the start of the step */
 } chain_state;
 
+/* The adaptive state of the dop853 integrator: with the dynamic state it is all that a
+ * restart needs to continue with the same bits (the cached first-stage derivative is
+ * recomputed, with the same bits, when dop_fsal is 0). */
+typedef struct chain_adaptive {
+    double h;     /* step size to try next; 0 until the first step chooses it */
+    double error; /* error norm of the last attempt (<= 1 when it was accepted) */
+} chain_adaptive;
+
 struct qf_chain {
     qf_chain_config cfg; /* resolved: no automatic values left */
     chain_coeffs co;
@@ -64,11 +76,17 @@ struct qf_chain {
     double p_in, p_diss, tau_top; /* rates at the current state */
     qf_drive drive;           /* boundary conditions of the current step */
     int dt_auto;              /* dt was automatic: it follows the drive's velocity */
+    double time_scale;        /* the automatic dt rule's value at creation, s */
     qf_handle core;           /* callbacks, busy flag, last error */
     chain_ring ring;
     gsl_rng *rng;
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *gsl_driver; /* rkf45, rk8pd, msbdf */
+    /* Adaptive integrators without a dt step freely: one step is one accepted step. */
+    int free_steps;
+    chain_adaptive adapt, backup_adapt; /* dop853 */
+    double *dop_work;                   /* dop853 stages and scratch */
+    int dop_fsal;                       /* the first stage holds the derivative at the state */
     qf_chain_stats stats;
 };
 
@@ -118,6 +136,10 @@ double qf_chain_kinetic(const qf_chain *c, const double *v);
 /* chain_verlet.c */
 /* s_i = f0 sin k(x_i - x_{i+1}) for i < count, with the vector sine (libm beyond its range). */
 void qf_chain_interface_sines(double *s, const double *x, size_t count, double f0, double k);
+/* Energy (f0/k)(1 - cos k(x_i - x_{i+1})) = (2 f0/k) sin^2(k (x_i - x_{i+1}) / 2) of the
+ * interfaces i < count, with the vector sine (libm beyond its range); the half-angle form
+ * keeps full relative precision at small slips, where 1 - cos cancels. */
+double qf_chain_interface_energy(const double *x, size_t count, double f0, double k);
 void qf_chain_verlet_prepare(qf_chain *c);
 void qf_chain_verlet_step(qf_chain *c, double h);
 
@@ -130,6 +152,21 @@ qf_status qf_chain_gsl_init(qf_chain *c);
 void qf_chain_gsl_free(qf_chain *c);
 void qf_chain_gsl_reset(qf_chain *c);
 qf_status qf_chain_gsl_step(qf_chain *c, double h);
+/* One accepted step of the GSL integrator (free stepping), at most t_end - t. */
+qf_status qf_chain_gsl_free_step(qf_chain *c, double t_end, double *t_new);
+
+/* chain_dop853.c: one accepted step from time t (the handle's state) of at most t_end - t,
+ * landing on t_end when it reaches it; *t_new is the time reached. `fallback` is a time scale
+ * of the model for the starting step. QF_ERR_SOLVER when the step size falls below the
+ * clock's resolution, QF_ERR_UNSTABLE when that happens on a non-finite state. */
+qf_status qf_chain_dop853_init(qf_chain *c);
+void qf_chain_dop853_reset(qf_chain *c); /* the state changed outside the integrator */
+qf_status qf_chain_dop853_step(qf_chain *c, double t, double t_end, double fallback,
+                               double *t_new);
+/* chain_verlet.c: adds the squared slip rates (v_i - v_{i+1})^2, from <= i < to, to eight
+ * fixed partial sums (the dissipation; the same order whatever the split into calls). */
+void qf_chain_add_squared_slip(double *part, const double *v, size_t from, size_t to,
+                               size_t count);
 
 /* chain_observe.c */
 void qf_chain_fill_observation(const qf_chain *c, qf_observation *o);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "chain_internal.h"
+#include "chain_simd.h"
 #include "core/hash.h"
 #include "core/sized.h"
 
@@ -31,19 +32,27 @@ static int sliding(const qf_chain *c, const double *x_then, size_t i)
     return fabs(window_slip(c, x_then, i)) > c->cfg.period;
 }
 
+/* Interfaces i < count that slipped by more than `period` since `then`: a branch-free loop
+ * the compiler vectorises (an observation walks the whole chain). */
+QF_MULTIVERSIONED
+static uint64_t count_slipped(const double *restrict x, const double *restrict then,
+                              size_t count, double period)
+{
+    uint64_t all = 0;
+    for (size_t i = 0; i < count; i++)
+        all += fabs((x[i] - x[i + 1]) - (then[i] - then[i + 1])) > period;
+    return all;
+}
+
 static void count_sliding(const qf_chain *c, uint64_t *total, uint64_t *top)
 {
     double span;
     const double *then = window_start(c, &span);
-    uint64_t all = 0, contiguous = 0;
-    int still_top = 1;
-    for (size_t i = 0; i <= c->co.n; i++) {
-        int s = sliding(c, then, i);
-        all += (uint64_t)s;
-        still_top = still_top && s;
-        contiguous += (uint64_t)still_top;
-    }
-    *total = all;
+    size_t n = c->co.n;
+    *total = count_slipped(c->x, then, n, c->cfg.period) + (uint64_t)sliding(c, then, n);
+    uint64_t contiguous = 0;
+    while (contiguous <= n && sliding(c, then, contiguous))
+        contiguous++;
     *top = contiguous;
 }
 

@@ -13,8 +13,6 @@
 
 #include "chain_internal.h"
 
-/* Internal steps allowed for one output interval before the solver is declared stuck. */
-#define QF_CHAIN_GSL_MAX_STEPS 10000000ul
 
 static size_t ledger(const qf_chain *c) { return 2 * (c->co.n + 1); }
 
@@ -145,7 +143,7 @@ static int jacobian(double t, const double y[], double *dfdy, double dfdt[], voi
         J(L, n1) = qf_chain_applied_stress(c, t);
     }
 #undef J
-    double delta = 1e-7 * fmax(fabs(t), c->cfg.dt);
+    double delta = 1e-7 * fmax(fabs(t), c->time_scale);
     qf_chain_rhs(t, y, c->k1, c);
     qf_chain_rhs(t + delta, y, c->k2, c);
     for (size_t i = 0; i < dim; i++)
@@ -164,11 +162,12 @@ qf_status qf_chain_gsl_init(qf_chain *c)
     c->sys.dimension = c->dim;
     c->sys.params = c;
     /* All arguments are validated above, so GSL's error handler is never reached. */
-    c->gsl_driver = gsl_odeiv2_driver_alloc_y_new(&c->sys, type, c->cfg.dt, c->cfg.atol,
-                                                  c->cfg.rtol);
+    /* Free stepping (no dt) starts from the model's time scale. */
+    double h0 = c->free_steps ? c->time_scale : c->cfg.dt;
+    c->gsl_driver = gsl_odeiv2_driver_alloc_y_new(&c->sys, type, h0, c->cfg.atol, c->cfg.rtol);
     if (c->gsl_driver == NULL)
         return QF_ERR_OUT_OF_MEMORY;
-    gsl_odeiv2_driver_set_nmax(c->gsl_driver, QF_CHAIN_GSL_MAX_STEPS);
+    gsl_odeiv2_driver_set_nmax(c->gsl_driver, QF_CHAIN_MAX_INTERNAL_STEPS);
     return QF_OK;
 }
 
@@ -199,5 +198,23 @@ qf_status qf_chain_gsl_step(qf_chain *c, double h)
     if (status != GSL_SUCCESS)
         return QF_ERR_SOLVER;
     qf_chain_unpack(c, c->y);
+    return QF_OK;
+}
+
+qf_status qf_chain_gsl_free_step(qf_chain *c, double t_end, double *t_new)
+{
+    gsl_odeiv2_driver *d = c->gsl_driver;
+    double t = c->st.time;
+    unsigned long failed = d->e->failed_steps;
+    qf_chain_pack(c, c->y);
+    int status = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &c->sys, &t, t_end, &d->h, c->y);
+    c->stats.internal_steps++;
+    c->stats.rejected_steps += d->e->failed_steps - failed;
+    if (status == GSL_EBADFUNC)
+        return QF_ERR_UNSTABLE;
+    if (status != GSL_SUCCESS)
+        return QF_ERR_SOLVER;
+    qf_chain_unpack(c, c->y);
+    *t_new = t;
     return QF_OK;
 }

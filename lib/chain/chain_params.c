@@ -53,10 +53,14 @@ static const qf_param_def chain_params[] = {
         "time over which the drive rises linearly from 0 (0 = abrupt start); auto = 3000/omega0"),
     ROW(shear_stress, "Pa", QF_PARAM_REAL, QF_GT, 0, -QF_INF, QF_INF, NULL,
         "shear stress applied to the free top sheet (stress drive)"),
-    ROW(integrator, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 4, "verlet|rk4|rkf45|rk8pd|msbdf",
-        "time integrator: verlet, rk4 (fixed step), rkf45, rk8pd (adaptive), msbdf (implicit)"),
+    ROW(integrator, "", QF_PARAM_CHOICE, QF_GE_LE, 0, 0, 5,
+        "verlet|rk4|rkf45|rk8pd|msbdf|dop853",
+        "time integrator: verlet, rk4 (fixed step), rkf45, rk8pd (GSL, adaptive), msbdf (GSL, "
+        "implicit), dop853 (adaptive 8th order, vectorised)"),
     ROW(dt, "s", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
-        "step or output interval; auto = min(0.5 stable limit, 0.02/omega0, 0.25/(k*|V0|))"),
+        "step (verlet, rk4) or output interval (adaptive); auto = min(0.5 stable limit, "
+        "0.02/omega0, 0.25/(k*|V0|)) for verlet and rk4, none for the adaptive integrators "
+        "(a step is one of their own accepted steps)"),
     ROW(rtol, "1", QF_PARAM_REAL, QF_GT | QF_PARAM_UPPER_INCLUSIVE, 1e-8, 0, 1, NULL,
         "relative tolerance of the adaptive and implicit integrators"),
     ROW(atol, "m", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,

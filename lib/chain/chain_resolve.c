@@ -196,13 +196,22 @@ qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, ch
                               "'msbdf' (dense 2N x 2N Jacobian): must be <= %d; use verlet, "
                               "rk4 or rkf45",
                               (long long)full->layers, QF_CHAIN_MSBDF_MAX_LAYERS);
+    if (full->integrator == QF_CHAIN_DOP853 && full->rtol < QF_CHAIN_DOP853_MIN_RTOL)
+        return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
+                              "chain parameter 'rtol' = %g is below %g (100 x machine "
+                              "epsilon), the finest relative tolerance integrator 'dop853' "
+                              "can hold: use rtol >= %g",
+                              full->rtol, QF_CHAIN_DOP853_MIN_RTOL, QF_CHAIN_DOP853_MIN_RTOL);
     chain_coeffs co;
     qf_chain_coeffs_from(full, &co);
     full->bottom_damping = co.alpha1;
     double omega0 = sqrt(co.f0 * co.k * co.inv_m);
     double limit = qf_chain_stable_dt_of(full);
+    int adaptive = full->integrator != QF_CHAIN_VERLET && full->integrator != QF_CHAIN_RK4;
     if (isnan(full->dt)) {
-        full->dt = qf_chain_auto_dt(&co, limit, full->velocity);
+        /* the adaptive integrators step freely: no dt */
+        if (!adaptive)
+            full->dt = qf_chain_auto_dt(&co, limit, full->velocity);
     } else if (full->dt > limit) {
         char name[16];
         qf_chain_config_get_string(full, "integrator", name, sizeof name);

@@ -19,16 +19,11 @@
  * (no contraction, no reassociation) gives the same bits in every clone.
  */
 #include <math.h>
+#include <string.h>
 
 #include "chain_internal.h"
+#include "chain_simd.h"
 #include "core/vector_sin.h"
-
-#if defined(QF_HAVE_TARGET_CLONES)
-#define QF_MULTIVERSIONED __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", \
-                                                       "default")))
-#else
-#define QF_MULTIVERSIONED
-#endif
 
 /* v += h/2 a; x += h v over the free sheets. */
 QF_MULTIVERSIONED
@@ -75,6 +70,58 @@ void qf_chain_interface_sines(double *s, const double *x, size_t count, double f
         interface_forces_libm(s, x, count, f0, k);
 }
 
+/* Adds sin^2(half_k (x_i - x_{i+1})), i < count, to eight partial sums (part[i % 8] over the
+ * whole groups of eight, part[0] the rest); returns nonzero if an argument was beyond the
+ * accurate range of the vector sine (the caller then sums again with libm). */
+QF_MULTIVERSIONED
+static int half_angle_squares(double *restrict part, const double *restrict x, size_t count,
+                              double half_k)
+{
+    int out_of_range = 0;
+#if defined(QF_USE_VECTOR_SIN)
+    size_t i = 0;
+    for (; i + 8 <= count; i += 8)
+        for (size_t j = 0; j < 8; j++) {
+            double arg = half_k * (x[i + j] - x[i + j + 1]);
+            out_of_range |= fabs(arg) >= QF_VSIN_LIMIT;
+            double s = qf_vsin(arg);
+            part[j] += s * s;
+        }
+    for (; i < count; i++) {
+        double arg = half_k * (x[i] - x[i + 1]);
+        out_of_range |= fabs(arg) >= QF_VSIN_LIMIT;
+        double s = qf_vsin(arg);
+        part[0] += s * s;
+    }
+#else
+    (void)part;
+    (void)x;
+    (void)count;
+    (void)half_k;
+    out_of_range = 1;
+#endif
+    return out_of_range;
+}
+
+static double sum_of_parts(const double *part)
+{
+    return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+}
+
+double qf_chain_interface_energy(const double *x, size_t count, double f0, double k)
+{
+    double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    if (half_angle_squares(part, x, count, 0.5 * k)) {
+        memset(part, 0, sizeof part);
+        size_t whole = count - count % 8; /* the same grouping as the vector loop */
+        for (size_t i = 0; i < count; i++) {
+            double s = sin(0.5 * k * (x[i] - x[i + 1]));
+            part[i < whole ? i % 8 : 0] += s * s;
+        }
+    }
+    return 2.0 * (f0 / k) * sum_of_parts(part);
+}
+
 /* c_n = (s_{n-1} - s_n)/m for sheets lo..hi-1 (interior: both neighbours are sheets). */
 QF_MULTIVERSIONED
 static void conservative_accel(double *restrict c, const double *restrict s, size_t lo,
@@ -109,8 +156,8 @@ static void final_accel(double *restrict a, const double *restrict v, const doub
  * last count % 8. Called tile by tile in increasing order, it sums in the same order as one
  * call over [0, count). */
 QF_MULTIVERSIONED
-static void add_squared_slip(double *restrict part, const double *restrict v, size_t from,
-                             size_t to, size_t count)
+void qf_chain_add_squared_slip(double *restrict part, const double *restrict v, size_t from,
+                               size_t to, size_t count)
 {
     double acc[8];
     for (size_t j = 0; j < 8; j++)
@@ -237,7 +284,7 @@ void qf_chain_verlet_step(qf_chain *c, double h)
         /* 7. dissipation: interfaces whose two sheets are final (8 behind keeps groups of
          * eight aligned) */
         if (clip(p - 8, q - 8, 0, hi, &r0, &r1))
-            add_squared_slip(part, v, r0, r1, n);
+            qf_chain_add_squared_slip(part, v, r0, r1, n);
     }
 
     double slip2 = ((part[0] + part[1]) + (part[2] + part[3])) +

@@ -4,6 +4,7 @@ lib_sources += files(
   'chain_units.c',
   'chain_forces.c',
   'chain_verlet.c',
+  'chain_dop853.c',
   'chain_ode.c',
   'chain_window.c',
   'chain_observe.c',

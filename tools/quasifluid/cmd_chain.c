@@ -29,6 +29,8 @@ CLI_MODEL_DEFINE(chain_model, chain);
 #define DEFAULT_SVG "chain.svg"
 /* Rows of the CSV when observe_every is automatic: enough to plot, small enough to read. */
 #define AUTO_ROWS 1000
+/* Fewest fixed steps between two automatic observations (see auto_observe_every). */
+#define MIN_STEPS_PER_OBSERVATION 10
 
 static const char synopsis[] =
     "Runs the multi-layer sheet chain of Popov & Psakhie (2006), eq. (2), over `duration`\n"
@@ -49,11 +51,18 @@ typedef struct run_state {
     uint64_t last_row_step;
     int have_row;
     uint64_t rows;
+    /* Without a dt an adaptive integrator observes at each of its own steps, whose number is
+     * not known ahead: a row is written once per row_interval of time (0: every one). */
+    double row_interval, next_row_time;
 } run_state;
 
 static int observe(const qf_observation *obs, void *user)
 {
     run_state *rs = user;
+    if (rs->row_interval > 0 && obs->time < rs->next_row_time)
+        return 0;
+    if (rs->row_interval > 0)
+        rs->next_row_time = (floor(obs->time / rs->row_interval) + 1.0) * rs->row_interval;
     if (rs->csv_open) {
         cli_csv_observation_row(&rs->csv, obs);
         rs->last_row_step = obs->step;
@@ -233,7 +242,8 @@ static void print_summary(const summary *s, const char *csv_path, uint64_t rows,
     const qf_observation *o = &s->obs;
     printf("quasifluid chain: %" PRId64 " layers, integrator %s, dt = %s, %" PRIu64
            " steps, t = %s\n",
-           s->eff.layers, s->integrator, q(s, s->eff.dt, "s").s, s->stats.steps,
+           s->eff.layers, s->integrator,
+           isnan(s->eff.dt) ? "none (its own steps)" : q(s, s->eff.dt, "s").s, s->stats.steps,
            q(s, o->time, "s").s);
     print_units(s);
     printf("  sliding interfaces  %" PRIu64 " in all, %" PRIu64
@@ -299,6 +309,23 @@ static int write_svg(const summary *s, const char *path)
     return 0;
 }
 
+/* The automatic observation interval in steps: about AUTO_ROWS rows over the run, and at
+ * least MIN_STEPS_PER_OBSERVATION steps of a fixed-step scheme between two observations, so
+ * that observing costs under a tenth of the run (an observation costs about as much as one
+ * verlet step, docs/performance.md). Without a dt (an adaptive integrator: a step is one of
+ * its own, of a dozen force evaluations) every step is observed and a row written once per
+ * AUTO_ROWS-th of the duration (*row_interval). */
+static uint64_t auto_observe_every(const qf_chain_config *eff, double *row_interval)
+{
+    if (isnan(eff->dt)) {
+        *row_interval = eff->duration / AUTO_ROWS;
+        return 1;
+    }
+    double steps = ceil(eff->duration / eff->dt);
+    uint64_t every = steps > AUTO_ROWS ? (uint64_t)(steps / AUTO_ROWS) : 1;
+    return every < MIN_STEPS_PER_OBSERVATION ? MIN_STEPS_PER_OBSERVATION : every;
+}
+
 /* The extras of this command, in help order. */
 enum { EXTRA_OBSERVE_EVERY, EXTRA_COUNT };
 
@@ -345,16 +372,14 @@ int cmd_chain(int argc, char **argv)
         cli_error("chain", "%s", message[0] ? message : qf_status_string(status));
         return status == QF_ERR_OUT_OF_MEMORY ? CLI_EXIT_RUNTIME : CLI_EXIT_USAGE;
     }
+    run_state rs;
+    memset(&rs, 0, sizeof rs);
     if (every == 0) {
         qf_chain_config eff;
         eff.struct_size = sizeof eff;
         qf_chain_get_config(chain, &eff);
-        double steps = ceil(eff.duration / eff.dt);
-        every = steps > AUTO_ROWS ? (uint64_t)(steps / AUTO_ROWS) : 1;
+        every = auto_observe_every(&eff, &rs.row_interval);
     }
-
-    run_state rs;
-    memset(&rs, 0, sizeof rs);
     int exit_code = CLI_EXIT_OK;
     if (csv_path) {
         if (cli_csv_open(&rs.csv, "chain", csv_path) != 0) {

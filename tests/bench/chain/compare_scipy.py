@@ -78,7 +78,8 @@ class Library:
         if rtol is not None:
             values["rtol"] = rtol
             values["atol"] = 1e-3 * rtol
-        strings = {"bottom_interface": "sinusoid", "drive": "velocity", "integrator": integrator}
+        strings = {"units": "reduced", "bottom_interface": "sinusoid", "drive": "velocity",
+                   "integrator": integrator}
         for name, value in values.items():
             if lib.qf_chain_config_set(cfg, name.encode(), float(value)) != 0:
                 raise RuntimeError(lib.qf_chain_config_last_error(cfg).decode())

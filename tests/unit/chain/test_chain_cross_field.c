@@ -4,6 +4,7 @@
  * qf_chain_config_validate() and qf_chain_create() with the documented status and a message
  * naming what to change; a failed create writes the message and leaves *chain NULL.
  */
+#include <float.h>
 #include <stdio.h>
 
 #include "chain_contract.h"
@@ -73,6 +74,28 @@ static void test_msbdf_layer_limit(void **state)
     /* other integrators take the large chain */
     assert_int_equal(qf_chain_config_set(&cfg, "layers", QF_CHAIN_MSBDF_MAX_LAYERS + 1), QF_OK);
     assert_int_equal(qf_chain_config_set_string(&cfg, "integrator", "rkf45"), QF_OK);
+    assert_status(qf_chain_config_validate(&cfg), QF_OK, qf_chain_config_last_error(&cfg));
+}
+
+/* dop853 refuses an rtol finer than 100 x machine epsilon, naming rtol; at it, it runs. */
+static void test_dop853_finest_rtol(void **state)
+{
+    (void)state;
+    qf_chain_config cfg;
+    qf_chain_config_init(&cfg);
+    cfg.units = QF_CHAIN_UNITS_REDUCED;
+    assert_int_equal(qf_chain_config_set_string(&cfg, "integrator", "dop853"), QF_OK);
+    assert_int_equal(qf_chain_config_set(&cfg, "rtol", 1e-15), QF_OK); /* the row allows it */
+    expect_refused(&cfg, QF_ERR_OUT_OF_RANGE, "'rtol' = 1e-15");
+    assert_mentions(qf_chain_config_last_error(&cfg), "dop853");
+    assert_mentions(qf_chain_config_last_error(&cfg), "2.22045e-14");
+    assert_int_equal(qf_chain_config_set(&cfg, "rtol", 100 * DBL_EPSILON), QF_OK);
+    qf_chain *c = make_chain(&cfg);
+    assert_int_equal(qf_chain_step(c, 3), QF_OK);
+    qf_chain_destroy(c);
+    /* the GSL integrators keep their own behaviour */
+    assert_int_equal(qf_chain_config_set(&cfg, "rtol", 1e-15), QF_OK);
+    assert_int_equal(qf_chain_config_set_string(&cfg, "integrator", "rk8pd"), QF_OK);
     assert_status(qf_chain_config_validate(&cfg), QF_OK, qf_chain_config_last_error(&cfg));
 }
 
@@ -181,6 +204,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_velocity_drive_needs_a_layer),
         cmocka_unit_test(test_msbdf_layer_limit),
+        cmocka_unit_test(test_dop853_finest_rtol),
         cmocka_unit_test(test_fixed_dt_beyond_stable_limit),
         cmocka_unit_test(test_stable_dt_refuses_bad_config),
         cmocka_unit_test(test_initial_noise_of_a_non_finite_state),

@@ -91,8 +91,8 @@ static void test_fixed_step_ledger_converges(void **state)
 static void test_adaptive_ledger_within_tolerance(void **state)
 {
     (void)state;
-    const char *schemes[] = {"rkf45", "rk8pd", "msbdf"};
-    for (size_t k = 0; k < 3; k++) {
+    const char *schemes[] = {"rkf45", "rk8pd", "msbdf", "dop853"};
+    for (size_t k = 0; k < 4; k++) {
         double w;
         double r = residual(schemes[k], "velocity", 0.02, &w);
         printf("# %s: residual %.3e of W %.4g\n", schemes[k], r, w);
@@ -136,7 +136,7 @@ static double relative_residual_at(const char *integrator, double velocity)
 static void test_ledger_at_small_amplitudes(void **state)
 {
     (void)state;
-    const char *schemes[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
+    const char *schemes[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf", "dop853"};
     const double velocities[] = {1e-9, 1e-6};
     const double floor_ = 2000 * DBL_EPSILON;
     for (size_t k = 0; k < sizeof schemes / sizeof *schemes; k++) {

@@ -13,7 +13,7 @@
 
 #include "chain_contract.h"
 
-static const char *const integrators[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
+static const char *const integrators[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf", "dop853"};
 #define N_INTEGRATORS (sizeof integrators / sizeof *integrators)
 
 static void noisy_config(qf_chain_config *cfg, const char *integrator, double seed)

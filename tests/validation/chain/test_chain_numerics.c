@@ -244,6 +244,63 @@ static void test_order_rk4(void **state)
     check_order("rk4", dts, 5, 4.0, 0.2);
 }
 
+/*
+ * dop853's tableau: with rtol = 1 and atol = 1e6 every attempted step is accepted and the
+ * output interval dt caps it, so each interval is exactly one step of dt (checked) and the
+ * error must fall as dt^8: a wrong digit in a coefficient drops the order to 5 or less. The
+ * coarsest pair is left out as for the others, and pairs whose finer error is below 1e-11
+ * (within 100x of the reference's ~1e-13). Measured: 8.5 and 8.9 in the velocity drive (its
+ * leading error term is small in this case, the next order shows), 8.1 in the stress drive;
+ * the bound is 8 - 0.5 below and 9.5 above.
+ */
+static void check_order_dop853(void)
+{
+    const double dts[] = {1.6, 0.8, 0.4, 0.2, 0.1};
+    double ref[32], got[32], err[5];
+    size_t n1;
+    qf_chain_config rc = order_config("rk8pd", 16);
+    cv_set(&rc, "rtol", 1e-14);
+    cv_set(&rc, "atol", 1e-14);
+    final_state(&rc, ref, &n1);
+    for (int j = 0; j < 5; j++) {
+        qf_chain_config cfg = order_config("dop853", dts[j]);
+        cv_set(&cfg, "rtol", 1);
+        cv_set(&cfg, "atol", 1e6);
+        qf_chain *c = cv_create(&cfg);
+        assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+        qf_chain_stats st;
+        st.struct_size = sizeof st;
+        assert_status(qf_chain_stats_get(c, &st), QF_OK, "stats");
+        assert_int_equal(st.internal_steps, st.steps); /* one step per output interval */
+        assert_int_equal(st.rejected_steps, 0);
+        size_t cnt;
+        assert_status(qf_chain_copy_array(c, QF_CHAIN_POSITIONS, got, 16, &cnt), QF_OK, "x");
+        assert_status(qf_chain_copy_array(c, QF_CHAIN_VELOCITIES, got + cnt, 16, &cnt), QF_OK,
+                      "v");
+        qf_chain_destroy(c);
+        err[j] = 0;
+        for (size_t i = 0; i < 2 * n1; i++)
+            err[j] = fmax(err[j], fabs(got[i] - ref[i]));
+    }
+    for (int j = 1; j < 5; j++) {
+        double order = log2(err[j - 1] / err[j]) / log2(dts[j - 1] / dts[j]);
+        printf("# order dop853 (%s drive): dt %g -> %g: error %.3e -> %.3e, order %.3f\n",
+               order_drive, dts[j - 1], dts[j], err[j - 1], err[j], order);
+        if (j >= 2 && err[j] > 1e-11) {
+            assert_true(order > 7.5);
+            assert_true(order < 9.5);
+        }
+    }
+}
+
+static void test_order_dop853(void **state)
+{
+    (void)state;
+    order_drive = "velocity";
+    check_order_dop853();
+    order_drive = "stress";
+    check_order_dop853();
+}
 
 /*
  * A host-driven velocity: the drive callback sets, before every step, the mean of
@@ -292,7 +349,7 @@ static void test_order_host_drive(void **state)
 {
     (void)state;
     order_drive = "velocity";
-    double ref[32], got[32], err[4];
+    double ref[32], got[32], err[5];
     size_t n1;
     host_final_state("rk8pd", 1e-3, ref, &n1);
     const double dts[] = {0.1, 0.05, 0.025, 0.0125};
@@ -370,6 +427,7 @@ int main(void)
         cmocka_unit_test(test_c8_scaling_si),
         cmocka_unit_test(test_order_verlet),
         cmocka_unit_test(test_order_rk4),
+        cmocka_unit_test(test_order_dop853),
         cmocka_unit_test(test_order_host_drive),
         cmocka_unit_test(test_adaptive_accuracy),
     };
