@@ -89,7 +89,8 @@ typedef struct qf_chain_config {
     double ramp_time;       /**< linear ramp of the drive from 0, s */
     double shear_stress;    /**< applied stress in the stress drive, Pa */
     int64_t integrator;     /**< a ::qf_chain_integrator */
-    double dt;              /**< step (fixed-step) or output interval (adaptive), s; NaN=auto */
+    double dt;              /**< step (fixed-step) or output interval (adaptive), s; NaN=auto
+                                 (adaptive: none, they take their own steps) */
     double rtol;            /**< relative tolerance of the adaptive integrators, 1 */
     double atol;            /**< absolute tolerance of the adaptive integrators (m, m/s) */
     double duration;        /**< span run by qf_chain_run(), s */
@@ -177,7 +178,8 @@ QF_API qf_status qf_chain_set_observer(qf_chain *chain, qf_observe_fn fn, void *
 
 /**
  * Takes `n` steps of `dt` (for adaptive integrators: `n` intervals of `dt`, each integrated
- * to the tolerances). If the state becomes non-finite, returns ::QF_ERR_UNSTABLE naming the
+ * to the tolerances; without a `dt`, `n` of their own accepted steps). If the state becomes
+ * non-finite, returns ::QF_ERR_UNSTABLE naming the
  * step and restores the state the call started from.
  */
 QF_API qf_status qf_chain_step(qf_chain *chain, uint64_t n);
@@ -242,7 +244,7 @@ typedef struct qf_chain_stats {
     uint64_t rhs_evaluations;      /**< right-hand-side (force) evaluations */
     uint64_t rejected_steps;       /**< steps the adaptive control rejected */
     uint64_t jacobian_evaluations; /**< Jacobian evaluations (msbdf) */
-    double dt;                     /**< configured step or output interval, s */
+    double dt;                     /**< configured step or output interval, s (NaN: none) */
     double stable_dt;              /**< stability limit of the fixed-step scheme, s */
 } qf_chain_stats;
 

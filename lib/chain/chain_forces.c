@@ -124,8 +124,6 @@ double qf_chain_potential(const qf_chain *c, const double *x)
 
 double qf_chain_kinetic(const qf_chain *c, const double *v)
 {
-    double ke = 0.0;
-    for (size_t i = c->co.first; i <= c->co.n; i++)
-        ke += v[i] * v[i];
-    return 0.5 * c->co.m * ke;
+    size_t first = c->co.first;
+    return 0.5 * c->co.m * qf_chain_sum_of_squares(v + first, c->co.n + 1 - first);
 }

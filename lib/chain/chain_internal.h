@@ -140,6 +140,8 @@ void qf_chain_interface_sines(double *s, const double *x, size_t count, double f
  * interfaces i < count, with the vector sine (libm beyond its range); the half-angle form
  * keeps full relative precision at small slips, where 1 - cos cancels. */
 double qf_chain_interface_energy(const double *x, size_t count, double f0, double k);
+/* Sum of v_i^2, i < count, in a vectorisable order (the kinetic energy). */
+double qf_chain_sum_of_squares(const double *v, size_t count);
 void qf_chain_verlet_prepare(qf_chain *c);
 void qf_chain_verlet_step(qf_chain *c, double h);
 

@@ -108,6 +108,25 @@ static double sum_of_parts(const double *part)
     return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
 }
 
+/* Eight partial sums of v_i^2 as in half_angle_squares: a reduction the vectoriser can take. */
+QF_MULTIVERSIONED
+static void add_squares(double *restrict part, const double *restrict v, size_t count)
+{
+    size_t i = 0;
+    for (; i + 8 <= count; i += 8)
+        for (size_t j = 0; j < 8; j++)
+            part[j] += v[i + j] * v[i + j];
+    for (; i < count; i++)
+        part[0] += v[i] * v[i];
+}
+
+double qf_chain_sum_of_squares(const double *v, size_t count)
+{
+    double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    add_squares(part, v, count);
+    return sum_of_parts(part);
+}
+
 double qf_chain_interface_energy(const double *x, size_t count, double f0, double k)
 {
     double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};

@@ -30,7 +30,7 @@ CLI_MODEL_DEFINE(chain_model, chain);
 /* Rows of the CSV when observe_every is automatic: enough to plot, small enough to read. */
 #define AUTO_ROWS 1000
 /* Fewest fixed steps between two automatic observations (see auto_observe_every). */
-#define MIN_STEPS_PER_OBSERVATION 10
+#define MIN_STEPS_PER_OBSERVATION 20
 
 static const char synopsis[] =
     "Runs the multi-layer sheet chain of Popov & Psakhie (2006), eq. (2), over `duration`\n"
@@ -333,7 +333,9 @@ int cmd_chain(int argc, char **argv)
 {
     cli_extra extras[EXTRA_COUNT] = {
         {"observe_every", "1", "auto",
-         "steps between observations (CSV rows); auto = about " "1000 rows over the run",
+         "steps between observations (CSV rows); auto = about 1000 rows over the run, at "
+         "least 20 steps apart (verlet, rk4); without a dt an adaptive integrator observes "
+         "each of its steps and about 1000 rows are written",
          NULL},
     };
     cli_spec spec = {"chain", synopsis, &chain_model, extras, EXTRA_COUNT, "the CSV and the SVG",

@@ -1,25 +1,28 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Side-by-side: libquasifluid's chain against scipy's solve_ivp (RK45, DOP853) at equal
-error of the final state, and against a numpy Verlet loop in ns per layer-step.
+"""Side-by-side: libquasifluid's chain against scipy's solve_ivp (RK45, DOP853, LSODA) at
+equal error of the final state, and against a numpy Verlet loop in ns per layer-step.
 
 The case is the one of the peer workload shared/bench/scipy/chain_scipy.py: m = f0 = k = 1,
 damping a = 0.5 between sheets and from the last sheet to the fixed base (x = 0), sinusoidal
 base interface, top driven at V = 0.5 from t = 0 (no ramp). The peer perturbs the start by
-1e-3 sin(n); libquasifluid's public API cannot set positions, so both start from our seeded
-`initial_noise` displacements (uniform, up to 1e-3), read back with qf_chain_copy_array and
-given to scipy. Cases: the peer's damping 0.5 and an overdamped 5, short horizon 20. The peer numbers sheets from the base
+1e-3 sin(n); libquasifluid's public API cannot set positions, so both start from the same
+state we can give exactly: from rest (the default), or from our seeded `initial_noise`
+displacements (uniform, --case DAMPING:NOISE), read back with qf_chain_copy_array and given to
+scipy. Cases: the peer's damping 0.5 and an overdamped 5, short horizon 20. The peer numbers sheets from the base
 (x_1 ... x_N, top x_{N+1} = V t), libquasifluid from the top (x_0 = V t, x_1 ... x_N):
 our sheet n is the peer's sheet N + 1 - n.
 
 Errors: max over sheets of |x - x_ref| at the horizon, against a tight reference (scipy
 DOP853 rtol 1e-13; our rk8pd at rtol 1e-12 is checked against it, which also checks the
-mapping). Equal-error cost: log-log interpolation of CPU time (process time: robust on a
-shared, loaded machine; wall time is printed too) along each method's error-versus-time
-points. Times are medians of repeated runs (setup excluded).
+mapping). Equal-error cost: each side's cheapest run (CPU time, process time: robust on a
+shared, loaded machine; wall time is printed too) whose error is at most the target, split
+into the two factors: right-hand-side evaluations needed, and CPU time per evaluation. Our
+adaptive integrators run without a dt (their own steps, the last landing on the horizon), as
+solve_ivp does. Times are medians of repeated runs (setup excluded).
 
 Usage: compare_scipy.py --lib path/to/libquasifluid.so [--peer chain_scipy.py] [--csv FILE]
-                        [--quick] [--layers N] [--horizon T] [--case DAMPING:NOISE ...]
+                        [--quick] [--layers N ...] [--horizon T] [--case DAMPING:NOISE ...]
 Exit 77 (skipped) when numpy or scipy is missing.
 """
 import argparse
@@ -64,6 +67,16 @@ class Library:
         lib.qf_chain_last_error.restype = ctypes.c_char_p
         lib.qf_chain_copy_array.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
                                             ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]
+        lib.qf_chain_stats_size.restype = ctypes.c_size_t
+        lib.qf_chain_stats_get.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+
+    def evaluations(self, chain):
+        """Right-hand-side evaluations so far (qf_chain_stats: size, steps, internal steps,
+        rhs evaluations, ...)."""
+        buf = (ctypes.c_uint64 * (self.lib.qf_chain_stats_size() // 8))()
+        buf[0] = ctypes.sizeof(buf)
+        self.lib.qf_chain_stats_get(chain, buf)
+        return int(buf[3])
 
     def create(self, n, horizon, integrator, dt=None, rtol=None):
         lib = self.lib
@@ -109,8 +122,10 @@ class Library:
             self.lib.qf_chain_destroy(chain)
             raise RuntimeError(msg)
         x = self.positions(chain, n)
+        nfev = self.evaluations(chain)
         self.lib.qf_chain_destroy(chain)
-        return (wall, cpu), x[1:][::-1]  # our sheets 1..N, reversed: the peer's sheets 1..N
+        # our sheets 1..N, reversed: the peer's sheets 1..N
+        return (wall, cpu), x[1:][::-1], nfev
 
     def step_rate(self, n, dt, min_s):
         """(wall, CPU) ns per layer-step of verlet: one block of qf_chain_step >= min_s."""
@@ -146,6 +161,8 @@ def make_rhs(n):
 
 
 def scipy_run(n, horizon, method, rtol):
+    """(wall, CPU), final positions and RHS evaluations of solve_ivp (LSODA's count includes
+    the evaluations of its finite-difference Jacobian)."""
     y0 = np.concatenate((X0, np.zeros(n)))
     t0, c0 = time.perf_counter(), time.process_time()
     sol = solve_ivp(make_rhs(n), (0.0, horizon), y0, method=method, rtol=rtol,
@@ -171,26 +188,11 @@ def timed(fn, budget_s, max_reps):
     return (statistics.median(walls), statistics.median(cpus)), len(walls), result
 
 
-def time_at_error(points, target):
-    """Wall time to reach error `target` along a method's (error, wall) points, as
-    (time, is_upper_bound). On the Pareto front (runs sorted by wall time, each improving the
-    error) the time is interpolated log-log between the two runs bracketing the target; when
-    even the cheapest run is below the target its time is an upper bound (a looser setting
-    might be cheaper). None when no run reaches the target."""
-    front, best = [], math.inf
-    for err, wall in sorted(points, key=lambda p: p[1]):
-        if err < best:
-            front.append((err, wall))
-            best = err
-    if not front or front[-1][0] > target:
-        return None
-    if front[0][0] <= target:
-        return front[0][1], True
-    for (e1, w1), (e2, w2) in zip(front, front[1:]):
-        if e1 >= target >= e2:
-            f = (math.log(e1) - math.log(target)) / (math.log(e1) - math.log(e2))
-            return math.exp(math.log(w1) + f * (math.log(w2) - math.log(w1))), False
-    return None
+def cheapest_at(points, target):
+    """The cheapest run (CPU time) whose error is at most `target`, as (cpu, nfev), or None
+    when no run reaches it."""
+    runs = [(cpu, nfev) for err, cpu, nfev in points if err <= target]
+    return min(runs) if runs else None
 
 
 def main():
@@ -199,11 +201,12 @@ def main():
     ap.add_argument("--peer", default=None)
     ap.add_argument("--csv", default="compare_scipy.csv")
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--layers", type=int, default=1000)
+    ap.add_argument("--layers", type=int, action="append",
+                    help="chain length (repeatable); default 1000 and 100000")
     ap.add_argument("--horizon", type=float, default=20.0)
     ap.add_argument("--case", action="append", metavar="DAMPING:NOISE",
                     help="damping and initial displacement amplitude (repeatable); default "
-                         "0.5:1e-3 (the peer's case) and 5:1e-3 (overdamped)")
+                         "0.5:0 (the peer's case from rest) and 5:0 (overdamped)")
     args = ap.parse_args()
     lib = Library(args.lib)
     rows = []
@@ -211,9 +214,10 @@ def main():
     def row(*fields):
         rows.append(",".join(str(f) for f in fields))
 
-    for case in args.case or ["0.5:1e-3", "5:1e-3"]:
-        damping, noise = (float(v) for v in case.split(":"))
-        run_case(lib, args, damping, noise, row)
+    for n in args.layers or [1000, 100000]:
+        for case in args.case or ["0.5:0", "5:0"]:
+            damping, noise = (float(v) for v in case.split(":"))
+            run_case(lib, args, n, damping, noise, row)
     numpy_verlet(lib, args, row)
     with open(args.csv, "w") as f:
         f.write("section,method,N,damping,dt_or_rtol,metric,value\n")
@@ -221,101 +225,125 @@ def main():
     print(f"\nCSV written to {args.csv}")
 
 
-def run_case(lib, args, damping, noise, case_row):
+def run_case(lib, args, n, damping, noise, case_row):
     global A, NOISE, X0
     A, NOISE = damping, noise
-    n, horizon = args.layers, args.horizon
+    horizon = args.horizon
     # the start: our seeded initial state, copied (in the peer's order) to scipy
     chain = lib.create(n, horizon, "verlet", 0.05)
     X0 = lib.positions(chain, n)[1:][::-1].copy()
     lib.lib.qf_chain_destroy(chain)
+    big = n > 10000
 
     def row(section, method, nn, par, metric, value):
         case_row(section, method, nn, damping, par, metric, value)
 
     # references
     (w_ref, _), x_ref, nfev_ref = scipy_run(n, horizon, "DOP853", 1e-13)
-    _, x_ours_ref = lib.run(n, horizon, "rk8pd", horizon / 20, 1e-12)
+    check = "dop853" if big else "rk8pd"  # GSL's rk8pd would take minutes at N = 1e5
+    _, x_ours_ref, _ = lib.run(n, horizon, check, None, 1e-12)
     scale = float(np.max(np.abs(x_ref)))
     ref_gap = float(np.max(np.abs(x_ours_ref - x_ref)))
     start = "from rest" if NOISE == 0 else f"seeded initial displacements of up to {NOISE:g}"
     print(f"## libquasifluid against scipy solve_ivp (N = {n}, damping {A:g}, horizon "
           f"{horizon:g}, {start})\n")
     print(f"Reference: scipy DOP853 rtol 1e-13 ({w_ref:.2f} s, {nfev_ref} RHS evaluations); "
-          f"max |x_ref| = {scale:.4g}. Our rk8pd at rtol 1e-12 differs from it by "
+          f"max |x_ref| = {scale:.4g}. Our {check} at rtol 1e-12 differs from it by "
           f"{ref_gap:.2e} (the two models agree: the sheet mapping is right).\n")
-    row("reference", "rk8pd_vs_dop853", n, 1e-12, "max_abs_x_difference", f"{ref_gap:.6g}")
+    row("reference", f"{check}_vs_dop853", n, 1e-12, "max_abs_x_difference", f"{ref_gap:.6g}")
 
     ours = {"verlet": ("dt", [0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.00625, 0.003125]),
-            "rk4": ("dt", [0.2, 0.1, 0.05, 0.025, 0.0125]),
+            "rk4": ("dt", [0.4, 0.2, 0.1, 0.05, 0.025, 0.0125]),
+            "dop853": ("rtol", [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7,
+                                3e-8, 1e-8, 3e-9, 1e-9, 1e-10]),
             "rkf45": ("rtol", [1e-4, 1e-6, 1e-8]),
             "rk8pd": ("rtol", [1e-4, 1e-6, 1e-8, 1e-10])}
     theirs = {"RK45": [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9],
-              "DOP853": [1e-2, 1e-3, 1e-5, 1e-7, 1e-9, 1e-11]}
+              "DOP853": [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11],
+              "LSODA": [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11]}
+    if big:
+        # LSODA's stiff mode forms a dense Jacobian: (2N)^2 doubles, 320 GB at N = 1e5; GSL's
+        # adaptive integrators (62-78 ns per layer and evaluation) are slower than dop853 at
+        # every error and take minutes there
+        del theirs["LSODA"], ours["rkf45"], ours["rk8pd"]
     if args.quick:
         ours = {k: (p, v[:3]) for k, (p, v) in ours.items()}
         theirs = {k: v[:3] for k, v in theirs.items()}
     points = {}
-    print("| code | method | dt or rtol | reps | median wall s | median CPU s | max abs x error |\n"
-          "|---|---|---|---|---|---|---|")
+    print("| code | method | dt or rtol | reps | median wall s | median CPU s | RHS evaluations | "
+          "max abs x error |\n|---|---|---|---|---|---|---|---|")
     for integ, (kind, values) in ours.items():
         for value in values:
-            kw = {"dt": value} if kind == "dt" else {"dt": horizon / 20, "rtol": value}
+            kw = {"dt": value} if kind == "dt" else {"rtol": value}
             try:
-                (wall, cpu), reps, (x,) = timed(lambda: lib.run(n, horizon, integ, **kw), 0.3,
-                                                50)
+                (wall, cpu), reps, (x, nfev) = timed(lambda: lib.run(n, horizon, integ, **kw),
+                                                     1.0 if big else 0.3, 5 if big else 50)
             except RuntimeError as e:
-                print(f"| libquasifluid | {integ} | {kind} {value} | - | refused: {e} | |")
+                print(f"| libquasifluid | {integ} | {kind} {value} | - | refused: {e} | | | |")
                 continue
             err = float(np.max(np.abs(x - x_ref)))
-            points.setdefault(("ours", integ), []).append((err, cpu))
+            points.setdefault(("ours", integ), []).append((err, cpu, nfev))
             print(f"| libquasifluid | {integ} | {kind} {value} | {reps} | {wall:.5f} | "
-                  f"{cpu:.5f} | {err:.3e} |")
+                  f"{cpu:.5f} | {nfev} | {err:.3e} |")
             row("workprec", integ, n, value, "wall_s", f"{wall:.6g}")
             row("workprec", integ, n, value, "cpu_s", f"{cpu:.6g}")
+            row("workprec", integ, n, value, "rhs_evaluations", nfev)
             row("workprec", integ, n, value, "max_abs_x_error", f"{err:.6g}")
     for method, rtols in theirs.items():
         for rtol in rtols:
             (wall, cpu), reps, (x, nfev) = timed(lambda: scipy_run(n, horizon, method, rtol),
-                                                 1.0, 5)
+                                                 3.0 if big else 1.0, 3 if big else 5)
             err = float(np.max(np.abs(x - x_ref)))
-            points.setdefault(("scipy", method), []).append((err, cpu))
+            points.setdefault(("scipy", method), []).append((err, cpu, nfev))
             print(f"| scipy | {method} | rtol {rtol} | {reps} | {wall:.5f} | {cpu:.5f} | "
-                  f"{err:.3e} |")
+                  f"{nfev} | {err:.3e} |")
             row("workprec", "scipy_" + method, n, rtol, "wall_s", f"{wall:.6g}")
             row("workprec", "scipy_" + method, n, rtol, "cpu_s", f"{cpu:.6g}")
+            row("workprec", "scipy_" + method, n, rtol, "rhs_evaluations", nfev)
             row("workprec", "scipy_" + method, n, rtol, "max_abs_x_error", f"{err:.6g}")
 
-    print("\n### CPU time at equal error (log-log interpolation along each method's points)\n")
-    print("| max abs x error | best of ours (method) CPU s | RK45 CPU s | DOP853 CPU s | "
-          "RK45 / ours | DOP853 / ours |\n|---|---|---|---|---|---|")
+    names = [m for m in ("RK45", "DOP853", "LSODA") if m in theirs]
+    print(f"\n### Cheapest run reaching each error (N = {n}, damping {A:g}): CPU time, RHS "
+          "evaluations, and the two factors against scipy's cheapest\n")
+    print("| max abs x error | ours: method, CPU s, evaluations | " +
+          " | ".join(f"{m}: CPU s, evaluations" for m in names) +
+          " | scipy's cheapest / ours: time = evaluations x cost per evaluation |\n|" +
+          "---|" * (len(names) + 3))
     for target in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9]:
         best = None
         for (who, m), pts in points.items():
             if who == "ours":
-                t = time_at_error(pts, target)
-                if t is not None and (best is None or t[0] < best[0]):
-                    best = (t[0], t[1], m)
-        if best is None:
-            continue
-        cells, ratios = [], []
-        for name in ("RK45", "DOP853"):
-            t = time_at_error(points.get(("scipy", name), []), target)
-            if t is None:
+                c = cheapest_at(pts, target)
+                if c is not None and (best is None or c[0] < best[0]):
+                    best = (c[0], c[1], m)
+        cells, cheapest = [], None
+        for name in names:
+            c = cheapest_at(points.get(("scipy", name), []), target)
+            if c is None:
                 cells.append("not reached")
-                ratios.append("-")
                 continue
-            cells.append(("<= " if t[1] else "") + f"{t[0]:.4g}")
-            # an upper bound on scipy's time bounds the ratio from above, one on ours from
-            # below
-            mark = "~" if t[1] and best[1] else "<= " if t[1] else ">= " if best[1] else ""
-            ratios.append(f"{mark}{t[0] / best[0]:.0f}x")
-            row("equal_error", f"scipy_{name}_over_{best[2]}", n, target,
-                "time_ratio" + ("_bound" if t[1] or best[1] else ""),
-                f"{t[0] / best[0]:.6g}")
-        print(f"| {target:g} | {'<= ' if best[1] else ''}{best[0]:.4g} ({best[2]}) | "
-              f"{cells[0]} | {cells[1]} | {ratios[0]} | {ratios[1]} |")
-
+            cells.append(f"{c[0]:.4g}, {c[1]}")
+            if cheapest is None or c[0] < cheapest[0]:
+                cheapest = (c[0], c[1], name)
+        if best is None:
+            print(f"| {target:g} | not reached | " + " | ".join(cells) + " | - |")
+            continue
+        ours_cell = f"{best[2]}, {best[0]:.4g}, {best[1]}"
+        if cheapest is None:
+            print(f"| {target:g} | {ours_cell} | " + " | ".join(cells) + " | scipy: none |")
+            continue
+        time_ratio = cheapest[0] / best[0]
+        eval_ratio = cheapest[1] / best[1]
+        cost_ratio = (cheapest[0] / cheapest[1]) / (best[0] / best[1])
+        print(f"| {target:g} | {ours_cell} | " + " | ".join(cells) +
+              f" | {cheapest[2]}: {time_ratio:.1f}x = {eval_ratio:.2f} x {cost_ratio:.1f} |")
+        row("equal_error", f"scipy_{cheapest[2]}_over_{best[2]}", n, target, "time_ratio",
+            f"{time_ratio:.6g}")
+        row("equal_error", f"scipy_{cheapest[2]}_over_{best[2]}", n, target,
+            "evaluations_ratio", f"{eval_ratio:.6g}")
+        row("equal_error", f"scipy_{cheapest[2]}_over_{best[2]}", n, target,
+            "cost_per_evaluation_ratio", f"{cost_ratio:.6g}")
+    print()
 
 
 def numpy_verlet(lib, args, row):
