@@ -286,8 +286,10 @@ static qf_status step_once(qf_chain *c, double h, double t_bound)
                                : qf_chain_gsl_step(c, h);
         break;
     }
-    if (status == QF_OK && c->free_steps)
-        h = t1 - c->st.time;
+    if (c->free_steps) /* the step taken, or the last one tried */
+        h = status == QF_OK                         ? t1 - c->st.time
+            : c->cfg.integrator == QF_CHAIN_DOP853 ? c->adapt.h
+                                                   : c->gsl_driver->h;
     /* dop853 prescribes the top itself, at the end of each of its steps */
     if (status == QF_OK && c->cfg.integrator != QF_CHAIN_VERLET &&
         c->cfg.integrator != QF_CHAIN_DOP853 && c->co.velocity_drive)

@@ -200,8 +200,7 @@ static void derivative(qf_chain *c, double t0, double x_start, double t, double 
         a[n] = ((s[n - 1] + alpha * (v[n - 1] - v[n])) - (s[n] + co->alpha1 * v[n])) * co->inv_m;
     double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     qf_chain_add_squared_slip(part, v, 0, n, n);
-    double slip2 = ((part[0] + part[1]) + (part[2] + part[3])) +
-                   ((part[4] + part[5]) + (part[6] + part[7]));
+    double slip2 = total(part);
     double tau = co->velocity_drive ? f_top : applied;
     rates[0] = tau * v[0];
     rates[1] = alpha * slip2 + co->alpha1 * v[n] * v[n];
@@ -282,16 +281,13 @@ static double error_norm(qf_chain *c, double h)
         size_t off = (size_t)half * n1;
         for (size_t p = 0; p < n1; p += BLOCK) {
             size_t m = n1 - p < BLOCK ? n1 - p : BLOCK;
-            block_sum(e, k, dop853_e5, DOP853_STAGES, off + p, m);
-            block_scaled_squares(r, e, y + p, ynew + off + p, m, c->cfg.atol, c->cfg.rtol);
-            if (p == 0 && first == 1)
-                r[0] = 0.0; /* the prescribed top is not state */
-            block_add(p5, r, m);
-            block_sum(e, k, e3c, DOP853_STAGES, off + p, m);
-            block_scaled_squares(r, e, y + p, ynew + off + p, m, c->cfg.atol, c->cfg.rtol);
-            if (p == 0 && first == 1)
-                r[0] = 0.0;
-            block_add(p3, r, m);
+            for (int which = 0; which < 2; which++) {
+                block_sum(e, k, which == 0 ? dop853_e5 : e3c, DOP853_STAGES, off + p, m);
+                block_scaled_squares(r, e, y + p, ynew + off + p, m, c->cfg.atol, c->cfg.rtol);
+                if (p == 0 && first == 1)
+                    r[0] = 0.0; /* the prescribed top is not state */
+                block_add(which == 0 ? p5 : p3, r, m);
+            }
         }
     }
     double s5 = total(p5), s3 = total(p3);

@@ -184,6 +184,18 @@ void qf_chain_gsl_reset(qf_chain *c)
         gsl_odeiv2_driver_reset(c->gsl_driver);
 }
 
+/* GSL's answer as ours; the new state taken when it succeeded. */
+static qf_status finish(qf_chain *c, int status, unsigned long failed_before)
+{
+    c->stats.rejected_steps += c->gsl_driver->e->failed_steps - failed_before;
+    if (status == GSL_EBADFUNC)
+        return QF_ERR_UNSTABLE;
+    if (status != GSL_SUCCESS)
+        return QF_ERR_SOLVER;
+    qf_chain_unpack(c, c->y);
+    return QF_OK;
+}
+
 qf_status qf_chain_gsl_step(qf_chain *c, double h)
 {
     double t = c->st.time, t1 = t + h;
@@ -192,13 +204,7 @@ qf_status qf_chain_gsl_step(qf_chain *c, double h)
     qf_chain_pack(c, c->y);
     int status = gsl_odeiv2_driver_apply(c->gsl_driver, &t, t1, c->y);
     c->stats.internal_steps += e->count - before;
-    c->stats.rejected_steps += e->failed_steps - failed;
-    if (status == GSL_EBADFUNC)
-        return QF_ERR_UNSTABLE;
-    if (status != GSL_SUCCESS)
-        return QF_ERR_SOLVER;
-    qf_chain_unpack(c, c->y);
-    return QF_OK;
+    return finish(c, status, failed);
 }
 
 qf_status qf_chain_gsl_free_step(qf_chain *c, double t_end, double *t_new)
@@ -209,12 +215,6 @@ qf_status qf_chain_gsl_free_step(qf_chain *c, double t_end, double *t_new)
     qf_chain_pack(c, c->y);
     int status = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &c->sys, &t, t_end, &d->h, c->y);
     c->stats.internal_steps++;
-    c->stats.rejected_steps += d->e->failed_steps - failed;
-    if (status == GSL_EBADFUNC)
-        return QF_ERR_UNSTABLE;
-    if (status != GSL_SUCCESS)
-        return QF_ERR_SOLVER;
-    qf_chain_unpack(c, c->y);
     *t_new = t;
-    return QF_OK;
+    return finish(c, status, failed);
 }

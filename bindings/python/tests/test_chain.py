@@ -127,6 +127,23 @@ def test_effective_config_resolves_automatic_values(chain):
     assert cfg["layers"] == SMALL["layers"] and cfg["velocity"] == SMALL["velocity"]
 
 
+def test_dop853_from_the_parameter_table():
+    """The integrator choice comes from the library's table: dop853 needs no binding code;
+    without a dt it takes its own steps (effective dt NaN) and an rtol below its floor is
+    refused naming rtol."""
+    assert "dop853" in next(r for r in quasifluid.Chain.parameters()
+                            if r.name == "integrator").choices
+    with quasifluid.Chain(**SMALL, integrator="dop853", rtol=1e-8) as c:
+        assert math.isnan(c.config()["dt"])
+        c.step(3)
+        assert c.stats().steps == 3 and c.stats().internal_steps == 3
+        c.advance(1.5)
+        assert c.observe().time > 1.5
+    with pytest.raises(errors.OutOfRangeError) as info:
+        quasifluid.Chain(**SMALL, integrator="dop853", rtol=1e-15)
+    assert "'rtol' = 1e-15" in info.value.message and "dop853" in info.value.message
+
+
 def test_state_hash_is_a_deterministic_function_of_the_seed():
     def run(seed):
         with quasifluid.Chain(units="reduced", layers=8, initial_noise=0.3, seed=seed) as c:

@@ -81,7 +81,8 @@ static qf_chain *make_chain(const char *integrator, long layers, double dt, doub
     bad |= qf_chain_config_set(&cfg, "velocity", case_velocity) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "ramp_time", 0.0) != QF_OK;
     bad |= qf_chain_config_set_string(&cfg, "integrator", integrator) != QF_OK;
-    bad |= qf_chain_config_set(&cfg, "dt", dt) != QF_OK;
+    if (!isnan(dt)) /* NaN: automatic (the adaptive integrators step freely) */
+        bad |= qf_chain_config_set(&cfg, "dt", dt) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "duration", duration) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "average_time", duration) != QF_OK;
     bad |= qf_chain_config_set(&cfg, "initial_noise", noise) != QF_OK;
@@ -346,8 +347,8 @@ static void csv_timing(const char *integrator, long n, double dt, const timing *
     csv_row("throughput", integrator, n, dt, "layer_steps_per_s", 1e9 / ns);
 }
 
-static const char *const integrators[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf"};
-#define N_INTEGRATORS 5
+static const char *const integrators[] = {"verlet", "rk4", "rkf45", "rk8pd", "msbdf", "dop853"};
+#define N_INTEGRATORS 6
 
 static void throughput(void)
 {
@@ -485,13 +486,13 @@ static void workprec(void)
     case_damping = wp_damping;
     case_velocity = wp_velocity;
     final_state ref;
-    /* The tight reference: rk8pd at rtol 1e-12, output interval = horizon / 20. */
-    if (run_to_end("rk8pd", n, horizon / 20, 1e-12, horizon, &ref) != 0)
+    /* The tight reference: rk8pd at rtol 1e-12, stepping freely. */
+    if (run_to_end("rk8pd", n, NAN, 1e-12, horizon, &ref) != 0)
         return;
     /* Its own error estimate: against rtol 1e-11 (should be far below every row). */
     final_state chk;
     double ref_err = NAN;
-    if (run_to_end("rk8pd", n, horizon / 20, 1e-11, horizon, &chk) == 0) {
+    if (run_to_end("rk8pd", n, NAN, 1e-11, horizon, &chk) == 0) {
         ref_err = 0;
         for (size_t i = 0; i < ref.n1; i++)
             ref_err = fmax(ref_err, fabs(chk.x[i] - ref.x[i]));
@@ -511,7 +512,7 @@ static void workprec(void)
     for (int i = 0; i < N_INTEGRATORS; i++) {
         int adaptive = i >= 2;
         for (int j = 0; j < 5; j++) {
-            double dt = adaptive ? horizon / 20 : dts[j], rtol = adaptive ? rtols[j] : 0;
+            double dt = adaptive ? NAN : dts[j], rtol = adaptive ? rtols[j] : 0;
             if (quick && j > 2)
                 continue;
             double walls[50], cpus[50], total = 0;
