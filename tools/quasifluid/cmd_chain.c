@@ -407,8 +407,9 @@ int cmd_chain(int argc, char **argv)
         cli_error("chain", "cannot read the results: %s", qf_chain_last_error(chain));
         exit_code = CLI_EXIT_RUNTIME;
     } else {
+        rs.row_interval = 0; /* the final state closes the series, whatever its time */
         if (rs.csv_open && (!rs.have_row || rs.last_row_step != s.obs.step))
-            observe(&s.obs, &rs); /* the final state closes the series */
+            observe(&s.obs, &rs);
         if (svg_path && write_svg(&s, svg_path) != 0)
             exit_code = CLI_EXIT_RUNTIME;
         if (opt.json)
