@@ -116,9 +116,7 @@ static inline double interaction_energy(const chain_coeffs *co, double dx)
 double qf_chain_potential(const qf_chain *c, const double *x)
 {
     const chain_coeffs *co = &c->co;
-    double pe = 0.0;
-    for (size_t i = 0; i < co->n; i++)
-        pe += interaction_energy(co, x[i] - x[i + 1]);
+    double pe = qf_chain_interface_energy(x, co->n, co->f0, co->k);
     double xn = x[co->n];
     pe += co->bottom_spring ? 0.5 * co->f0 * co->k * xn * xn : interaction_energy(co, xn);
     return pe;
@@ -126,8 +124,6 @@ double qf_chain_potential(const qf_chain *c, const double *x)
 
 double qf_chain_kinetic(const qf_chain *c, const double *v)
 {
-    double ke = 0.0;
-    for (size_t i = c->co.first; i <= c->co.n; i++)
-        ke += v[i] * v[i];
-    return 0.5 * c->co.m * ke;
+    size_t first = c->co.first;
+    return 0.5 * c->co.m * qf_chain_sum_of_squares(v + first, c->co.n + 1 - first);
 }
