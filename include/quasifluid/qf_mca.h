@@ -180,6 +180,55 @@ QF_API qf_status qf_mca_advance(qf_mca *mca, double duration);
  */
 QF_API qf_status qf_mca_apply_strain(qf_mca *mca, double exx, double eyy);
 
+/** The paths of a quasi-static loading increment of a `periodic` block (qf_mca_load_increment). */
+typedef enum qf_mca_load_path {
+    /** Uniaxial stress in the plane (sigma_yy = 0, sigma_zz from plane strain): the block is
+     *  stretched by 1 + strain in x, then its lateral strain is corrected by affine increments
+     *  in y (secant iteration, at most 40) until |sigma_yy| <= 1e-7 of the largest of
+     *  |sigma_xx|, |sigma_xy|, |sigma_zz| plus 1e-12 (lambda + 2G), the round-off of the
+     *  positions. */
+    QF_MCA_LOAD_UNIAXIAL = 0,
+    /** Pure shear, area kept: stretches 1 + strain in x and 1/(1 + strain) in y, the shear of
+     *  the planes at 45 degrees to the axes. */
+    QF_MCA_LOAD_PURE_SHEAR = 1
+} qf_mca_load_path;
+
+/**
+ * The homogenised state of a `periodic` block under quasi-static loading. The stress is the
+ * Love-Weber sum of the pair forces of the automata over the volume their contact faces
+ * enclose (the stress their radial return acts on, docs/mca-plasticity.md; an automaton
+ * without linked pairs counts with its cell's volume). qf_mca_mean_stress divides by the
+ * undeformed cell's volume instead: the two differ by the stretch of the pairs (0.4 % at a
+ * uniaxial strain of 1.5 %).
+ */
+typedef struct qf_mca_load_state {
+    size_t struct_size;      /**< caller sets sizeof(qf_mca_load_state) */
+    double strain_xx;        /**< L_x/L_x0 - 1 of the block, 1 */
+    double strain_yy;        /**< L_y/L_y0 - 1 of the block, 1 */
+    double stress_xx;        /**< Pa */
+    double stress_yy;        /**< Pa */
+    double stress_xy;        /**< Pa */
+    double stress_zz;        /**< out-of-plane stress of plane strain, volume mean, Pa */
+    double von_mises_stress; /**< von Mises intensity of the four components above, Pa */
+    double equivalent_plastic_strain; /**< volume mean of eps_p (0 without plasticity), 1 */
+} qf_mca_load_state;
+
+/**
+ * One quasi-static loading increment of a `periodic` block along `path` (a
+ * ::qf_mca_load_path): `strain` is the relative stretch of the increment in x, finite with
+ * magnitude <= 0.1 (negative unloads). Built from qf_mca_apply_strain, so with plasticity the
+ * automata return to their yield surfaces after each affine part. The block stays homogeneous
+ * (every automaton of the perfect packing alike, no forces), so no steps are needed.
+ * ::QF_ERR_NOT_SUPPORTED for the friction boundary, ::QF_ERR_INVALID_ARGUMENT for an unknown
+ * path, ::QF_ERR_OUT_OF_RANGE for a bad strain (nothing changed then); ::QF_ERR_SOLVER when
+ * sigma_yy does not converge (the block keeps its last correction).
+ */
+QF_API qf_status qf_mca_load_increment(qf_mca *mca, int path, double strain);
+/** Copies the homogenised loading state (set state->struct_size first). */
+QF_API qf_status qf_mca_load_state_get(const qf_mca *mca, qf_mca_load_state *state);
+/** sizeof(qf_mca_load_state) as compiled into the library. */
+QF_API size_t qf_mca_load_state_size(void);
+
 /** Pull form of the observation (set obs->struct_size first). */
 QF_API qf_status qf_mca_observe(const qf_mca *mca, qf_observation *obs);
 

@@ -15,8 +15,9 @@ from ._api import text as _text
 from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
-from ._structs import (ChainLayer, ChainStats, EnginePoint, EngineResult, MCAEnergy, MCAStats,
-                       Observation, SurfaceFit, SurfaceStats, WearEstimate, WearMCResult)
+from ._structs import (ChainLayer, ChainStats, EnginePoint, EngineResult, MCAEnergy,
+                       MCALoadState, MCAStats, Observation, SurfaceFit, SurfaceStats,
+                       WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 from .wear import MeanSquareDisplacement, WearEstimator, WearProfile
@@ -38,7 +39,7 @@ __all__ = [
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
     "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
     "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",
-    "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCAStats", "MeanStress", "PairStates",
-    "StableDt",
+    "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAStats", "MeanStress",
+    "PairStates", "StableDt",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

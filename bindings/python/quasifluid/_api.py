@@ -149,6 +149,9 @@ _MCA = {
     "qf_mca_energy_get": (status, [c_void_p, POINTER(s.MCAEnergyStruct)]),
     "qf_mca_stats_get": (status, [c_void_p, POINTER(s.MCAStatsStruct)]),
     "qf_mca_stats_size": (c_size_t, []),
+    "qf_mca_load_increment": (status, [c_void_p, c_int, c_double]),
+    "qf_mca_load_state_get": (status, [c_void_p, POINTER(s.MCALoadStateStruct)]),
+    "qf_mca_load_state_size": (c_size_t, []),
 }
 
 #: name -> (restype, argtypes) for every function the package may call.

@@ -284,6 +284,21 @@ MCA_STATS_ROWS = [
 MCAStatsStruct = _structure("MCAStatsStruct", MCA_STATS_ROWS, "qf_mca_stats")
 MCAStats = _record("MCAStats", MCA_STATS_ROWS, "Work counters of an MCA domain (qf_mca_stats).")
 
+MCA_LOAD_STATE_ROWS = [
+    ("strain_xx", c_double, "1", "L_x/L_x0 - 1 of the block"),
+    ("strain_yy", c_double, "1", "L_y/L_y0 - 1 of the block"),
+    ("stress_xx", c_double, "Pa", "homogenised stress over the volume the contact faces enclose"),
+    ("stress_yy", c_double, "Pa", "the same, yy"),
+    ("stress_xy", c_double, "Pa", "the same, xy"),
+    ("stress_zz", c_double, "Pa", "out-of-plane stress of plane strain, volume mean"),
+    ("von_mises_stress", c_double, "Pa", "von Mises intensity of the four components"),
+    ("equivalent_plastic_strain", c_double, "1", "volume mean of eps_p"),
+]
+MCALoadStateStruct = _structure("MCALoadStateStruct", MCA_LOAD_STATE_ROWS, "qf_mca_load_state")
+MCALoadState = _record("MCALoadState", MCA_LOAD_STATE_ROWS,
+                       "Homogenised state of a periodic MCA block under quasi-static loading "
+                       "(qf_mca_load_state).")
+
 # -- callback types (int fn(T *, void *user)) ----------------------------------------------
 DRIVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(DriveStruct), c_void_p)
 OBSERVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(ObservationStruct), c_void_p)
@@ -301,6 +316,7 @@ STRUCT_MIRRORS = {
     "qf_wear_engine_point_size": EnginePointStruct,
     "qf_wear_engine_result_size": EngineResultStruct,
     "qf_mca_stats_size": MCAStatsStruct,
+    "qf_mca_load_state_size": MCALoadStateStruct,
 }
 #: Typed NULL function pointers (a CFUNCTYPE argument does not accept None).
 NULL_DRIVE_FN = DRIVE_FN()

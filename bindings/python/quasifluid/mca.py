@@ -90,6 +90,29 @@ class MCADomain(SteppingHandle):
         return self._call("apply_strain", check_real("apply_strain: exx", exx),
                           check_real("apply_strain: eyy", eyy))
 
+    #: qf_mca_load_path values of load_increment(), by name
+    LOAD_PATHS = {"uniaxial": 0, "pure_shear": 1}
+
+    def load_increment(self, strain, path="uniaxial"):
+        """One quasi-static loading increment of a ``periodic`` block (|strain| <= 0.1).
+
+        ``path='uniaxial'``: stretch 1 + strain in x, then sigma_yy relaxed to zero by lateral
+        corrections; ``'pure_shear'``: stretches 1 + strain and 1/(1 + strain) (area kept).
+        Read the result with :meth:`load_state`.
+        """
+        if path not in self.LOAD_PATHS:
+            raise ValueError("load_increment: path = %r: must be one of %s"
+                             % (path, ", ".join(self.LOAD_PATHS)))
+        return self._call("load_increment", self.LOAD_PATHS[path],
+                          check_real("load_increment: strain", strain))
+
+    def load_state(self):
+        """The block's homogenised strain, stress (as the return sees it), von Mises stress
+        and equivalent plastic strain (:class:`quasifluid.MCALoadState`)."""
+        struct = s.MCALoadStateStruct(struct_size=ctypes.sizeof(s.MCALoadStateStruct))
+        self._call("load_state_get", ctypes.byref(struct))
+        return s.record_from(s.MCALoadState, struct)
+
     def mean_stress(self):
         """Block-averaged homogenised stress (sxx, syy, sxy) of the mobile automata, Pa."""
         out = (ctypes.c_double * 3)()

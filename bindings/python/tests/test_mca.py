@@ -127,6 +127,28 @@ def test_unknown_array(block):
 
 
 # -- quasi-static strain and elastic constants ---------------------------------------------
+def test_load_increment_uniaxial_and_pure_shear():
+    """The library's quasi-static increments: uniaxial stress gives the M2 constants
+    (E/(1 - nu^2) = 226.37 GPa, nu/(1 - nu) = 0.42857, 1 %) with sigma_yy relaxed; pure shear
+    keeps the area; a bad path or strain is refused naming it."""
+    with quasifluid.MCADomain(columns=8, rows=8, boundary="periodic") as m:
+        m.load_increment(1e-4)
+        st = m.load_state()
+        assert isinstance(st, quasifluid.MCALoadState)
+        assert st.stress_xx / st.strain_xx == pytest.approx(226.37e9, rel=0.01)
+        assert -st.strain_yy / st.strain_xx == pytest.approx(0.42857, rel=0.01)
+        assert abs(st.stress_yy) < 1e-6 * st.stress_xx
+    with quasifluid.MCADomain(columns=8, rows=8, boundary="periodic") as m:
+        m.load_increment(1e-4, path="pure_shear")
+        st = m.load_state()
+        assert (1 + st.strain_xx) * (1 + st.strain_yy) == pytest.approx(1, abs=1e-15)
+        assert st.von_mises_stress == pytest.approx(math.sqrt(3) * st.stress_xx, rel=2e-3)
+        with pytest.raises(ValueError, match="path = 'simple'"):
+            m.load_increment(1e-4, path="simple")
+        with pytest.raises(errors.OutOfRangeError, match="strain = 0.5"):
+            m.load_increment(0.5)
+
+
 def test_uniaxial_strain_energy_and_stress(block):
     """A uniaxial strain e stores W = sigma_xx e V / 2 (linear elasticity; the law's
     geometric nonlinearity is O(e) = 1e-4 relative, the tolerance 1e-3 is ten times that).

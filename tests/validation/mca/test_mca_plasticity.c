@@ -45,53 +45,44 @@ static double mean_of(const qf_mca *m, int which)
 
 /*
  * A periodic 6 x 6 block (a perfect hexagonal packing: every automaton sees the same state,
- * so the forces vanish by symmetry and the quasi-static state needs no relaxation) strained
- * affinely in increments of qf_mca_apply_strain, each of which returns the automata as a step
- * does. The lateral strain is corrected after each increment until sigma_yy = 0 (secant
- * iteration): uniaxial stress in plane strain.
+ * so the forces vanish by symmetry and the quasi-static state needs no relaxation) loaded in
+ * uniaxial stress by the library's quasi-static increments (qf_mca_load_increment: an affine
+ * increment of exx, then lateral corrections until sigma_yy = 0), each of which returns the
+ * automata as a step does; the stress and eps_p are read as the return sees them
+ * (qf_mca_load_state_get).
  */
 typedef struct block {
     qf_mca *m;
-    double stretch_x, stretch_y; /* L/L0 in x and y */
     double work; /* the work of the loading on the block, J (trapezoids of the readout) */
 } block;
 
-/* The stress (sxx, syy, sxy, szz) the return acts on. The readout averages over the volume of
- * the packing's cell V0, the return over the volume its six contact faces enclose,
- * V0 (r1 + 2 r2)/(3d) for the pair distances r1 (along x) and r2 (the diagonals); converted. */
-static void return_stress(const block *b, double s[4])
+static qf_mca_load_state state_of(const block *b)
 {
-    assert_status(qf_mca_mean_stress(b->m, s), QF_OK, qf_mca_last_error(b->m));
-    double r1 = b->stretch_x;
-    double r2 = sqrt(0.25 * b->stretch_x * b->stretch_x + 0.75 * b->stretch_y * b->stretch_y);
-    double ratio = (r1 + 2.0 * r2) / 3.0;
-    for (int k = 0; k < 3; k++)
-        s[k] /= ratio;
-    s[3] = mean_of(b->m, QF_MCA_STRESS_ZZ);
-}
-
-static double von_mises(const double s[4])
-{
-    double a = s[0] - s[1], b = s[1] - s[3], c = s[3] - s[0];
-    return sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * s[2] * s[2]);
+    qf_mca_load_state st = {.struct_size = sizeof st};
+    assert_status(qf_mca_load_state_get(b->m, &st), QF_OK, qf_mca_last_error(b->m));
+    return st;
 }
 
 /* The volume of the block's cells, m^3 (36 automata of diameter and thickness 2.5 nm). */
 #define BLOCK_VOLUME (36 * (sqrt(3.0) / 2.0) * 2.5e-9 * 2.5e-9 * 2.5e-9)
 
-/* An affine increment. Its work is the sum of the pair forces times the displacements e.r of
- * their separations, which is e : (the readout's stress) times the cells' volume (the readout
- * is the virial over V0): by the trapezoid over the increment. */
-static void strain(block *b, double exx, double eyy)
+/* An increment exx of uniaxial stress. Its work is the sum of the pair forces times the
+ * displacements e.r of their separations, which is e : (the readout's stress) times the
+ * cells' volume (the readout is the virial over V0): by the trapezoid over the increment,
+ * whose strain is the relative change of the box. */
+static void uniaxial_increment(block *b, double exx)
 {
     double before[3], after[3];
+    qf_mca_load_state s0 = state_of(b);
     assert_status(qf_mca_mean_stress(b->m, before), QF_OK, qf_mca_last_error(b->m));
-    assert_status(qf_mca_apply_strain(b->m, exx, eyy), QF_OK, qf_mca_last_error(b->m));
+    assert_status(qf_mca_load_increment(b->m, QF_MCA_LOAD_UNIAXIAL, exx), QF_OK,
+                  qf_mca_last_error(b->m));
     assert_status(qf_mca_mean_stress(b->m, after), QF_OK, qf_mca_last_error(b->m));
-    b->work += 0.5 * BLOCK_VOLUME *
-               ((before[0] + after[0]) * exx + (before[1] + after[1]) * eyy);
-    b->stretch_x *= 1.0 + exx;
-    b->stretch_y *= 1.0 + eyy;
+    qf_mca_load_state s1 = state_of(b);
+    double dx = (1.0 + s1.strain_xx) / (1.0 + s0.strain_xx) - 1.0;
+    double dy = (1.0 + s1.strain_yy) / (1.0 + s0.strain_yy) - 1.0;
+    b->work += 0.5 * BLOCK_VOLUME * ((before[0] + after[0]) * dx + (before[1] + after[1]) * dy);
+    assert_true(fabs(s1.stress_yy) <= 1e-7 * fabs(s1.stress_xx));
 }
 
 static double stored_energy(const qf_mca *m)
@@ -101,20 +92,28 @@ static double stored_energy(const qf_mca *m)
     return e.elastic;
 }
 
-/* An increment exx, then lateral corrections until |syy| < 1e-7 |sxx|. */
-static void uniaxial_increment(block *b, double exx)
+/* The state's stress against the readout's: the readout averages over the volume of the
+ * packing's cell V0, the return over the volume its six contact faces enclose,
+ * V0 (r1 + 2 r2)/(3d) for the pair distances r1 (along x) and r2 (the diagonals) of the
+ * strained perfect packing; sigma_zz is the automata's mean. */
+static void check_state_against_readout(const block *b)
 {
-    double s[4], c = 1.0 / 326e9; /* start: 1/(lambda + 2G) of the defaults, Pa^-1 */
-    strain(b, exx, 0.0);
-    return_stress(b, s);
-    for (int it = 0; it < 40 && fabs(s[1]) > 1e-7 * fabs(s[0]); it++) {
-        double before = s[1], d = -c * s[1];
-        strain(b, 0.0, d);
-        return_stress(b, s);
-        if (s[1] != before)
-            c = fabs(d / (s[1] - before)); /* the secant compliance */
-    }
-    assert_true(fabs(s[1]) <= 1e-7 * fabs(s[0]));
+    qf_mca_load_state st = state_of(b);
+    double s[3];
+    assert_status(qf_mca_mean_stress(b->m, s), QF_OK, qf_mca_last_error(b->m));
+    double x = 1.0 + st.strain_xx, y = 1.0 + st.strain_yy;
+    double ratio = (x + 2.0 * sqrt(0.25 * x * x + 0.75 * y * y)) / 3.0;
+    assert_close(st.stress_xx, s[0] / ratio, 0, 1e-12);
+    assert_close(st.stress_yy, s[1] / ratio, 1e-12 * fabs(st.stress_xx), 0);
+    assert_close(st.stress_zz, mean_of(b->m, QF_MCA_STRESS_ZZ), 0, 1e-12);
+    assert_close(st.equivalent_plastic_strain, mean_of(b->m, QF_MCA_PLASTIC_STRAIN), 0, 1e-12);
+    double zz = st.stress_zz, a = st.stress_xx - st.stress_yy, c = zz - st.stress_xx,
+           d = st.stress_yy - zz;
+    assert_close(st.von_mises_stress,
+                 sqrt(0.5 * (a * a + c * c + d * d) + 3.0 * st.stress_xy * st.stress_xy), 0,
+                 1e-14);
+    print_message("# state at strain %.5f: sigma_xx %.6g Pa = readout / %.6f\n", st.strain_xx,
+                  st.stress_xx, ratio);
 }
 
 /* sigma_vM where the recorded eps_p reaches target (linear between increments). */
@@ -133,7 +132,7 @@ static double stress_at(const double *ep, const double *vm, size_t count, double
 static void test_m6_curve_through_a_b_c(void **state)
 {
     (void)state;
-    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0, 0.0};
+    block b = {create("periodic", "radial_return", 6, 6), 0.0};
     double E = 206e9, ep_b = 0.015 - 480e6 / E, ep_c = 0.04 - 552e6 / E;
     static double ep[MAX_INCREMENTS], vm[MAX_INCREMENTS];
     size_t count = 0, first_plastic = 0;
@@ -141,10 +140,9 @@ static void test_m6_curve_through_a_b_c(void **state)
     vm[count++] = 0;
     while (count < MAX_INCREMENTS && ep[count - 1] < ep_c * 1.02) {
         uniaxial_increment(&b, INCREMENT);
-        double s[4];
-        return_stress(&b, s);
-        ep[count] = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
-        vm[count] = von_mises(s);
+        qf_mca_load_state st = state_of(&b);
+        ep[count] = st.equivalent_plastic_strain;
+        vm[count] = st.von_mises_stress;
         if (!first_plastic && ep[count] > 0)
             first_plastic = count;
         count++;
@@ -158,6 +156,7 @@ static void test_m6_curve_through_a_b_c(void **state)
     assert_close(a, 306e6, 0, 0.01);
     assert_close(at_b, 480e6, 0, 0.01);
     assert_close(at_c, 552e6, 0, 0.01);
+    check_state_against_readout(&b);
     /* Every automaton alike: the block stays homogeneous (no force, no motion). */
     double buffer[36];
     size_t n = 0;
@@ -170,28 +169,30 @@ static void test_m6_curve_through_a_b_c(void **state)
 static void test_m7_unloading_from_b(void **state)
 {
     (void)state;
-    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0, 0.0};
-    double s[4] = {0}, prev_vm = 0, prev_ep = 0, ep = 0;
+    block b = {create("periodic", "radial_return", 6, 6), 0.0};
+    qf_mca_load_state st = state_of(&b);
+    double prev_vm = 0, prev_ep = 0, ep = 0;
     /* Load to B: the von Mises stress reaches sigma_y2 = 480 MPa. */
     for (int k = 0; k < MAX_INCREMENTS; k++) {
         uniaxial_increment(&b, INCREMENT);
-        return_stress(&b, s);
-        ep = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
-        if (von_mises(s) >= 480e6)
+        st = state_of(&b);
+        ep = st.equivalent_plastic_strain;
+        if (st.von_mises_stress >= 480e6)
             break;
-        prev_vm = von_mises(s);
+        prev_vm = st.von_mises_stress;
         prev_ep = ep;
     }
-    double vm = von_mises(s);
+    double vm = st.von_mises_stress;
     assert_true(vm >= 480e6);
     double ep_at_b = prev_ep + (ep - prev_ep) * (480e6 - prev_vm) / (vm - prev_vm);
     /* Unload elastically by 0.1 % in 10 increments: sigma_xx against eps_xx = L/L0 - 1. */
-    double sxx0 = s[0], exx0 = b.stretch_x - 1.0;
+    double sxx0 = st.stress_xx, exx0 = st.strain_xx;
     /* Along the loading the stored energy rose by less than the work (the plastic work);
      * along the elastic unloading it falls by the work the block does, which checks that the
      * stored energy is that of the elastic strains (with the total strains it would exceed
      * the loading work and fall faster). */
     double loaded = stored_energy(b.m), loading_work = b.work;
+    double ep_before = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
     b.work = 0;
     for (int k = 0; k < 10; k++)
         uniaxial_increment(&b, -INCREMENT);
@@ -201,14 +202,14 @@ static void test_m7_unloading_from_b(void **state)
                   loading_work, loaded, b.work, unloaded - loaded);
     assert_true(loaded > 0 && loaded < 0.5 * loading_work);
     assert_close(unloaded - loaded, b.work, 0, 1e-3);
-    return_stress(&b, s);
-    double slope = (s[0] - sxx0) / (b.stretch_x - 1.0 - exx0);
+    st = state_of(&b);
+    double slope = (st.stress_xx - sxx0) / (st.strain_xx - exx0);
     double ep_after = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
     print_message("# M7: eps_p at B %.6f (expected 0.01267); unloading slope %.6g Pa (M2: "
                   "%.6g Pa, +%.2f %%); eps_p after unloading %.6f\n",
                   ep_at_b, slope, 206e9 / (1 - 0.09), 100 * (slope / 226.37e9 - 1), ep_after);
     assert_close(ep_at_b, 0.01267, 0, 0.03);
-    assert_true(ep_after == ep); /* unloading is elastic */
+    assert_true(ep_after == ep_before); /* unloading is elastic */
     /* The slope is not the M2 modulus within 1 %: at B the block is stretched by 1.5 % and
      * the lattice of the domain (pair strains and normals from the current positions) is
      * stiffer along x by the change of its geometry; the elastic block stretched as far
