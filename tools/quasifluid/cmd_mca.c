@@ -6,6 +6,9 @@
  * strained by (strain, lateral) is measured: modulus = sigma_xx/strain, apparent Poisson ratio
  * = -lateral/strain. Then `steps` velocity-Verlet steps of the loaded block time the engine
  * (automaton-steps per second) and show that the loaded state is an equilibrium.
+ * With loading=tension|shear|cycle the block is also loaded to `strain` in `increments`
+ * (mca_loading.c) and its curve is printed; the measurement above then uses the strain of
+ * one increment.
  */
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +18,7 @@
 #include "cli_json.h"
 #include "cli_params.h"
 #include "commands.h"
+#include "mca_loading.h"
 #include "quasifluid/qf_mca.h"
 
 CLI_MODEL_DEFINE(mca_model, mca);
@@ -23,9 +27,51 @@ static const char synopsis[] =
     "Runs a periodic movable-cellular-automata block (boundary=periodic) through quasi-static\n"
     "uniaxial loading in plane strain and prints the measured elastic constants: the uniaxial\n"
     "modulus sigma_xx/eps_xx at sigma_yy = 0 (expected E/(1-nu^2)) and the apparent Poisson\n"
-    "ratio -eps_yy/eps_xx (expected nu/(1-nu)); then steps the loaded block to time the engine.";
+    "ratio -eps_yy/eps_xx (expected nu/(1-nu)); then steps the loaded block to time the engine.\n"
+    "With loading=tension|shear|cycle it also loads a block quasi-statically to the strain\n"
+    "`strain` in `increments` and prints the curve: stress_xx, von Mises stress, equivalent\n"
+    "plastic strain and broken pairs after every increment (--csv=PATH writes it).";
 
-enum { EXTRA_STRAIN, EXTRA_STEPS, EXTRA_COUNT };
+enum { EXTRA_STRAIN, EXTRA_STEPS, EXTRA_LOADING, EXTRA_INCREMENTS, EXTRA_COUNT };
+
+/* The largest strain of a loading and of one of its increments (quasi-static). */
+#define LOADING_MAX_STRAIN 0.2
+#define LOADING_MAX_INCREMENT 0.01
+
+/* The loading's names: its kind, the final strain (default: breaking_strain) and the
+ * increments; 0 or CLI_EXIT_USAGE after the message. */
+static int parse_loading(const cli_extra *extras, const qf_mca_config *cfg,
+                         mca_loading_run *run)
+{
+    const cli_extra *kind = &extras[EXTRA_LOADING], *increments = &extras[EXTRA_INCREMENTS];
+    int k = kind->value ? mca_loading_parse(kind->value) : MCA_LOADING_NONE;
+    if (k < 0) {
+        cli_error("mca", "loading = '%s': must be one of %s", kind->value, mca_loading_choices);
+        return CLI_EXIT_USAGE;
+    }
+    run->kind = (mca_loading_kind)k;
+    if (run->kind == MCA_LOADING_NONE) {
+        if (increments->value) {
+            cli_error("mca", "increments = %s: used only with loading=tension|shear|cycle",
+                      increments->value);
+            return CLI_EXIT_USAGE;
+        }
+        return 0;
+    }
+    run->strain = cfg->breaking_strain;
+    run->increments = 400;
+    if (cli_parse_real("mca", &extras[EXTRA_STRAIN], 1e-6, LOADING_MAX_STRAIN, &run->strain) ||
+        cli_parse_uint("mca", increments, 1, 1000000, &run->increments))
+        return CLI_EXIT_USAGE;
+    double step = run->strain / (double)run->increments;
+    if (step > LOADING_MAX_INCREMENT) {
+        cli_error("mca", "increments = %llu: the increment strain/increments = %g exceeds %g "
+                  "(quasi-static); give increments >= %.0f", (unsigned long long)run->increments,
+                  step, LOADING_MAX_INCREMENT, ceil(run->strain / LOADING_MAX_INCREMENT));
+        return CLI_EXIT_USAGE;
+    }
+    return 0;
+}
 
 typedef struct result {
     double modulus, poisson, sxx, syy, sxx_after, syy_after, rate, dt, stable_dt;
@@ -102,6 +148,9 @@ int cmd_mca(int argc, char **argv)
         {"strain", "1", "1e-4", "uniaxial strain eps_xx of the quasi-static loading", NULL},
         {"steps", "1", "1000", "Verlet steps of the loaded block (timing, equilibrium; 0: none)",
          NULL},
+        {"loading", "", "none", "none|tension|shear|cycle: the quasi-static test to `strain` "
+         "(default breaking_strain; docs/cli.md)", NULL},
+        {"increments", "1", "400", "load increments of the test (each <= 0.01 in strain)", NULL},
     };
     cli_spec spec = {"mca", synopsis, &mca_model, extras, EXTRA_COUNT, NULL, NULL, 0};
     qf_mca_config cfg;
@@ -115,11 +164,20 @@ int cmd_mca(int argc, char **argv)
         return CLI_EXIT_OK;
     double strain = 1e-4;
     uint64_t steps = 1000;
-    if (cli_parse_real("mca", &extras[EXTRA_STRAIN], 1e-9, 0.01, &strain) != 0 ||
-        cli_parse_uint("mca", &extras[EXTRA_STEPS], 0, UINT64_C(1000000000), &steps) != 0)
+    mca_loading_run load;
+    memset(&load, 0, sizeof load);
+    if (parse_loading(extras, &cfg, &load) != 0)
         return CLI_EXIT_USAGE;
-    if (opt.svg_path || opt.csv_path) {
-        cli_error("mca", "the mca command writes no CSV or SVG files yet");
+    int loading = load.kind != MCA_LOADING_NONE;
+    if (loading)
+        strain = load.strain / (double)load.increments; /* the measurement's probe */
+    else if (cli_parse_real("mca", &extras[EXTRA_STRAIN], 1e-9, 0.01, &strain) != 0)
+        return CLI_EXIT_USAGE;
+    if (cli_parse_uint("mca", &extras[EXTRA_STEPS], 0, UINT64_C(1000000000), &steps) != 0)
+        return CLI_EXIT_USAGE;
+    if (opt.svg_path || (opt.csv_path && !loading)) {
+        cli_error("mca", "the mca command writes no SVG file, and a CSV file (the curve) "
+                  "only with loading=tension|shear|cycle");
         return CLI_EXIT_USAGE;
     }
     if (cfg.boundary != QF_MCA_BOUNDARY_PERIODIC) {
@@ -134,8 +192,15 @@ int cmd_mca(int argc, char **argv)
     result res;
     memset(&res, 0, sizeof res);
     qf_status status = measure(&cfg, strain, steps, &res, message, sizeof message);
+    if (status == QF_OK && loading)
+        status = mca_loading_run_test(&cfg, &load, res.modulus, message, sizeof message);
     if (status != QF_OK) {
         cli_error("mca", "%s", message[0] ? message : qf_status_string(status));
+        mca_loading_free(&load);
+        return CLI_EXIT_RUNTIME;
+    }
+    if (loading && opt.csv_path && mca_loading_csv("mca", opt.csv_path, &load) != 0) {
+        mca_loading_free(&load);
         return CLI_EXIT_RUNTIME;
     }
     double E = cfg.youngs_modulus, nu = cfg.poisson_ratio;
@@ -147,7 +212,7 @@ int cmd_mca(int argc, char **argv)
         cli_json_number(&j, "poisson_ratio", res.poisson);
         cli_json_number(&j, "expected_modulus", E / (1 - nu * nu));
         cli_json_number(&j, "expected_poisson_ratio", nu / (1 - nu));
-        cli_json_number(&j, "strain", strain);
+        cli_json_number(&j, "strain", loading ? load.strain : strain);
         cli_json_number(&j, "sigma_xx", res.sxx);
         cli_json_number(&j, "sigma_yy", res.syy);
         cli_json_number(&j, "sigma_xx_after_steps", res.sxx_after);
@@ -158,10 +223,18 @@ int cmd_mca(int argc, char **argv)
         cli_json_number(&j, "stable_dt", res.stable_dt);
         if (steps > 0) /* no steps, nothing timed: no key rather than a null */
             cli_json_number(&j, "automaton_steps_per_second", res.rate);
+        if (loading) {
+            cli_json_number(&j, "probe_strain", strain);
+            mca_loading_json(&j, &load);
+        }
         cli_json_end_object(&j);
     } else if (!opt.quiet) {
         printf("quasifluid mca: periodic block of %llu automata, uniaxial strain %g\n",
                (unsigned long long)res.automata, strain);
+        if (loading)
+            printf("  loading        %s to strain %g in %llu increments (measurement above: "
+                   "one increment)\n", mca_loading_name(load.kind), load.strain,
+                   (unsigned long long)load.increments);
         printf("  modulus        %.6g Pa (plane strain E/(1-nu^2) = %.6g Pa)\n", res.modulus,
                E / (1 - nu * nu));
         printf("  Poisson ratio  %.6g (apparent nu/(1-nu) = %.6g)\n", res.poisson,
@@ -174,6 +247,9 @@ int cmd_mca(int argc, char **argv)
         else
             printf("  speed          not measured (steps = 0); dt = %.4g s, limit %.4g s\n",
                    res.dt, res.stable_dt);
+        if (loading)
+            mca_loading_print(stdout, &load, (int)cfg.pair_switching);
     }
+    mca_loading_free(&load);
     return CLI_EXIT_OK;
 }

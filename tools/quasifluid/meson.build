@@ -12,6 +12,9 @@ endforeach
 if fs.exists('cmd_surface.c')
   cli_sources += files('surface_band.c')
 endif
+if fs.exists('cmd_mca.c')
+  cli_sources += files('mca_loading.c')
+endif
 
 quasifluid_exe = executable('quasifluid', cli_sources,
   c_args: cli_c_args,

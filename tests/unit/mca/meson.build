@@ -10,3 +10,11 @@ if is_variable('quasifluid_exe') and mca_python.found()
   test('cli_mca', mca_python, args: [files('test_cli_mca.py'), quasifluid_exe],
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# The quasi-static test of `quasifluid mca loading=...`: its contract is read from docs/cli.md.
+if is_variable('quasifluid_exe') and mca_python.found()
+  test('cli_mca_loading', mca_python,
+    args: [files('test_cli_mca_loading.py'), quasifluid_exe,
+      meson.project_source_root() / 'docs' / 'cli.md'],
+    suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
+endif
