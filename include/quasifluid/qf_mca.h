@@ -198,8 +198,8 @@ typedef enum qf_mca_load_path {
  * Love-Weber sum of the pair forces of the automata over the volume their contact faces
  * enclose (the stress their radial return acts on, docs/mca-plasticity.md; an automaton
  * without linked pairs counts with its cell's volume). qf_mca_mean_stress divides by the
- * undeformed cell's volume instead: the two differ by the stretch of the pairs (0.4 % at a
- * uniaxial strain of 1.5 %).
+ * undeformed cell's volume instead: the two differ by the stretch of the pairs (at a uniaxial
+ * strain of 1.5 %: 0.4 % in the elastic block, 0.08 % in plastic flow, which keeps the volume).
  */
 typedef struct qf_mca_load_state {
     size_t struct_size;      /**< caller sets sizeof(qf_mca_load_state) */
