@@ -145,11 +145,12 @@ static qf_status measure(const qf_mca_config *cfg, double e, uint64_t steps, res
 int cmd_mca(int argc, char **argv)
 {
     cli_extra extras[EXTRA_COUNT] = {
-        {"strain", "1", "1e-4", "uniaxial strain eps_xx of the quasi-static loading", NULL},
+        {"strain", "1", "1e-4", "eps_xx of the elastic probe (<= 0.01); with a loading its final "
+         "strain (default breaking_strain, <= 0.2)", NULL},
         {"steps", "1", "1000", "Verlet steps of the loaded block (timing, equilibrium; 0: none)",
          NULL},
-        {"loading", "", "none", "none|tension|shear|cycle: the quasi-static test to `strain` "
-         "(default breaking_strain; docs/cli.md)", NULL},
+        {"loading", "", "none", "none|tension|shear|cycle (the quasi-static test to `strain`; "
+         "none: the elastic probe alone)", NULL},
         {"increments", "1", "400", "load increments of the test (each <= 0.01 in strain)", NULL},
     };
     cli_spec spec = {"mca", synopsis, &mca_model, extras, EXTRA_COUNT, NULL, NULL, 0};
