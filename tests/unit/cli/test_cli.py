@@ -18,6 +18,8 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+import contract
+from contract import check_type
 from tap import case, main
 
 QF, LIST_PARAMS, CLI_MD, CHAIN_MD = (os.path.abspath(p) for p in sys.argv[1:5])
@@ -31,10 +33,7 @@ def run(*args, cwd=None):
 
 def documented_keys(block):
     """`- name: type` lines between the <!-- block --> markers of docs/cli.md, in order."""
-    text = open(CLI_MD, encoding="utf-8").read()
-    m = re.search(rf"<!-- {block} -->(.*?)<!-- /{block} -->", text, re.S)
-    assert m, f"docs/cli.md has no {block} block"
-    return re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+    return contract.documented_keys(CLI_MD, block)
 
 
 def observation_keys():
@@ -54,22 +53,6 @@ def library_params():
     names = out.split()
     assert len(names) > 10
     return names
-
-
-def check_type(key, kind, value):
-    if kind == "integer":
-        assert isinstance(value, int) and not isinstance(value, bool) and value >= 0, (key, value)
-    elif kind == "number":
-        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
-        assert math.isfinite(value), (key, value)
-    elif kind == "nullable":  # a number, or null where the model cannot know the value
-        assert value is None or isinstance(value, (int, float)), (key, value)
-    elif kind == "string":
-        assert isinstance(value, str) and value, (key, value)
-    elif kind == "array":
-        assert isinstance(value, list), (key, value)
-    else:
-        raise AssertionError(f"docs/cli.md: unknown type {kind} for {key}")
 
 
 @case

@@ -18,6 +18,7 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+from contract import check_type, documented_keys
 from tap import case, main
 
 QF, CLI_MD, SURFACE_MD = (os.path.abspath(p) for p in sys.argv[1:4])
@@ -29,26 +30,9 @@ def run(*args, cwd=None):
 
 
 def surface_keys():
-    text = open(CLI_MD, encoding="utf-8").read()
-    m = re.search(r"<!-- surface-keys -->(.*?)<!-- /surface-keys -->", text, re.S)
-    assert m, "docs/cli.md has no surface-keys block"
-    keys = re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+    keys = documented_keys(CLI_MD, "surface-keys")
     assert len(keys) >= 10, keys
     return keys
-
-
-def check_type(key, kind, value):
-    if kind == "integer":
-        assert isinstance(value, int) and not isinstance(value, bool) and value >= 0, (key, value)
-    elif kind == "number":
-        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
-        assert math.isfinite(value), (key, value)
-    elif kind == "nullable":
-        assert value is None or isinstance(value, (int, float)), (key, value)
-    elif kind == "string":
-        assert isinstance(value, str) and value, (key, value)
-    else:
-        raise AssertionError(f"docs/cli.md: unknown type {kind} for {key}")
 
 
 @case

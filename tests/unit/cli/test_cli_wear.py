@@ -10,7 +10,6 @@ checked against the formulas of docs/physics-wear.md §1 and §6 for the inputs 
 """
 import csv
 import json
-import math
 import os
 import re
 import subprocess
@@ -18,6 +17,8 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
+import contract
+from contract import check_type
 from tap import case, main
 
 QF, LIST_PARAMS, WEAR_MD, DUTY = (os.path.abspath(p) for p in sys.argv[1:5])
@@ -28,30 +29,9 @@ def run(*args, cwd=None):
 
 
 def documented_keys(block):
-    text = open(WEAR_MD, encoding="utf-8").read()
-    m = re.search(rf"<!-- {block} -->(.*?)<!-- /{block} -->", text, re.S)
-    assert m, f"docs/wear.md has no {block} block"
-    keys = re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+    keys = contract.documented_keys(WEAR_MD, block)
     assert len(keys) >= 5, keys
     return keys
-
-
-def check_type(key, kind, value):
-    if kind == "number":
-        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
-        assert math.isfinite(value), (key, value)
-    elif kind == "nullable":
-        assert value is None or isinstance(value, (int, float)), (key, value)
-    elif kind == "string":
-        assert isinstance(value, str) and value, (key, value)
-    elif kind == "integer":
-        assert isinstance(value, int) and value >= 0, (key, value)
-    elif kind == "array":
-        assert isinstance(value, list), (key, value)
-    elif kind == "object":
-        assert isinstance(value, dict), (key, value)
-    else:
-        raise AssertionError(f"docs/wear.md: unknown type {kind} for {key}")
 
 
 def close(a, b, rel=1e-12):

@@ -12,12 +12,13 @@ import csv
 import json
 import math
 import os
-import re
 import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cli"))
+import contract  # noqa: E402
+from contract import check_type  # noqa: E402
 from tap import case, run_cases  # noqa: E402
 
 QF, CLI_MD = (os.path.abspath(p) for p in sys.argv[1:3])
@@ -39,27 +40,7 @@ def run_json(*args):
 
 
 def documented_keys(block):
-    """`- name: type` lines between the <!-- block --> markers of docs/cli.md, in order."""
-    text = open(CLI_MD, encoding="utf-8").read()
-    m = re.search(rf"<!-- {block} -->(.*?)<!-- /{block} -->", text, re.S)
-    assert m, f"docs/cli.md has no {block} block"
-    return re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
-
-
-def check_type(key, kind, value):
-    if kind == "integer":
-        assert isinstance(value, int) and not isinstance(value, bool) and value >= 0, (key, value)
-    elif kind == "number":
-        assert isinstance(value, (int, float)) and not isinstance(value, bool), (key, value)
-        assert math.isfinite(value), (key, value)
-    elif kind == "nullable":
-        assert value is None or isinstance(value, (int, float)), (key, value)
-    elif kind == "string":
-        assert isinstance(value, str) and value, (key, value)
-    elif kind == "array":
-        assert isinstance(value, list), (key, value)
-    else:
-        raise AssertionError(f"docs/cli.md: unknown type {kind} for {key}")
+    return contract.documented_keys(CLI_MD, block)
 
 
 def check_object(obj, keys):
