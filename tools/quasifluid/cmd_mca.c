@@ -34,9 +34,11 @@ static const char synopsis[] =
 
 enum { EXTRA_STRAIN, EXTRA_STEPS, EXTRA_LOADING, EXTRA_INCREMENTS, EXTRA_COUNT };
 
-/* The largest strain of a loading and of one of its increments (quasi-static). */
+/* The largest strain of a loading and of one of its increments (quasi-static); the smallest
+ * increment, which is also the strain of the elastic measurement (its lower bound). */
 #define LOADING_MAX_STRAIN 0.2
 #define LOADING_MAX_INCREMENT 0.01
+#define LOADING_MIN_INCREMENT 1e-9
 
 /* The loading's names: its kind, the final strain (default: breaking_strain) and the
  * increments; 0 or CLI_EXIT_USAGE after the message. */
@@ -68,6 +70,13 @@ static int parse_loading(const cli_extra *extras, const qf_mca_config *cfg,
         cli_error("mca", "increments = %llu: the increment strain/increments = %g exceeds %g "
                   "(quasi-static); give increments >= %.0f", (unsigned long long)run->increments,
                   step, LOADING_MAX_INCREMENT, ceil(run->strain / LOADING_MAX_INCREMENT));
+        return CLI_EXIT_USAGE;
+    }
+    if (step < LOADING_MIN_INCREMENT) {
+        cli_error("mca", "increments = %llu: the increment strain/increments = %g is below %g "
+                  "(the elastic measurement's bound); give increments <= %.0f",
+                  (unsigned long long)run->increments, step, LOADING_MIN_INCREMENT,
+                  floor(run->strain / LOADING_MIN_INCREMENT));
         return CLI_EXIT_USAGE;
     }
     return 0;
@@ -233,8 +242,8 @@ int cmd_mca(int argc, char **argv)
         printf("quasifluid mca: periodic block of %llu automata, uniaxial strain %g\n",
                (unsigned long long)res.automata, strain);
         if (loading)
-            printf("  loading        %s to strain %g in %llu increments (measurement above: "
-                   "one increment)\n", mca_loading_name(load.kind), load.strain,
+            printf("  loading        %s to strain %g in %llu increments (the measurement "
+                   "below: at one increment)\n", mca_loading_name(load.kind), load.strain,
                    (unsigned long long)load.increments);
         printf("  modulus        %.6g Pa (plane strain E/(1-nu^2) = %.6g Pa)\n", res.modulus,
                E / (1 - nu * nu));

@@ -113,12 +113,12 @@ static qf_status leg(loader *l, int path, double target, uint64_t count)
 /* Unloads in uniaxial stress by increments of `step` while sigma_xx stays above zero (the
  * elastic slope `modulus`, then the secant of the last increment, predicts it), then finds
  * sigma_xx = 0 by a secant search: one recorded point per increment, the last at zero. */
-static qf_status unload(loader *l, double step, double modulus, double floor, char *msg,
+static qf_status unload(loader *l, double step, double modulus, double zero_floor, char *msg,
                         size_t size)
 {
     qf_mca_load_state st;
     qf_status status = state_of(l, &st);
-    double peak = fabs(st.stress_xx), tolerance = ZERO_RELATIVE * peak + floor;
+    double peak = fabs(st.stress_xx), tolerance = ZERO_RELATIVE * peak + zero_floor;
     double slope = modulus;
     /* an unloading never takes more increments than the way up */
     uint64_t limit = l->run->increments + 1;

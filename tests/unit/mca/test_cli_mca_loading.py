@@ -174,6 +174,7 @@ def bad_input_refused_naming_the_parameter():
         cases.append((["loading=cycle", "increments=" + value], "increments"))
     cases += [(["increments=10"], "increments"),  # without a loading
               (["loading=shear", "strain=0.04", "increments=3"], "increments"),
+              (["loading=shear", "strain=1e-4", "increments=200000"], "increments"),
               (["loading=tension", "--svg=x.svg"], "SVG"), (["--csv=x.csv"], "CSV")]
     for args, needle in cases:
         r = run(*BLOCK, *args)
