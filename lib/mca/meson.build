@@ -16,4 +16,5 @@ lib_sources += files(
   'mca.c',
   'mca_observe.c',
   'mca_energy.c',
+  'mca_load.c',
 )

@@ -1,5 +1,5 @@
 foreach t : ['test_mca_params', 'test_mca_elastic', 'test_mca_api', 'test_mca_sweep', 'test_mca_fused',
-    'test_mca_plastic', 'test_mca_pair_plastic', 'test_mca_switch']
+    'test_mca_plastic', 'test_mca_pair_plastic', 'test_mca_switch', 'test_mca_load']
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env)
 endforeach
@@ -8,5 +8,13 @@ endforeach
 mca_python = find_program('/usr/bin/python3', 'python3', required: false)
 if is_variable('quasifluid_exe') and mca_python.found()
   test('cli_mca', mca_python, args: [files('test_cli_mca.py'), quasifluid_exe],
+    suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
+endif
+
+# The quasi-static test of `quasifluid mca loading=...`: its contract is read from docs/cli.md.
+if is_variable('quasifluid_exe') and mca_python.found()
+  test('cli_mca_loading', mca_python,
+    args: [files('test_cli_mca_loading.py'), quasifluid_exe,
+      meson.project_source_root() / 'docs' / 'cli.md'],
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
 endif
