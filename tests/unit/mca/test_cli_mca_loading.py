@@ -165,6 +165,25 @@ def loading_past_the_breaking_strain_warns():
 
 
 @case
+def with_pair_switching_the_block_breaks_at_point_c():
+    """With switching the plastic block's pairs break (the stress criterion) in the increment
+    in which the automata's plastic strain reaches that of point C, all of them at once in the
+    homogeneous block, and then carry no tension."""
+    eps_p_c = 0.04 - 552e6 / E
+    obj = run_json("loading=tension", "pair_switching=1", *PLASTIC)
+    curve = obj["curve"]
+    first = next(k for k, p in enumerate(curve) if p["broken_pairs"] > 0)
+    assert obj["breaking_strain_measured"] == curve[first]["strain"], obj["breaking_strain_measured"]
+    assert obj["warnings"] == [], obj["warnings"]
+    assert curve[first - 1]["equivalent_plastic_strain"] < eps_p_c, curve[first - 1]
+    # the increment's trial state reaches C: the next one would have passed it
+    step = curve[first - 1]["equivalent_plastic_strain"] - curve[first - 2]["equivalent_plastic_strain"]
+    assert curve[first - 1]["equivalent_plastic_strain"] + step >= eps_p_c, (curve[first - 1], step)
+    assert curve[first]["broken_pairs"] == 3 * 36, curve[first]  # every pair of the 6 x 6 block
+    assert all(p["stress_xx"] == 0 for p in curve[first:]), curve[first]
+
+
+@case
 def bad_input_refused_naming_the_parameter():
     cases = [(["loading=bogus"], "loading"), (["loading="], "loading"),
              (["loading=2"], "loading")]
