@@ -13,4 +13,6 @@ lib_sources += files(
   'mca_plastic.c',
   'mca.c',
   'mca_observe.c',
+  'mca_profile.c',
+  'mca_layer.c',
 )

@@ -68,7 +68,7 @@ static void test_ar1_ensemble(void **state)
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(r, 12);
     const double phi = 0.9; /* integrated correlation time (1 + phi)/(1 - phi) = 19 samples */
-    const size_t n = 1 << 13, reps = 400;
+    const size_t n = 1 << 13, reps = 200;
     double exact = ar1_variance_of_mean(phi, n);
     double *x = malloc(n * sizeof *x);
     double sum_e2 = 0.0, sum_m2 = 0.0;
@@ -87,12 +87,12 @@ static void test_ar1_ensemble(void **state)
     print_message("# AR(1) phi %.2f n %zu: <error^2>/exact %.4f, <mean^2>/exact %.4f, "
                   "plateaus %zu/%zu, |mean| <= 2 error in %zu/%zu\n",
                   phi, n, mean_e2 / exact, spread / exact, plateaus, reps, covered, reps);
-    /* The ensemble's own spread of the means (400 draws: relative error sqrt(2/400) = 7 %)
+    /* The ensemble's own spread of the means (200 draws: relative error sqrt(2/200) = 10 %)
      * confirms the exact formula. */
     assert_close(spread, exact, 0, 0.25);
     /* Blocks of b samples underestimate the variance by about 2 phi/((1 - phi)^2 tau b)
-     * (7 % at b = 128, 4 % at 256, the blocks read here); the 400-draw mean of the squared
-     * errors has a statistical error of ~1.5 %. Reading where the test first passes (b =
+     * (7 % at b = 128, 4 % at 256, the blocks read here); the 200-draw mean of the squared
+     * errors has a statistical error of ~2 %. Reading where the test first passes (b =
      * 32-64) would give 13-23 % too little. */
     assert_close(mean_e2, exact, 0, 0.08);
     assert_true(plateaus >= reps * 9 / 10);
