@@ -162,3 +162,19 @@ qf_status qf_series_block_mean(const double *x, size_t n, qf_series_mean *out, c
     out->plateau = found;
     return QF_OK;
 }
+
+qf_status qf_series_steady_mean_of(const double *x, size_t n, qf_series_steady_mean *out,
+                                   char *msg, size_t msg_size)
+{
+    if (out == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT, "series: NULL argument");
+    qf_status status = qf_series_steady_start(x, n, &out->steady, msg, msg_size);
+    if (status != QF_OK)
+        return status;
+    if (!out->steady.steady) {
+        out->mean = (qf_series_mean){.mean = NAN, .error = NAN};
+        return QF_OK;
+    }
+    size_t start = out->steady.start;
+    return qf_series_block_mean(x + start, n - start, &out->mean, msg, msg_size);
+}

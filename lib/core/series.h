@@ -66,4 +66,15 @@ typedef struct qf_series_mean {
 qf_status qf_series_block_mean(const double *x, size_t n, qf_series_mean *out, char *msg,
                                size_t msg_size);
 
+/* The steady part of a series and its mean (for example the steady friction coefficient). */
+typedef struct qf_series_steady_mean {
+    qf_series_steady steady;
+    qf_series_mean mean; /* of x[steady.start .. n); mean and error NaN when not steady */
+} qf_series_steady_mean;
+
+/* MSER-5 for the start, then the block-averaged mean of the rest. Errors as for the two
+ * functions; a steady part too short for the block mean is that function's error. */
+qf_status qf_series_steady_mean_of(const double *x, size_t n, qf_series_steady_mean *out,
+                                   char *msg, size_t msg_size);
+
 #endif

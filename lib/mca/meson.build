@@ -15,4 +15,5 @@ lib_sources += files(
   'mca_observe.c',
   'mca_profile.c',
   'mca_layer.c',
+  'mca_window.c',
 )

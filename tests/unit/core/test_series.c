@@ -200,6 +200,36 @@ static void test_drift_is_not_steady(void **state)
     gsl_rng_free(r);
 }
 
+static void test_steady_mean(void **state)
+{
+    (void)state;
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 17);
+    /* A friction coefficient that starts at 0.9, relaxes to 0.35 with a time constant of 150
+     * samples and carries AR(1) noise (phi 0.8, sigma 0.02): the transient is cut and the
+     * mean is 0.35 within its error. Drifting: not steady, NaN. */
+    size_t n = 8000;
+    double *x = malloc(n * sizeof *x);
+    ar1(r, 0.8, x, n);
+    for (size_t i = 0; i < n; i++)
+        x[i] = 0.35 + 0.55 * exp(-(double)i / 150.0) + 0.02 * sqrt(1 - 0.64) * x[i];
+    qf_series_steady_mean s;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_series_steady_mean_of(x, n, &s, msg, sizeof msg), QF_OK, msg);
+    print_message("# relaxing mu: start %zu, mean %.5f +- %.2g (plateau %d)\n", s.steady.start,
+                  s.mean.mean, s.mean.error, s.mean.plateau);
+    assert_int_equal(s.steady.steady, 1);
+    assert_int_equal(s.mean.plateau, 1);
+    assert_close(s.mean.mean, 0.35, 3 * s.mean.error, 0);
+    for (size_t i = 0; i < n; i++)
+        x[i] = 0.35 + 0.1 * (double)i / (double)n;
+    assert_status(qf_series_steady_mean_of(x, n, &s, msg, sizeof msg), QF_OK, msg);
+    assert_int_equal(s.steady.steady, 0);
+    assert_true(isnan(s.mean.mean) && isnan(s.mean.error));
+    free(x);
+    gsl_rng_free(r);
+}
+
 static void test_refusals(void **state)
 {
     (void)state;
@@ -232,6 +262,7 @@ int main(void)
         cmocka_unit_test(test_step_transient),
         cmocka_unit_test(test_exponential_transient),
         cmocka_unit_test(test_drift_is_not_steady),
+        cmocka_unit_test(test_steady_mean),
         cmocka_unit_test(test_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

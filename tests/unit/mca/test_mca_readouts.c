@@ -9,14 +9,19 @@
  * - the window accumulator: mean velocity and kinetic energy over samples, mixing against the
  *   majority body at t = 0, mean square vertical displacement per initial row, plastic strain,
  *   break and weld rates from cumulative per-automaton counters (each event half at each end,
- *   the bins summing to the domain's rate), and the refusals that leave the window unchanged.
+ *   the bins summing to the domain's rate), and the refusals that leave the window unchanged;
+ * - a friction domain seen by the window: one sample is the domain's own instantaneous
+ *   velocity profile, bit for bit; over a short sliding window the base and top bins move at
+ *   0 and V0 exactly, nothing has mixed, and the layer measure accepts the profile.
  */
 #include <stdlib.h>
 #include <string.h>
 
 #include "mca/mca_layer.h"
 #include "mca/mca_profile.h"
+#include "mca/mca_window.h"
 #include "qf_test.h"
+#include "quasifluid/quasifluid.h"
 
 static void test_layer_linear(void **state)
 {
@@ -378,6 +383,64 @@ static void test_profile_layout_refusals(void **state)
     qf_mca_profile_free(&p); /* an accumulator that failed to start frees as empty */
 }
 
+static void test_window_of_a_domain(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.columns = 8;
+    c.rows = 12;
+    c.velocity_noise = 2.0;
+    c.ramp_time = 0;
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    mca_profile_layout l;
+    assert_status(qf_mca_window_layout(m, &l, msg, sizeof msg), QF_OK, msg);
+    mca_profile p;
+    assert_status(qf_mca_profile_init(&p, &l, msg, sizeof msg), QF_OK, msg);
+    assert_status(qf_mca_step(m, 50), QF_OK, qf_mca_last_error(m));
+    mca_profile_sample s;
+    qf_mca_window_sample(m, &s);
+    assert_status(qf_mca_profile_add(&p, &s, msg, sizeof msg), QF_OK, msg);
+    double mine[12], theirs[12], occ[12];
+    size_t count;
+    get(&p, MCA_PROFILE_VELOCITY, mine, 12);
+    assert_status(qf_mca_copy_array(m, QF_MCA_VELOCITY_PROFILE, theirs, 12, &count), QF_OK,
+                  "profile");
+    assert_memory_equal(mine, theirs, sizeof mine);
+    for (int k = 0; k < 20; k++) {
+        assert_status(qf_mca_step(m, 10), QF_OK, qf_mca_last_error(m));
+        qf_mca_window_sample(m, &s);
+        assert_status(qf_mca_profile_add(&p, &s, msg, sizeof msg), QF_OK, msg);
+    }
+    double mix[12];
+    get(&p, MCA_PROFILE_VELOCITY, mine, 12);
+    get(&p, MCA_PROFILE_MIXING, mix, 12);
+    get(&p, MCA_PROFILE_OCCUPANCY, occ, 12);
+    assert_close(mine[0], 0.0, 0, 0);
+    assert_close(mine[11], c.velocity, 0, 1e-15);
+    for (int r = 0; r < 12; r++) {
+        assert_close(mix[r], 0.0, 0, 0);
+        assert_close(occ[r], 8, 0, 0);
+    }
+    double y[12];
+    for (int r = 0; r < 12; r++)
+        y[r] = r * l.pitch;
+    mca_layer layer;
+    assert_status(qf_mca_layer_measure(y, mine, 12, c.velocity, &layer, msg, sizeof msg), QF_OK,
+                  msg);
+    assert_true(layer.width > 0 && layer.integral > 0);
+    qf_mca_profile_free(&p);
+    qf_mca_destroy(m);
+    /* The periodic boundary has no interface to profile. */
+    qf_mca_config_set_string(&c, "boundary", "periodic");
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    assert_int_equal(qf_mca_window_layout(m, &l, msg, sizeof msg), QF_ERR_NOT_SUPPORTED);
+    assert_non_null(strstr(msg, "boundary = friction"));
+    qf_mca_destroy(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -388,6 +451,7 @@ int main(void)
         cmocka_unit_test(test_profile_mixing_displacement),
         cmocka_unit_test(test_profile_rates),
         cmocka_unit_test(test_profile_layout_refusals),
+        cmocka_unit_test(test_window_of_a_domain),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
