@@ -96,6 +96,10 @@ typedef struct qf_mca_config {
     /* Appended after the first release's fields (older callers pass a smaller struct_size
      * and get the defaults of these). */
     int64_t plasticity; /**< a ::qf_mca_plasticity (default none) */
+    /* The rough interface of the friction set-up (appended; 0 = the flat interface). */
+    double roughness;         /**< rms height of each facing surface in units of d; 0 = flat */
+    double roughness_hurst;   /**< Hurst exponent H of the two surfaces */
+    int64_t roughness_seed;   /**< seed of the surfaces' generator (independent of `seed`) */
 } qf_mca_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */

@@ -1,10 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The hexagonal packing of docs/physics-mca.md §2 and §5: rows parallel to x at pitch d*sqrt(3)/2,
- * odd rows shifted by d/2; automaton k = row*columns + column. Friction boundary: row 0 is the
- * fixed base, the last row the rigid top, rows 1 .. rows/2-1 the lower body and the rest the
- * upper body; all nearest neighbours are linked except across the lower/upper interface
- * (those pairs are unlinked contacts) and between two rigid automata (no dynamics).
+ * odd rows shifted by d/2. The scene (mca_scene.c) says which site holds an automaton of which
+ * body; the automata are numbered in site order (row by row), so the base comes first and the
+ * rigid top last. Without roughness every site is filled and automaton k = row*columns +
+ * column: row 0 the fixed base, the last row the rigid top, rows 1 .. rows/2-1 the lower body
+ * and the rest the upper body. All nearest neighbours are linked except across the
+ * lower/upper interface (those pairs are unlinked contacts) and between two rigid automata
+ * (no dynamics).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -12,6 +15,7 @@
 
 #include "mca_lattice.h"
 #include "mca_neighbours.h"
+#include "mca_scene.h"
 
 void qf_mca_free_arrays(qf_mca *m)
 {
@@ -87,7 +91,12 @@ static void add_bond(qf_mca *m, size_t i, size_t j)
 
 qf_status qf_mca_build(qf_mca *m)
 {
-    size_t nc = (size_t)m->cfg.columns, nr = (size_t)m->cfg.rows, n = nc * nr;
+    size_t nc = (size_t)m->cfg.columns, nr = (size_t)m->cfg.rows;
+    mca_sites sites; /* the config was checked (qf_mca_scene_check): only memory can fail */
+    qf_status scene = qf_mca_scene_sites(&m->cfg, &sites, NULL, 0);
+    if (scene != QF_OK)
+        return scene;
+    size_t n = sites.kept;
     m->n = n;
     int ok = 1;
     m->x = dalloc(n, &ok);
@@ -133,9 +142,14 @@ qf_status qf_mca_build(qf_mca *m)
     bd->backup = dalloc(bd->fields * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);
     m->contacts.start = calloc(n + 1, sizeof *m->contacts.start);
+    /* The automaton of each site (-1: empty). */
+    int32_t *at = malloc((sites.count ? sites.count : 1) * sizeof *at);
     if (!ok || !m->ncount || !m->kind || !m->body || !m->row || !bd->i || !bd->j || !bd->start ||
-        !m->contacts.start)
+        !m->contacts.start || !at) {
+        free(at);
+        qf_mca_scene_sites_free(&sites);
         return QF_ERR_OUT_OF_MEMORY;
+    }
     double **view[MCA_BOND_FIELDS] = {&bd->phi, &bd->ut, &bd->nx, &bd->ny, &bd->r, &bd->eps};
     for (size_t f = 0; f < MCA_BOND_FIELDS; f++)
         *view[f] = bd->state + f * cap;
@@ -144,33 +158,32 @@ qf_status qf_mca_build(qf_mca *m)
         bd->u_p = bd->eps_p + cap;
     }
     double d = m->coeffs.d, pitch = d * sqrt(3.0) / 2.0;
-    size_t half = nr / 2;
-    for (size_t r = 0; r < nr; r++) {
+    for (size_t r = 0, k = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {
-            size_t k = r * nc + c;
+            int32_t body = sites.body[r * nc + c];
+            at[r * nc + c] = body < 0 ? -1 : (int32_t)k;
+            if (body < 0)
+                continue;
             m->x[k] = m->x0[k] = ((double)c + 0.5 * (double)(r % 2)) * d;
             m->y[k] = m->y0[k] = (double)r * pitch;
             m->row[k] = (int32_t)r;
-            if (m->coeffs.periodic_y) {
-                m->body[k] = QF_MCA_BODY_UPPER;
-            } else if (r == 0) {
-                m->body[k] = QF_MCA_BODY_BASE;
-                m->kind[k] = MCA_FIXED;
-            } else if (r == nr - 1) {
-                m->body[k] = QF_MCA_BODY_TOP;
-                m->kind[k] = MCA_TOP;
-            } else {
-                m->body[k] = r < half ? QF_MCA_BODY_LOWER : QF_MCA_BODY_UPPER;
-            }
+            m->body[k] = body;
+            m->kind[k] = body == QF_MCA_BODY_BASE  ? MCA_FIXED
+                         : body == QF_MCA_BODY_TOP ? MCA_TOP
+                                                   : MCA_FREE;
+            k++;
         }
     }
+    qf_mca_scene_sites_free(&sites);
     m->scalars.lx = m->coeffs.lx;
     m->scalars.ly = m->coeffs.ly;
     m->nbonds = 0;
     for (size_t r = 0; r < nr; r++) {
         for (size_t c = 0; c < nc; c++) {
-            size_t i = r * nc + c;
-            /* Neighbours ahead of i: same row c+1; the row above at the two columns that
+            if (at[r * nc + c] < 0)
+                continue;
+            size_t i = (size_t)at[r * nc + c];
+            /* Neighbours ahead of site i: same row c+1; the row above at the two columns that
              * straddle x_i (c-1, c for even rows; c, c+1 for odd rows). Each pair once. */
             size_t nb[3];
             size_t cnt = 0;
@@ -183,10 +196,11 @@ qf_status qf_mca_build(qf_mca *m)
                 nb[cnt++] = ru * nc + cb;
             }
             for (size_t q = 0; q < cnt; q++)
-                if (linkable(m, i, nb[q]))
-                    add_bond(m, i, nb[q]);
+                if (at[nb[q]] >= 0 && linkable(m, i, (size_t)at[nb[q]]))
+                    add_bond(m, i, (size_t)at[nb[q]]);
         }
     }
+    free(at);
     m->scalars.lx = m->coeffs.lx;
     m->scalars.ly = m->coeffs.ly;
     m->ntop = m->coeffs.friction ? nc : 0;

@@ -85,6 +85,16 @@ static const qf_param_def mca_params[] = {
         "none: elastic automata (no cost); radial_return: von Mises plasticity of each "
         "automaton with the hardening curve of elastic_limit ... breaking_strain; pair: not "
         "yet available"),
+    /* The rough interface (mca_scene.c, docs/mca-scene.md). */
+    ROW(roughness, "1", QF_PARAM_REAL, QF_GE_LE, 0, 0, 10, NULL,
+        "rms height of each of the two facing surfaces in units of the diameter (friction "
+        "boundary): automata above the lower body's and below the upper body's self-affine "
+        "profile are removed; 0: flat interface"),
+    ROW(roughness_hurst, "1", QF_PARAM_REAL, QF_PARAM_UPPER_INCLUSIVE, 0.8, 0, 1, NULL,
+        "Hurst exponent H of the two surfaces (power spectrum q^(-1-2H) between the roll-off "
+        "at length/4 and the shortest wavelength 4 diameters)"),
+    ROW(roughness_seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
+        "seed of the generator of the two surfaces, 1 to 2^32-1 (independent of seed)"),
 };
 
 const qf_param_table qf_mca_param_table = {

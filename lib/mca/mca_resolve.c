@@ -19,6 +19,7 @@
 #include "mca_config.h"
 #include "mca_hardening.h"
 #include "mca_lattice.h"
+#include "mca_scene.h"
 #include "mca_sweep.h"
 
 void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co)
@@ -244,6 +245,9 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameter 'skin' = %g m: must be < diameter/2 = %g m",
                               full->skin, 0.5 * full->diameter);
+    status = qf_mca_scene_check(full, msg, msg_size);
+    if (status != QF_OK)
+        return status;
     mca_coeffs co;
     qf_mca_coeffs_from(full, &co);
     double cs = sqrt(co.G / full->density);

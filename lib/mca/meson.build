@@ -2,6 +2,7 @@ lib_sources += files(
   'mca_params.c',
   'mca_resolve.c',
   'mca_lattice.c',
+  'mca_scene.c',
   'mca_neighbours.c',
   'mca_kernels.c',
   'mca_sweep.c',
