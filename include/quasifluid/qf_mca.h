@@ -100,6 +100,9 @@ typedef struct qf_mca_config {
     double roughness;         /**< rms height of each facing surface in units of d; 0 = flat */
     double roughness_hurst;   /**< Hurst exponent H of the two surfaces */
     int64_t roughness_seed;   /**< seed of the surfaces' generator (independent of `seed`) */
+    /* The absorbing band above the base (appended; 0 rows = none, no cost). */
+    int64_t absorbing_rows; /**< damped rows of the lower body above the base; 0 = none */
+    double absorbing_rate;  /**< damping rate at the base, 1/s; NaN = 2 c_p/(band height) */
 } qf_mca_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */

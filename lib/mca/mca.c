@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "core/message.h"
+#include "mca_band.h"
 #include "mca_lattice.h"
 #include "mca_neighbours.h"
 #include "mca_observe.h"
@@ -20,6 +21,7 @@ void qf_mca_destroy(qf_mca *m)
     if (m->rng)
         gsl_rng_free(m->rng);
     qf_mca_free_arrays(m);
+    free(m->band_rate);
     free(m);
 }
 
@@ -52,6 +54,8 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
         }
     }
     status = qf_mca_build(m);
+    if (status == QF_OK)
+        status = qf_mca_band_build(m);
     if (status == QF_OK)
         status = qf_mca_size_ring(m);
     if (status == QF_OK && (m->rng = gsl_rng_alloc(gsl_rng_mt19937)) == NULL)

@@ -97,6 +97,10 @@ struct qf_mca {
     int32_t worst_pair_i; /* an automaton of that pair (-1 when not searched) */
     gsl_rng *rng;
     qf_mca_stats stats;
+    /* The absorbing band (mca_band.c): the free automata [free_lo, band_hi) are damped at
+     * band_rate[k - free_lo]; band_hi = 0 without a band. */
+    size_t band_hi;
+    double *band_rate;
 };
 
 #endif

@@ -95,6 +95,14 @@ static const qf_param_def mca_params[] = {
         "at length/4 and the shortest wavelength 4 diameters)"),
     ROW(roughness_seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
         "seed of the generator of the two surfaces, 1 to 2^32-1 (independent of seed)"),
+    /* The absorbing band (mca_band.c, docs/mca-scene.md). */
+    ROW(absorbing_rows, "1", QF_PARAM_INTEGER, QF_GE_LE, 0, 0, 1e7, NULL,
+        "rows above the base whose automata are damped, in the lower body's bulk (friction "
+        "boundary); 0: no band (no cost)"),
+    ROW(absorbing_rate, "1/s", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF,
+        NULL,
+        "damping rate of the band at the base, falling linearly to 0 at its top; auto = 2 c_p "
+        "/ (absorbing_rows x row pitch)"),
 };
 
 const qf_param_table qf_mca_param_table = {

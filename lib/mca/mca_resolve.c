@@ -16,6 +16,7 @@
 #include <gsl/gsl_matrix.h>
 
 #include "core/message.h"
+#include "mca_band.h"
 #include "mca_config.h"
 #include "mca_hardening.h"
 #include "mca_lattice.h"
@@ -246,6 +247,8 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
                               "mca parameter 'skin' = %g m: must be < diameter/2 = %g m",
                               full->skin, 0.5 * full->diameter);
     status = qf_mca_scene_check(full, msg, msg_size);
+    if (status == QF_OK)
+        status = qf_mca_band_check(full, msg, msg_size);
     if (status != QF_OK)
         return status;
     mca_coeffs co;

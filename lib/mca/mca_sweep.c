@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mca_band.h"
 #include "mca_kernels.h"
 #include "mca_law.h"
 #include "mca_plastic.h"
@@ -277,6 +278,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
         qf_mca_kick(a, z, m->vy, m->fy, how->hm);
         if (rot)
             qf_mca_kick(a, z, m->omega, m->torque, how->hj);
+        if (m->band_hi > a)
+            qf_mca_band_damp(m, a, z, how->h);
         /* The next step's rebuild test, at the positions its drift will give. */
         qf_mca_drift_extent(a, z, m->x, m->y, m->vx, m->vy, m->fx, m->fy, how->hm, how->h, m->xref,
                             m->yref, &tally->moved2, &tally->stride2);
@@ -289,6 +292,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
             if (rot)
                 m->omega[i] += how->hj * m->torque[i];
         }
+        if (m->band_hi > lo)
+            qf_mca_band_damp(m, lo, hi, how->h);
     }
     if (how->fused && m->coeffs.friction)
         tally->ymax = fmax(tally->ymax, qf_mca_max(lo, hi, m->y));

@@ -3,6 +3,7 @@ lib_sources += files(
   'mca_resolve.c',
   'mca_lattice.c',
   'mca_scene.c',
+  'mca_band.c',
   'mca_neighbours.c',
   'mca_kernels.c',
   'mca_sweep.c',

@@ -7,7 +7,11 @@
  *   d = 2.5 nm and 10 nm (roughness is given in diameters), and another seed gives another;
  * - a rough domain steps, and one call of n steps gives the bits of n calls of one;
  * - refusals naming roughness: the periodic boundary, a domain too short for the wavelengths,
- *   roughness that would cut into a body's bulk rows.
+ *   roughness that would cut into a body's bulk rows;
+ * - the absorbing band: after one step the velocities of its rows are those of the same
+ *   domain without it times exp(-rate(row) dt), the rate falling linearly from the base, and
+ *   nothing else differs; with it one call of n steps gives the bits of n calls of one; the
+ *   automatic rate 2 c_p/(band height); refusals.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -157,12 +161,87 @@ static void test_refusals(void **state)
     assert_int_equal(qf_mca_config_set(&c, "roughness_seed", 0), QF_ERR_OUT_OF_RANGE);
 }
 
+static void test_band_one_step(void **state)
+{
+    (void)state;
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.columns = 10;
+    c.rows = 16;
+    c.velocity_noise = 2.0;
+    qf_mca_config b = c;
+    b.absorbing_rows = 3;
+    qf_mca *plain = create(&c), *band = create(&b);
+    qf_mca_config full = b;
+    qf_mca_get_config(band, &full);
+    /* Automatic rate: 2 c_p over the band's height. */
+    double E = c.youngs_modulus, nu = c.poisson_ratio;
+    double cp = sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / c.density);
+    assert_close(full.absorbing_rate, 2 * cp / (3 * c.diameter * sqrt(3.0) / 2), 0, 1e-12);
+    assert_status(qf_mca_step(plain, 1), QF_OK, qf_mca_last_error(plain));
+    assert_status(qf_mca_step(band, 1), QF_OK, qf_mca_last_error(band));
+    size_t damped = 0;
+    for (size_t k = 0; k < plain->n; k++) {
+        int32_t r = plain->row[k];
+        if (r >= 1 && r <= 3) {
+            double f = exp(-full.absorbing_rate * (1.0 - (r - 1) / 3.0) * full.dt);
+            assert_close(band->vx[k], plain->vx[k] * f, 0, 1e-15);
+            assert_close(band->vy[k], plain->vy[k] * f, 0, 1e-15);
+            assert_close(band->omega[k], plain->omega[k] * f, 0, 1e-15);
+            damped += band->vx[k] != plain->vx[k];
+        } else {
+            assert_true(band->vx[k] == plain->vx[k] && band->vy[k] == plain->vy[k] &&
+                        band->omega[k] == plain->omega[k]);
+        }
+        assert_true(band->x[k] == plain->x[k] && band->y[k] == plain->y[k]);
+    }
+    assert_int_equal(damped, 3 * 10);
+    qf_mca_destroy(plain);
+    qf_mca_destroy(band);
+}
+
+static void test_band_steps_and_refusals(void **state)
+{
+    (void)state;
+    qf_mca_config c = rough(2.5e-9, 4);
+    c.velocity_noise = 1.0;
+    c.absorbing_rows = 4;
+    c.absorbing_rate = 5e11;
+    qf_mca *a = create(&c), *b = create(&c);
+    assert_status(qf_mca_step(a, 60), QF_OK, qf_mca_last_error(a));
+    for (int k = 0; k < 60; k++)
+        assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
+    uint64_t ha, hb;
+    qf_mca_state_hash(a, &ha);
+    qf_mca_state_hash(b, &hb);
+    assert_true(ha == hb);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    /* rows = 24 rough: the lower body's rows 1 .. 11 less 2 bulk rows. */
+    c.absorbing_rows = 10;
+    assert_int_equal(qf_mca_create(&c, &m, msg, sizeof msg), QF_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(msg, "'absorbing_rows' = 10"));
+    assert_non_null(strstr(msg, "at most 9 rows"));
+    c.roughness = 0;
+    c.absorbing_rows = 11;
+    assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+    qf_mca_config_set_string(&c, "boundary", "periodic");
+    assert_int_equal(qf_mca_create(&c, &m, msg, sizeof msg), QF_ERR_NOT_SUPPORTED);
+    assert_non_null(strstr(msg, "'absorbing_rows' = 11"));
+    assert_int_equal(qf_mca_config_set(&c, "absorbing_rate", 0), QF_ERR_OUT_OF_RANGE);
+    assert_int_equal(qf_mca_config_set(&c, "absorbing_rows", -1), QF_ERR_OUT_OF_RANGE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rough_sites),
         cmocka_unit_test(test_rough_steps),
         cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_band_one_step),
+        cmocka_unit_test(test_band_steps_and_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
