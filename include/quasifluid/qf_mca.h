@@ -145,6 +145,16 @@ QF_API const char *qf_mca_config_last_error(const qf_mca_config *cfg);
 QF_API qf_status qf_mca_config_set_strength_grade(qf_mca_config *cfg, double sigma_y2);
 
 /**
+ * Named friction scene (docs/mca-scene.md), set on top of the current values:
+ * "fig2", the paper's Fig. 2 case (480 MPa grade, sigma_0 = 552 MPa, P = 382.5 MPa,
+ * V0 = 5 m/s, d = 2.5 nm, 64 x 48 automata); "soft" (80 MPa grade, sigma_0 = 92 MPa,
+ * P = 60 MPa, V0 = 10 m/s, d = 10 nm, 32 x 40 automata). Both: roughness 0.8 d, H = 0.8, a
+ * 1 ns ramp, radial-return plasticity, 4 absorbing rows. An unknown name gives
+ * ::QF_ERR_INVALID_ARGUMENT naming the presets; on any error nothing changes.
+ */
+QF_API qf_status qf_mca_config_set_preset(qf_mca_config *cfg, const char *name);
+
+/**
  * Stability limits of velocity Verlet for this config, s: `elastic` = 2/omega_max of the
  * periodic hexagonal lattice (largest eigenfrequency of its stiffness, rotations included
  * when enabled); `viscous` = 0.25 rho d^2/eta (docs/physics-mca.md §6; +Inf without viscous

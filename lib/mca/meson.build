@@ -1,5 +1,6 @@
 lib_sources += files(
   'mca_params.c',
+  'mca_presets.c',
   'mca_resolve.c',
   'mca_lattice.c',
   'mca_scene.c',

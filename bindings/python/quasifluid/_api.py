@@ -142,6 +142,7 @@ _SURFACE = {
 
 _MCA = {
     "qf_mca_config_set_strength_grade": (status, [c_void_p, c_double]),
+    "qf_mca_config_set_preset": (status, [c_void_p, c_char_p]),
     "qf_mca_stable_dt": (status, [c_void_p, _DOUBLE_P, _DOUBLE_P]),
     "qf_mca_apply_strain": (status, [c_void_p, c_double, c_double]),
     "qf_mca_copy_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t, _SIZE_P]),

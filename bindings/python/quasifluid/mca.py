@@ -202,3 +202,14 @@ def set_strength_grade(config, sigma_y2):
         raise TypeError("config must be an mca Config, not %r" % (config,))
     return config._check(api.qf_mca_config_set_strength_grade(
         config.buffer, check_real("strength grade sigma_y2 (Pa)", sigma_y2)))
+
+
+def set_preset(config, name):
+    """Applies a named friction scene ("fig2" or "soft", qf_mca_config_set_preset) to an mca
+    :class:`quasifluid.Config`; on an unknown name the config is unchanged and the exception
+    carries the library's message."""
+    if not isinstance(config, _params.Config) or config.model != MCADomain.MODEL:
+        raise TypeError("config must be an mca Config, not %r" % (config,))
+    if not isinstance(name, str):
+        raise TypeError("preset name must be a str, not %r" % (name,))
+    return config._check(api.qf_mca_config_set_preset(config.buffer, name.encode()))

@@ -14,7 +14,7 @@ import pytest
 
 import quasifluid
 from quasifluid import errors
-from quasifluid.mca import BODIES, set_strength_grade
+from quasifluid.mca import BODIES, set_preset, set_strength_grade
 
 HAS_NUMPY = importlib.util.find_spec("numpy") is not None
 #: a small doubly periodic block (rows must be even) and a small friction set-up
@@ -380,3 +380,16 @@ def test_the_mca_reference_distinguishes_seeds():
     a = c_reference("steps", 50, None, dict(columns=6, rows=6, velocity_noise=1.0, seed=1))
     b = c_reference("steps", 50, None, dict(columns=6, rows=6, velocity_noise=1.0, seed=2))
     assert a[0] != b[0] and a[1] == b[1] == 50
+
+
+def test_preset():
+    cfg = quasifluid.MCADomain.default_config()
+    set_preset(cfg, "soft")
+    assert cfg.get("diameter") == 10e-9
+    assert cfg.get("ultimate_strength") == 92e6
+    assert cfg.get("roughness") == 0.8
+    before = cfg.as_dict()
+    with pytest.raises(errors.Error) as info:
+        set_preset(cfg, "fig3")
+    assert "the presets are fig2 and soft" in info.value.message
+    assert cfg.as_dict() == before

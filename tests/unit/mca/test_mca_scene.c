@@ -11,8 +11,12 @@
  * - the absorbing band: after one step the velocities of its rows are those of the same
  *   domain without it times exp(-rate(row) dt), the rate falling linearly from the base, and
  *   nothing else differs; with it one call of n steps gives the bits of n calls of one; the
- *   automatic rate 2 c_p/(band height); refusals.
+ *   automatic rate 2 c_p/(band height); refusals;
+ * - the presets: fig2 and soft hold the values they promise (eq. (1) gives 3.7 nm and
+ *   44.6 nm = 4.5 d from them), validate and create; an unknown name or an old struct is
+ *   refused and changes nothing.
  */
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -234,6 +238,55 @@ static void test_band_steps_and_refusals(void **state)
     assert_int_equal(qf_mca_config_set(&c, "absorbing_rows", -1), QF_ERR_OUT_OF_RANGE);
 }
 
+static void test_presets(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *name;
+        double sigma0, pressure, v0, d, eq1;
+        int64_t columns, rows;
+    } want[] = {{"fig2", 552e6, 382.5e6, 5, 2.5e-9, 3.71e-9, 64, 48},
+                {"soft", 92e6, 60e6, 10, 10e-9, 44.6e-9, 32, 40}};
+    for (size_t k = 0; k < 2; k++) {
+        qf_mca_config c;
+        qf_mca_config_init(&c);
+        assert_status(qf_mca_config_set_preset(&c, want[k].name), QF_OK,
+                      qf_mca_config_last_error(&c));
+        assert_close(c.ultimate_strength, want[k].sigma0, 0, 0);
+        assert_close(c.yield_stress, want[k].sigma0 / 1.15, 0, 1e-15);
+        assert_close(c.elastic_limit, 0.6375 * want[k].sigma0 / 1.15, 0, 1e-15);
+        assert_close(c.pressure, want[k].pressure, 0, 0);
+        assert_close(c.velocity, want[k].v0, 0, 0);
+        assert_close(c.diameter, want[k].d, 0, 0);
+        assert_int_equal(c.columns, want[k].columns);
+        assert_int_equal(c.rows, want[k].rows);
+        assert_close(c.roughness, 0.8, 0, 0);
+        assert_int_equal(c.plasticity, QF_MCA_PLASTICITY_RADIAL_RETURN);
+        assert_int_equal(c.absorbing_rows, 4);
+        /* Eq. (1), h = eta V0/sigma_0, to the digits the paper's numbers carry. */
+        assert_close(c.viscosity * c.velocity / c.ultimate_strength, want[k].eq1, 0, 2e-3);
+        assert_status(qf_mca_config_validate(&c), QF_OK, qf_mca_config_last_error(&c));
+        qf_mca *m = create(&c);
+        qf_mca_destroy(m);
+    }
+    qf_mca_config c, before;
+    qf_mca_config_init(&c);
+    before = c;
+    assert_int_equal(qf_mca_config_set_preset(&c, "fig3"), QF_ERR_INVALID_ARGUMENT);
+    assert_non_null(strstr(qf_mca_config_last_error(&c), "'fig3': unknown; the presets are "
+                                                         "fig2 and soft"));
+    memset(c.last_error, 0, sizeof c.last_error); /* the message aside, nothing changed */
+    assert_memory_equal(&c, &before, sizeof c);
+    assert_int_equal(qf_mca_config_set_preset(&c, NULL), QF_ERR_INVALID_ARGUMENT);
+    assert_int_equal(qf_mca_config_set_preset(NULL, "fig2"), QF_ERR_NULL_ARGUMENT);
+    /* A config of the first release's size cannot hold the roughness and the band. */
+    qf_mca_config old;
+    assert_status(qf_mca_config_init_sized(&old, offsetof(qf_mca_config, plasticity)), QF_OK,
+                  "init");
+    assert_int_equal(qf_mca_config_set_preset(&old, "soft"), QF_ERR_ABI_MISMATCH);
+    assert_close(old.diameter, 2.5e-9, 0, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -242,6 +295,7 @@ int main(void)
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_band_one_step),
         cmocka_unit_test(test_band_steps_and_refusals),
+        cmocka_unit_test(test_presets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
