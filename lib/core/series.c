@@ -20,14 +20,14 @@
 #include "core/message.h"
 #include "series.h"
 
-static int first_non_finite(const double *x, size_t n, size_t *bad)
+/* QF_OK when x[0..n) is finite, else the refusal naming the first bad sample. */
+static qf_status check_finite(const double *x, size_t n, char *msg, size_t msg_size)
 {
     for (size_t i = 0; i < n; i++)
-        if (!isfinite(x[i])) {
-            *bad = i;
-            return 1;
-        }
-    return 0;
+        if (!isfinite(x[i]))
+            return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
+                                  "series: sample %zu = %g is not finite", i, x[i]);
+    return QF_OK;
 }
 
 qf_status qf_series_steady_start(const double *x, size_t n, qf_series_steady *out, char *msg,
@@ -35,15 +35,15 @@ qf_status qf_series_steady_start(const double *x, size_t n, qf_series_steady *ou
 {
     if (x == NULL || out == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT, "series: NULL argument");
-    size_t m = n / QF_SERIES_MSER_BATCH, bad;
+    size_t m = n / QF_SERIES_MSER_BATCH;
     if (m < 2 * QF_SERIES_MSER_KEEP)
         return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                               "series: %zu samples give %zu batches of %d; the steady start "
                               "needs at least %d",
                               n, m, QF_SERIES_MSER_BATCH, 2 * QF_SERIES_MSER_KEEP);
-    if (first_non_finite(x, m * QF_SERIES_MSER_BATCH, &bad))
-        return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
-                              "series: sample %zu = %g is not finite", bad, x[bad]);
+    qf_status status = check_finite(x, m * QF_SERIES_MSER_BATCH, msg, msg_size);
+    if (status != QF_OK)
+        return status;
     double *z = malloc(m * sizeof *z);
     if (z == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "series: out of memory");
@@ -95,14 +95,13 @@ qf_status qf_series_block_mean(const double *x, size_t n, qf_series_mean *out, c
 {
     if (x == NULL || out == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT, "series: NULL argument");
-    size_t bad;
     if (n < 2 * QF_SERIES_MIN_BLOCKS)
         return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                               "series: %zu samples; the block-averaged error needs at least %d",
                               n, 2 * QF_SERIES_MIN_BLOCKS);
-    if (first_non_finite(x, n, &bad))
-        return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
-                              "series: sample %zu = %g is not finite", bad, x[bad]);
+    qf_status status = check_finite(x, n, msg, msg_size);
+    if (status != QF_OK)
+        return status;
     double *b = malloc(n * sizeof *b);
     if (b == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_MEMORY, "series: out of memory");

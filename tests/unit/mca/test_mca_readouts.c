@@ -153,6 +153,14 @@ static void block_init(block *b)
                                      .body = b->body, .row = b->row, .rows = R};
 }
 
+/* A fresh block and a window over it. */
+static void start(block *b, mca_profile *p)
+{
+    block_init(b);
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_mca_profile_init(p, &b->layout, msg, sizeof msg), QF_OK, msg);
+}
+
 static mca_profile_sample sample_of(block *b, double t, int counters)
 {
     return (mca_profile_sample){.time = t, .y = b->y, .vx = b->vx, .vy = b->vy,
@@ -173,10 +181,9 @@ static void test_profile_velocity_energy(void **state)
 {
     (void)state;
     static block b;
-    block_init(&b);
     mca_profile p;
     char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_mca_profile_init(&p, &b.layout, msg, sizeof msg), QF_OK, msg);
+    start(&b, &p);
     /* Two samples: vx = a r, then 2 a r, vy = 1 m/s, omega = 1e9 rad/s, eps_p = 0.01 r; the
      * heights jitter by less than half a pitch (the same bins). */
     const double a = 0.5, w = 1e9;
@@ -237,10 +244,9 @@ static void test_profile_mixing_displacement(void **state)
 {
     (void)state;
     static block b;
-    block_init(&b);
     mca_profile p;
     char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_mca_profile_init(&p, &b.layout, msg, sizeof msg), QF_OK, msg);
+    start(&b, &p);
     /* Sample 1: two automata of row 4 (lower body) move up to row 6, two of row 6 (upper)
      * down to row 4. Sample 2: all back in place. */
     size_t up[2] = {4 * C + 1, 4 * C + 5}, down[2] = {6 * C + 2, 6 * C + 3};
@@ -289,10 +295,9 @@ static void test_profile_rates(void **state)
 {
     (void)state;
     static block b;
-    block_init(&b);
     mca_profile p;
     char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_mca_profile_init(&p, &b.layout, msg, sizeof msg), QF_OK, msg);
+    start(&b, &p);
     /* The baseline: counters from before the window (not counted). */
     for (size_t i = 0; i < N; i++)
         b.breaks[i] = b.welds[i] = 7;

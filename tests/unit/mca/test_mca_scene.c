@@ -122,12 +122,10 @@ static void test_rough_sites(void **state)
     qf_mca_destroy(m2);
 }
 
-static void test_rough_steps(void **state)
+/* One call of 60 steps and 60 calls of one give the same bits. */
+static void assert_split_invariant(const qf_mca_config *c)
 {
-    (void)state;
-    qf_mca_config c = rough(2.5e-9, 3);
-    c.velocity_noise = 1.0;
-    qf_mca *a = create(&c), *b = create(&c);
+    qf_mca *a = create(c), *b = create(c);
     assert_status(qf_mca_step(a, 60), QF_OK, qf_mca_last_error(a));
     for (int k = 0; k < 60; k++)
         assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
@@ -137,6 +135,14 @@ static void test_rough_steps(void **state)
     assert_true(ha == hb);
     qf_mca_destroy(a);
     qf_mca_destroy(b);
+}
+
+static void test_rough_steps(void **state)
+{
+    (void)state;
+    qf_mca_config c = rough(2.5e-9, 3);
+    c.velocity_noise = 1.0;
+    assert_split_invariant(&c);
 }
 
 static void test_refusals(void **state)
@@ -211,16 +217,7 @@ static void test_band_steps_and_refusals(void **state)
     c.velocity_noise = 1.0;
     c.absorbing_rows = 4;
     c.absorbing_rate = 5e11;
-    qf_mca *a = create(&c), *b = create(&c);
-    assert_status(qf_mca_step(a, 60), QF_OK, qf_mca_last_error(a));
-    for (int k = 0; k < 60; k++)
-        assert_status(qf_mca_step(b, 1), QF_OK, qf_mca_last_error(b));
-    uint64_t ha, hb;
-    qf_mca_state_hash(a, &ha);
-    qf_mca_state_hash(b, &hb);
-    assert_true(ha == hb);
-    qf_mca_destroy(a);
-    qf_mca_destroy(b);
+    assert_split_invariant(&c);
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE] = "";
     /* rows = 24 rough: the lower body's rows 1 .. 11 less 2 bulk rows. */
