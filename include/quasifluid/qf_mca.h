@@ -100,6 +100,13 @@ typedef struct qf_mca_config {
     int64_t plasticity; /**< a ::qf_mca_plasticity (default none) */
     double weld_overlap; /**< welding overlap h_w as a fraction of r0 (pair_switching), 1 */
     double weld_stress;  /**< welding compressive normal stress sigma_w, Pa; NaN = elastic_limit */
+    /* The rough interface of the friction set-up (appended; 0 = the flat interface). */
+    double roughness;         /**< rms height of each facing surface in units of d; 0 = flat */
+    double roughness_hurst;   /**< Hurst exponent H of the two surfaces */
+    int64_t roughness_seed;   /**< seed of the surfaces' generator (independent of `seed`) */
+    /* The absorbing band above the base (appended; 0 rows = none, no cost). */
+    int64_t absorbing_rows; /**< damped rows of the lower body above the base; 0 = none */
+    double absorbing_rate;  /**< damping rate at the base, 1/s; NaN = 2 c_p/(band height) */
 } qf_mca_config;
 
 /** Fills `cfg` (of `size` bytes, the caller's sizeof) with the defaults. */
@@ -140,6 +147,16 @@ QF_API const char *qf_mca_config_last_error(const qf_mca_config *cfg);
  * ratios; its grades are sigma_y2 = 80, 160, ..., 480 MPa). `sigma_y2` in Pa, finite, > 0.
  */
 QF_API qf_status qf_mca_config_set_strength_grade(qf_mca_config *cfg, double sigma_y2);
+
+/**
+ * Named friction scene (docs/mca-scene.md), set on top of the current values:
+ * "fig2", the paper's Fig. 2 case (480 MPa grade, sigma_0 = 552 MPa, P = 382.5 MPa,
+ * V0 = 5 m/s, d = 2.5 nm, 64 x 48 automata); "soft" (80 MPa grade, sigma_0 = 92 MPa,
+ * P = 60 MPa, V0 = 10 m/s, d = 10 nm, 32 x 40 automata). Both: roughness 0.8 d, H = 0.8, a
+ * 1 ns ramp, radial-return plasticity, 4 absorbing rows. An unknown name gives
+ * ::QF_ERR_INVALID_ARGUMENT naming the presets; on any error nothing changes.
+ */
+QF_API qf_status qf_mca_config_set_preset(qf_mca_config *cfg, const char *name);
 
 /**
  * Stability limits of velocity Verlet for this config, s: `elastic` = 2/omega_max of the
@@ -295,15 +312,18 @@ typedef struct qf_mca_energy {
     double normal_work; /**< work of the normal load on the top, sum of -F_N dy_top, J */
     double strain_work; /**< work of the strains applied by qf_mca_apply_strain: the pairs'
                          *   virial integrated along each affine path (trapezoidal rule), J */
-    double dissipated_energy;   /**< viscous_dissipation + plastic_work + released_energy, J */
+    double dissipated_energy;   /**< viscous_dissipation + plastic_work + released_energy +
+                                 *   absorbed_energy, J */
     double viscous_dissipation; /**< work taken out by the viscous forces of the touching
                                  *   unlinked pairs: each force's power at the velocities of
                                  *   the two half kicks it acts in, times dt/2, J */
     double plastic_work;    /**< the drop of stored elastic energy at every radial return, J */
-    double released_energy; /**< elastic energy released by breaking bonds, J (0: no pair
-                             *   switches in this version) */
+    double released_energy; /**< elastic energy released by breaking bonds, J (0 without
+                             *   pair switching) */
     double start_energy;    /**< kinetic + elastic at creation, J */
     double residual;        /**< the ledger's residual (above), J */
+    double absorbed_energy; /**< kinetic energy taken out by the absorbing band above the base
+                             *   (absorbing_rows), part of dissipated_energy, J */
 } qf_mca_energy;
 
 /** Copies the energies and the ledger (set energy->struct_size first). */

@@ -18,7 +18,8 @@ void qf_mca_ledger_read(const qf_mca *m, qf_mca_energy *e)
     e->viscous_dissipation = l->viscous;
     e->plastic_work = l->plastic;
     e->released_energy = qf_mca_released_energy(m); /* 0 without pair switching */
-    e->dissipated_energy = l->viscous + l->plastic + e->released_energy;
+    e->dissipated_energy = l->viscous + l->plastic + e->released_energy + l->absorbed;
+    e->absorbed_energy = l->absorbed;
     e->start_energy = l->start_kinetic + l->start_elastic;
     e->residual =
         e->input_work - (e->kinetic + e->elastic - e->start_energy) - e->dissipated_energy;

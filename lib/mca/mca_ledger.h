@@ -16,6 +16,7 @@ typedef struct mca_ledger {
     double strain_work; /* applied homogeneous strains (qf_mca_apply_strain), J */
     double viscous;     /* dissipated by the viscous forces of unlinked pairs, J */
     double plastic;     /* plastic work: the drop of stored energy at the returns, J */
+    double absorbed;    /* kinetic energy taken out by the absorbing band above the base, J */
     double start_kinetic, start_elastic; /* kinetic and stored elastic energy at creation, J */
     /* Within a step: the top's x shift (its closing half of the drive work) and the power the
      * viscous forces dissipate at the step's two half kicks (mca_sweep.h), W. */

@@ -92,6 +92,24 @@ static const qf_param_def mca_params[] = {
     ROW(weld_stress, "Pa", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF, NULL,
         "pair_switching: an unlinked pair welds when its compressive normal stress is at least "
         "sigma_w (and weld_overlap holds); auto = elastic_limit"),
+    /* The rough interface (mca_scene.c, docs/mca-scene.md). */
+    ROW(roughness, "1", QF_PARAM_REAL, QF_GE_LE, 0, 0, 10, NULL,
+        "rms height of each of the two facing surfaces in units of the diameter (friction "
+        "boundary): automata above the lower body's and below the upper body's self-affine "
+        "profile are removed; 0: flat interface"),
+    ROW(roughness_hurst, "1", QF_PARAM_REAL, QF_PARAM_UPPER_INCLUSIVE, 0.8, 0, 1, NULL,
+        "Hurst exponent H of the two surfaces (power spectrum q^(-1-2H) between the roll-off "
+        "at length/4 and the shortest wavelength 4 diameters)"),
+    ROW(roughness_seed, "1", QF_PARAM_INTEGER, QF_GE_LE, 1, 1, 4294967295.0, NULL,
+        "seed of the generator of the two surfaces, 1 to 2^32-1 (independent of seed)"),
+    /* The absorbing band (mca_band.c, docs/mca-scene.md). */
+    ROW(absorbing_rows, "1", QF_PARAM_INTEGER, QF_GE_LE, 0, 0, 1e7, NULL,
+        "rows above the base whose automata are damped, in the lower body's bulk (friction "
+        "boundary); 0: no band (no cost)"),
+    ROW(absorbing_rate, "1/s", QF_PARAM_REAL, QF_GT | QF_PARAM_NAN_IS_AUTO, NAN, 0, QF_INF,
+        NULL,
+        "damping rate of the band at the base, falling linearly to 0 at its top; auto = 2 c_p "
+        "/ (absorbing_rows x row pitch)"),
 };
 
 const qf_param_table qf_mca_param_table = {

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mca_band.h"
 #include "mca_kernels.h"
 #include "mca_law.h"
 #include "mca_pair_plastic.h"
@@ -298,6 +299,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
         qf_mca_kick(a, z, m->vy, m->fy, how->hm);
         if (rot)
             qf_mca_kick(a, z, m->omega, m->torque, how->hj);
+        if (m->band_hi > a)
+            tally->absorbed += qf_mca_band_damp(m, a, z, how->h);
         /* The next step's rebuild test, at the positions its drift will give. */
         qf_mca_drift_extent(a, z, m->x, m->y, m->vx, m->vy, m->fx, m->fy, how->hm, how->h, m->xref,
                             m->yref, &tally->moved2, &tally->stride2);
@@ -310,6 +313,8 @@ static int stage_gather(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how, m
             if (rot)
                 m->omega[i] += how->hj * m->torque[i];
         }
+        if (m->band_hi > lo)
+            tally->absorbed += qf_mca_band_damp(m, lo, hi, how->h);
     }
     if (how->fused && m->coeffs.friction)
         tally->ymax = fmax(tally->ymax, qf_mca_max(lo, hi, m->y));
@@ -414,6 +419,7 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
             if (hi == (size_t)n && lo < hi) { /* the step's end: its sums, in step order */
                 m->scalars.ledger.plastic += k->pair_plastic_work;
                 m->scalars.ledger.viscous += how->h * k->broken_viscous_power;
+                m->scalars.ledger.absorbed += k->absorbed;
                 if (how->decide)
                     qf_mca_switch_commit(m, k); /* the step's switches */
             }

@@ -27,6 +27,8 @@ typedef struct mca_tally {
     /* The power the viscous forces of the broken pairs of the linked list dissipate at the
      * step's closing kick, in pair order, W; the step dissipates h times it. */
     double broken_viscous_power;
+    /* The kinetic energy the absorbing band took out in the step, in automaton order, J. */
+    double absorbed;
     /* Pair switching: the events the step decided and the stored energy of the pairs it
      * broke, in pair order (added to the domain's totals when the step ends). */
     uint64_t breaks, welds;

@@ -1,7 +1,10 @@
 lib_sources += files(
   'mca_params.c',
+  'mca_presets.c',
   'mca_resolve.c',
   'mca_lattice.c',
+  'mca_scene.c',
+  'mca_band.c',
   'mca_neighbours.c',
   'mca_kernels.c',
   'mca_sweep.c',
@@ -17,4 +20,7 @@ lib_sources += files(
   'mca_observe.c',
   'mca_energy.c',
   'mca_load.c',
+  'mca_profile.c',
+  'mca_layer.c',
+  'mca_window.c',
 )

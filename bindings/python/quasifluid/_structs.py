@@ -267,13 +267,15 @@ MCA_ENERGY_ROWS = [
     ("drive_work", c_double, "J", "work of the top row's prescribed motion in x"),
     ("normal_work", c_double, "J", "work of the normal load on the top"),
     ("strain_work", c_double, "J", "work of the applied strains"),
-    ("dissipated_energy", c_double, "J", "viscous_dissipation + plastic_work + released_energy"),
+    ("dissipated_energy", c_double, "J", "viscous_dissipation + plastic_work + released_energy "
+     "+ absorbed_energy"),
     ("viscous_dissipation", c_double, "J", "dissipated by the viscous forces"),
-    ("plastic_work", c_double, "J", "drop of stored elastic energy at the radial returns"),
+    ("plastic_work", c_double, "J", "drop of stored elastic energy at the plastic returns"),
     ("released_energy", c_double, "J", "released by breaking bonds"),
     ("start_energy", c_double, "J", "kinetic + elastic at creation"),
     ("residual", c_double, "J", "input_work - (kinetic + elastic - start_energy) - "
      "dissipated_energy"),
+    ("absorbed_energy", c_double, "J", "kinetic energy taken out by the absorbing band"),
 ]
 MCAEnergyStruct = _structure("MCAEnergyStruct", MCA_ENERGY_ROWS, "qf_mca_energy")
 MCAEnergy = _record("MCAEnergy", MCA_ENERGY_ROWS,
