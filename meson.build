@@ -13,6 +13,8 @@ version_parts = meson.project_version().split('.')
 
 m_dep = cc.find_library('m', required: false)
 gsl_dep = dependency('gsl')
+# zlib's CRC-32 is the checkpoint checksum (docs/checkpoint.md).
+zlib_dep = dependency('zlib')
 thread_dep = dependency('threads')
 
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', language: 'c')

@@ -35,7 +35,7 @@ map_file = meson.current_source_dir() / 'libquasifluid.map'
 libquasifluid_shared = shared_library('quasifluid', lib_sources, version_h,
   c_args: lib_c_args,
   include_directories: [public_include, private_include],
-  dependencies: [gsl_dep, m_dep],
+  dependencies: [gsl_dep, zlib_dep, m_dep],
   gnu_symbol_visibility: 'hidden',
   link_args: ['-Wl,--version-script=' + map_file, '-Wl,--no-undefined'],
   link_depends: map_file,
@@ -46,7 +46,7 @@ libquasifluid_shared = shared_library('quasifluid', lib_sources, version_h,
 libquasifluid_static = static_library('quasifluid', lib_sources, version_h,
   c_args: lib_c_args,
   include_directories: [public_include, private_include],
-  dependencies: [gsl_dep, m_dep],
+  dependencies: [gsl_dep, zlib_dep, m_dep],
   gnu_symbol_visibility: 'hidden',
   install: true)
 
@@ -62,7 +62,7 @@ meson.override_dependency('libquasifluid', quasifluid_dep)
 quasifluid_internal_dep = declare_dependency(link_with: libquasifluid_static,
   include_directories: [public_include, private_include],
   sources: version_h,
-  dependencies: [gsl_dep, m_dep])
+  dependencies: [gsl_dep, zlib_dep, m_dep])
 
 # The pkg-config file, written from lib/libquasifluid.pc.in rather than by meson's pkgconfig
 # module: that one derives libdir and includedir from ${prefix}, which `pkg-config

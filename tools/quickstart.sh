@@ -7,7 +7,7 @@
 # Usage: bash tools/quickstart.sh [name=value ...]    (JOBS sets ninja's -j, default 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install-deps.sh meson ninja-build pkg-config gcc libc6-dev libgsl-dev libcmocka-dev
+bash tools/install-deps.sh meson ninja-build pkg-config gcc libc6-dev libgsl-dev zlib1g-dev libcmocka-dev
 # Reconfigure an existing build/: the build picks up model and tool directories with
 # fs.exists() at configure time, so a directory merged since would be missed otherwise.
 if [ -f build/build.ninja ]; then

@@ -249,6 +249,33 @@ QF_API qf_status qf_chain_stats_get(const qf_chain *chain, qf_chain_stats *stats
 /** sizeof(qf_chain_stats) as compiled into the library. */
 QF_API size_t qf_chain_stats_size(void);
 
+/**
+ * Saves the chain's whole state (config, sheets, ledgers, averaging window, generator, the
+ * adaptive integrators' step size) into `buffer` as a checkpoint (docs/checkpoint.md).
+ * `*size` is set to the bytes it needs; with `buffer` NULL nothing else is done (the size
+ * query), with `capacity` below it ::QF_ERR_BUFFER_TOO_SMALL. Callbacks are not saved.
+ */
+QF_API qf_status qf_chain_save(qf_chain *chain, void *buffer, size_t capacity, size_t *size);
+/**
+ * Writes the checkpoint to `path` atomically (a temporary file beside it, flushed to disk and
+ * renamed over it): a crash leaves the old file or the new one. ::QF_ERR_IO names the reason.
+ */
+QF_API qf_status qf_chain_save_file(qf_chain *chain, const char *path);
+/**
+ * Creates a chain from a checkpoint of `size` bytes: it continues bit for bit as the saved one
+ * would (the msbdf integrator restarts its multistep history: docs/checkpoint.md). A
+ * checkpoint that is truncated, changed, of a newer format or of another model is refused
+ * with ::QF_ERR_FORMAT and a message saying what is wrong; `*chain` is then NULL.
+ */
+QF_API qf_status qf_chain_load(const void *data, size_t size, qf_chain **chain, char *message,
+                               size_t message_size);
+/** qf_chain_load() from a file written by qf_chain_save_file() (::QF_ERR_IO when unreadable). */
+QF_API qf_status qf_chain_load_file(const char *path, qf_chain **chain, char *message,
+                                    size_t message_size);
+/** An independent chain with the same config, state and generator state; no callbacks. */
+QF_API qf_status qf_chain_clone(qf_chain *chain, qf_chain **clone, char *message,
+                                size_t message_size);
+
 /** 64-bit hash of the dynamic state (time, step, positions, velocities, ledgers). */
 QF_API qf_status qf_chain_state_hash(const qf_chain *chain, uint64_t *hash);
 

@@ -77,9 +77,9 @@ struct qf_chain {
 qf_status qf_chain_units_resolve(size_t caller_size, qf_chain_config *cfg, char *msg,
                                  size_t msg_size);
 
-/* chain_resolve.c: full validation, automatic values, stability limit. qf_chain_load is its
+/* chain_resolve.c: full validation, automatic values, stability limit. qf_chain_load_config is its
  * first part: a caller's config loaded, its rows checked and its unit system resolved. */
-qf_status qf_chain_load(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
+qf_status qf_chain_load_config(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
                         size_t msg_size);
 qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
                            size_t msg_size);

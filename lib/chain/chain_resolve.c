@@ -168,7 +168,7 @@ int qf_chain_auto_dt_cause(const qf_chain_config *cfg, const chain_coeffs *co, d
                     "%.3g, period = %.3g, sheet_mass = %.3g", dt, co->f0, cfg->period, co->m);
 }
 
-qf_status qf_chain_load(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
+qf_status qf_chain_load_config(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
                         size_t msg_size)
 {
     qf_status status = qf_params_load(&qf_chain_param_table, cfg, full, msg, msg_size);
@@ -182,7 +182,7 @@ qf_status qf_chain_load(const qf_chain_config *cfg, qf_chain_config *full, char 
 qf_status qf_chain_resolve(const qf_chain_config *cfg, qf_chain_config *full, char *msg,
                            size_t msg_size)
 {
-    qf_status status = qf_chain_load(cfg, full, msg, msg_size);
+    qf_status status = qf_chain_load_config(cfg, full, msg, msg_size);
     if (status != QF_OK)
         return status;
     if (full->drive == QF_CHAIN_DRIVE_VELOCITY && full->layers < 1)
@@ -222,7 +222,7 @@ qf_status qf_chain_stable_dt(const qf_chain_config *cfg, double *dt_max)
     if (cfg == NULL || dt_max == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_chain_config full;
-    qf_status status = qf_chain_load(cfg, &full, NULL, 0);
+    qf_status status = qf_chain_load_config(cfg, &full, NULL, 0);
     if (status != QF_OK)
         return status;
     *dt_max = qf_chain_stable_dt_of(&full);

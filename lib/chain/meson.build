@@ -7,5 +7,6 @@ lib_sources += files(
   'chain_ode.c',
   'chain_window.c',
   'chain_observe.c',
+  'chain_checkpoint.c',
   'chain.c',
 )

@@ -1,2 +1,2 @@
 lib_sources += files('status.c', 'version.c', 'message.c', 'hash.c', 'params.c', 'handle.c', 'sized.c',
-  'number.c')
+  'number.c', 'checkpoint.c', 'checkpoint_file.c')

@@ -55,7 +55,7 @@ if host_machine.cpu_family() == 'x86_64' and lib_c_args.contains('-DQF_HAVE_TARG
     exe = executable('bench_chain_bits_' + level.underscorify(), 'bench_chain.c',
       objects: other_objects, link_with: kernel,
       include_directories: [public_include, private_include],
-      dependencies: [gsl_dep, m_dep])
+      dependencies: [gsl_dep, zlib_dep, m_dep])
     bits_args += [level, exe]
   endforeach
   check_python = find_program('/usr/bin/python3', 'python3', required: false)

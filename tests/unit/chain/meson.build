@@ -10,6 +10,7 @@ chain_contract_tests = [
   'test_chain_rollback',
   'test_chain_drive_step',
   'test_chain_units',
+  'test_chain_checkpoint',
 ]
 foreach t : chain_contract_tests
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),

@@ -1,0 +1,193 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The chain's checkpoint: its state as a table of fields for the core format
+ * (docs/checkpoint.md). Everything a continued run reads is here: the sheets, the ledgers, the
+ * cached accelerations and rates of the verlet scheme, the drive's current values, the time
+ * step an automatic dt has come to, the averaging window and the adaptive integrators' step
+ * size. The config is the effective one (qf_chain_get_config), from which the load creates
+ * the handle again before it fills in these fields. The chain draws from its generator only
+ * at creation (the initial noise), so the generator is no part of its state; a scheme that
+ * draws while it runs adds its state as a row (QF_CKPT_BYTES of gsl_rng_state).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "chain_internal.h"
+#include "core/checkpoint.h"
+
+static qf_ckpt_span span(void *data, size_t count)
+{
+    qf_ckpt_span s = {data, count};
+    return s;
+}
+
+static size_t sheets(const qf_chain *c) { return c->co.n + 1; }
+
+static qf_ckpt_span positions(void *h) { qf_chain *c = h; return span(c->x, sheets(c)); }
+static qf_ckpt_span velocities(void *h) { qf_chain *c = h; return span(c->v, sheets(c)); }
+static qf_ckpt_span accelerations(void *h) { qf_chain *c = h; return span(c->a, sheets(c)); }
+static qf_ckpt_span window_positions(void *h)
+{
+    qf_chain *c = h;
+    return span(c->ring.x, c->ring.slots * sheets(c));
+}
+static qf_ckpt_span window_times(void *h) { qf_chain *c = h; return span(c->ring.t, c->ring.slots); }
+static qf_ckpt_span window_stress(void *h)
+{
+    qf_chain *c = h;
+    return span(c->ring.tau, c->ring.slots);
+}
+/* The step size the adaptive integrators go on with (none for verlet and rk4). GSL's driver
+ * keeps no other state between the output intervals of rkf45 and rk8pd; msbdf's multistep
+ * history is not reachable through GSL's interface (docs/checkpoint.md). */
+static qf_ckpt_span solver_step(void *h)
+{
+    qf_chain *c = h;
+    return c->gsl_driver ? span(&c->gsl_driver->h, 1) : span(NULL, 0);
+}
+
+#define M(name, type, member) QF_CKPT_MEMBER(name, type, qf_chain, member)
+
+static const qf_ckpt_field chain_fields[] = {
+    M("time", QF_CKPT_F64, st.time),
+    M("step", QF_CKPT_U64, st.step),
+    M("input_work", QF_CKPT_F64, st.w_in),
+    M("dissipated_energy", QF_CKPT_F64, st.w_diss),
+    M("top_stress_integral", QF_CKPT_F64, st.tau_int),
+    M("top_reference", QF_CKPT_F64, st.x0_ref),
+    QF_CKPT_ARRAY("positions", QF_CKPT_F64, positions),
+    QF_CKPT_ARRAY("velocities", QF_CKPT_F64, velocities),
+    QF_CKPT_ARRAY("accelerations", QF_CKPT_F64, accelerations),
+    M("input_power", QF_CKPT_F64, p_in),
+    M("dissipated_power", QF_CKPT_F64, p_diss),
+    M("top_stress", QF_CKPT_F64, tau_top),
+    M("initial_potential_energy", QF_CKPT_F64, pe0),
+    M("drive_velocity", QF_CKPT_F64, drive.velocity),
+    M("drive_shear_stress", QF_CKPT_F64, drive.shear_stress),
+    M("drive_pressure", QF_CKPT_F64, drive.pressure),
+    M("drive_layer_depth", QF_CKPT_F64, drive.layer_depth),
+    M("dt_auto", QF_CKPT_I32, dt_auto),
+    M("window_count", QF_CKPT_SIZE, ring.count),
+    M("window_head", QF_CKPT_SIZE, ring.head),
+    QF_CKPT_ARRAY("window_positions", QF_CKPT_F64, window_positions),
+    QF_CKPT_ARRAY("window_times", QF_CKPT_F64, window_times),
+    QF_CKPT_ARRAY("window_stress_integral", QF_CKPT_F64, window_stress),
+    QF_CKPT_ARRAY("solver_step", QF_CKPT_F64, solver_step),
+    M("stats_internal_steps", QF_CKPT_U64, stats.internal_steps),
+    M("stats_rhs_evaluations", QF_CKPT_U64, stats.rhs_evaluations),
+    M("stats_rejected_steps", QF_CKPT_U64, stats.rejected_steps),
+    M("stats_jacobian_evaluations", QF_CKPT_U64, stats.jacobian_evaluations),
+};
+
+static qf_status create(const void *cfg, void **handle, char *msg, size_t msg_size)
+{
+    qf_chain *c = NULL;
+    qf_status status = qf_chain_create(cfg, &c, msg, msg_size);
+    *handle = c;
+    return status;
+}
+
+static void destroy(void *handle) { qf_chain_destroy(handle); }
+
+static int all_finite(const double *p, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(p[i]))
+            return 0;
+    return 1;
+}
+
+/* What the fields must satisfy for the chain to step on: a window that indexes its own
+ * slots, a finite state, a step size the solver can take. */
+static qf_status restored(void *handle, char *msg, size_t msg_size)
+{
+    qf_chain *c = handle;
+    size_t n1 = sheets(c);
+    if (c->ring.count < 1 || c->ring.count > c->ring.slots || c->ring.head >= c->ring.slots)
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "chain checkpoint refused: window_count = %zu, window_head = %zu "
+                              "for %zu slots",
+                              c->ring.count, c->ring.head, c->ring.slots);
+    if (!all_finite(c->x, n1) || !all_finite(c->v, n1) || !all_finite(c->a, n1) ||
+        !isfinite(c->st.time) || !isfinite(c->st.w_in) || !isfinite(c->st.w_diss) ||
+        !isfinite(c->st.tau_int))
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "chain checkpoint refused: a non-finite state (positions, "
+                              "velocities, accelerations, time or ledgers)");
+    if (c->gsl_driver && !(c->gsl_driver->h > 0 && isfinite(c->gsl_driver->h)))
+        return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                              "chain checkpoint refused: solver_step = %g s, must be finite "
+                              "and > 0", c->gsl_driver->h);
+    c->stats.steps = c->st.step;
+    c->stats.dt = c->cfg.dt;
+    c->ring.undo_saved = 0;
+    qf_chain_ring_mark(c);
+    return QF_OK;
+}
+
+static const qf_ckpt_model chain_checkpoint = {
+    "chain", &qf_chain_param_table, chain_fields, sizeof chain_fields / sizeof chain_fields[0],
+    create, destroy, restored,
+};
+
+qf_status qf_chain_save(qf_chain *c, void *buffer, size_t capacity, size_t *size)
+{
+    if (c == NULL || size == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = qf_handle_idle(&c->core, "qf_chain_save");
+    if (status != QF_OK)
+        return status;
+    return qf_ckpt_save(&chain_checkpoint, &c->cfg, c, buffer, capacity, size,
+                        c->core.last_error, sizeof c->core.last_error);
+}
+
+qf_status qf_chain_save_file(qf_chain *c, const char *path)
+{
+    if (c == NULL || path == NULL)
+        return QF_ERR_NULL_ARGUMENT;
+    qf_status status = qf_handle_idle(&c->core, "qf_chain_save_file");
+    if (status != QF_OK)
+        return status;
+    return qf_ckpt_save_file(&chain_checkpoint, &c->cfg, c, path, c->core.last_error,
+                             sizeof c->core.last_error);
+}
+
+qf_status qf_chain_load(const void *data, size_t size, qf_chain **chain, char *msg,
+                        size_t msg_size)
+{
+    if (chain == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
+                              "qf_chain_load: the handle pointer is NULL");
+    void *h = NULL;
+    qf_status status = qf_ckpt_load(&chain_checkpoint, data, size, &h, msg, msg_size);
+    *chain = h;
+    return status;
+}
+
+qf_status qf_chain_load_file(const char *path, qf_chain **chain, char *msg, size_t msg_size)
+{
+    if (chain == NULL || path == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
+                              "qf_chain_load_file: the handle pointer or path is NULL");
+    void *h = NULL;
+    qf_status status = qf_ckpt_load_file(&chain_checkpoint, path, &h, msg, msg_size);
+    *chain = h;
+    return status;
+}
+
+qf_status qf_chain_clone(qf_chain *c, qf_chain **clone, char *msg, size_t msg_size)
+{
+    if (c == NULL || clone == NULL)
+        return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
+                              "qf_chain_clone: the chain or the clone pointer is NULL");
+    *clone = NULL;
+    qf_status status = qf_handle_idle(&c->core, "qf_chain_clone");
+    if (status != QF_OK) {
+        qf_message_copy(msg, msg_size, c->core.last_error);
+        return status;
+    }
+    void *h = NULL;
+    status = qf_ckpt_clone(&chain_checkpoint, &c->cfg, c, &h, msg, msg_size);
+    *clone = h;
+    return status;
+}
