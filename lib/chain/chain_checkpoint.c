@@ -125,9 +125,16 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
     return QF_OK;
 }
 
+/* positions, velocities, accelerations and the window's positions: 8 bytes a value */
+static double state_bytes(const void *cfg)
+{
+    const qf_chain_config *c = cfg;
+    return 8.0 * (3.0 + QF_CHAIN_RING_SLOTS + 1.0) * ((double)c->layers + 1.0);
+}
+
 static const qf_ckpt_model chain_checkpoint = {
     "chain", &qf_chain_param_table, chain_fields, sizeof chain_fields / sizeof chain_fields[0],
-    create, destroy, restored,
+    create, destroy, restored, state_bytes,
 };
 
 qf_status qf_chain_save(qf_chain *c, void *buffer, size_t capacity, size_t *size)

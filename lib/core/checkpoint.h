@@ -60,7 +60,10 @@ typedef struct qf_ckpt_field {
 
 /* A model's checkpoint: its name, its parameter table, its state fields and how a handle
  * is made from a config (create, destroy) and completed after its fields are filled
- * (`restored`, NULL when nothing is derived from them). */
+ * (`restored`, NULL when nothing is derived from them). `state_bytes` gives the least
+ * number of bytes the state of a config takes in a file: a checkpoint smaller than that is
+ * refused before the handle is created, so that a short file cannot make the loader allocate
+ * a large model. */
 typedef struct qf_ckpt_model {
     const char *model;
     const qf_param_table *params;
@@ -69,6 +72,7 @@ typedef struct qf_ckpt_model {
     qf_status (*create)(const void *cfg, void **handle, char *msg, size_t msg_size);
     void (*destroy)(void *handle);
     qf_status (*restored)(void *handle, char *msg, size_t msg_size);
+    double (*state_bytes)(const void *cfg);
 } qf_ckpt_model;
 
 /* Writes the checkpoint of `handle` (config `cfg`, a full-size config of m->params) into

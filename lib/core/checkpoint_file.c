@@ -146,6 +146,11 @@ qf_status qf_ckpt_load(const qf_ckpt_model *m, const void *data, size_t size, vo
                                                  m->model);
     if (status == QF_OK)
         status = qf_ckpt_open(r, m, data, size, cfg, msg, msg_size);
+    if (status == QF_OK && m->state_bytes && m->state_bytes(cfg) > (double)size)
+        status = qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                "%s checkpoint refused: its config's state takes at least %.0f "
+                                "bytes, the checkpoint has %zu",
+                                m->model, m->state_bytes(cfg), size);
     if (status == QF_OK) {
         char why[QF_ERROR_MESSAGE_SIZE] = "";
         status = m->create(cfg, &h, why, sizeof why);
