@@ -205,6 +205,30 @@ QF_API qf_status qf_surface_run(qf_surface *surface);
 QF_API qf_status qf_surface_observe(const qf_surface *surface, qf_observation *obs);
 /** The transport coefficient D of the coming step (m^2/s or m^4/s). */
 QF_API qf_status qf_surface_transport_coefficient(const qf_surface *surface, double *d);
+/**
+ * Saves the surface's whole state (heights, spectrum, clock, drive, generator) into `buffer` as a checkpoint
+ * (docs/checkpoint.md). `*size` is set to the bytes it needs; with `buffer` NULL nothing else
+ * is done (the size query), with `capacity` below it ::QF_ERR_BUFFER_TOO_SMALL. Callbacks are
+ * not saved.
+ */
+QF_API qf_status qf_surface_save(qf_surface *surface, void *buffer, size_t capacity, size_t *size);
+/** Writes the checkpoint to `path` atomically (a temporary file beside it, flushed to disk and
+ * renamed over it): a crash leaves the old file or the new one. ::QF_ERR_IO names the reason. */
+QF_API qf_status qf_surface_save_file(qf_surface *surface, const char *path);
+/**
+ * Creates a surface from a checkpoint of `size` bytes; it continues bit for bit as the saved one
+ * would. A checkpoint that is truncated, changed, of a newer format or of another model is
+ * refused with ::QF_ERR_FORMAT and a message saying what is wrong; `*surface` is then NULL.
+ */
+QF_API qf_status qf_surface_load(const void *data, size_t size, qf_surface **surface,
+                               char *message, size_t message_size);
+/** qf_surface_load() from a file written by qf_surface_save_file() (::QF_ERR_IO when unreadable). */
+QF_API qf_status qf_surface_load_file(const char *path, qf_surface **surface, char *message,
+                                    size_t message_size);
+/** An independent surface with the same config, state and generator state; no callbacks. */
+QF_API qf_status qf_surface_clone(qf_surface *surface, qf_surface **clone, char *message,
+                                size_t message_size);
+
 /** 64-bit hash of the state (time, step, heights). */
 QF_API qf_status qf_surface_state_hash(const qf_surface *surface, uint64_t *hash);
 

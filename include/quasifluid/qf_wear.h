@@ -251,6 +251,30 @@ QF_API qf_status qf_wear_observe(const qf_wear *wear, qf_observation *obs);
 QF_API qf_status qf_wear_reset(qf_wear *wear);
 
 /**
+ * Saves the wear estimator's whole state (accumulators, inputs, prefactor, generator, the last Monte Carlo and engine results, the pressure table) into `buffer` as a checkpoint
+ * (docs/checkpoint.md). `*size` is set to the bytes it needs; with `buffer` NULL nothing else
+ * is done (the size query), with `capacity` below it ::QF_ERR_BUFFER_TOO_SMALL. Callbacks are
+ * not saved.
+ */
+QF_API qf_status qf_wear_save(qf_wear *wear, void *buffer, size_t capacity, size_t *size);
+/** Writes the checkpoint to `path` atomically (a temporary file beside it, flushed to disk and
+ * renamed over it): a crash leaves the old file or the new one. ::QF_ERR_IO names the reason. */
+QF_API qf_status qf_wear_save_file(qf_wear *wear, const char *path);
+/**
+ * Creates a wear estimator from a checkpoint of `size` bytes; it continues bit for bit as the saved one
+ * would. A checkpoint that is truncated, changed, of a newer format or of another model is
+ * refused with ::QF_ERR_FORMAT and a message saying what is wrong; `*wear` is then NULL.
+ */
+QF_API qf_status qf_wear_load(const void *data, size_t size, qf_wear **wear,
+                               char *message, size_t message_size);
+/** qf_wear_load() from a file written by qf_wear_save_file() (::QF_ERR_IO when unreadable). */
+QF_API qf_status qf_wear_load_file(const char *path, qf_wear **wear, char *message,
+                                    size_t message_size);
+/** An independent wear estimator with the same config, state and generator state; no callbacks. */
+QF_API qf_status qf_wear_clone(qf_wear *wear, qf_wear **clone, char *message,
+                                size_t message_size);
+
+/**
  * 64-bit hash of the state: time, step, worn depth, the last inputs and rate, the observed
  * depth, the exit times of the last Monte Carlo run and the last engine profile. The same
  * seed, inputs and build give the same hash.

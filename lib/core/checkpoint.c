@@ -427,12 +427,15 @@ qf_status qf_ckpt_restore(const qf_ckpt_reader *r, void *handle, char *msg, size
     for (size_t i = 0; i < m->count; i++) {
         const qf_ckpt_field *f = &m->fields[i];
         const qf_ckpt_record *rec = find(r, f->name);
-        qf_ckpt_span s = field_span(f, handle);
         if (rec == NULL)
             REFUSE("it has no state array '%s'", f->name);
         if (rec->type != f->type)
             REFUSE("state array '%s' has type %d, the %s keeps type %d", f->name,
                    (int)rec->type, m->model, (int)f->type);
+        if (f->resize && (rec->count > SIZE_MAX || f->resize(handle, (size_t)rec->count) != QF_OK))
+            REFUSE("state array '%s' cannot have %llu elements here", f->name,
+                   (unsigned long long)rec->count);
+        qf_ckpt_span s = field_span(f, handle);
         if (rec->count != s.count)
             REFUSE("state array '%s' has %llu elements, the config gives %zu", f->name,
                    (unsigned long long)rec->count, s.count);

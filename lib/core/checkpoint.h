@@ -16,6 +16,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/handle.h"
+#include "core/message.h"
 #include "core/params.h"
 #include "quasifluid/qf_common.h"
 
@@ -43,20 +45,24 @@ typedef qf_ckpt_span (*qf_ckpt_locate_fn)(void *handle);
 
 /* One state field. With `locate` NULL the field is `count` elements stored in the handle
  * struct at `offset` (a scalar or a fixed array member); otherwise `locate` gives them (an
- * allocated array whose length the config fixes). The count in a file must match. */
+ * allocated array). The count in a file must match, unless the field has `resize`: an array
+ * whose length is state (the last run's results), which the load sets first (QF_OK, or
+ * QF_ERR_FORMAT when the handle cannot hold that many). */
 typedef struct qf_ckpt_field {
     const char *name;
     qf_ckpt_type type;
     size_t offset;
     size_t count;
     qf_ckpt_locate_fn locate;
+    qf_status (*resize)(void *handle, size_t count);
 } qf_ckpt_field;
 
-/* A member of the handle struct `type`. */
-#define QF_CKPT_MEMBER(name, ckpt_type, type, member)                                         \
-    {name, ckpt_type, offsetof(type, member), 1, NULL}
-/* An array the handle keeps elsewhere, found by `fn`. */
-#define QF_CKPT_ARRAY(name, ckpt_type, fn) {name, ckpt_type, 0, 0, fn}
+/* A member of the handle struct `type`, and `count` consecutive ones from `member`. */
+#define QF_CKPT_MEMBER(name, ckpt_type, type, member)                                             {name, ckpt_type, offsetof(type, member), 1, NULL, NULL}
+#define QF_CKPT_MEMBERS(name, ckpt_type, type, member, count)                                     {name, ckpt_type, offsetof(type, member), count, NULL, NULL}
+/* An array the handle keeps elsewhere, found by `fn`; one whose length `resize` sets. */
+#define QF_CKPT_ARRAY(name, ckpt_type, fn) {name, ckpt_type, 0, 0, fn, NULL}
+#define QF_CKPT_RESIZABLE(name, ckpt_type, fn, resize) {name, ckpt_type, 0, 0, fn, resize}
 
 /* A model's checkpoint: its name, its parameter table, its state fields and how a handle
  * is made from a config (create, destroy) and completed after its fields are filled
@@ -133,5 +139,71 @@ qf_status qf_ckpt_write_file(const char *path, const void *data, size_t size, ch
 /* Reads a whole file into a new buffer (free() it): QF_ERR_IO or QF_ERR_OUT_OF_MEMORY. */
 qf_status qf_ckpt_read_file(const char *path, void **data, size_t *size, char *msg,
                             size_t msg_size);
+
+/*
+ * Defines a model's public checkpoint functions over its qf_ckpt_model `ckpt`: save (size
+ * query, buffer), save_file, load, load_file and clone. The handle struct has the effective
+ * config in `cfg` and the handle core in `core`.
+ */
+#define QF_DEFINE_CHECKPOINT_FUNCTIONS(model, ckpt)                                            \
+    qf_status qf_##model##_save(qf_##model *h, void *buffer, size_t capacity, size_t *size)   \
+    {                                                                                          \
+        if (h == NULL || size == NULL)                                                         \
+            return QF_ERR_NULL_ARGUMENT;                                                       \
+        qf_status status = qf_handle_idle(&h->core, "qf_" #model "_save");                     \
+        return status != QF_OK ? status                                                        \
+                               : qf_ckpt_save(&(ckpt), &h->cfg, h, buffer, capacity, size,     \
+                                              h->core.last_error, sizeof h->core.last_error); \
+    }                                                                                          \
+    qf_status qf_##model##_save_file(qf_##model *h, const char *path)                         \
+    {                                                                                          \
+        if (h == NULL || path == NULL)                                                         \
+            return QF_ERR_NULL_ARGUMENT;                                                       \
+        qf_status status = qf_handle_idle(&h->core, "qf_" #model "_save_file");                \
+        return status != QF_OK ? status                                                        \
+                               : qf_ckpt_save_file(&(ckpt), &h->cfg, h, path,                  \
+                                                   h->core.last_error,                         \
+                                                   sizeof h->core.last_error);                 \
+    }                                                                                          \
+    qf_status qf_##model##_load(const void *data, size_t size, qf_##model **out, char *msg,   \
+                                size_t msg_size)                                               \
+    {                                                                                          \
+        if (out == NULL)                                                                       \
+            return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,                         \
+                                  "qf_" #model "_load: the handle pointer is NULL");           \
+        void *h = NULL;                                                                        \
+        qf_status status = qf_ckpt_load(&(ckpt), data, size, &h, msg, msg_size);               \
+        *out = h;                                                                              \
+        return status;                                                                         \
+    }                                                                                          \
+    qf_status qf_##model##_load_file(const char *path, qf_##model **out, char *msg,           \
+                                     size_t msg_size)                                          \
+    {                                                                                          \
+        if (out == NULL || path == NULL)                                                       \
+            return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,                         \
+                                  "qf_" #model "_load_file: the handle pointer or path is "    \
+                                  "NULL");                                                     \
+        void *h = NULL;                                                                        \
+        qf_status status = qf_ckpt_load_file(&(ckpt), path, &h, msg, msg_size);                \
+        *out = h;                                                                              \
+        return status;                                                                         \
+    }                                                                                          \
+    qf_status qf_##model##_clone(qf_##model *h, qf_##model **out, char *msg, size_t msg_size) \
+    {                                                                                          \
+        if (h == NULL || out == NULL)                                                          \
+            return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,                         \
+                                  "qf_" #model "_clone: the handle or the clone pointer is "   \
+                                  "NULL");                                                     \
+        *out = NULL;                                                                           \
+        qf_status status = qf_handle_idle(&h->core, "qf_" #model "_clone");                    \
+        if (status != QF_OK) {                                                                 \
+            qf_message_copy(msg, msg_size, h->core.last_error);                                \
+            return status;                                                                     \
+        }                                                                                      \
+        void *copy = NULL;                                                                     \
+        status = qf_ckpt_clone(&(ckpt), &h->cfg, h, &copy, msg, msg_size);                     \
+        *out = copy;                                                                           \
+        return status;                                                                         \
+    }
 
 #endif

@@ -6,4 +6,5 @@ lib_sources += files(
   'surface.c',
   'surface_evolve.c',
   'surface_io.c',
+  'surface_checkpoint.c',
 )

@@ -5,4 +5,5 @@ lib_sources += files(
   'wear_mc.c',
   'wear_engine.c',
   'wear_table.c',
+  'wear_checkpoint.c',
 )
