@@ -1,5 +1,5 @@
 # Benchmarks (meson benchmark): one subdirectory per model.
-foreach model : ['chain', 'wear', 'surface', 'mca']
+foreach model : ['chain', 'wear', 'surface', 'mca', 'checkpoint']
   if fs.exists(model / 'meson.build')
     subdir(model)
   endif

@@ -77,6 +77,18 @@ def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash
     return rows
 
 
+def checkpoint_family(model):
+    """save (size query and buffer), save_file, load, load_file and clone (docs/checkpoint.md)."""
+    p = "qf_%s_" % model
+    return {
+        p + "save": (status, [c_void_p, c_void_p, c_size_t, _SIZE_P]),
+        p + "save_file": (status, [c_void_p, c_char_p]),
+        p + "load": (status, [c_void_p, c_size_t, POINTER(c_void_p), c_char_p, c_size_t]),
+        p + "load_file": (status, [c_char_p, POINTER(c_void_p), c_char_p, c_size_t]),
+        p + "clone": (status, [c_void_p, POINTER(c_void_p), c_char_p, c_size_t]),
+    }
+
+
 #: The models with a parameter table and a handle, in the order of the docs.
 MODELS = ("chain", "wear", "surface", "mca")
 
@@ -156,12 +168,15 @@ FUNCTIONS = {}
 FUNCTIONS.update(_CORE)
 FUNCTIONS.update(config_family("chain"))
 FUNCTIONS.update(handle_family("chain"))
+FUNCTIONS.update(checkpoint_family("chain"))
 FUNCTIONS.update(_CHAIN)
 FUNCTIONS.update(config_family("wear"))
 FUNCTIONS.update(handle_family("wear", stepping=False))  # its step takes a dt: in _WEAR
+FUNCTIONS.update(checkpoint_family("wear"))
 FUNCTIONS.update(_WEAR)
 FUNCTIONS.update(config_family("surface"))
 FUNCTIONS.update(handle_family("surface"))
+FUNCTIONS.update(checkpoint_family("surface"))
 FUNCTIONS.update(_SURFACE)
 FUNCTIONS.update(config_family("mca"))
 FUNCTIONS.update(handle_family("mca", run=False))  # no duration: step(n) and advance(T)

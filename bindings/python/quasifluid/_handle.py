@@ -11,6 +11,8 @@ stepping differs (the wear estimator's step takes a dt) builds it on ``_stepping
 import collections.abc
 import ctypes
 import numbers
+import os
+import threading
 import weakref
 
 from . import _callbacks
@@ -25,6 +27,8 @@ class Handle:
     """Base class of the handle objects (not instantiated directly)."""
 
     MODEL = None
+    #: the model has qf_<model>_save/_load/_clone (copy, deepcopy, pickle)
+    CHECKPOINT = True
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -35,10 +39,7 @@ class Handle:
             "\n".join("- " + row.describe() for row in rows) + "\n"
 
     def __init__(self, config=None, /, **params):
-        self._h = None
-        self._callbacks = {}
-        self._depth = 0
-        self._pending = None
+        self._adopt(None)
         if isinstance(config, collections.abc.Mapping):
             params = dict(config, **params)
             config = None
@@ -49,6 +50,21 @@ class Handle:
                                                   len(message))
         errors.check(status, lambda: text(message.value))
         self._h = handle.value
+
+    def _adopt(self, pointer):
+        self._h = pointer
+        self._callbacks = {}
+        self._depth = 0
+        self._pending = None
+        # held by a stepping call, close and the copies: another thread that tries one of
+        # them meanwhile gets BusyError instead of racing the library (read-only calls go on)
+        self._lock = threading.RLock()
+
+    @classmethod
+    def _from_pointer(cls, pointer):
+        obj = cls.__new__(cls)
+        obj._adopt(pointer)
+        return obj
 
     # -- life cycle --------------------------------------------------------------------------
     @classmethod
@@ -72,9 +88,85 @@ class Handle:
         if self._depth:
             raise errors.error_for(-10, "%s.close() called from a callback during a step: the "
                                    "handle is busy" % type(self).__name__)
-        handle, self._h = self._h, None
-        api.model(self.MODEL, "destroy")(handle)
-        self._callbacks.clear()
+        with self._exclusive("close"):
+            if self._h is None:
+                return
+            handle, self._h = self._h, None
+            api.model(self.MODEL, "destroy")(handle)
+            self._callbacks.clear()
+
+    def _exclusive(self, what):
+        """The handle's lock, or BusyError when another thread holds it (a step running)."""
+        lock = self._lock
+        if not lock.acquire(blocking=False):
+            raise errors.error_for(-10, "%s.%s: the handle is busy in another thread"
+                                   % (type(self).__name__, what))
+        return _Release(lock)
+
+    # -- checkpoints (docs/checkpoint.md) ------------------------------------------------------
+    def _no_checkpoint(self, what):
+        if not self.CHECKPOINT:
+            raise TypeError("%s cannot be %s: the model has no checkpoint"
+                            % (type(self).__name__, what))
+
+    def save(self, path=None):
+        """The checkpoint as bytes, or written atomically to ``path`` (then None)."""
+        self._no_checkpoint("saved")
+        with self._exclusive("save"):
+            handle = self._handle()
+            if path is not None:
+                self._check(self._fn("save_file")(handle, os.fsencode(path)))
+                return None
+            size = ctypes.c_size_t()
+            self._check(self._fn("save")(handle, None, 0, ctypes.byref(size)))
+            buffer = ctypes.create_string_buffer(size.value)
+            self._check(self._fn("save")(handle, buffer, size.value, ctypes.byref(size)))
+            return buffer.raw[:size.value]
+
+    @classmethod
+    def load(cls, data):
+        """A new handle from checkpoint bytes (FormatError when they are not one of this
+        model's, naming what is wrong)."""
+        if not cls.CHECKPOINT:
+            raise TypeError("%s has no checkpoint" % cls.__name__)
+        data = bytes(data)
+        return cls._new_from("load", data, len(data))
+
+    @classmethod
+    def load_file(cls, path):
+        """A new handle from a checkpoint file written by :meth:`save`."""
+        if not cls.CHECKPOINT:
+            raise TypeError("%s has no checkpoint" % cls.__name__)
+        return cls._new_from("load_file", os.fsencode(path))
+
+    @classmethod
+    def _new_from(cls, verb, *args):
+        handle = ctypes.c_void_p()
+        message = ctypes.create_string_buffer(s.ERROR_MESSAGE_SIZE)
+        status = api.model(cls.MODEL, verb)(*args, ctypes.byref(handle), message, len(message))
+        errors.check(status, lambda: text(message.value))
+        return cls._from_pointer(handle.value)
+
+    def clone(self):
+        """An independent handle with the same config, state and generator (no callbacks)."""
+        self._no_checkpoint("cloned")
+        with self._exclusive("clone"):
+            handle = ctypes.c_void_p()
+            message = ctypes.create_string_buffer(s.ERROR_MESSAGE_SIZE)
+            status = self._fn("clone")(self._handle(), ctypes.byref(handle), message,
+                                       len(message))
+            errors.check(status, lambda: text(message.value))
+            return type(self)._from_pointer(handle.value)
+
+    def __copy__(self):
+        return self.clone()
+
+    def __deepcopy__(self, memo):
+        return self.clone()
+
+    def __reduce__(self):
+        self._no_checkpoint("pickled")
+        return (_restore, (type(self), self.save()))
 
     def __enter__(self):
         self._handle()
@@ -167,6 +259,10 @@ class Handle:
         fn = self._fn(verb)
         if self._depth:  # called from one of our callbacks: the library answers QF_ERR_BUSY
             return self._check(fn(handle, *args))
+        with self._exclusive(verb):
+            return self._stepping_locked(handle, fn, verb, args, long)
+
+    def _stepping_locked(self, handle, fn, verb, args, long):
         sentinel = long and not self._callbacks
         restore = _callbacks.install_sigint() if (long or self._callbacks) else None
         if restore is not None:
@@ -202,6 +298,24 @@ class Handle:
             return "<quasifluid.%s (closed)>" % type(self).__name__
         obs = self.observe()
         return "<quasifluid.%s step=%d time=%g s>" % (type(self).__name__, obs.step, obs.time)
+
+
+class _Release:
+    """Releases a lock acquired by Handle._exclusive at the end of a with block."""
+
+    def __init__(self, lock):
+        self._lock = lock
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc_info):
+        self._lock.release()
+
+
+def _restore(cls, data):
+    """Unpickles a handle from its checkpoint."""
+    return cls.load(data)
 
 
 def check_count(what, n):
