@@ -160,6 +160,19 @@ static int parse_flag(const cli_spec *spec, int argc, char **argv, int *i, cli_o
         if (m < 0)
             return CLI_EXIT_USAGE;
         opt->svg_path = value;
+    } else if ((m = flag_value(spec->command, "--checkpoint", argc, argv, i, &value)) != 0 ||
+               (m = flag_value(spec->command, "--restart", argc, argv, i, &value)) != 0) {
+        if (m < 0)
+            return CLI_EXIT_USAGE;
+        if (cli_find_extra(spec, "checkpoint_every") == NULL) {
+            cli_error(spec->command, "option '%s': the %s command has no checkpoints", arg,
+                      spec->command);
+            return CLI_EXIT_USAGE;
+        }
+        if (strncmp(arg, "--checkpoint", 12) == 0)
+            opt->checkpoint_path = value;
+        else
+            opt->restart_path = value;
     } else {
         cli_error(spec->command, "unknown option '%s' (see quasifluid %s --help)", arg,
                   spec->command);
@@ -229,6 +242,7 @@ int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_option
             extra->value = eq + 1;
             continue;
         }
+        opt->parameters_given++;
         int r = set_parameter(spec, cfg, name, eq + 1);
         if (r != 0)
             return r;
@@ -315,6 +329,11 @@ void cli_print_help(const cli_spec *spec, FILE *out)
                  "  --svg=PATH       write the plot as SVG to PATH (alias --plot=PATH)\n"
                  "  --quiet, -q      no human-readable summary\n"
                  "  --help, -h       this text; --help-markdown: the parameters as markdown\n");
+    if (cli_find_extra(spec, "checkpoint_every") != NULL)
+        fprintf(out, "  --checkpoint=PATH  save the run's state to PATH (atomically) at its end\n"
+                     "                   and every checkpoint_every steps\n"
+                     "  --restart=PATH   go on from the checkpoint in PATH (its config; no\n"
+                     "                   name=value of the model)\n");
     if (spec->default_files != NULL)
         fprintf(out, "  --no-files       write none of the default files (%s)\n",
                 spec->default_files);

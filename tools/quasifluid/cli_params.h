@@ -62,6 +62,11 @@ typedef struct cli_options {
     const char *csv_path;  /**< --csv=PATH or NULL */
     const char *svg_path;  /**< --svg=PATH / --plot=PATH or NULL */
     int no_files;          /**< --no-files: none of the command's default files */
+    /* --checkpoint=PATH, --restart=PATH or NULL: only for a command with the extra
+     * `checkpoint_every` (one whose model has checkpoints); refused by the others */
+    const char *checkpoint_path;
+    const char *restart_path;
+    size_t parameters_given;     /**< name=value arguments of the model's table */
 } cli_options;
 
 /** A name of the model's table that a command does not use: refused with `reason` and left

@@ -76,6 +76,9 @@ typedef struct summary {
     int material;    /* units = material: SI quantities; else dimensionless numbers */
     size_t n1;
     double *depth, *mean_velocity, *sliding_flags;
+    const char *restart_path, *checkpoint_path; /* --restart, --checkpoint, or NULL */
+    uint64_t start_step;                        /* where the run started */
+    double start_time;
 } summary;
 
 static int gather(qf_chain *chain, summary *s)
@@ -152,6 +155,17 @@ static void print_json(const summary *s)
     cli_json_uint(&j, "rhs_evaluations", s->stats.rhs_evaluations);
     cli_json_uint(&j, "rejected_steps", s->stats.rejected_steps);
     cli_json_number(&j, "stable_dt", s->stats.stable_dt);
+    /* where the run started from: its config, or a checkpoint (at which step and time) */
+    if (s->restart_path)
+        cli_json_string(&j, "restarted_from", s->restart_path);
+    else
+        cli_json_null(&j, "restarted_from");
+    cli_json_uint(&j, "start_step", s->start_step);
+    cli_json_number(&j, "start_time", s->start_time);
+    if (s->checkpoint_path)
+        cli_json_string(&j, "checkpoint", s->checkpoint_path);
+    else
+        cli_json_null(&j, "checkpoint");
     cli_json_begin_array(&j, "depth");
     for (size_t n = 0; n < s->n1; n++)
         cli_json_number(&j, NULL, s->depth[n]);
@@ -300,7 +314,68 @@ static int write_svg(const summary *s, const char *path)
 }
 
 /* The extras of this command, in help order. */
-enum { EXTRA_OBSERVE_EVERY, EXTRA_COUNT };
+enum { EXTRA_OBSERVE_EVERY, EXTRA_CHECKPOINT_EVERY, EXTRA_COUNT };
+
+/* Runs to `end` (the configured duration: qf_chain_run, which lands on it; another end, as
+ * after --restart with duration=: qf_chain_advance). With a checkpoint path the state is saved
+ * there every `every` steps (0: only at the end) and at the end; the steps between saves
+ * are the steps of the run without them (the chain's bits do not depend on how its steps are
+ * grouped into calls). */
+static qf_status run_to(qf_chain *chain, double end, const char *path, uint64_t every)
+{
+    qf_chain_config eff;
+    eff.struct_size = sizeof eff;
+    qf_chain_get_config(chain, &eff);
+    qf_observation o;
+    o.struct_size = sizeof o;
+    qf_status status = QF_OK;
+    while (path != NULL && every > 0 && status == QF_OK) {
+        qf_chain_stats st;
+        st.struct_size = sizeof st;
+        qf_chain_observe(chain, &o);
+        qf_chain_stats_get(chain, &st);
+        if (!(o.time + (double)every * st.dt < end))
+            break;
+        status = qf_chain_step(chain, every);
+        if (status == QF_OK)
+            status = qf_chain_save_file(chain, path);
+    }
+    if (status != QF_OK)
+        return status;
+    qf_chain_observe(chain, &o);
+    if (end == eff.duration)
+        status = qf_chain_run(chain);
+    else if (end > o.time)
+        status = qf_chain_advance(chain, end - o.time);
+    if (status == QF_OK && path != NULL)
+        status = qf_chain_save_file(chain, path);
+    return status;
+}
+
+/* The chain a run starts from: created from the config, or loaded from --restart=PATH (to go
+ * on to `duration` when it is given, else to the checkpoint's own duration). */
+static qf_status start_chain(const qf_chain_config *cfg, const cli_options *opt,
+                             qf_chain **chain, double *end, char *message, size_t size)
+{
+    if (opt->restart_path == NULL) {
+        qf_status status = qf_chain_create(cfg, chain, message, size);
+        if (status == QF_OK) {
+            qf_chain_config eff;
+            eff.struct_size = sizeof eff;
+            qf_chain_get_config(*chain, &eff);
+            *end = eff.duration;
+        }
+        return status;
+    }
+    qf_status status = qf_chain_load_file(opt->restart_path, chain, message, size);
+    if (status != QF_OK)
+        return status;
+    qf_chain_config eff;
+    eff.struct_size = sizeof eff;
+    qf_chain_get_config(*chain, &eff);
+    *end = isnan(cfg->duration) ? eff.duration : cfg->duration;
+    return QF_OK;
+}
 
 int cmd_chain(int argc, char **argv)
 {
@@ -308,6 +383,8 @@ int cmd_chain(int argc, char **argv)
         {"observe_every", "1", "auto",
          "steps between observations (CSV rows); auto = about " "1000 rows over the run",
          NULL},
+        {"checkpoint_every", "1", "end",
+         "steps between the saves of --checkpoint=PATH; end = only at the end of the run", NULL},
     };
     cli_spec spec = {"chain", synopsis, &chain_model, extras, EXTRA_COUNT, "the CSV and the SVG",
                      NULL, 0};
@@ -323,12 +400,29 @@ int cmd_chain(int argc, char **argv)
     uint64_t every = 0; /* 0 = auto */
     if (cli_parse_uint("chain", &extras[EXTRA_OBSERVE_EVERY], 1, UINT64_MAX, &every) != 0)
         return CLI_EXIT_USAGE;
+    uint64_t checkpoint_every = 0; /* 0 = at the end only */
+    if (extras[EXTRA_CHECKPOINT_EVERY].value != NULL && opt.checkpoint_path == NULL) {
+        cli_error("chain", "checkpoint_every = %s needs --checkpoint=PATH",
+                  extras[EXTRA_CHECKPOINT_EVERY].value);
+        return CLI_EXIT_USAGE;
+    }
+    if (cli_parse_uint("chain", &extras[EXTRA_CHECKPOINT_EVERY], 1, UINT64_MAX,
+                       &checkpoint_every) != 0)
+        return CLI_EXIT_USAGE;
+    double asked_duration = NAN;
+    qf_chain_config_get(&cfg, "duration", &asked_duration);
+    if (opt.restart_path != NULL && opt.parameters_given > (isnan(asked_duration) ? 0u : 1u)) {
+        cli_error("chain", "--restart=%s goes on with the checkpoint's config: of the chain's "
+                  "parameters only duration= (where the run ends) may be given with it",
+                  opt.restart_path);
+        return CLI_EXIT_USAGE;
+    }
 
     if (opt.json && opt.csv_path && strcmp(opt.csv_path, "-") == 0) {
         cli_error("chain", "--json and --csv=- would both write to stdout: give --csv a file");
         return CLI_EXIT_USAGE;
     }
-    if (qf_chain_config_validate(&cfg) != QF_OK) {
+    if (opt.restart_path == NULL && qf_chain_config_validate(&cfg) != QF_OK) {
         cli_error("chain", "%s", qf_chain_config_last_error(&cfg));
         return CLI_EXIT_USAGE;
     }
@@ -340,11 +434,16 @@ int cmd_chain(int argc, char **argv)
 
     char message[QF_ERROR_MESSAGE_SIZE] = "";
     qf_chain *chain = NULL;
-    qf_status status = qf_chain_create(&cfg, &chain, message, sizeof message);
+    double end = NAN;
+    qf_status status = start_chain(&cfg, &opt, &chain, &end, message, sizeof message);
     if (status != QF_OK) {
         cli_error("chain", "%s", message[0] ? message : qf_status_string(status));
-        return status == QF_ERR_OUT_OF_MEMORY ? CLI_EXIT_RUNTIME : CLI_EXIT_USAGE;
+        return status == QF_ERR_OUT_OF_MEMORY || status == QF_ERR_IO ? CLI_EXIT_RUNTIME
+                                                                     : CLI_EXIT_USAGE;
     }
+    qf_observation start;
+    start.struct_size = sizeof start;
+    qf_chain_observe(chain, &start);
     if (every == 0) {
         qf_chain_config eff;
         eff.struct_size = sizeof eff;
@@ -369,7 +468,7 @@ int cmd_chain(int argc, char **argv)
         observe(&first, &rs);
     }
     qf_chain_set_observer(chain, observe, &rs, every);
-    status = qf_chain_run(chain);
+    status = run_to(chain, end, opt.checkpoint_path, checkpoint_every);
 
     summary s;
     if (status != QF_OK) {
@@ -384,6 +483,10 @@ int cmd_chain(int argc, char **argv)
             observe(&s.obs, &rs); /* the final state closes the series */
         if (svg_path && write_svg(&s, svg_path) != 0)
             exit_code = CLI_EXIT_RUNTIME;
+        s.restart_path = opt.restart_path;
+        s.checkpoint_path = opt.checkpoint_path;
+        s.start_step = start.step;
+        s.start_time = start.time;
         if (opt.json)
             print_json(&s);
         else if (!opt.quiet)

@@ -19,6 +19,13 @@ if is_variable('quasifluid_exe') and python3_prog.found() and fs.exists(
     suite: ['unit', 'cli', 'surface'], protocol: 'tap', env: test_env, timeout: 60)
 endif
 
+if is_variable('quasifluid_exe') and python3_prog.found()
+  make_checkpoint = executable('make_checkpoint', 'make_checkpoint.c',
+    dependencies: [quasifluid_dep])
+  test('cli_checkpoint', python3_prog,
+    args: [files('test_cli_checkpoint.py'), quasifluid_exe, make_checkpoint],
+    suite: ['unit', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
+endif
 
 # The writers the subcommands share, compiled from the program's sources.
 cli_writer_dir = meson.project_source_root() / 'tools' / 'quasifluid'
