@@ -76,9 +76,10 @@ typedef struct summary {
     int material;    /* units = material: SI quantities; else dimensionless numbers */
     size_t n1;
     double *depth, *mean_velocity, *sliding_flags;
-    const char *restart_path, *checkpoint_path; /* --restart, --checkpoint, or NULL */
-    uint64_t start_step;                        /* where the run started */
+    int restarted;               /* --restart: the run went on from a checkpoint */
+    uint64_t start_step;         /* where the run started */
     double start_time;
+    uint64_t checkpoints_written; /* saves of --checkpoint */
 } summary;
 
 static int gather(qf_chain *chain, summary *s)
@@ -155,17 +156,11 @@ static void print_json(const summary *s)
     cli_json_uint(&j, "rhs_evaluations", s->stats.rhs_evaluations);
     cli_json_uint(&j, "rejected_steps", s->stats.rejected_steps);
     cli_json_number(&j, "stable_dt", s->stats.stable_dt);
-    /* where the run started from: its config, or a checkpoint (at which step and time) */
-    if (s->restart_path)
-        cli_json_string(&j, "restarted_from", s->restart_path);
-    else
-        cli_json_null(&j, "restarted_from");
+    /* where the run started from (a new chain or a checkpoint), at which step and time */
+    cli_json_string(&j, "started_from", s->restarted ? "checkpoint" : "config");
     cli_json_uint(&j, "start_step", s->start_step);
     cli_json_number(&j, "start_time", s->start_time);
-    if (s->checkpoint_path)
-        cli_json_string(&j, "checkpoint", s->checkpoint_path);
-    else
-        cli_json_null(&j, "checkpoint");
+    cli_json_uint(&j, "checkpoints_written", s->checkpoints_written);
     cli_json_begin_array(&j, "depth");
     for (size_t n = 0; n < s->n1; n++)
         cli_json_number(&j, NULL, s->depth[n]);
@@ -321,7 +316,8 @@ enum { EXTRA_OBSERVE_EVERY, EXTRA_CHECKPOINT_EVERY, EXTRA_COUNT };
  * there every `every` steps (0: only at the end) and at the end; the steps between saves
  * are the steps of the run without them (the chain's bits do not depend on how its steps are
  * grouped into calls). */
-static qf_status run_to(qf_chain *chain, double end, const char *path, uint64_t every)
+static qf_status run_to(qf_chain *chain, double end, const char *path, uint64_t every,
+                        uint64_t *saves)
 {
     qf_chain_config eff;
     eff.struct_size = sizeof eff;
@@ -337,8 +333,8 @@ static qf_status run_to(qf_chain *chain, double end, const char *path, uint64_t 
         if (!(o.time + (double)every * st.dt < end))
             break;
         status = qf_chain_step(chain, every);
-        if (status == QF_OK)
-            status = qf_chain_save_file(chain, path);
+        if (status == QF_OK && (status = qf_chain_save_file(chain, path)) == QF_OK)
+            ++*saves;
     }
     if (status != QF_OK)
         return status;
@@ -347,8 +343,8 @@ static qf_status run_to(qf_chain *chain, double end, const char *path, uint64_t 
         status = qf_chain_run(chain);
     else if (end > o.time)
         status = qf_chain_advance(chain, end - o.time);
-    if (status == QF_OK && path != NULL)
-        status = qf_chain_save_file(chain, path);
+    if (status == QF_OK && path != NULL && (status = qf_chain_save_file(chain, path)) == QF_OK)
+        ++*saves;
     return status;
 }
 
@@ -468,7 +464,8 @@ int cmd_chain(int argc, char **argv)
         observe(&first, &rs);
     }
     qf_chain_set_observer(chain, observe, &rs, every);
-    status = run_to(chain, end, opt.checkpoint_path, checkpoint_every);
+    uint64_t saves = 0;
+    status = run_to(chain, end, opt.checkpoint_path, checkpoint_every, &saves);
 
     summary s;
     if (status != QF_OK) {
@@ -483,8 +480,8 @@ int cmd_chain(int argc, char **argv)
             observe(&s.obs, &rs); /* the final state closes the series */
         if (svg_path && write_svg(&s, svg_path) != 0)
             exit_code = CLI_EXIT_RUNTIME;
-        s.restart_path = opt.restart_path;
-        s.checkpoint_path = opt.checkpoint_path;
+        s.restarted = opt.restart_path != NULL;
+        s.checkpoints_written = saves;
         s.start_step = start.step;
         s.start_time = start.time;
         if (opt.json)

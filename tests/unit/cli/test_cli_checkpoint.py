@@ -19,7 +19,7 @@ QF, MAKE = sys.argv[1], sys.argv[2]
 RUN = ["units=reduced", "layers=12", "duration=20"]  # dt 0.005: 4000 steps
 DIR = tempfile.mkdtemp(prefix="cli-checkpoint-")
 atexit.register(shutil.rmtree, DIR, ignore_errors=True)
-RESULT_KEYS = ("restarted_from", "start_step", "start_time", "checkpoint")
+RESULT_KEYS = ("started_from", "start_step", "start_time", "checkpoints_written")
 
 
 def chain(*args, check=True):
@@ -41,8 +41,8 @@ def saving_on_the_way_changes_nothing():
     saved, sj = results(chain(*RUN, "--json", "--checkpoint=" + path,
                               "checkpoint_every=700").stdout)
     assert plain == saved
-    assert pj["checkpoint"] is None and sj["checkpoint"] == path
-    assert pj["restarted_from"] is None and pj["start_step"] == 0
+    assert pj["checkpoints_written"] == 0 and sj["checkpoints_written"] == 4000 // 700 + 1
+    assert pj["started_from"] == "config" and pj["start_step"] == 0
     assert os.path.getsize(path) > 0
 
 
@@ -53,7 +53,7 @@ def a_restart_ends_as_the_uninterrupted_run():
     subprocess.run([MAKE, path, "2100", *RUN], check=True)
     restarted, j = results(chain("--restart=" + path, "--json").stdout)
     assert restarted == plain
-    assert j["restarted_from"] == path and j["start_step"] == 2100
+    assert j["started_from"] == "checkpoint" and j["start_step"] == 2100
     assert j["start_time"] > 10
 
 
