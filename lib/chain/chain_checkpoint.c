@@ -15,27 +15,40 @@
 #include "chain_internal.h"
 #include "core/checkpoint.h"
 
-static qf_ckpt_span span(void *data, size_t count)
+static size_t sheets(const qf_chain *c)
 {
-    qf_ckpt_span s = {data, count};
-    return s;
+    return c->co.n + 1;
 }
 
-static size_t sheets(const qf_chain *c) { return c->co.n + 1; }
-
-static qf_ckpt_span positions(void *h) { qf_chain *c = h; return span(c->x, sheets(c)); }
-static qf_ckpt_span velocities(void *h) { qf_chain *c = h; return span(c->v, sheets(c)); }
-static qf_ckpt_span accelerations(void *h) { qf_chain *c = h; return span(c->a, sheets(c)); }
+static qf_ckpt_span positions(void *h)
+{
+    qf_chain *c = h;
+    return qf_ckpt_span_of(c->x, sheets(c));
+}
+static qf_ckpt_span velocities(void *h)
+{
+    qf_chain *c = h;
+    return qf_ckpt_span_of(c->v, sheets(c));
+}
+static qf_ckpt_span accelerations(void *h)
+{
+    qf_chain *c = h;
+    return qf_ckpt_span_of(c->a, sheets(c));
+}
 static qf_ckpt_span window_positions(void *h)
 {
     qf_chain *c = h;
-    return span(c->ring.x, c->ring.slots * sheets(c));
+    return qf_ckpt_span_of(c->ring.x, c->ring.slots * sheets(c));
 }
-static qf_ckpt_span window_times(void *h) { qf_chain *c = h; return span(c->ring.t, c->ring.slots); }
+static qf_ckpt_span window_times(void *h)
+{
+    qf_chain *c = h;
+    return qf_ckpt_span_of(c->ring.t, c->ring.slots);
+}
 static qf_ckpt_span window_stress(void *h)
 {
     qf_chain *c = h;
-    return span(c->ring.tau, c->ring.slots);
+    return qf_ckpt_span_of(c->ring.tau, c->ring.slots);
 }
 /* The step size the adaptive integrators go on with (none for verlet and rk4). GSL's driver
  * keeps no other state between the output intervals of rkf45 and rk8pd; msbdf's multistep
@@ -43,7 +56,7 @@ static qf_ckpt_span window_stress(void *h)
 static qf_ckpt_span solver_step(void *h)
 {
     qf_chain *c = h;
-    return c->gsl_driver ? span(&c->gsl_driver->h, 1) : span(NULL, 0);
+    return c->gsl_driver ? qf_ckpt_span_of(&c->gsl_driver->h, 1) : qf_ckpt_span_of(NULL, 0);
 }
 
 #define M(name, type, member) QF_CKPT_MEMBER(name, type, qf_chain, member)
@@ -79,15 +92,7 @@ static const qf_ckpt_field chain_fields[] = {
     M("stats_jacobian_evaluations", QF_CKPT_U64, stats.jacobian_evaluations),
 };
 
-static qf_status create(const void *cfg, void **handle, char *msg, size_t msg_size)
-{
-    qf_chain *c = NULL;
-    qf_status status = qf_chain_create(cfg, &c, msg, msg_size);
-    *handle = c;
-    return status;
-}
-
-static void destroy(void *handle) { qf_chain_destroy(handle); }
+QF_DEFINE_CHECKPOINT_HANDLE_OPS(chain)
 
 static int all_finite(const double *p, size_t n)
 {
@@ -117,7 +122,8 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
     if (c->gsl_driver && !(c->gsl_driver->h > 0 && isfinite(c->gsl_driver->h)))
         return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
                               "chain checkpoint refused: solver_step = %g s, must be finite "
-                              "and > 0", c->gsl_driver->h);
+                              "and > 0",
+                              c->gsl_driver->h);
     c->stats.steps = c->st.step;
     c->stats.dt = c->cfg.dt;
     c->ring.undo_saved = 0;
@@ -133,8 +139,14 @@ static double state_bytes(const void *cfg)
 }
 
 static const qf_ckpt_model chain_checkpoint = {
-    "chain", &qf_chain_param_table, chain_fields, sizeof chain_fields / sizeof chain_fields[0],
-    create, destroy, restored, state_bytes,
+    "chain",
+    &qf_chain_param_table,
+    chain_fields,
+    sizeof chain_fields / sizeof chain_fields[0],
+    qf_chain_ckpt_create,
+    qf_chain_ckpt_destroy,
+    restored,
+    state_bytes,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(chain, chain_checkpoint)

@@ -43,6 +43,12 @@ typedef struct qf_ckpt_span {
 
 typedef qf_ckpt_span (*qf_ckpt_locate_fn)(void *handle);
 
+static inline qf_ckpt_span qf_ckpt_span_of(void *data, size_t count)
+{
+    qf_ckpt_span s = {data, count};
+    return s;
+}
+
 /* One state field. With `locate` NULL the field is `count` elements stored in the handle
  * struct at `offset` (a scalar or a fixed array member); otherwise `locate` gives them (an
  * allocated array). The count in a file must match, unless the field has `resize`: an array
@@ -58,8 +64,10 @@ typedef struct qf_ckpt_field {
 } qf_ckpt_field;
 
 /* A member of the handle struct `type`, and `count` consecutive ones from `member`. */
-#define QF_CKPT_MEMBER(name, ckpt_type, type, member)                                             {name, ckpt_type, offsetof(type, member), 1, NULL, NULL}
-#define QF_CKPT_MEMBERS(name, ckpt_type, type, member, count)                                     {name, ckpt_type, offsetof(type, member), count, NULL, NULL}
+#define QF_CKPT_MEMBER(name, ckpt_type, type, member)                                         \
+    {name, ckpt_type, offsetof(type, member), 1, NULL, NULL}
+#define QF_CKPT_MEMBERS(name, ckpt_type, type, member, count)                                 \
+    {name, ckpt_type, offsetof(type, member), count, NULL, NULL}
 /* An array the handle keeps elsewhere, found by `fn`; one whose length `resize` sets. */
 #define QF_CKPT_ARRAY(name, ckpt_type, fn) {name, ckpt_type, 0, 0, fn, NULL}
 #define QF_CKPT_RESIZABLE(name, ckpt_type, fn, resize) {name, ckpt_type, 0, 0, fn, resize}
@@ -139,6 +147,19 @@ qf_status qf_ckpt_write_file(const char *path, const void *data, size_t size, ch
 /* Reads a whole file into a new buffer (free() it): QF_ERR_IO or QF_ERR_OUT_OF_MEMORY. */
 qf_status qf_ckpt_read_file(const char *path, void **data, size_t *size, char *msg,
                             size_t msg_size);
+
+/* Defines qf_<model>_ckpt_create and _destroy, the model's create and destroy over void *
+ * handles, for its qf_ckpt_model. */
+#define QF_DEFINE_CHECKPOINT_HANDLE_OPS(model)                                                 \
+    static qf_status qf_##model##_ckpt_create(const void *cfg, void **handle, char *msg,      \
+                                              size_t msg_size)                                 \
+    {                                                                                          \
+        qf_##model *h = NULL;                                                                  \
+        qf_status status = qf_##model##_create(cfg, &h, msg, msg_size);                        \
+        *handle = h;                                                                           \
+        return status;                                                                         \
+    }                                                                                          \
+    static void qf_##model##_ckpt_destroy(void *handle) { qf_##model##_destroy(handle); }
 
 /*
  * Defines a model's public checkpoint functions over its qf_ckpt_model `ckpt`: save (size

@@ -12,22 +12,20 @@
 #include "core/checkpoint.h"
 #include "surface_internal.h"
 
-static qf_ckpt_span span(void *data, size_t count)
+static qf_ckpt_span heights(void *h)
 {
-    qf_ckpt_span s = {data, count};
-    return s;
+    qf_surface *s = h;
+    return qf_ckpt_span_of(s->z, s->fft.n);
 }
-
-static qf_ckpt_span heights(void *h) { qf_surface *s = h; return span(s->z, s->fft.n); }
 static qf_ckpt_span spectrum(void *h)
 {
     qf_surface *s = h;
-    return span(s->spec, qf_surface_spec_len(&s->fft));
+    return qf_ckpt_span_of(s->spec, qf_surface_spec_len(&s->fft));
 }
 static qf_ckpt_span generator(void *h)
 {
     qf_surface *s = h;
-    return span(gsl_rng_state(s->rng), gsl_rng_size(s->rng));
+    return qf_ckpt_span_of(gsl_rng_state(s->rng), gsl_rng_size(s->rng));
 }
 
 #define M(name, type, member) QF_CKPT_MEMBER(name, type, qf_surface, member)
@@ -46,15 +44,7 @@ static const qf_ckpt_field surface_fields[] = {
     QF_CKPT_ARRAY("generator_mt19937", QF_CKPT_BYTES, generator),
 };
 
-static qf_status create(const void *cfg, void **handle, char *msg, size_t msg_size)
-{
-    qf_surface *s = NULL;
-    qf_status status = qf_surface_create(cfg, &s, msg, msg_size);
-    *handle = s;
-    return status;
-}
-
-static void destroy(void *handle) { qf_surface_destroy(handle); }
+QF_DEFINE_CHECKPOINT_HANDLE_OPS(surface)
 
 static qf_status restored(void *handle, char *msg, size_t msg_size)
 {
@@ -82,8 +72,14 @@ static double state_bytes(const void *cfg)
 }
 
 static const qf_ckpt_model surface_checkpoint = {
-    "surface", &qf_surface_param_table, surface_fields,
-    sizeof surface_fields / sizeof surface_fields[0], create, destroy, restored, state_bytes,
+    "surface",
+    &qf_surface_param_table,
+    surface_fields,
+    sizeof surface_fields / sizeof surface_fields[0],
+    qf_surface_ckpt_create,
+    qf_surface_ckpt_destroy,
+    restored,
+    state_bytes,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(surface, surface_checkpoint)

@@ -13,19 +13,17 @@
 #include "core/checkpoint.h"
 #include "wear_internal.h"
 
-static qf_ckpt_span span(void *data, size_t count)
-{
-    qf_ckpt_span s = {data, count};
-    return s;
-}
-
 static qf_ckpt_span generator(void *h)
 {
     qf_wear *w = h;
-    return span(gsl_rng_state(w->rng), gsl_rng_size(w->rng));
+    return qf_ckpt_span_of(gsl_rng_state(w->rng), gsl_rng_size(w->rng));
 }
 
-static qf_ckpt_span exit_times(void *h) { qf_wear *w = h; return span(w->exit_times, w->exit_count); }
+static qf_ckpt_span exit_times(void *h)
+{
+    qf_wear *w = h;
+    return qf_ckpt_span_of(w->exit_times, w->exit_count);
+}
 static qf_status resize_exit_times(void *h, size_t count)
 {
     qf_wear *w = h;
@@ -39,11 +37,15 @@ static qf_status resize_exit_times(void *h, size_t count)
     return QF_OK;
 }
 
-static qf_ckpt_span profile_y(void *h) { qf_wear *w = h; return span(w->profile_y, w->profile_count); }
+static qf_ckpt_span profile_y(void *h)
+{
+    qf_wear *w = h;
+    return qf_ckpt_span_of(w->profile_y, w->profile_count);
+}
 static qf_ckpt_span profile_rate(void *h)
 {
     qf_wear *w = h;
-    return span(w->profile_rate, w->profile_count);
+    return qf_ckpt_span_of(w->profile_rate, w->profile_count);
 }
 /* The profile arrays hold profile_points; an engine run fills that many or none. */
 static qf_status resize_profile(void *h, size_t count)
@@ -55,11 +57,15 @@ static qf_status resize_profile(void *h, size_t count)
     return QF_OK;
 }
 
-static qf_ckpt_span table_angle(void *h) { qf_wear *w = h; return span(w->table_angle, w->table_count); }
+static qf_ckpt_span table_angle(void *h)
+{
+    qf_wear *w = h;
+    return qf_ckpt_span_of(w->table_angle, w->table_count);
+}
 static qf_ckpt_span table_pressure(void *h)
 {
     qf_wear *w = h;
-    return span(w->table_pressure, w->table_count);
+    return qf_ckpt_span_of(w->table_pressure, w->table_count);
 }
 /* The table's arrays take the saved values; the restore installs them through the checks. */
 static qf_status resize_table(void *h, size_t count)
@@ -110,18 +116,11 @@ static const qf_ckpt_field wear_fields[] = {
 };
 
 _Static_assert(offsetof(qf_wear_mc_result, prefactor_stderr) -
-                       offsetof(qf_wear_mc_result, zone_length) == 12 * sizeof(double),
+                       offsetof(qf_wear_mc_result, zone_length) ==
+                   12 * sizeof(double),
                "mc_values: the Monte Carlo result's doubles are 13 consecutive fields");
 
-static qf_status create(const void *cfg, void **handle, char *msg, size_t msg_size)
-{
-    qf_wear *w = NULL;
-    qf_status status = qf_wear_create(cfg, &w, msg, msg_size);
-    *handle = w;
-    return status;
-}
-
-static void destroy(void *handle) { qf_wear_destroy(handle); }
+QF_DEFINE_CHECKPOINT_HANDLE_OPS(wear)
 
 static qf_status restored(void *handle, char *msg, size_t msg_size)
 {
@@ -139,25 +138,30 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
     free(a);
     free(p);
     if (status != QF_OK)
-        return qf_message_set(msg, msg_size, status == QF_ERR_OUT_OF_MEMORY ? status
-                                                                            : QF_ERR_FORMAT,
-                              "wear checkpoint refused: its pressure table: %s",
-                              qf_wear_last_error(w));
+        return qf_message_set(
+            msg, msg_size, status == QF_ERR_OUT_OF_MEMORY ? status : QF_ERR_FORMAT,
+            "wear checkpoint refused: its pressure table: %s", qf_wear_last_error(w));
     if (w->mc_last.struct_size != 0 && w->mc_last.struct_size != sizeof w->mc_last)
         return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
                               "wear checkpoint refused: mc_struct_size = %zu (0 or %zu)",
                               w->mc_last.struct_size, sizeof w->mc_last);
     if (!isfinite(w->st.time) || !isfinite(w->st.worn_depth))
         return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
-                              "wear checkpoint refused: time = %g s, worn_depth = %g m",
-                              w->st.time, w->st.worn_depth);
+                              "wear checkpoint refused: time = %g s, worn_depth = %g m", w->st.time,
+                              w->st.worn_depth);
     w->core.last_error[0] = '\0';
     return QF_OK;
 }
 
 static const qf_ckpt_model wear_checkpoint = {
-    "wear", &qf_wear_param_table, wear_fields, sizeof wear_fields / sizeof wear_fields[0],
-    create, destroy, restored, NULL,
+    "wear",
+    &qf_wear_param_table,
+    wear_fields,
+    sizeof wear_fields / sizeof wear_fields[0],
+    qf_wear_ckpt_create,
+    qf_wear_ckpt_destroy,
+    restored,
+    NULL,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(wear, wear_checkpoint)
