@@ -243,6 +243,29 @@ QF_API qf_status qf_mca_stats_get(const qf_mca *mca, qf_mca_stats *stats);
 /** sizeof(qf_mca_stats) as compiled into the library. */
 QF_API size_t qf_mca_stats_size(void);
 
+/**
+ * Saves the domain's whole state (automata, pairs and contacts, the rigid top, the clock, the drive, the counters) into `buffer` as a checkpoint
+ * (docs/checkpoint.md). `*size` is set to the bytes it needs; with `buffer` NULL nothing else
+ * is done (the size query), with `capacity` below it ::QF_ERR_BUFFER_TOO_SMALL. Callbacks are
+ * not saved.
+ */
+QF_API qf_status qf_mca_save(qf_mca *mca, void *buffer, size_t capacity, size_t *size);
+/** Writes the checkpoint to `path` atomically (a temporary file beside it, flushed to disk and
+ * renamed over it): a crash leaves the old file or the new one. ::QF_ERR_IO names the reason. */
+QF_API qf_status qf_mca_save_file(qf_mca *mca, const char *path);
+/**
+ * Creates a domain from a checkpoint of `size` bytes; it continues bit for bit as the saved one
+ * would. A checkpoint that is truncated, changed, of a newer format or of another model is
+ * refused with ::QF_ERR_FORMAT and a message saying what is wrong; `*mca` is then NULL.
+ */
+QF_API qf_status qf_mca_load(const void *data, size_t size, qf_mca **mca, char *message,
+                             size_t message_size);
+/** qf_mca_load() from a file written by qf_mca_save_file() (::QF_ERR_IO when unreadable). */
+QF_API qf_status qf_mca_load_file(const char *path, qf_mca **mca, char *message,
+                                  size_t message_size);
+/** An independent domain with the same config and state; no callbacks. */
+QF_API qf_status qf_mca_clone(qf_mca *mca, qf_mca **clone, char *message, size_t message_size);
+
 /** 64-bit hash of the dynamic state (time, step, positions, velocities, angles, pairs; with
  *  plasticity also the plastic strains of the automata and the pairs' plastic offsets). */
 QF_API qf_status qf_mca_state_hash(const qf_mca *mca, uint64_t *hash);

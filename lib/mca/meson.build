@@ -13,4 +13,5 @@ lib_sources += files(
   'mca_plastic.c',
   'mca.c',
   'mca_observe.c',
+  'mca_checkpoint.c',
 )

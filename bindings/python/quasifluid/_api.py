@@ -180,6 +180,7 @@ FUNCTIONS.update(checkpoint_family("surface"))
 FUNCTIONS.update(_SURFACE)
 FUNCTIONS.update(config_family("mca"))
 FUNCTIONS.update(handle_family("mca", run=False))  # no duration: step(n) and advance(T)
+FUNCTIONS.update(checkpoint_family("mca"))
 FUNCTIONS.update(_MCA)
 
 

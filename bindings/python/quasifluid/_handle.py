@@ -27,8 +27,6 @@ class Handle:
     """Base class of the handle objects (not instantiated directly)."""
 
     MODEL = None
-    #: the model has qf_<model>_save/_load/_clone (copy, deepcopy, pickle)
-    CHECKPOINT = True
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -104,14 +102,8 @@ class Handle:
         return _Release(lock)
 
     # -- checkpoints (docs/checkpoint.md) ------------------------------------------------------
-    def _no_checkpoint(self, what):
-        if not self.CHECKPOINT:
-            raise TypeError("%s cannot be %s: the model has no checkpoint"
-                            % (type(self).__name__, what))
-
     def save(self, path=None):
         """The checkpoint as bytes, or written atomically to ``path`` (then None)."""
-        self._no_checkpoint("saved")
         with self._exclusive("save"):
             handle = self._handle()
             if path is not None:
@@ -127,16 +119,12 @@ class Handle:
     def load(cls, data):
         """A new handle from checkpoint bytes (FormatError when they are not one of this
         model's, naming what is wrong)."""
-        if not cls.CHECKPOINT:
-            raise TypeError("%s has no checkpoint" % cls.__name__)
         data = bytes(data)
         return cls._new_from("load", data, len(data))
 
     @classmethod
     def load_file(cls, path):
         """A new handle from a checkpoint file written by :meth:`save`."""
-        if not cls.CHECKPOINT:
-            raise TypeError("%s has no checkpoint" % cls.__name__)
         return cls._new_from("load_file", os.fsencode(path))
 
     @classmethod
@@ -149,7 +137,6 @@ class Handle:
 
     def clone(self):
         """An independent handle with the same config, state and generator (no callbacks)."""
-        self._no_checkpoint("cloned")
         with self._exclusive("clone"):
             handle = ctypes.c_void_p()
             message = ctypes.create_string_buffer(s.ERROR_MESSAGE_SIZE)
@@ -165,7 +152,6 @@ class Handle:
         return self.clone()
 
     def __reduce__(self):
-        self._no_checkpoint("pickled")
         return (_restore, (type(self), self.save()))
 
     def __enter__(self):

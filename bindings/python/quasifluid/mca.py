@@ -35,7 +35,6 @@ class MCADomain(SteppingHandle):
     """
 
     MODEL = "mca"
-    CHECKPOINT = False  # copy, deepcopy and pickle raise TypeError
     #: name -> (qf_mca_array value, values per entry, integer-valued)
     ARRAYS = {
         "positions": (0, 2, False),

@@ -29,7 +29,9 @@ def handles():
     surface.step(5)
     wear = quasifluid.WearEstimator()
     wear.step(4, 0.01)
-    return [chain, surface, wear]
+    mca = quasifluid.MCADomain(columns=6, rows=6, velocity=20.0, ramp_time=0.0)
+    mca.step(30)
+    return [chain, surface, wear, mca]
 
 
 def advance(h):
@@ -96,19 +98,13 @@ def test_bad_checkpoints_raise_format_error(tmp_path):
         quasifluid.Chain.load_file(tmp_path / "missing.qfck")
 
 
-def test_closed_handles_and_models_without_a_checkpoint_raise():
-    c = quasifluid.Chain(**SMALL)
-    c.close()
-    for call in (lambda: copy.copy(c), lambda: copy.deepcopy(c), lambda: pickle.dumps(c),
-                 c.save, c.clone):
-        with pytest.raises(errors.ClosedError):
-            call()
-    with quasifluid.MCADomain(columns=6, rows=4, boundary="periodic") as m:
-        for call in (lambda: copy.copy(m), lambda: copy.deepcopy(m), lambda: pickle.dumps(m),
-                     m.save, m.clone):
-            with pytest.raises(TypeError, match="no checkpoint"):
+def test_closed_handles_raise():
+    for c in handles():
+        c.close()
+        for call in (lambda: copy.copy(c), lambda: copy.deepcopy(c), lambda: pickle.dumps(c),
+                     c.save, c.clone):
+            with pytest.raises(errors.ClosedError):
                 call()
-        m.step(1)  # still a working handle
 
 
 def test_pickle_loads_in_another_process():

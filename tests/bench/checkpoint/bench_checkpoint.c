@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Checkpoint cost: for chains and surfaces of several sizes, the median of 5 saves into a
+ * Checkpoint cost: for chains, surfaces and MCA domains of several sizes, the median of 5 saves into a
  * buffer, atomic saves to a file (flushed to disk), and loads from the buffer, with the size
- * per sheet or height point. Results: docs/performance.md ("Checkpoints").
+ * per sheet, height point or automaton. Results: docs/performance.md ("Checkpoints").
  *
  *   bench_checkpoint [DIR]     (DIR: where the files are written, default ".")
  */
@@ -57,6 +57,13 @@ static qf_status surface_load(const void *d, size_t s, void **o)
     return qf_surface_load(d, s, (qf_surface **)o, NULL, 0);
 }
 static void surface_destroy(void *h) { qf_surface_destroy(h); }
+static qf_status mca_save(void *h, void *b, size_t c, size_t *s) { return qf_mca_save(h, b, c, s); }
+static qf_status mca_save_file(void *h, const char *p) { return qf_mca_save_file(h, p); }
+static qf_status mca_load(const void *d, size_t s, void **o)
+{
+    return qf_mca_load(d, s, (qf_mca **)o, NULL, 0);
+}
+static void mca_destroy(void *h) { qf_mca_destroy(h); }
 
 static int measure(const char *what, double units, const char *unit, void *h, const ops *o,
                    const char *path)
@@ -127,6 +134,23 @@ int main(int argc, char **argv)
         if (measure(what, (double)sides[k] * (double)sides[k], "point", s, &surface, path) != 0)
             return 1;
         qf_surface_destroy(s);
+    }
+    const ops mca = {mca_save, mca_save_file, mca_load, mca_destroy};
+    const long sides_mca[] = {100, 400}; /* 10 000 and 160 000 automata */
+    for (size_t k = 0; k < sizeof sides_mca / sizeof *sides_mca; k++) {
+        qf_mca_config cfg;
+        qf_mca_config_init(&cfg);
+        qf_mca_config_set(&cfg, "columns", (double)sides_mca[k]);
+        qf_mca_config_set(&cfg, "rows", (double)sides_mca[k]);
+        qf_mca *m = NULL;
+        if (qf_mca_create(&cfg, &m, NULL, 0) != QF_OK || qf_mca_step(m, 2) != QF_OK)
+            return 1;
+        char what[64];
+        snprintf(what, sizeof what, "mca %ld x %ld", sides_mca[k], sides_mca[k]);
+        if (measure(what, (double)sides_mca[k] * (double)sides_mca[k], "automaton", m, &mca,
+                    path) != 0)
+            return 1;
+        qf_mca_destroy(m);
     }
     return 0;
 }

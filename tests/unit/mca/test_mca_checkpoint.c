@@ -1,0 +1,129 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Checkpoints of the MCA domain: the friction set-up (rigid top, contacts that form, break
+ * and are rebuilt) and a plastic one, saved part-way and loaded, go on bit for bit: the state
+ * hash, the observation and the counters after more steps equal the uninterrupted run's; a
+ * clone is independent; a strained periodic block keeps its box.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "qf_test.h"
+#include "quasifluid/quasifluid.h"
+
+static qf_mca *make(const char *boundary, const char *plasticity)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_int_equal(qf_mca_config_set_string(&c, "boundary", boundary), QF_OK);
+    assert_int_equal(qf_mca_config_set_string(&c, "plasticity", plasticity), QF_OK);
+    assert_int_equal(qf_mca_config_set(&c, "columns", 8), QF_OK);
+    assert_int_equal(qf_mca_config_set(&c, "rows", 8), QF_OK);
+    if (strcmp(boundary, "friction") == 0) {
+        assert_int_equal(qf_mca_config_set(&c, "velocity", 20.0), QF_OK);
+        assert_int_equal(qf_mca_config_set(&c, "ramp_time", 0.0), QF_OK);
+    }
+    assert_int_equal(qf_mca_config_set(&c, "velocity_noise", 0.5), QF_OK);
+    qf_mca *m = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
+    return m;
+}
+
+static uint64_t hash_of(const qf_mca *m)
+{
+    uint64_t h = 0;
+    assert_int_equal(qf_mca_state_hash(m, &h), QF_OK);
+    return h;
+}
+
+static qf_mca *reload(qf_mca *m)
+{
+    size_t size = 0;
+    assert_status(qf_mca_save(m, NULL, 0, &size), QF_OK, qf_mca_last_error(m));
+    unsigned char *buf = malloc(size);
+    assert_non_null(buf);
+    assert_status(qf_mca_save(m, buf, size, &size), QF_OK, qf_mca_last_error(m));
+    qf_mca *b = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_mca_load(buf, size, &b, msg, sizeof msg), QF_OK, msg);
+    free(buf);
+    return b;
+}
+
+static void assert_same_run(qf_mca *a, qf_mca *b, const char *what)
+{
+    qf_observation oa = {.struct_size = sizeof oa}, ob = {.struct_size = sizeof ob};
+    qf_mca_stats sa = {.struct_size = sizeof sa}, sb = {.struct_size = sizeof sb};
+    assert_int_equal(qf_mca_observe(a, &oa), QF_OK);
+    assert_int_equal(qf_mca_observe(b, &ob), QF_OK);
+    assert_int_equal(qf_mca_stats_get(a, &sa), QF_OK);
+    assert_int_equal(qf_mca_stats_get(b, &sb), QF_OK);
+    if (hash_of(a) != hash_of(b) || memcmp(&oa, &ob, sizeof oa) != 0 ||
+        memcmp(&sa, &sb, sizeof sa) != 0) {
+        print_error("%s: the restarted run left the uninterrupted one\n", what);
+        fail();
+    }
+}
+
+static void restart(const char *boundary, const char *plasticity, uint64_t before,
+                    uint64_t after)
+{
+    qf_mca *a = make(boundary, plasticity);
+    assert_status(qf_mca_step(a, before), QF_OK, qf_mca_last_error(a));
+    qf_mca *b = reload(a);
+    assert_same_run(a, b, "at the load");
+    qf_mca_stats st = {.struct_size = sizeof st};
+    assert_int_equal(qf_mca_stats_get(a, &st), QF_OK);
+    uint64_t rebuilds = st.neighbour_rebuilds;
+    assert_status(qf_mca_step(a, after), QF_OK, qf_mca_last_error(a));
+    assert_status(qf_mca_step(b, after), QF_OK, qf_mca_last_error(b));
+    assert_int_equal(qf_mca_stats_get(a, &st), QF_OK);
+    print_message("# %s, %s: %llu rebuilds, %llu contacts\n", boundary, plasticity,
+                  (unsigned long long)st.neighbour_rebuilds, (unsigned long long)st.contacts);
+    assert_true(st.neighbour_rebuilds > rebuilds); /* the lists were rebuilt after the load */
+    assert_same_run(a, b, boundary);
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+static void test_friction_restart_is_bit_identical(void **state)
+{
+    (void)state;
+    restart("friction", "none", 400, 600);
+}
+
+static void test_plastic_restart_is_bit_identical(void **state)
+{
+    (void)state;
+    restart("friction", "radial_return", 300, 300);
+}
+
+static void test_strained_block_and_clone(void **state)
+{
+    (void)state;
+    qf_mca *a = make("periodic", "none");
+    assert_int_equal(qf_mca_apply_strain(a, 0.01, -0.005), QF_OK);
+    assert_int_equal(qf_mca_step(a, 50), QF_OK);
+    qf_mca *b = NULL;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_mca_clone(a, &b, msg, sizeof msg), QF_OK, msg);
+    uint64_t h = hash_of(a);
+    assert_true(hash_of(b) == h);
+    assert_int_equal(qf_mca_step(b, 20), QF_OK);
+    assert_true(hash_of(a) == h && hash_of(b) != h); /* the clone stepped alone */
+    assert_int_equal(qf_mca_step(a, 20), QF_OK);
+    assert_same_run(a, b, "strained periodic block");
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_friction_restart_is_bit_identical),
+        cmocka_unit_test(test_plastic_restart_is_bit_identical),
+        cmocka_unit_test(test_strained_block_and_clone),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
