@@ -203,6 +203,18 @@ typedef enum qf_chain_array {
 QF_API qf_status qf_chain_copy_array(const qf_chain *chain, int which, double *buffer,
                                      size_t capacity, size_t *count);
 
+/**
+ * Sets the positions (::QF_CHAIN_POSITIONS) or velocities (::QF_CHAIN_VELOCITIES) of all
+ * `count` = N+1 sheets, finite, e.g. another program's exact start; in the velocity drive the
+ * top sheet's velocity must be the one the drive prescribes now. The verlet scheme's
+ * accelerations and the adaptive integrators' history are made afresh and the averaging
+ * window starts again here; time, step and the ledgers go on (the potential energy stays
+ * relative to the state at creation). ::QF_ERR_INVALID_ARGUMENT or ::QF_ERR_OUT_OF_RANGE
+ * with a message naming the bad value leave the chain unchanged.
+ */
+QF_API qf_status qf_chain_set_array(qf_chain *chain, int which, const double *values,
+                                    size_t count);
+
 /** Sliding interfaces over the averaging window: in all, and contiguous from the top. */
 QF_API qf_status qf_chain_sliding_interfaces(const qf_chain *chain, uint64_t *total,
                                              uint64_t *top_contiguous);

@@ -8,5 +8,6 @@ lib_sources += files(
   'chain_window.c',
   'chain_observe.c',
   'chain_checkpoint.c',
+  'chain_set_state.c',
   'chain.c',
 )

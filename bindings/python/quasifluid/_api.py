@@ -95,6 +95,7 @@ MODELS = ("chain", "wear", "surface", "mca")
 _CHAIN = {
     "qf_chain_stable_dt": (status, [c_void_p, _DOUBLE_P]),
     "qf_chain_copy_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t, _SIZE_P]),
+    "qf_chain_set_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t]),
     "qf_chain_sliding_interfaces": (status, [c_void_p, _U64_P, _U64_P]),
     "qf_chain_stats_get": (status, [c_void_p, POINTER(s.ChainStatsStruct)]),
     "qf_chain_stats_size": (c_size_t, []),

@@ -3,7 +3,8 @@
  * Checkpoints of the chain: a run saved after N steps and loaded goes on bit for bit as the
  * uninterrupted run (each integrator, both drives, a wrapped averaging window, an automatic dt
  * a drive has changed); a clone is independent; every single-byte change and every truncation
- * of a small checkpoint is refused with QF_ERR_FORMAT; the size query and a short buffer.
+ * of a small checkpoint is refused with QF_ERR_FORMAT; the size query and a short buffer; a
+ * host's positions and velocities set.
  */
 #include <stdio.h>
 
@@ -266,6 +267,55 @@ static void test_refusals_say_why(void **state)
     qf_chain_destroy(c);
 }
 
+/* A host's state: positions and velocities set from another chain are taken exactly, and with
+ * rk4 (no cached accelerations) and an abrupt start the two go on alike to rounding; a bad array is
+ * refused with a message and changes nothing. */
+static void test_set_state(void **state)
+{
+    (void)state;
+    qf_chain_config cfg;
+    run_config(&cfg, "rk4", 0);
+    qf_chain *a = make_chain(&cfg), *b = make_chain(&cfg);
+    assert_int_equal(qf_chain_step(a, 30), QF_OK);
+    double x[13], v[13], xb[13], vb[13];
+    size_t n;
+    assert_int_equal(qf_chain_copy_array(a, QF_CHAIN_POSITIONS, x, 13, &n), QF_OK);
+    assert_int_equal(qf_chain_copy_array(a, QF_CHAIN_VELOCITIES, v, 13, &n), QF_OK);
+    uint64_t before = hash_of(b);
+    double bad[13];
+    memcpy(bad, x, sizeof bad);
+    bad[4] = NAN;
+    assert_int_equal(qf_chain_set_array(b, QF_CHAIN_POSITIONS, bad, 13), QF_ERR_OUT_OF_RANGE);
+    assert_mentions(qf_chain_last_error(b), "positions[4]");
+    assert_int_equal(qf_chain_set_array(b, QF_CHAIN_POSITIONS, x, 12), QF_ERR_INVALID_ARGUMENT);
+    assert_int_equal(qf_chain_set_array(b, QF_CHAIN_MEAN_VELOCITIES, x, 13),
+                     QF_ERR_INVALID_ARGUMENT);
+    memcpy(bad, v, sizeof bad);
+    bad[0] += 1.0; /* the drive prescribes the top sheet */
+    assert_int_equal(qf_chain_set_array(b, QF_CHAIN_VELOCITIES, bad, 13), QF_ERR_INVALID_ARGUMENT);
+    assert_mentions(qf_chain_last_error(b), "velocities[0]");
+    assert_true(hash_of(b) == before);
+    assert_status(qf_chain_set_array(b, QF_CHAIN_POSITIONS, x, 13), QF_OK, qf_chain_last_error(b));
+    assert_status(qf_chain_set_array(b, QF_CHAIN_VELOCITIES, v, 13), QF_OK,
+                  qf_chain_last_error(b));
+    assert_int_equal(qf_chain_copy_array(b, QF_CHAIN_POSITIONS, xb, 13, &n), QF_OK);
+    assert_memory_equal(x, xb, sizeof x);
+    assert_int_equal(qf_chain_step(a, 20), QF_OK);
+    assert_int_equal(qf_chain_step(b, 20), QF_OK);
+    assert_int_equal(qf_chain_copy_array(a, QF_CHAIN_POSITIONS, x, 13, &n), QF_OK);
+    assert_int_equal(qf_chain_copy_array(b, QF_CHAIN_POSITIONS, xb, 13, &n), QF_OK);
+    assert_int_equal(qf_chain_copy_array(a, QF_CHAIN_VELOCITIES, v, 13, &n), QF_OK);
+    assert_int_equal(qf_chain_copy_array(b, QF_CHAIN_VELOCITIES, vb, 13, &n), QF_OK);
+    /* the same equations from the same state; only the clocks differ (1.5 s and 0), which
+     * rounds the top's increments t1 - t0 differently in the last bits */
+    for (size_t i = 0; i < 13; i++) {
+        assert_close(xb[i], x[i], 1e-9, 1e-12);
+        assert_close(vb[i], v[i], 1e-9, 1e-12);
+    }
+    qf_chain_destroy(a);
+    qf_chain_destroy(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -275,6 +325,7 @@ int main(void)
         cmocka_unit_test(test_clone_is_independent),
         cmocka_unit_test(test_every_byte_change_and_truncation_is_refused),
         cmocka_unit_test(test_refusals_say_why),
+        cmocka_unit_test(test_set_state),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
