@@ -440,6 +440,12 @@ int cmd_chain(int argc, char **argv)
     qf_observation start;
     start.struct_size = sizeof start;
     qf_chain_observe(chain, &start);
+    if (opt.restart_path != NULL && end < start.time) {
+        cli_error("chain", "duration = %.17g s ends before the checkpoint's time %.17g s in %s",
+                  end, start.time, opt.restart_path);
+        qf_chain_destroy(chain);
+        return CLI_EXIT_USAGE;
+    }
     if (every == 0) {
         qf_chain_config eff;
         eff.struct_size = sizeof eff;

@@ -64,6 +64,8 @@ def misuse_is_an_error_naming_it():
     path = os.path.join(DIR, "part.qfck")
     p = chain("--restart=" + path, "layers=5", check=False)
     assert p.returncode == 2 and "only duration=" in p.stderr
+    p = chain("--restart=" + path, "duration=5", check=False)
+    assert p.returncode == 2 and "duration = 5 s ends before" in p.stderr
     p = chain("--restart=" + os.path.join(DIR, "missing.qfck"), check=False)
     assert p.returncode != 0 and "missing.qfck" in p.stderr
     bad = os.path.join(DIR, "bad.qfck")
