@@ -29,8 +29,16 @@ static void try_load(const uint8_t *data, size_t size)
     if (st == QF_OK) {
         loaded++;
         size_t n = 0;
-        /* a loaded chain is a working one (a step may still find its state unstable) */
-        qf_status step = qf_chain_step(c, 1);
+        /* a loaded chain is a working one (a step may still find its state unstable). Only
+         * the fixed-step schemes are stepped: an adaptive one given a finite but absurd state
+         * (a sheet at 1e119 m) may spend its whole budget of internal steps on one interval,
+         * as it would from such a state set by a host; that is the solver's cost, not the
+         * loader's. */
+        qf_chain_config cfg;
+        cfg.struct_size = sizeof cfg;
+        if (qf_chain_get_config(c, &cfg) != QF_OK)
+            abort();
+        qf_status step = cfg.integrator <= QF_CHAIN_RK4 ? qf_chain_step(c, 1) : QF_OK;
         if (step != QF_OK && step != QF_ERR_UNSTABLE && step != QF_ERR_SOLVER &&
             step != QF_ERR_OUT_OF_RANGE)
             abort();
