@@ -94,14 +94,6 @@ static const qf_ckpt_field chain_fields[] = {
 
 QF_DEFINE_CHECKPOINT_HANDLE_OPS(chain)
 
-static int all_finite(const double *p, size_t n)
-{
-    for (size_t i = 0; i < n; i++)
-        if (!isfinite(p[i]))
-            return 0;
-    return 1;
-}
-
 /* What the fields must satisfy for the chain to step on: a window that indexes its own
  * slots, a finite state, a step size the solver can take. */
 static qf_status restored(void *handle, char *msg, size_t msg_size)
@@ -113,7 +105,8 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
                               "chain checkpoint refused: window_count = %zu, window_head = %zu "
                               "for %zu slots",
                               c->ring.count, c->ring.head, c->ring.slots);
-    if (!all_finite(c->x, n1) || !all_finite(c->v, n1) || !all_finite(c->a, n1) ||
+    if (!qf_ckpt_all_finite(c->x, n1) || !qf_ckpt_all_finite(c->v, n1) ||
+        !qf_ckpt_all_finite(c->a, n1) ||
         !isfinite(c->st.time) || !isfinite(c->st.w_in) || !isfinite(c->st.w_diss) ||
         !isfinite(c->st.tau_int))
         return qf_message_set(msg, msg_size, QF_ERR_FORMAT,

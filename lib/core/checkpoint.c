@@ -3,6 +3,7 @@
  * reading it back, refusing anything that is not exactly what a writer produced. The
  * checksum is zlib's CRC-32, which detects every change confined to 32 consecutive bits. */
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -447,4 +448,12 @@ qf_status qf_ckpt_restore(const qf_ckpt_reader *r, void *handle, char *msg, size
             REFUSE("state array '%s' holds a value beyond its type's range", f->name);
     }
     return QF_OK;
+}
+
+int qf_ckpt_all_finite(const double *p, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(p[i]))
+            return 0;
+    return 1;
 }

@@ -122,6 +122,10 @@ qf_status qf_ckpt_open(qf_ckpt_reader *r, const qf_ckpt_model *m, const void *da
  * of the model's fields. */
 qf_status qf_ckpt_restore(const qf_ckpt_reader *r, void *handle, char *msg, size_t msg_size);
 
+/* 1 when the n values at p are all finite: the check of a restored state (a file that passed
+ * the checksum may still hold a state no run can go on from). */
+int qf_ckpt_all_finite(const double *p, size_t n);
+
 /* A new handle from a checkpoint in memory: qf_ckpt_open, m->create, qf_ckpt_restore,
  * m->restored. Nothing is created on failure. */
 qf_status qf_ckpt_load(const qf_ckpt_model *m, const void *data, size_t size, void **handle,

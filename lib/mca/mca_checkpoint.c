@@ -146,14 +146,6 @@ static const qf_ckpt_field mca_fields[] = {
 
 QF_DEFINE_CHECKPOINT_HANDLE_OPS(mca)
 
-static int all_finite(const double *a, size_t n)
-{
-    for (size_t k = 0; k < n; k++)
-        if (!isfinite(a[k]))
-            return 0;
-    return 1;
-}
-
 /* What the fields must satisfy for the domain to step on, then what is derived from them. */
 static qf_status restored(void *handle, char *msg, size_t msg_size)
 {
@@ -180,7 +172,7 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
                               m->contacts.active, m->contacts.count, m->next.valid, m->dt);
     const double *arrays[] = {m->x, m->y, m->vx, m->vy, m->angle, m->omega};
     for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++)
-        if (!all_finite(arrays[k], m->n))
+        if (!qf_ckpt_all_finite(arrays[k], m->n))
             return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
                                   "mca checkpoint refused: a non-finite position, velocity, "
                                   "angle or spin");
