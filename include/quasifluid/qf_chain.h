@@ -207,6 +207,18 @@ typedef enum qf_chain_array {
 QF_API qf_status qf_chain_copy_array(const qf_chain *chain, int which, double *buffer,
                                      size_t capacity, size_t *count);
 
+/**
+ * Sets the positions (::QF_CHAIN_POSITIONS) or velocities (::QF_CHAIN_VELOCITIES) of all
+ * `count` = N+1 sheets, finite, e.g. another program's exact start; in the velocity drive the
+ * top sheet's velocity must be the one the drive prescribes now. The verlet scheme's
+ * accelerations and the adaptive integrators' history are made afresh and the averaging
+ * window starts again here; time, step and the ledgers go on (the potential energy stays
+ * relative to the state at creation). ::QF_ERR_INVALID_ARGUMENT or ::QF_ERR_OUT_OF_RANGE
+ * with a message naming the bad value leave the chain unchanged.
+ */
+QF_API qf_status qf_chain_set_array(qf_chain *chain, int which, const double *values,
+                                    size_t count);
+
 /** Sliding interfaces over the averaging window: in all, and contiguous from the top. */
 QF_API qf_status qf_chain_sliding_interfaces(const qf_chain *chain, uint64_t *total,
                                              uint64_t *top_contiguous);
@@ -252,6 +264,33 @@ typedef struct qf_chain_stats {
 QF_API qf_status qf_chain_stats_get(const qf_chain *chain, qf_chain_stats *stats);
 /** sizeof(qf_chain_stats) as compiled into the library. */
 QF_API size_t qf_chain_stats_size(void);
+
+/**
+ * Saves the chain's whole state (config, sheets, ledgers, averaging window, generator, the
+ * adaptive integrators' step size) into `buffer` as a checkpoint (docs/checkpoint.md).
+ * `*size` is set to the bytes it needs; with `buffer` NULL nothing else is done (the size
+ * query), with `capacity` below it ::QF_ERR_BUFFER_TOO_SMALL. Callbacks are not saved.
+ */
+QF_API qf_status qf_chain_save(qf_chain *chain, void *buffer, size_t capacity, size_t *size);
+/**
+ * Writes the checkpoint to `path` atomically (a temporary file beside it, flushed to disk and
+ * renamed over it): a crash leaves the old file or the new one. ::QF_ERR_IO names the reason.
+ */
+QF_API qf_status qf_chain_save_file(qf_chain *chain, const char *path);
+/**
+ * Creates a chain from a checkpoint of `size` bytes: it continues bit for bit as the saved one
+ * would (the msbdf integrator restarts its multistep history: docs/checkpoint.md). A
+ * checkpoint that is truncated, changed, of a newer format or of another model is refused
+ * with ::QF_ERR_FORMAT and a message saying what is wrong; `*chain` is then NULL.
+ */
+QF_API qf_status qf_chain_load(const void *data, size_t size, qf_chain **chain, char *message,
+                               size_t message_size);
+/** qf_chain_load() from a file written by qf_chain_save_file() (::QF_ERR_IO when unreadable). */
+QF_API qf_status qf_chain_load_file(const char *path, qf_chain **chain, char *message,
+                                    size_t message_size);
+/** An independent chain with the same config, state and generator state; no callbacks. */
+QF_API qf_status qf_chain_clone(qf_chain *chain, qf_chain **clone, char *message,
+                                size_t message_size);
 
 /** 64-bit hash of the dynamic state (time, step, positions, velocities, ledgers). */
 QF_API qf_status qf_chain_state_hash(const qf_chain *chain, uint64_t *hash);

@@ -23,4 +23,5 @@ lib_sources += files(
   'mca_profile.c',
   'mca_layer.c',
   'mca_window.c',
+  'mca_checkpoint.c',
 )

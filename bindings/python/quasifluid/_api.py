@@ -77,12 +77,25 @@ def handle_family(model, stepping=True, callbacks=True, observe=True, state_hash
     return rows
 
 
+def checkpoint_family(model):
+    """save (size query and buffer), save_file, load, load_file and clone (docs/checkpoint.md)."""
+    p = "qf_%s_" % model
+    return {
+        p + "save": (status, [c_void_p, c_void_p, c_size_t, _SIZE_P]),
+        p + "save_file": (status, [c_void_p, c_char_p]),
+        p + "load": (status, [c_void_p, c_size_t, POINTER(c_void_p), c_char_p, c_size_t]),
+        p + "load_file": (status, [c_char_p, POINTER(c_void_p), c_char_p, c_size_t]),
+        p + "clone": (status, [c_void_p, POINTER(c_void_p), c_char_p, c_size_t]),
+    }
+
+
 #: The models with a parameter table and a handle, in the order of the docs.
 MODELS = ("chain", "wear", "surface", "mca")
 
 _CHAIN = {
     "qf_chain_stable_dt": (status, [c_void_p, _DOUBLE_P]),
     "qf_chain_copy_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t, _SIZE_P]),
+    "qf_chain_set_array": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t]),
     "qf_chain_sliding_interfaces": (status, [c_void_p, _U64_P, _U64_P]),
     "qf_chain_stats_get": (status, [c_void_p, POINTER(s.ChainStatsStruct)]),
     "qf_chain_stats_size": (c_size_t, []),
@@ -160,15 +173,19 @@ FUNCTIONS = {}
 FUNCTIONS.update(_CORE)
 FUNCTIONS.update(config_family("chain"))
 FUNCTIONS.update(handle_family("chain"))
+FUNCTIONS.update(checkpoint_family("chain"))
 FUNCTIONS.update(_CHAIN)
 FUNCTIONS.update(config_family("wear"))
 FUNCTIONS.update(handle_family("wear", stepping=False))  # its step takes a dt: in _WEAR
+FUNCTIONS.update(checkpoint_family("wear"))
 FUNCTIONS.update(_WEAR)
 FUNCTIONS.update(config_family("surface"))
 FUNCTIONS.update(handle_family("surface"))
+FUNCTIONS.update(checkpoint_family("surface"))
 FUNCTIONS.update(_SURFACE)
 FUNCTIONS.update(config_family("mca"))
 FUNCTIONS.update(handle_family("mca", run=False))  # no duration: step(n) and advance(T)
+FUNCTIONS.update(checkpoint_family("mca"))
 FUNCTIONS.update(_MCA)
 
 

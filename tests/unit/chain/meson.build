@@ -11,6 +11,7 @@ chain_contract_tests = [
   'test_chain_drive_step',
   'test_chain_units',
   'test_chain_free_steps',
+  'test_chain_checkpoint',
 ]
 foreach t : chain_contract_tests
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
