@@ -70,11 +70,11 @@ typedef struct qf_mca_config {
     double youngs_modulus;     /**< E, Pa */
     double poisson_ratio;      /**< nu, 1 */
     double density;            /**< rho, kg/m^3 */
-    double elastic_limit;      /**< sigma_y1, Pa (used by part 2) */
-    double yield_stress;       /**< sigma_y2, Pa (used by part 2) */
-    double yield_strain;       /**< eps_y2, 1 (used by part 2) */
-    double ultimate_strength;  /**< sigma_0, Pa (used by part 2) */
-    double breaking_strain;    /**< eps_c, 1 (used by part 2) */
+    double elastic_limit;      /**< sigma_y1, Pa (plasticity) */
+    double yield_stress;       /**< sigma_y2, Pa (plasticity) */
+    double yield_strain;       /**< eps_y2, 1 (plasticity) */
+    double ultimate_strength;  /**< sigma_0, Pa (plasticity, pair switching) */
+    double breaking_strain;    /**< eps_c, 1 (plasticity, pair switching) */
     double viscosity;          /**< eta, Pa*s */
     double diameter;           /**< d, m */
     int64_t columns;           /**< automata per row */

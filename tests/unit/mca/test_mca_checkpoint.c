@@ -99,7 +99,7 @@ static void test_plastic_restart_is_bit_identical(void **state)
     restart("friction", "radial_return", 300, 300);
 }
 
-/* Every feature of part 2 on at once, with thresholds low enough that pairs yield, break and
+/* Every material feature on at once, with thresholds low enough that pairs yield, break and
  * weld in a short run: pair plasticity, pair switching and the absorbing band. The restarted
  * run keeps the pair states, the counters and the energy ledger's sums bit for bit. */
 static void test_switching_restart_is_bit_identical(void **state)
