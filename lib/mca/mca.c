@@ -41,10 +41,6 @@ qf_status qf_mca_create(const qf_mca_config *cfg, qf_mca **out, char *msg, size_
     m->fusion.margin = QF_MCA_FUSE_MARGIN;
     qf_mca_coeffs_from(&m->cfg, &m->coeffs);
     if (m->coeffs.plastic) {
-        /* The return needs the trial stresses of every pair before any force: the step runs
-         * its stages as separate passes over the domain (a reach of n) and one step per pass. */
-        m->fusion.max_steps = 1;
-        m->min_reach = (size_t)(full.columns * full.rows);
         status = qf_mca_hardening_from_config(&m->curve, &m->cfg, msg, msg_size);
         if (status != QF_OK) {
             free(m);
@@ -353,7 +349,7 @@ static int between_steps(void *context, const mca_sweep *how, const mca_tally *t
  */
 static int plan_block(const qf_mca *m, double h, uint64_t left)
 {
-    if (m->fusion.max_steps <= 1 || m->coeffs.plastic ||
+    if (m->fusion.max_steps <= 1 ||
         m->scalars.step < m->fusion.single_steps_until ||
         m->core.drive_fn || !m->free_range || !m->next.valid || m->next.h != h || left < 2)
         return 1;

@@ -62,11 +62,10 @@ struct qf_mca {
     double *theta;       /* in-plane volumetric strain */
     /* With plasticity (NULL without): the equivalent plastic strain eps_p and the out-of-plane
      * plastic strain eps_p,zz of each automaton (state), the scale factor M and the mean
-     * stress of its last return, and the trial sigma_n and tau of each linked pair (scratch of
-     * the step, mca_plastic.c). */
+     * stress of its last return (scratch of the step, mca_plastic.c; the pairs' trial
+     * stresses are in the sweep's ring). */
     double *plastic_strain, *zz_plastic_strain;
     double *return_scale, *return_mean;
-    double *trial_sn, *trial_tau;
     mca_hardening curve; /* sigma_Y(eps_p), with plasticity */
     int32_t *ncount;     /* contacting pairs */
     unsigned char *kind;

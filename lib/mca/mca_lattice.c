@@ -17,8 +17,7 @@ void qf_mca_free_arrays(qf_mca *m)
 {
     double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,          m->fy,
                    m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays,
-                   m->plastic_strain, m->zz_plastic_strain, m->return_scale, m->return_mean,
-                   m->trial_sn, m->trial_tau};
+                   m->plastic_strain, m->zz_plastic_strain, m->return_scale, m->return_mean};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -125,10 +124,6 @@ qf_status qf_mca_build(qf_mca *m)
     bd->r0 = dalloc(cap, &ok);
     bd->th0 = dalloc(cap, &ok);
     bd->fields = MCA_BOND_FIELDS + (size_t)plastic * MCA_BOND_PLASTIC_FIELDS;
-    if (plastic) {
-        m->trial_sn = dalloc(cap, &ok);
-        m->trial_tau = dalloc(cap, &ok);
-    }
     bd->state = dalloc(bd->fields * cap, &ok);
     bd->backup = dalloc(bd->fields * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);

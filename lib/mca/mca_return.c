@@ -6,15 +6,15 @@
 
 void qf_mca_homogenised_stress(size_t count, const mca_pair_end *ends, double s[3])
 {
-    /* Branch q n times the traction S (sigma_n n + tau t), t = (-n_y, n_x), symmetrised. */
     double sxx = 0, syy = 0, sxy = 0;
     for (size_t k = 0; k < count; k++) {
         const mca_pair_end *e = &ends[k];
-        double a = e->normal_weight * e->sn, b = e->shear_weight * e->tau;
-        double nxy = e->nx * e->ny;
-        sxx += a * e->nx * e->nx - b * nxy;
-        syy += a * e->ny * e->ny + b * nxy;
-        sxy += a * nxy + 0.5 * b * (e->nx * e->nx - e->ny * e->ny);
+        double txx, tyy, txy;
+        qf_mca_love_weber_term(e->normal_weight * e->sn, e->shear_weight * e->tau, e->nx, e->ny,
+                               &txx, &tyy, &txy);
+        sxx += txx;
+        syy += tyy;
+        sxy += txy;
     }
     s[0] = sxx;
     s[1] = syy;
@@ -23,15 +23,24 @@ void qf_mca_homogenised_stress(size_t count, const mca_pair_end *ends, double s[
 
 double qf_mca_von_mises(const double stress[4])
 {
-    double dxy = stress[0] - stress[1], dyz = stress[1] - stress[3], dzx = stress[3] - stress[0];
-    return sqrt(0.5 * (dxy * dxy + dyz * dyz + dzx * dzx) + 3.0 * stress[2] * stress[2]);
+    return qf_mca_von_mises_of(stress[0], stress[1], stress[2], stress[3]);
 }
 
 void qf_mca_radial_return(const mca_hardening *curve, double G, double eps_p, double szz,
                           size_t count, const mca_pair_end *ends, mca_return *out)
 {
-    qf_mca_homogenised_stress(count, ends, out->stress);
-    out->stress[3] = szz;
+    double stress[4];
+    qf_mca_homogenised_stress(count, ends, stress);
+    stress[3] = szz;
+    qf_mca_return_stress(curve, G, eps_p, stress, out);
+}
+
+void qf_mca_return_stress(const mca_hardening *curve, double G, double eps_p,
+                          const double stress[4], mca_return *out)
+{
+    for (int k = 0; k < 4; k++)
+        out->stress[k] = stress[k];
+    double szz = stress[3];
     out->mean = (out->stress[0] + out->stress[1] + szz) / 3.0;
     out->von_mises = qf_mca_von_mises(out->stress);
     double yield = qf_mca_hardening_stress(curve, eps_p);

@@ -21,6 +21,7 @@
 #ifndef QF_MCA_RETURN_H
 #define QF_MCA_RETURN_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "mca_hardening.h"
@@ -49,6 +50,26 @@ typedef struct mca_return {
 /* Love-Weber stress of `count` pair ends: s[0..2] = sxx, syy, sxy, Pa. */
 void qf_mca_homogenised_stress(size_t count, const mca_pair_end *ends, double s[3]);
 
+/* The term of one pair end in the Love-Weber stress: the branch q n times the traction
+ * S (sigma_n n + tau t), t = (-n_y, n_x), symmetrised, with a = normal weight times sigma_n
+ * and b = shear weight times tau (the same for n and -n). Inline and written once: for
+ * qf_mca_homogenised_stress and for the pairs of a domain (mca_plastic_kernels.c). */
+static inline void qf_mca_love_weber_term(double a, double b, double nx, double ny, double *sxx,
+                                          double *syy, double *sxy)
+{
+    double nxy = nx * ny;
+    *sxx = a * nx * nx - b * nxy;
+    *syy = a * ny * ny + b * nxy;
+    *sxy = a * nxy + 0.5 * b * (nx * nx - ny * ny);
+}
+
+/* von Mises intensity of (sxx, syy, sxy, szz), Pa (inline for the domain's loop, as above). */
+static inline double qf_mca_von_mises_of(double sxx, double syy, double sxy, double szz)
+{
+    double dxy = sxx - syy, dyz = syy - szz, dzx = szz - sxx;
+    return sqrt(0.5 * (dxy * dxy + dyz * dyz + dzx * dzx) + 3.0 * sxy * sxy);
+}
+
 /* von Mises intensity of (sxx, syy, sxy, szz), Pa. */
 double qf_mca_von_mises(const double stress[4]);
 
@@ -63,6 +84,12 @@ double qf_mca_von_mises(const double stress[4]);
  */
 void qf_mca_radial_return(const mca_hardening *curve, double G, double eps_p, double szz,
                           size_t count, const mca_pair_end *ends, mca_return *out);
+
+/* The same return for the homogenised trial stress (sxx, syy, sxy, szz) = stress[0..3] formed
+ * by the caller (qf_mca_radial_return: from the pair ends; the domain: from its pairs' terms,
+ * mca_plastic.c). */
+void qf_mca_return_stress(const mca_hardening *curve, double G, double eps_p,
+                          const double stress[4], mca_return *out);
 
 /* The volume sum_j q_j S_j / 2 enclosed by the contact faces of an automaton's pairs (each
  * face with the centre: a triangle of base S_j/t_z and height q_j, times t_z); at full

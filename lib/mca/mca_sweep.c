@@ -307,6 +307,41 @@ static void clip(int64_t p, int64_t n, size_t *lo, size_t *hi)
     *hi = (size_t)z;
 }
 
+/* The stages of a step, a reach apart: drift, kinematics, strains, forces and gather; with
+ * the radial return, trial stresses, return and correction with the forces in place of the
+ * forces (plastic_stages). */
+#define ELASTIC_STAGES 4
+#define PLASTIC_STAGES 6
+
+static int64_t stages_of(int plastic) { return plastic ? PLASTIC_STAGES : ELASTIC_STAGES; }
+
+/* Stages 3 to 5 of a plastic step at chunk position q (mca_plastic.h): stage 3 the trial
+ * stresses of the pairs whose i end is in its chunk (the theta of both ends are known 2R
+ * behind the strains), stage 4 the return of the automata of its chunk (every pair of an
+ * automaton has its i end at most R ahead), stage 5 the corrections of the pairs of its chunk
+ * (both ends returned) and their forces from the corrected offsets. */
+static void plastic_stages(qf_mca *m, int64_t q, int64_t R, int stored, mca_tally *k)
+{
+    int64_t n = (int64_t)m->n;
+    size_t lo, hi;
+    clip(q - 3 * R, n, &lo, &hi);
+    if (lo < hi)
+        qf_mca_plastic_trial(m, lo, hi, stored);
+    clip(q - 4 * R, n, &lo, &hi);
+    if (lo < hi) {
+        int64_t last = qf_mca_plastic_return_automata(m, lo, hi);
+        k->last_return = last > k->last_return ? last : k->last_return;
+    }
+    clip(q - 5 * R, n, &lo, &hi);
+    if (lo < hi) {
+        /* The pairs of [lo, hi) have their ends in [lo, hi + R), which the returns have
+         * passed: none of them returned when the last one that did is before lo. */
+        if (k->last_return >= (int64_t)lo)
+            qf_mca_plastic_correct(m, lo, hi);
+        stage_forces(m, lo, hi, stored, &k->beyond, &k->active);
+    }
+}
+
 /*
  * The automata-index distance between the same stage of two consecutive steps of a fused
  * sweep (stage s of step t works on the chunk at p - t lag - s R): step t + 1 drifts an
@@ -318,7 +353,7 @@ static void clip(int64_t p, int64_t n, size_t *lo, size_t *hi)
 int64_t qf_mca_step_lag(const qf_mca *m)
 {
     int64_t top = m->coeffs.friction ? (int64_t)m->ntop : 0;
-    return 4 * (int64_t)m->reach + SWEEP_CHUNK + top;
+    return stages_of(m->coeffs.plastic) * (int64_t)m->reach + SWEEP_CHUNK + top;
 }
 
 /* Ends step t of a fused sweep (the caller's between_steps: the top's closing update, the
@@ -361,13 +396,14 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
         return how->fused ? -1 : 0;
     }
     for (int t = 0; t < steps; t++)
-        tally[t] = (mca_tally){.ymax = -HUGE_VAL};
-    for (int64_t p = 0; p - lag * (steps - 1) - 4 * R < n; p += SWEEP_CHUNK) {
+        tally[t] = (mca_tally){.ymax = -HUGE_VAL, .last_return = -1};
+    int64_t last = stages_of(how->plastic_return) * R; /* the gather's distance */
+    for (int64_t p = 0; p - lag * (steps - 1) - last < n; p += SWEEP_CHUNK) {
         for (int t = 0; t < steps; t++) {
             int64_t q = p - lag * t;
             if (q + SWEEP_CHUNK <= 0)
                 break; /* this step and the later ones have not started */
-            if (q - 4 * R >= n)
+            if (q - last >= n)
                 continue; /* done */
             mca_tally *k = &tally[t];
             clip(q, n, &lo, &hi);
@@ -379,14 +415,14 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
             clip(q - 2 * R, n, &lo, &hi);
             if (lo < hi)
                 stage_strains(m, lo, hi, !how->kinematics);
-            /* With a reach of n (plasticity) the stages are separate passes: every trial
-             * stress is known when the forces begin, where the automata return. */
-            if (how->plastic_return && q - 3 * R <= 0 && q - 3 * R + SWEEP_CHUNK > 0)
-                qf_mca_plastic_return(m, !how->kinematics);
-            clip(q - 3 * R, n, &lo, &hi);
-            if (lo < hi)
-                stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
-            clip(q - 4 * R, n, &lo, &hi);
+            if (how->plastic_return) {
+                plastic_stages(m, q, R, !how->kinematics, k);
+            } else {
+                clip(q - 3 * R, n, &lo, &hi);
+                if (lo < hi)
+                    stage_forces(m, lo, hi, !how->kinematics, &k->beyond, &k->active);
+            }
+            clip(q - last, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
             if (how->fused && hi == (size_t)n && lo < hi && end_step(how, k, t))
@@ -447,7 +483,7 @@ void qf_mca_pair_stresses(qf_mca *m)
 }
 
 /* The shift between the ring's arrays, doubles (see qf_mca_size_ring): 72 doubles = 9 cache
- * lines, so that the six arrays start at six different offsets in a page. */
+ * lines, so that the arrays (six, eight with plasticity) start at different offsets in a page. */
 #define RING_STAGGER 72
 
 /* Smallest power of two >= v. */
@@ -471,13 +507,17 @@ qf_status qf_mca_size_ring(qf_mca *m)
 {
     mca_bonds *bd = &m->bond;
     size_t steps = m->fusion.max_steps > 1 ? (size_t)m->fusion.max_steps : 1;
-    size_t n = m->n, w = 2 * m->reach + 2 * SWEEP_CHUNK + (steps - 1) * (size_t)qf_mca_step_lag(m);
+    int plastic = m->coeffs.plastic != 0;
+    size_t forces_stage = (size_t)stages_of(plastic) - 1;
+    size_t n = m->n, w = (forces_stage - 1) * m->reach + 2 * SWEEP_CHUNK +
+                         (steps - 1) * (size_t)qf_mca_step_lag(m);
     size_t need = 1;
-    /* A pair's r, eps and u_t are in the ring from stage 1 (at its i end) to stage 3 (at its
-     * i end, with stage 2 at its later end in between), its forces from stage 3 to stage 4 at
-     * its later end: in both rings, pairs whose i ends are less than 2R + B apart (B the
-     * chunk) are in flight together and must not share a slot; in a fused sweep, those of
-     * the steps (steps - 1) lags behind as well. */
+    /* A pair's r, eps and u_t are in the ring from stage 1 (at its i end) to the forces (stage
+     * 3, with plasticity 5, at its i end; the stages between read them at its later end), its
+     * forces from there to the gather at its later end, its trial stresses (plasticity) from
+     * stage 3 to the correction at stage 5: pairs whose i ends are less than (forces - 1) R + B
+     * apart (B the chunk) are in flight together and must not share a slot; in a fused sweep,
+     * those of the steps (steps - 1) lags behind as well. */
     for (size_t k = 0; k < n; k++) {
         size_t z = k + w < n ? k + w : n;
         size_t c = (size_t)(bd->start[z] - bd->start[k]);
@@ -487,27 +527,29 @@ qf_status qf_mca_size_ring(qf_mca *m)
     }
     size_t ring = pow2_at_least(need);
     if (ring > bd->ring_mask + 1 || !bd->ring_fx) {
-        /* One block for the six arrays, each RING_STAGGER doubles further into a page than
+        /* One block for the arrays, each RING_STAGGER doubles further into a page than
          * the one before: arrays of a power-of-two size would otherwise start at the same
          * offset in a page, and the sweep's stores to one and loads from another would
          * collide in the processor's 4 KiB address check. Slot ring (entries 2 ring,
          * 2 ring + 1 of the forces) stays +0: the padding slots' entry. */
-        size_t len[6] = {2 * ring + 2, 2 * ring + 2, ring + 1, ring + 1, ring + 1, ring + 1};
-        size_t total = 0;
-        for (int k = 0; k < 6; k++)
-            total += len[k] + RING_STAGGER;
+        double **to[] = {&bd->ring_fx,    &bd->ring_fy,    &bd->ring_torque,  &bd->ring_eps,
+                         &bd->ring_ut,    &bd->ring_r,     &bd->ring_sn,      &bd->ring_tau,
+                         &bd->ring_lw_xx, &bd->ring_lw_yy, &bd->ring_lw_xy,   &bd->ring_volume};
+        /* Six arrays for the elastic step, the trial stresses and the terms the return sums
+         * with plasticity (mca_pairs.h); the forces' two entries per slot. */
+        size_t arrays = plastic ? sizeof to / sizeof to[0] : 6, total = 0;
+        for (size_t k = 0; k < arrays; k++)
+            total += (k < 2 ? 2 * ring + 2 : ring + 1) + RING_STAGGER;
         double *block = calloc(total, sizeof(double));
         if (!block) {
             m->ring_too_small = 1; /* the old ring is too small for the reach: no sweep runs */
             return QF_ERR_OUT_OF_MEMORY;
         }
         free(bd->ring_fx); /* the block of the previous ring */
-        double **to[6] = {&bd->ring_fx,  &bd->ring_fy, &bd->ring_torque,
-                          &bd->ring_eps, &bd->ring_ut, &bd->ring_r};
         double *at = block;
-        for (int k = 0; k < 6; k++) {
+        for (size_t k = 0; k < arrays; k++) {
             *to[k] = at;
-            at += len[k] + RING_STAGGER;
+            at += (k < 2 ? 2 * ring + 2 : ring + 1) + RING_STAGGER;
         }
         bd->ring_mask = ring - 1;
     }

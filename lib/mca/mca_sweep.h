@@ -17,6 +17,8 @@ typedef struct mca_tally {
     double moved2;       /* the largest squared displacement since the rebuild at the
                           * positions the next step's drift will give (free automata) */
     double stride2;      /* the largest squared displacement of that drift */
+    int64_t last_return; /* plasticity: the last automaton the step has returned so far (-1:
+                          * none; the pairs before it need no correction) */
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else

@@ -10,6 +10,7 @@ lib_sources += files(
   'mca_testing.c',
   'mca_hardening.c',
   'mca_return.c',
+  'mca_plastic_kernels.c',
   'mca_plastic.c',
   'mca.c',
   'mca_observe.c',

@@ -7,7 +7,7 @@
  * step, or that blows up, is run again step by step from the start of the call; with the
  * planner's safety margin off (fuse_margin = 0) that happens often, and must change nothing
  * either. Each check also asserts that fused blocks did run, so that it cannot pass by
- * never fusing.
+ * never fusing. With plasticity the same holds with automata yielding inside the blocks.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -23,7 +23,8 @@ typedef struct setup {
     double velocity, noise, skin_fraction; /* skin as a fraction of d; 0: the default */
 } setup;
 
-static qf_mca *make(const setup *u, int fuse, double margin)
+/* With plastic, plasticity = radial_return (the default grade). */
+static qf_mca *make_with(const setup *u, int fuse, double margin, int plastic)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
@@ -37,12 +38,17 @@ static qf_mca *make(const setup *u, int fuse, double margin)
     c.velocity_noise = u->noise;
     if (u->skin_fraction > 0)
         c.skin = u->skin_fraction * c.diameter;
+    if (plastic)
+        assert_status(qf_mca_config_set_string(&c, "plasticity", "radial_return"), QF_OK,
+                      c.last_error);
     qf_mca *m = NULL;
     char msg[QF_ERROR_MESSAGE_SIZE];
     assert_status(qf_mca_create(&c, &m, msg, sizeof msg), QF_OK, msg);
     assert_status(qf_mca_testing_set_fusion(m, fuse, margin), QF_OK, "fuse steps");
     return m;
 }
+
+static qf_mca *make(const setup *u, int fuse, double margin) { return make_with(u, fuse, margin, 0); }
 
 static uint64_t hash_of(const qf_mca *m)
 {
@@ -79,11 +85,11 @@ static void assert_same(const qf_mca *a, const qf_mca *b)
 /* `steps` steps in calls of `per_call` with fused blocks of up to `fuse` steps against one
  * step per call without fusion. With the margin, most steps are fused; without it, blocks
  * fail and are run again (the call then goes on step by step). */
-static void fused_against_single(const setup *u, int fuse, double margin, uint64_t steps,
-                                 uint64_t per_call, int overlap)
+static void compare_fused(const setup *u, int fuse, double margin, uint64_t steps,
+                          uint64_t per_call, int overlap, int plastic)
 {
-    qf_mca *a = make(u, fuse, margin);
-    qf_mca *b = make(u, 1, margin);
+    qf_mca *a = make_with(u, fuse, margin, plastic);
+    qf_mca *b = make_with(u, 1, margin, plastic);
     for (uint64_t done = 0; done < steps; done += per_call)
         assert_status(qf_mca_step(a, per_call), QF_OK, qf_mca_last_error(a));
     for (uint64_t k = 0; k < steps; k++)
@@ -105,6 +111,12 @@ static void fused_against_single(const setup *u, int fuse, double margin, uint64
     assert_same(a, b);
     qf_mca_destroy(a);
     qf_mca_destroy(b);
+}
+
+static void fused_against_single(const setup *u, int fuse, double margin, uint64_t steps,
+                                 uint64_t per_call, int overlap)
+{
+    compare_fused(u, fuse, margin, steps, per_call, overlap, 0);
 }
 
 static void test_fused_same_bits(void **state)
@@ -149,6 +161,85 @@ static void test_failed_blocks_rerun_same_bits(void **state)
     const setup deep = {"friction", 30, 300, 1, 1, 200.0, 50.0, 0.02};
     fused_against_single(&deep, 4, 0.0, 200, 200, 1);
     fused_against_single(&deep, 4, QF_MCA_FUSE_MARGIN, 200, 200, 1);
+}
+
+/* Automata of m with a plastic strain, and whether some changed since `before` (n values). */
+static size_t yielded(const qf_mca *m, const double *before, size_t n, int *changed)
+{
+    static double ep[20000];
+    size_t count = 0, with = 0;
+    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, ep, 20000, &count), QF_OK, "copy");
+    assert_true(count == n);
+    *changed = 0;
+    for (size_t k = 0; k < count; k++) {
+        with += ep[k] > 0;
+        *changed |= before && ep[k] != before[k];
+    }
+    return with;
+}
+
+/* With plasticity, fused blocks (the return and the corrections as two more stages of the
+ * sweep, a reach apart) against single steps, against split calls and against the stages as
+ * separate passes over the whole domain; in set-ups where automata yield inside the blocks
+ * (the default grade under fast, noisy automata) and some stay elastic. */
+static void test_plastic_same_bits(void **state)
+{
+    (void)state;
+    const setup narrow = {"friction", 23, 17, 1, 1, 10.0, 20.0, 0};
+    const setup deep = {"friction", 30, 300, 1, 1, 10.0, 20.0, 0};
+    const setup block = {"periodic", 10, 8, 1, 1, 0.0, 20.0, 0};
+    const setup busy = {"friction", 16, 10, 1, 1, 200.0, 50.0, 0.02};
+    static double before[9000];
+    size_t count = 0;
+    {
+        /* yielding starts within the first blocks and goes on in the later ones */
+        qf_mca *a = make_with(&narrow, 4, QF_MCA_FUSE_MARGIN, 1);
+        assert_status(qf_mca_step(a, 200), QF_OK, qf_mca_last_error(a));
+        assert_status(qf_mca_copy_array(a, QF_MCA_PLASTIC_STRAIN, before, 9000, &count), QF_OK,
+                      "copy");
+        assert_status(qf_mca_step(a, 200), QF_OK, qf_mca_last_error(a));
+        int changed;
+        size_t with = yielded(a, before, count, &changed);
+        print_message("# plastic narrow: %zu of %zu automata yielded after 400 steps\n", with,
+                      count);
+        assert_true(changed && with > count / 10 && with < count);
+        qf_mca_destroy(a);
+    }
+    compare_fused(&narrow, 4, QF_MCA_FUSE_MARGIN, 600, 600, 0, 1);
+    compare_fused(&narrow, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 400, 100, 0, 1);
+    compare_fused(&deep, 4, QF_MCA_FUSE_MARGIN, 300, 300, 1, 1);
+    compare_fused(&block, 4, QF_MCA_FUSE_MARGIN, 300, 300, 0, 1);
+    compare_fused(&busy, QF_MCA_FUSE_MAX, 0.0, 300, 50, 0, 1); /* reruns */
+    /* Calls of qf_mca_advance that end with a shorter step, fused and step by step. */
+    qf_mca *a = make_with(&narrow, 4, QF_MCA_FUSE_MARGIN, 1);
+    qf_mca *b = make_with(&narrow, 1, QF_MCA_FUSE_MARGIN, 1);
+    double dt = qf_mca_testing_info(a).dt;
+    for (int k = 0; k < 3; k++) {
+        assert_status(qf_mca_advance(a, 123.4 * dt), QF_OK, qf_mca_last_error(a));
+        assert_status(qf_mca_advance(b, 123.4 * dt), QF_OK, qf_mca_last_error(b));
+    }
+    assert_true(qf_mca_testing_info(a).fused_steps > 300);
+    assert_int_equal(hash_of(a), hash_of(b));
+    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
+    qf_mca_destroy(a);
+    qf_mca_destroy(b);
+    /* The stages as separate passes over the whole domain (a reach of n: every automaton's
+     * trial stress, then every return, then every correction) against the fused sweep. */
+    const setup *where[2] = {&narrow, &deep};
+    for (int w = 0; w < 2; w++) {
+        qf_mca *fused = make_with(where[w], 4, QF_MCA_FUSE_MARGIN, 1);
+        qf_mca *passes = make_with(where[w], 1, QF_MCA_FUSE_MARGIN, 1);
+        mca_testing_info info = qf_mca_testing_info(passes);
+        assert_status(qf_mca_testing_rebuild(passes, info.automata), QF_OK, "separate passes");
+        assert_int_equal(qf_mca_testing_hash(fused), qf_mca_testing_hash(passes));
+        assert_status(qf_mca_step(fused, 300), QF_OK, qf_mca_last_error(fused));
+        assert_status(qf_mca_step(passes, 300), QF_OK, qf_mca_last_error(passes));
+        assert_true(qf_mca_testing_info(fused).fused_steps > 150);
+        assert_true(qf_mca_testing_info(passes).reach >= info.automata);
+        assert_int_equal(qf_mca_testing_hash(fused), qf_mca_testing_hash(passes));
+        qf_mca_destroy(fused);
+        qf_mca_destroy(passes);
+    }
 }
 
 typedef struct watch {
@@ -310,6 +401,7 @@ int main(void)
         cmocka_unit_test(test_advance_same_bits),
         cmocka_unit_test(test_errors_same_as_single),
         cmocka_unit_test(test_lost_same_as_single),
+        cmocka_unit_test(test_plastic_same_bits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
