@@ -48,6 +48,10 @@ typedef struct mca_cells {
 #define MCA_BOND_FIELDS 6
 #define MCA_BOND_PLASTIC_FIELDS 2
 
+/* Entries per slot of the sweep's ring for the return's terms of a pair (xx, yy, xy, volume),
+ * next to each other: an automaton reads them of its pairs' slots. */
+#define MCA_RING_TERMS 4
+
 /* The linked pairs as a structure of arrays: the hot loops stream them and the compiler
  * vectorises them. The list is kept in increasing order of the i end (the sweep of
  * mca_sweep.c walks it with the automata; qf_mca_index_bonds refuses another order). Part 1
@@ -84,12 +88,12 @@ typedef struct mca_bonds {
     double *ring_fx, *ring_fy, *ring_torque;
     double *ring_eps, *ring_ut, *ring_r; /* r, eps and u_t of pair b in slot b & ring_mask (+0 at
                                           * slot ring: the padding pair's strain) */
-    /* With plasticity, in slot b & ring_mask: the trial sigma_n and tau of pair b, and what
-     * the return sums over an automaton's pairs (mca_plastic_kernels.h): the pair's
-     * Love-Weber term times the volume (xx, yy, xy) and its share of the volume its ends'
-     * contact faces enclose (+0 at slot ring: the padding pair's). */
-    double *ring_sn, *ring_tau;
-    double *ring_lw_xx, *ring_lw_yy, *ring_lw_xy, *ring_volume;
+    /* With plasticity, in slot b & ring_mask: the trial sigma_n and tau of pair b, and at
+     * ring_terms[MCA_RING_TERMS b ...] what the return sums over an automaton's pairs
+     * (mca_plastic_kernels.h): the pair's Love-Weber term times the volume (xx, yy, xy) and
+     * its share of the volume its ends' contact faces enclose (+0 at slot ring: the padding
+     * pair's). */
+    double *ring_sn, *ring_tau, *ring_terms;
     size_t ring_mask;                    /* ring size - 1, a power of two minus one */
     /* Per automaton k, its pairs in increasing pair index in QF_MCA_MAX_BONDS slots:
      * inc[6k + s] holds 2b + 1 where k is the pair's j end, 2b where it is the i end; unused

@@ -47,10 +47,7 @@ void qf_mca_plastic_trial(qf_mca *m, size_t lo, size_t hi, int stored)
                               .S = m->coeffs.S};
         mca_trial_output out = {.sn = bd->ring_sn + slot,
                                 .tau = bd->ring_tau + slot,
-                                .lw_xx = bd->ring_lw_xx + slot,
-                                .lw_yy = bd->ring_lw_yy + slot,
-                                .lw_xy = bd->ring_lw_xy + slot,
-                                .volume = bd->ring_volume + slot};
+                                .terms = bd->ring_terms + MCA_RING_TERMS * slot};
         qf_mca_trial_stresses(cnt, &in, &out);
         b += cnt;
     }
@@ -67,61 +64,43 @@ double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, si
     const mca_bonds *bd = &m->bond;
     double volume = 0.0;
     for (int q = 0; q < bd->nlinks[k]; q++)
-        volume += 0.25 * r[((size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1) & mask] *
-                  m->coeffs.S;
+        volume += qf_mca_face_volume(
+            r[((size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1) & mask], m->coeffs.S);
     return volume;
 }
 
-/* The trial stress (sxx, syy, sxy, szz) of automaton k with linked pairs: the Love-Weber
- * average of its pairs as the readout forms it, (r/2) S on the normal and (r0/2) S on the
- * shear traction (the terms qf_mca_plastic_trial left in the ring), over the volume V its
- * contact faces enclose (sum of (r/2) S/2, the bits of qf_mca_automaton_volume), so that the
- * return keeps the pressure at any coordination (docs/mca-plasticity.md), and
- * sigma_zz = lambda theta - 2G eps_p,zz. */
-static void trial_stress(const qf_mca *m, size_t k, double stress[4])
-{
-    const mca_bonds *bd = &m->bond;
-    const int32_t *entry = bd->ring_inc + QF_MCA_MAX_BONDS * k;
-    double volume = 0.0, xx = 0.0, yy = 0.0, xy = 0.0;
-    for (int q = 0; q < QF_MCA_MAX_BONDS; q++) { /* in incidence order; padding slots +0 */
-        size_t slot = (size_t)(entry[q] >> 1);
-        volume += bd->ring_volume[slot];
-        xx += bd->ring_lw_xx[slot];
-        yy += bd->ring_lw_yy[slot];
-        xy += bd->ring_lw_xy[slot];
-    }
-    double per_volume = 1.0 / volume;
-    stress[0] = xx * per_volume;
-    stress[1] = yy * per_volume;
-    stress[2] = xy * per_volume;
-    stress[3] = qf_mca_zz_stress(m, k);
-}
+/* Automata per piece of the return: the chunk of the sweep (mca_sweep.c) in one piece. */
+#define RETURN_PIECE 1024
 
 int64_t qf_mca_plastic_return_automata(qf_mca *m, size_t lo, size_t hi)
 {
     const mca_bonds *bd = &m->bond;
     int64_t last = -1;
-    for (size_t k = lo; k < hi; k++) {
-        m->return_scale[k] = 1.0;
-        m->return_mean[k] = 0.0;
-        if (bd->nlinks[k] == 0)
-            continue; /* nothing to average: elastic */
-        double s[4];
-        trial_stress(m, k, s);
-        /* The elastic test of qf_mca_return_stress first, inline: most automata pass it. */
-        double eps_p = m->plastic_strain[k];
-        if (qf_mca_von_mises_of(s[0], s[1], s[2], s[3]) <= qf_mca_hardening_stress(&m->curve,
-                                                                                   eps_p)) {
-            m->return_mean[k] = (s[0] + s[1] + s[3]) / 3.0;
-            continue;
+    for (size_t a = lo; a < hi; a += RETURN_PIECE) {
+        size_t z = hi - a < RETURN_PIECE ? hi : a + RETURN_PIECE;
+        /* The trial stress of each automaton: the Love-Weber average of its pairs as the
+         * readout forms it, (r/2) S on the normal and (r0/2) S on the shear traction (the
+         * terms qf_mca_plastic_trial left in the ring), over the volume V its contact faces
+         * enclose (sum of (r/2) S/2, the bits of qf_mca_automaton_volume), so that the return
+         * keeps the pressure at any coordination (docs/mca-plasticity.md). */
+        double stress[4 * RETURN_PIECE];
+        qf_mca_automaton_stresses(a, z, bd->ring_inc, bd->ring_terms, m->theta,
+                                  m->zz_plastic_strain, m->coeffs.lambda, m->coeffs.G, stress);
+        size_t returns = qf_mca_elastic_test(z - a, stress, bd->nlinks + a, m->plastic_strain + a,
+                                             &m->curve, m->return_scale + a, m->return_mean + a);
+        for (size_t k = a; returns && k < z; k++) {
+            if (m->return_scale[k] != 0.0)
+                continue; /* elastic */
+            mca_return ret; /* a NaN comes here and out as NaN */
+            double eps_p = m->plastic_strain[k];
+            qf_mca_return_stress(&m->curve, m->coeffs.G, eps_p, stress + 4 * (k - a), &ret);
+            m->return_scale[k] = ret.scale;
+            m->return_mean[k] = ret.mean;
+            m->plastic_strain[k] = eps_p + ret.plastic_increment;
+            m->zz_plastic_strain[k] += ret.zz_plastic_increment;
+            last = (int64_t)k;
+            returns--;
         }
-        mca_return ret; /* a NaN comes here and out as NaN */
-        qf_mca_return_stress(&m->curve, m->coeffs.G, eps_p, s, &ret);
-        m->return_scale[k] = ret.scale;
-        m->return_mean[k] = ret.mean;
-        m->plastic_strain[k] = eps_p + ret.plastic_increment;
-        m->zz_plastic_strain[k] += ret.zz_plastic_increment;
-        last = (int64_t)k;
     }
     return last;
 }

@@ -15,6 +15,10 @@
 
 #define QF_MULTIVERSIONED QF_MCA_MULTIVERSIONED
 
+/* The four terms of a pair for the return (mca_pairs.h) as one vector of the compiler's
+ * vector extension (GCC, Clang): its + is four IEEE additions, one per element. */
+typedef double mca_terms __attribute__((vector_size(MCA_RING_TERMS * sizeof(double))));
+
 /* a where c is 1, b where it is 0, bit for bit. */
 static inline double choose(double a, double b, int c)
 {
@@ -35,9 +39,8 @@ static void trial_stresses(size_t count, const int32_t *restrict bi, const int32
                            const double *restrict dist, const double *restrict nx,
                            const double *restrict ny, const double *restrict eps_p,
                            const double *restrict u_p, double *restrict sn,
-                           double *restrict tau, double *restrict lw_xx, double *restrict lw_yy,
-                           double *restrict lw_xy, double *restrict volume, double G2,
-                           double hl, double S)
+                           double *restrict tau, double *restrict terms, double G2, double hl,
+                           double S)
 {
     for (size_t b = 0; b < count; b++) {
         double s_n = mca_law_plastic_normal_stress(G2, hl, eps[b], eps_p[b], theta[bi[b]],
@@ -49,16 +52,70 @@ static void trial_stresses(size_t count, const int32_t *restrict bi, const int32
          * n n and n t are even in n) and its share of that volume (qf_mca_automaton_volume's
          * term). */
         double a = 0.5 * dist[b] * S * s_n, c = 0.5 * r0[b] * S * t;
-        qf_mca_love_weber_term(a, c, nx[b], ny[b], &lw_xx[b], &lw_yy[b], &lw_xy[b]);
-        volume[b] = 0.25 * dist[b] * S;
+        double *term = terms + MCA_RING_TERMS * b;
+        qf_mca_love_weber_term(a, c, nx[b], ny[b], &term[0], &term[1], &term[2]);
+        term[3] = qf_mca_face_volume(dist[b], S);
     }
 }
 
 void qf_mca_trial_stresses(size_t count, const mca_trial_input *in, const mca_trial_output *out)
 {
     trial_stresses(count, in->i, in->j, in->theta, in->r0, in->eps, in->ut, in->r, in->nx, in->ny,
-                   in->eps_p, in->u_p, out->sn, out->tau, out->lw_xx, out->lw_yy, out->lw_xy,
-                   out->volume, in->G2, in->hl, in->S);
+                   in->eps_p, in->u_p, out->sn, out->tau, out->terms, in->G2, in->hl, in->S);
+}
+
+QF_MULTIVERSIONED
+void qf_mca_automaton_stresses(size_t lo, size_t hi, const int32_t *restrict ring_inc,
+                               const double *restrict terms, const double *restrict theta,
+                               const double *restrict zz_plastic_strain, double lambda, double G,
+                               double *restrict stress)
+{
+    for (size_t k = lo; k < hi; k++) {
+        const int32_t *entry = ring_inc + QF_MCA_MAX_BONDS * k;
+        /* xx, yy, xy, volume as one vector: four sums, each in incidence order (the padding
+         * slots add +0), as four scalar sums would give them. */
+        mca_terms acc = {0.0, 0.0, 0.0, 0.0};
+        for (int q = 0; q < QF_MCA_MAX_BONDS; q++) {
+            mca_terms term;
+            memcpy(&term, terms + MCA_RING_TERMS * (size_t)(entry[q] >> 1), sizeof term);
+            acc += term;
+        }
+        double sum[MCA_RING_TERMS];
+        memcpy(sum, &acc, sizeof sum);
+        double per_volume = 1.0 / sum[3], *s = stress + 4 * (k - lo);
+        s[0] = sum[0] * per_volume;
+        s[1] = sum[1] * per_volume;
+        s[2] = sum[2] * per_volume;
+        s[3] = lambda * theta[k] - 2.0 * G * zz_plastic_strain[k]; /* qf_mca_zz_stress */
+    }
+}
+
+QF_MULTIVERSIONED
+size_t qf_mca_elastic_test(size_t count, const double *restrict stress,
+                           const int32_t *restrict nlinks, const double *restrict eps_p,
+                           const mca_hardening *restrict curve, double *restrict scale,
+                           double *restrict mean)
+{
+    double e1 = curve->plastic_strain[1], e2 = curve->plastic_strain[2];
+    double e0 = curve->plastic_strain[0];
+    double y0 = curve->yield_stress[0], y1 = curve->yield_stress[1], y2 = curve->yield_stress[2];
+    double h0 = curve->modulus[0], h1 = curve->modulus[1], h2 = curve->modulus[2];
+    size_t returns = 0;
+    for (size_t k = 0; k < count; k++) {
+        const double *s = stress + 4 * k;
+        double von_mises = qf_mca_von_mises_of(s[0], s[1], s[2], s[3]);
+        /* qf_mca_hardening_stress: sigma_Y on the segment of eps_p (a NaN: beyond C) */
+        double ep = eps_p[k];
+        int past_b = !(ep < e1), past_c = !(ep < e2);
+        double yield = choose(y2 + h2 * (ep - e2),
+                              choose(y1 + h1 * (ep - e1), y0 + h0 * (ep - e0), past_b), past_c);
+        int linked = nlinks[k] != 0;
+        int elastic = (von_mises <= yield) | !linked; /* a NaN is not */
+        scale[k] = choose(1.0, 0.0, elastic);
+        mean[k] = keep_if((s[0] + s[1] + s[3]) / 3.0, linked);
+        returns += (size_t)!elastic;
+    }
+    return returns;
 }
 
 QF_MULTIVERSIONED

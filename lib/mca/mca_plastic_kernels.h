@@ -10,6 +10,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "mca_hardening.h"
+#include "mca_pairs.h"
+
 
 /* What the trial stresses of a run of linked pairs read (each array at the run's first pair:
  * the pairs' ends, r0, strains, u_t, distances, normals and offsets) and write (the ring's
@@ -20,7 +23,8 @@ typedef struct mca_trial_input {
     double G2, hl, S; /* 2G, lambda/2, the face area */
 } mca_trial_input;
 typedef struct mca_trial_output {
-    double *sn, *tau, *lw_xx, *lw_yy, *lw_xy, *volume;
+    double *sn, *tau;
+    double *terms; /* MCA_RING_TERMS per pair (mca_pairs.h) */
 } mca_trial_output;
 
 /* Trial sigma_n and tau of linked pairs [0, count) from the total law with their offsets
@@ -28,6 +32,25 @@ typedef struct mca_trial_output {
  * (qf_mca_love_weber_term of the tractions times (r/2) S and (r0/2) S) and its share (r/4) S
  * of the volume its ends' contact faces enclose. */
 void qf_mca_trial_stresses(size_t count, const mca_trial_input *in, const mca_trial_output *out);
+
+/* The trial stress (sxx, syy, sxy, szz) of each automaton k of [lo, hi) with linked pairs into
+ * stress[4 (k - lo) ...]: the sums of its pairs' terms (in its incidence slots' ring entries,
+ * ring_inc; the padding slots' entry holds +0) over the volume they enclose, and
+ * sigma_zz = lambda theta - 2G eps_p,zz. An automaton without pairs gets NaN in plane. */
+void qf_mca_automaton_stresses(size_t lo, size_t hi, const int32_t *restrict ring_inc,
+                               const double *restrict terms, const double *restrict theta,
+                               const double *restrict zz_plastic_strain, double lambda, double G,
+                               double *restrict stress);
+
+/* The elastic test of qf_mca_return_stress for automata [0, count) with trial stresses
+ * stress[4 k ...], linked pairs nlinks[k] and plastic strains eps_p[k]: the von Mises stress
+ * at most sigma_Y(eps_p), with the same operations. An elastic automaton, or one without
+ * linked pairs, gets scale[k] = 1 and mean[k] its mean stress (0 without pairs); the others
+ * (a NaN included) scale[k] = 0, for the caller's return. Returns how many those are. */
+size_t qf_mca_elastic_test(size_t count, const double *restrict stress,
+                           const int32_t *restrict nlinks, const double *restrict eps_p,
+                           const mca_hardening *restrict curve, double *restrict scale,
+                           double *restrict mean);
 
 /* The corrections of linked pairs [0, count): each takes the offsets of its more-yielded
  * end (qf_mca_pair_yielding_end, qf_mca_pair_plastic_offsets) unless both ends are elastic

@@ -91,6 +91,10 @@ void qf_mca_radial_return(const mca_hardening *curve, double G, double eps_p, do
 void qf_mca_return_stress(const mca_hardening *curve, double G, double eps_p,
                           const double stress[4], mca_return *out);
 
+/* The share (r/4) S of a pair at distance r with face area S in the volume its ends'
+ * contact faces enclose (qf_mca_automaton_volume, the terms of the domain's return). */
+static inline double qf_mca_face_volume(double r, double S) { return 0.25 * r * S; }
+
 /* The volume sum_j q_j S_j / 2 enclosed by the contact faces of an automaton's pairs (each
  * face with the centre: a triangle of base S_j/t_z and height q_j, times t_z); at full
  * coordination it is the hexagonal cell's, (sqrt(3)/2) d^2 t_z. */

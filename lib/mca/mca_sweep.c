@@ -532,14 +532,15 @@ qf_status qf_mca_size_ring(qf_mca *m)
          * offset in a page, and the sweep's stores to one and loads from another would
          * collide in the processor's 4 KiB address check. Slot ring (entries 2 ring,
          * 2 ring + 1 of the forces) stays +0: the padding slots' entry. */
-        double **to[] = {&bd->ring_fx,    &bd->ring_fy,    &bd->ring_torque,  &bd->ring_eps,
-                         &bd->ring_ut,    &bd->ring_r,     &bd->ring_sn,      &bd->ring_tau,
-                         &bd->ring_lw_xx, &bd->ring_lw_yy, &bd->ring_lw_xy,   &bd->ring_volume};
-        /* Six arrays for the elastic step, the trial stresses and the terms the return sums
-         * with plasticity (mca_pairs.h); the forces' two entries per slot. */
+        double **to[] = {&bd->ring_fx, &bd->ring_fy, &bd->ring_torque, &bd->ring_eps,
+                         &bd->ring_ut, &bd->ring_r,  &bd->ring_sn,     &bd->ring_tau,
+                         &bd->ring_terms};
+        /* Entries per slot: the forces on both ends, the return's terms (mca_pairs.h). Six
+         * arrays for the elastic step; the trial stresses and the terms with plasticity. */
+        const size_t per_slot[] = {2, 2, 1, 1, 1, 1, 1, 1, MCA_RING_TERMS};
         size_t arrays = plastic ? sizeof to / sizeof to[0] : 6, total = 0;
         for (size_t k = 0; k < arrays; k++)
-            total += (k < 2 ? 2 * ring + 2 : ring + 1) + RING_STAGGER;
+            total += per_slot[k] * (ring + 1) + RING_STAGGER;
         double *block = calloc(total, sizeof(double));
         if (!block) {
             m->ring_too_small = 1; /* the old ring is too small for the reach: no sweep runs */
@@ -549,7 +550,7 @@ qf_status qf_mca_size_ring(qf_mca *m)
         double *at = block;
         for (size_t k = 0; k < arrays; k++) {
             *to[k] = at;
-            at += (k < 2 ? 2 * ring + 2 : ring + 1) + RING_STAGGER;
+            at += per_slot[k] * (ring + 1) + RING_STAGGER;
         }
         bd->ring_mask = ring - 1;
     }
