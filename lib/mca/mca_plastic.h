@@ -26,8 +26,9 @@ void qf_mca_plastic_correct(qf_mca *m, size_t lo, size_t hi);
 
 /* The volume V that automaton k's contact faces enclose, sum of (r/2) S/2 over its linked
  * pairs in incidence order, with the pair distances r[b & mask] (the sweep's ring, or the
- * stored distances with mask = SIZE_MAX): the volume its return averages over and its
- * out-of-plane energy is counted in, so that the two agree bit for bit. */
+ * stored distances with mask = SIZE_MAX): the volume its out-of-plane energy is counted in.
+ * The return averages over the same sum of the same terms (qf_mca_face_volume, in incidence
+ * order), so that the two agree bit for bit. */
 double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, size_t k);
 
 /* The out-of-plane stress lambda theta - 2G eps_p,zz of automaton k, Pa (plane strain; the

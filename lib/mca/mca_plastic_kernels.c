@@ -104,7 +104,8 @@ size_t qf_mca_elastic_test(size_t count, const double *restrict stress,
     for (size_t k = 0; k < count; k++) {
         const double *s = stress + 4 * k;
         double von_mises = qf_mca_von_mises_of(s[0], s[1], s[2], s[3]);
-        /* qf_mca_hardening_stress: sigma_Y on the segment of eps_p (a NaN: beyond C) */
+        /* qf_mca_hardening_stress in branch-free form: sigma_Y on the segment of eps_p (a
+         * NaN: beyond C), the same expression on each segment */
         double ep = eps_p[k];
         int past_b = !(ep < e1), past_c = !(ep < e2);
         double yield = choose(y2 + h2 * (ep - e2),

@@ -1,9 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The vectorised loops of the plastic stages of the step (mca_plastic_kernels.c, called by
- * mca_plastic.c): the pairs' trial stresses, the screen of the automata against their yield
- * stress and the pairs' corrections. Compiled like mca_kernels.c for AVX-512, AVX2 and
- * baseline x86-64; ISO C mode gives the same bits in every clone, and the same bits as the
- * scalar return of mca_return.c. */
+ * mca_plastic.c): the pairs' trial stresses and terms, the automata's averaged stresses and
+ * elastic test, the pairs' corrections. Compiled like mca_kernels.c for AVX-512, AVX2 and
+ * baseline x86-64; ISO C mode gives the same bits in every clone. */
 #ifndef QF_MCA_PLASTIC_KERNELS_H
 #define QF_MCA_PLASTIC_KERNELS_H
 
@@ -12,7 +11,6 @@
 
 #include "mca_hardening.h"
 #include "mca_pairs.h"
-
 
 /* What the trial stresses of a run of linked pairs read (each array at the run's first pair:
  * the pairs' ends, r0, strains, u_t, distances, normals and offsets) and write (the ring's

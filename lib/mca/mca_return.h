@@ -11,9 +11,10 @@
  *     sigma_zz(i) = lambda theta_i - 2G eps_p,zz(i)      (total eps_zz = 0: plane strain)
  *
  * with eps_p,zz(i) the out-of-plane plastic strain of automaton i. A step of the domain takes
- * the trial (elastic) pair stresses, calls qf_mca_radial_return for every automaton, then
- * for every pair picks the end whose correction it takes (qf_mca_pair_yielding_end) and adds
- * qf_mca_pair_plastic_offsets to its offsets, and adds each automaton's increments to its
+ * the trial (elastic) pair stresses, returns every automaton (qf_mca_return_stress on its
+ * homogenised trial stress, which it forms from its pairs as qf_mca_radial_return does from
+ * pair ends), then for every pair picks the end whose correction it takes
+ * (qf_mca_pair_yielding_end) and adds qf_mca_pair_plastic_offsets to its offsets, and adds each automaton's increments to its
  * eps_p and eps_p,zz. Recomputing the stresses from the total law then gives the corrected
  * ones, and the stored elastic energy drops by exactly the plastic work of
  * qf_mca_pair_plastic_work and qf_mca_zz_plastic_work.

@@ -345,7 +345,8 @@ static void plastic_stages(qf_mca *m, int64_t q, int64_t R, int stored, mca_tall
 /*
  * The automata-index distance between the same stage of two consecutive steps of a fused
  * sweep (stage s of step t works on the chunk at p - t lag - s R): step t + 1 drifts an
- * automaton in the chunk step t's gather (4R behind the drift) has just finished; it
+ * automaton in the chunk step t's gather (4R behind the drift, 6R with plasticity) has just
+ * finished; it
  * advances a pair after step t's gather has read the pair's values at its later end (within R
  * of the earlier one, one chunk of rounding); its kinematics reach the pairs of the rigid
  * top row only after step t has ended, so after the top's opening update for step t + 1.
@@ -370,8 +371,10 @@ static int end_step(const mca_sweep *how, const mca_tally *tally, int t)
  * ends stage 0 has moved; when stage 2 reaches automaton k, stage 1 has seen every pair with
  * an end within R of k; stage 3 needs the theta of both ends of a pair, stage 4 the forces of
  * every pair of its automaton, and the contacts' viscous forces the velocities between the
- * two kicks. Each automaton and pair passes each stage once, with the same operands in the
- * same order as in separate passes over the whole domain (test_mca_sweep.c checks the bits).
+ * two kicks. With plasticity the forces are preceded by the trial stresses, the return and
+ * the corrections (plastic_stages), and the gather runs 6R behind the drift. Each automaton
+ * and pair passes each stage once, with the same operands in the same order as in separate
+ * passes over the whole domain (test_mca_sweep.c and test_mca_fused.c check the bits).
  * With kinematics the pairs' r, eps and u_t stay in the ring, and are stored for the
  * observers only when the sweep ends a call of its own (forces without a kick) or has found
  * a strain beyond the blow-up limit; the stepping code stores them when a call or a callback
@@ -379,7 +382,7 @@ static int end_step(const mca_sweep *how, const mca_tally *tally, int t)
  *
  * A fused sweep (how->fused) runs how->steps steps in the same pass, each step_lag behind
  * the one before: the automata between the first step's drift and the last step's gather
- * ((steps - 1) lags and four reaches: about 43 rows of a 400-wide block at four steps, some
+ * ((steps - 1) lags and four reaches, or six: about 43 rows of a 400-wide block at four steps, some
  * 12 MB) stay in the last-level cache for every step of the block but the first, so that the
  * block streams the domain from memory once instead of once per step. Every automaton and pair
  * still sees the same operations in the same order as in one sweep per step. The sweep stops as
@@ -483,7 +486,7 @@ void qf_mca_pair_stresses(qf_mca *m)
 }
 
 /* The shift between the ring's arrays, doubles (see qf_mca_size_ring): 72 doubles = 9 cache
- * lines, so that the arrays (six, eight with plasticity) start at different offsets in a page. */
+ * lines, so that the arrays (six, nine with plasticity) start at different offsets in a page. */
 #define RING_STAGGER 72
 
 /* Smallest power of two >= v. */

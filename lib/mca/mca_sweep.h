@@ -34,7 +34,7 @@ struct mca_sweep {
     int kick;       /* the closing half kick of velocity Verlet, the state screen and the
                      * prediction of the next step's rebuild test (free_range) */
     int plastic_return; /* the radial return of every automaton after the trial stresses
-                         * (plasticity; needs a reach of n: the stages as separate passes) */
+                         * and the pairs' corrections before the forces (plasticity) */
     double h;       /* the step, s */
     double hm, hj;  /* half-kick factors h/(2m), h/(2J) */
     double vmax, wmax, ylo, yhi; /* state screen bounds (see check_state in mca.c) */

@@ -193,29 +193,53 @@ static void destroy_all(setup *u, int count)
         qf_mca_destroy(u[k].m);
 }
 
-/* The friction set-up at N = 2500 and 10000 with plasticity off and on (radial_return), timed
- * round-robin in one run. */
+/* The slope of log(N / rate) against log(N): the exponent of the cost per step in N. */
+static double cost_exponent(const double *n, const double *rate, int count)
+{
+    double mx = 0, my = 0, sxx = 0, sxy = 0;
+    for (int k = 0; k < count; k++) {
+        mx += log(n[k]) / count;
+        my += log(n[k] / rate[k]) / count;
+    }
+    for (int k = 0; k < count; k++) {
+        double dx = log(n[k]) - mx;
+        sxx += dx * dx;
+        sxy += dx * (log(n[k] / rate[k]) - my);
+    }
+    return sxy / sxx;
+}
+
+/* The friction set-up at N = 2500 ... 160000 with plasticity off and on (radial_return),
+ * timed round-robin in one run: the ratio of the rates and the exponent of each. */
 static int plasticity_cost(void)
 {
-    setup u[4] = {{0}};
+    enum { SIZES = 4 };
+    setup u[2 * SIZES] = {{0}};
     const char *kinds[2] = {"none", "radial_return"};
-    int sides[2] = {50, 100}, bad = 0;
-    for (int k = 0; k < 4 && !bad; k++)
+    int sides[SIZES] = {50, 100, 200, 400}, bad = 0;
+    for (int k = 0; k < 2 * SIZES && !bad; k++)
         bad = make_with(&u[k], "friction", sides[k / 2], 1, 1, kinds[k % 2]);
-    if (bad || time_all(u, 4)) {
-        destroy_all(u, 4);
+    if (bad || time_all(u, 2 * SIZES)) {
+        destroy_all(u, 2 * SIZES);
         return 1;
     }
     printf("plasticity, friction set-up (automaton-steps/s, medians of %d calls, round-robin):\n",
            REPEATS);
-    for (int k = 0; k < 4; k += 2) {
-        double off = median(u[k].cpu), on = median(u[k + 1].cpu);
+    double n[SIZES], off[SIZES], on[SIZES];
+    for (int k = 0; k < SIZES; k++) {
+        setup *e = &u[2 * k], *p = &u[2 * k + 1];
+        n[k] = e->n;
+        off[k] = median(e->cpu);
+        on[k] = median(p->cpu);
         printf("  N = %6.0f: none %.3g (wall %.3g), radial_return %.3g (wall %.3g): %.2f x, "
                "%.0f / %.0f bytes/automaton\n",
-               u[k].n, off, median(u[k].wall), on, median(u[k + 1].wall), on / off,
-               qf_mca_testing_bytes(u[k].m) / u[k].n, qf_mca_testing_bytes(u[k + 1].m) / u[k].n);
+               n[k], off[k], median(e->wall), on[k], median(p->wall),
+               on[k] / off[k], qf_mca_testing_bytes(e->m) / n[k],
+               qf_mca_testing_bytes(p->m) / n[k]);
     }
-    destroy_all(u, 4);
+    printf("  CPU cost per step ~ N^%.3f (none), N^%.3f (radial_return)\n",
+           cost_exponent(n, off, SIZES), cost_exponent(n, on, SIZES));
+    destroy_all(u, 2 * SIZES);
     return 0;
 }
 
@@ -227,7 +251,7 @@ int main(int argc, char **argv)
         return plasticity_cost();
     int sides[] = {50, 100, 200, 400};
     setup u[8] = {{0}}; /* destroying a NULL handle is a no-op */
-    double lx[4], ly[4];
+    double nk[4], rates[4];
     printf("friction set-up, rotation and viscosity on (medians of %d calls, round-robin over "
            "N; wall and CPU):\n",
            REPEATS);
@@ -243,20 +267,12 @@ int main(int argc, char **argv)
         printf("  N = %6.0f: %.3g automaton-steps/s (CPU %.3g), %.3g s per step, %.0f "
                "bytes/automaton\n",
                n, rate, cpu, n / cpu, qf_mca_testing_bytes(u[k].m) / n);
-        lx[k] = log(n);
-        ly[k] = log(n / cpu);
+        nk[k] = n;
+        rates[k] = cpu;
     }
     destroy_all(u, 4);
-    double mx = 0, my = 0, sxx = 0, sxy = 0;
-    for (int k = 0; k < 4; k++) {
-        mx += lx[k] / 4;
-        my += ly[k] / 4;
-    }
-    for (int k = 0; k < 4; k++) {
-        sxx += (lx[k] - mx) * (lx[k] - mx);
-        sxy += (lx[k] - mx) * (ly[k] - my);
-    }
-    printf("  CPU cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n", sxy / sxx);
+    printf("  CPU cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n",
+           cost_exponent(nk, rates, 4));
     printf("feature cost at N = 10000 (automaton-steps/s, round-robin):\n");
     const char *b[] = {"friction", "periodic"};
     int count = 0;

@@ -48,7 +48,10 @@ static qf_mca *make_with(const setup *u, int fuse, double margin, int plastic)
     return m;
 }
 
-static qf_mca *make(const setup *u, int fuse, double margin) { return make_with(u, fuse, margin, 0); }
+static qf_mca *make(const setup *u, int fuse, double margin)
+{
+    return make_with(u, fuse, margin, 0);
+}
 
 static uint64_t hash_of(const qf_mca *m)
 {

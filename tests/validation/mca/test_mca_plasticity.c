@@ -3,7 +3,8 @@
  * The plastic MCA domain (plasticity = radial_return) through the public API: M6 (the
  * homogenised von Mises stress of a periodic block under quasi-static uniaxial stress against
  * its equivalent plastic strain passes through A, B and C of the hardening curve), M7
- * (unloading from B: the M2 slope, eps_p at B), the elastic response below yield unchanged,
+ * (unloading from B: the lattice's elastic tangent there, which is the M2 slope in the
+ * small-strain limit; eps_p at B), the elastic response below yield unchanged,
  * the parameter refused when bad, and a blow-up with plasticity on reported and rolled back.
  * Defaults: the 480 MPa grade, E = 206 GPa, nu = 0.3 (docs/mca-plasticity.md).
  */
@@ -167,55 +168,143 @@ static void test_m6_curve_through_a_b_c(void **state)
     qf_mca_destroy(b.m);
 }
 
-static void test_m7_unloading_from_b(void **state)
+/*
+ * The elastic tangent of the domain's lattice under uniaxial stress in plane strain at a
+ * finite deformation, to first order. The pair strains and normals come from the current
+ * positions, so the slope of the readout's sigma_xx against eps_xx = L_x/L_x0 - 1 is not the
+ * small-strain modulus E/(1 - nu^2) (M2) once the block is stretched: with a, b the total
+ * strains in x and y and p_x, p_y the plastic ones (the pairs' offsets being their
+ * projections),
+ *
+ *     slope = E/(1 - nu^2) [1 + k_a a + k_b b + k_x p_x + k_y p_y],
+ *     k_a = (48 nu^2 - 70 nu + 29) / (16 (1 - nu)(1 - 2 nu)),
+ *     k_b = (2 nu + 1)(8 nu - 1) / (16 (1 - nu)(1 - 2 nu)),
+ *     k_x = -(16 nu^2 - 24 nu + 15) / (16 (1 - nu)),  k_y = -(16 nu^2 - 8 nu + 5) / (16 (1 - nu)),
+ *
+ * (2.75, 0.5, -0.825, -0.3607 at nu = 0.3), from the derivative of the hexagonal cell's
+ * readout, sum over its three pair directions of (2/3)[(r/r0) sigma_n n n + tau sym(n t)], in
+ * F = diag(1 + a, 1 + b) with sigma_yy = 0 held (docs/mca-plasticity.md). It tends to the M2
+ * modulus as the strains go to zero.
+ */
+static double lattice_tangent(double E, double nu, double a, double b, double px, double py)
 {
-    (void)state;
-    block b = {create("periodic", "radial_return", 6, 6), 1.0, 1.0, 0.0};
-    double s[4] = {0}, prev_vm = 0, prev_ep = 0, ep = 0;
-    /* Load to B: the von Mises stress reaches sigma_y2 = 480 MPa. */
+    double ka = (48 * nu * nu - 70 * nu + 29) / (16 * (1 - nu) * (1 - 2 * nu));
+    double kb = (2 * nu + 1) * (8 * nu - 1) / (16 * (1 - nu) * (1 - 2 * nu));
+    double kx = -(16 * nu * nu - 24 * nu + 15) / (16 * (1 - nu));
+    double ky = -(16 * nu * nu - 8 * nu + 5) / (16 * (1 - nu));
+    return E / (1 - nu * nu) * (1 + ka * a + kb * b + kx * px + ky * py);
+}
+
+/* What unloading from B gives. */
+typedef struct unloading {
+    double ep_at_b;          /* eps_p where sigma_vM reaches sigma_y2 (interpolated) */
+    double slope;            /* d sigma_xx / d eps_xx of the readout along the unloading */
+    double predicted;        /* lattice_tangent at the unloading's mid-point */
+    double loaded, unloaded; /* stored energy at B and after the unloading, J */
+    double loading_work, unloading_work; /* work of the loading on the block, J */
+    double ep, ep_after;     /* mean eps_p at the start and at the end of the unloading */
+} unloading;
+
+/*
+ * The block loaded uniaxially to B of the grade with every stress and strain of its curve
+ * divided by `scale` (1: the default 480 MPa grade, B at a total strain of 1.3 %; 10: B at
+ * 0.13 %, where the small-strain theory holds), then unloaded elastically by a tenth of the
+ * yield strain (the 0.1 % of the default grade) in 10 increments.
+ */
+static unloading unload_from_b(double scale)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    assert_status(qf_mca_config_set_string(&c, "boundary", "periodic"), QF_OK, c.last_error);
+    assert_status(qf_mca_config_set_string(&c, "plasticity", "radial_return"), QF_OK,
+                  c.last_error);
+    c.columns = 6;
+    c.rows = 6;
+    c.elastic_limit /= scale;
+    c.yield_stress /= scale;
+    c.ultimate_strength /= scale;
+    c.yield_strain /= scale;
+    c.breaking_strain /= scale;
+    double E = c.youngs_modulus, nu = c.poisson_ratio, sigma_b = c.yield_stress;
+    block b = {NULL, 1.0, 1.0, 0.0};
+    char msg[QF_ERROR_MESSAGE_SIZE];
+    assert_status(qf_mca_create(&c, &b.m, msg, sizeof msg), QF_OK, msg);
+    unloading u = {0};
+    double s[4] = {0}, prev_vm = 0, prev_ep = 0, ep = 0, increment = INCREMENT / scale;
+    /* Load to B: the von Mises stress reaches sigma_y2. */
     for (int k = 0; k < MAX_INCREMENTS; k++) {
-        uniaxial_increment(&b, INCREMENT);
+        uniaxial_increment(&b, increment);
         return_stress(&b, s);
         ep = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
-        if (von_mises(s) >= 480e6)
+        if (von_mises(s) >= sigma_b)
             break;
         prev_vm = von_mises(s);
         prev_ep = ep;
     }
     double vm = von_mises(s);
-    assert_true(vm >= 480e6);
-    double ep_at_b = prev_ep + (ep - prev_ep) * (480e6 - prev_vm) / (vm - prev_vm);
-    /* Unload elastically by 0.1 % in 10 increments: sigma_xx against eps_xx = L/L0 - 1. */
-    double sxx0 = s[0], exx0 = b.stretch_x - 1.0;
+    assert_true(vm >= sigma_b);
+    u.ep_at_b = prev_ep + (ep - prev_ep) * (sigma_b - prev_vm) / (vm - prev_vm);
+    u.ep = ep;
+    /* sigma_xx of the readout against eps_xx = L/L0 - 1 along the unloading. */
+    double r[3];
+    assert_status(qf_mca_mean_stress(b.m, r), QF_OK, qf_mca_last_error(b.m));
+    double sxx0 = r[0], exx0 = b.stretch_x - 1.0, eyy0 = b.stretch_y - 1.0;
+    u.loaded = stored_energy(b.m);
+    u.loading_work = b.work;
+    b.work = 0;
+    for (int k = 0; k < 10; k++)
+        uniaxial_increment(&b, -increment);
+    u.unloaded = stored_energy(b.m);
+    u.unloading_work = b.work;
+    assert_status(qf_mca_mean_stress(b.m, r), QF_OK, qf_mca_last_error(b.m));
+    double exx1 = b.stretch_x - 1.0, eyy1 = b.stretch_y - 1.0;
+    u.slope = (r[0] - sxx0) / (exx1 - exx0);
+    /* The plastic strains at B: the total ones less the elastic strains of sigma_xx in plane
+     * strain, (1 - nu^2) sigma/E and -nu (1 + nu) sigma/E. */
+    double px = exx0 - (1 - nu * nu) * sxx0 / E, py = eyy0 + nu * (1 + nu) * sxx0 / E;
+    u.predicted = lattice_tangent(E, nu, 0.5 * (exx0 + exx1), 0.5 * (eyy0 + eyy1), px, py);
+    u.ep_after = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
+    qf_mca_destroy(b.m);
+    return u;
+}
+
+#define M2_MODULUS (206e9 / (1 - 0.09)) /* E/(1 - nu^2) of the defaults, Pa */
+
+static void test_m7_unloading_from_b(void **state)
+{
+    (void)state;
+    unloading u = unload_from_b(1.0);
     /* Along the loading the stored energy rose by less than the work (the plastic work);
      * along the elastic unloading it falls by the work the block does, which checks that the
      * stored energy is that of the elastic strains (with the total strains it would exceed
      * the loading work and fall faster). */
-    double loaded = stored_energy(b.m), loading_work = b.work;
-    b.work = 0;
-    for (int k = 0; k < 10; k++)
-        uniaxial_increment(&b, -INCREMENT);
-    double unloaded = stored_energy(b.m);
     print_message("# M7: loading work %.6g J, stored %.6g J; unloading: work %.6g J, change of "
                   "the stored energy %.6g J\n",
-                  loading_work, loaded, b.work, unloaded - loaded);
-    assert_true(loaded > 0 && loaded < 0.5 * loading_work);
-    assert_close(unloaded - loaded, b.work, 0, 1e-3);
-    return_stress(&b, s);
-    double slope = (s[0] - sxx0) / (b.stretch_x - 1.0 - exx0);
-    double ep_after = mean_of(b.m, QF_MCA_PLASTIC_STRAIN);
-    print_message("# M7: eps_p at B %.6f (expected 0.01267); unloading slope %.6g Pa (M2: "
-                  "%.6g Pa, +%.2f %%); eps_p after unloading %.6f\n",
-                  ep_at_b, slope, 206e9 / (1 - 0.09), 100 * (slope / 226.37e9 - 1), ep_after);
-    assert_close(ep_at_b, 0.01267, 0, 0.03);
-    assert_true(ep_after == ep); /* unloading is elastic */
-    /* The slope is not the M2 modulus within 1 %: at B the block is stretched by 1.5 % and
-     * the lattice of the domain (pair strains and normals from the current positions) is
-     * stiffer along x by the change of its geometry; the elastic block stretched as far
-     * shows +3.8 % (docs/mca-plasticity.md). Asserted: the slope lies between the M2
-     * modulus and 3 % above it, the geometric stiffening of the plastic block measured once. */
-    assert_true(slope > 226.37e9 && slope < 1.03 * 226.37e9);
-    qf_mca_destroy(b.m);
+                  u.loading_work, u.loaded, u.unloading_work, u.unloaded - u.loaded);
+    assert_true(u.loaded > 0 && u.loaded < 0.5 * u.loading_work);
+    assert_close(u.unloaded - u.loaded, u.unloading_work, 0, 1e-3);
+    print_message("# M7: eps_p at B %.6f (expected 0.01267); unloading slope %.6g Pa: the "
+                  "lattice's tangent at that deformation %.6g Pa (%+.1e), the M2 modulus "
+                  "%.6g Pa (%+.2f %%); eps_p after unloading %.6f\n",
+                  u.ep_at_b, u.slope, u.predicted, u.slope / u.predicted - 1, M2_MODULUS,
+                  100 * (u.slope / M2_MODULUS - 1), u.ep_after);
+    assert_close(u.ep_at_b, 0.01267, 0, 0.03);
+    assert_true(u.ep_after == u.ep); /* unloading is elastic */
+    /* At B the block is stretched by 1.3 % in x and shortened by 1.2 % in y: the slope is the
+     * elastic tangent of the lattice there (2.4 % above the M2 modulus), which the first-order
+     * formula gives to its second-order rest (6e-5 here); the bound is eight times that. */
+    assert_close(u.slope, u.predicted, 0, 5e-4);
+    /* The same from B of the grade scaled down tenfold: the strains are small, the tangent is
+     * the M2 modulus within M7's 1 % (0.25 % above it), and still the formula's. */
+    unloading small = unload_from_b(10.0);
+    print_message("# M7, grade / 10: eps_p at B %.7f (expected 0.001267); slope %.6g Pa: "
+                  "tangent %.6g Pa (%+.1e), M2 %+.2f %%\n",
+                  small.ep_at_b, small.slope, small.predicted, small.slope / small.predicted - 1,
+                  100 * (small.slope / M2_MODULUS - 1));
+    assert_close(small.ep_at_b, 0.001267, 0, 0.03);
+    assert_true(small.ep_after == small.ep);
+    assert_close(small.slope, M2_MODULUS, 0, 0.01);
+    assert_close(small.slope, small.predicted, 0, 5e-4);
 }
 
 /* Below yield plasticity changes nothing: a periodic block with small random velocities gives
