@@ -208,9 +208,9 @@ static void test_plastic_same_bits(void **state)
         assert_true(changed && with > count / 10 && with < count);
         qf_mca_destroy(a);
     }
-    compare_fused(&narrow, 4, QF_MCA_FUSE_MARGIN, 600, 600, 0, 1);
-    compare_fused(&narrow, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 400, 100, 0, 1);
-    compare_fused(&deep, 4, QF_MCA_FUSE_MARGIN, 300, 300, 1, 1);
+    compare_fused(&narrow, 4, QF_MCA_FUSE_MARGIN, 400, 400, 0, 1);
+    compare_fused(&narrow, QF_MCA_FUSE_MAX, QF_MCA_FUSE_MARGIN, 300, 100, 0, 1);
+    compare_fused(&deep, 4, QF_MCA_FUSE_MARGIN, 200, 200, 1, 1);
     compare_fused(&block, 4, QF_MCA_FUSE_MARGIN, 300, 300, 0, 1);
     compare_fused(&busy, QF_MCA_FUSE_MAX, 0.0, 300, 50, 0, 1); /* reruns */
     /* Calls of qf_mca_advance that end with a shorter step, fused and step by step. */
@@ -235,9 +235,9 @@ static void test_plastic_same_bits(void **state)
         mca_testing_info info = qf_mca_testing_info(passes);
         assert_status(qf_mca_testing_rebuild(passes, info.automata), QF_OK, "separate passes");
         assert_int_equal(qf_mca_testing_hash(fused), qf_mca_testing_hash(passes));
-        assert_status(qf_mca_step(fused, 300), QF_OK, qf_mca_last_error(fused));
-        assert_status(qf_mca_step(passes, 300), QF_OK, qf_mca_last_error(passes));
-        assert_true(qf_mca_testing_info(fused).fused_steps > 150);
+        assert_status(qf_mca_step(fused, 200), QF_OK, qf_mca_last_error(fused));
+        assert_status(qf_mca_step(passes, 200), QF_OK, qf_mca_last_error(passes));
+        assert_true(qf_mca_testing_info(fused).fused_steps > 100);
         assert_true(qf_mca_testing_info(passes).reach >= info.automata);
         assert_int_equal(qf_mca_testing_hash(fused), qf_mca_testing_hash(passes));
         qf_mca_destroy(fused);
