@@ -22,7 +22,7 @@ void qf_mca_free_arrays(qf_mca *m)
     double *d[] = {m->x,      m->y,  m->vx, m->vy,   m->angle, m->omega, m->fx,          m->fy,
                    m->torque, m->x0, m->y0, m->xref, m->yref,  m->theta, m->saved.arrays,
                    m->plastic_strain, m->zz_plastic_strain, m->return_scale, m->return_mean,
-                   m->trial_sn, m->trial_tau, m->pair_breaks, m->pair_welds};
+                   m->pair_breaks, m->pair_welds};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         free(d[i]);
     free(m->ncount);
@@ -144,10 +144,6 @@ qf_status qf_mca_build(qf_mca *m)
     bd->fields = MCA_BOND_FIELDS + (size_t)offsets * MCA_BOND_PLASTIC_FIELDS +
                  (size_t)pair_plastic * MCA_BOND_PAIR_PLASTIC_FIELDS +
                  (size_t)switching * MCA_BOND_SWITCH_FIELDS;
-    if (plastic) {
-        m->trial_sn = dalloc(cap, &ok);
-        m->trial_tau = dalloc(cap, &ok);
-    }
     bd->state = dalloc(bd->fields * cap, &ok);
     bd->backup = dalloc(bd->fields * cap, &ok);
     bd->start = malloc((n + 1) * sizeof *bd->start);

@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include "mca_law.h"
+#include "mca_plastic_kernels.h"
 #include "mca_return.h"
 
 /* Where the step left pair b's strain, u_t and distance. */
@@ -21,21 +22,56 @@ static pair_values values_of(const qf_mca *m, int stored)
     return (pair_values){bd->ring_eps, bd->ring_ut, bd->ring_r, bd->ring_mask};
 }
 
-/* The trial stresses of every linked pair from the total law with its offsets (mca_law.h),
- * into trial_sn and trial_tau: each is read by both ends and by the correction. */
-static void trial_stresses(qf_mca *m, const pair_values *v)
+/* Pair switching: the broken pairs of the run [b0, b0 + count) (in, out as the kernel had
+ * them) have the stresses of an unlinked contact instead, the normal stress clipped to
+ * compression while they touch and no shear, and their terms for the return from those. */
+static void broken_trials(const qf_mca *m, size_t b0, size_t count, const mca_trial_input *in,
+                          const mca_trial_output *out)
 {
-    const mca_bonds *bd = &m->bond;
-    double G2 = 2.0 * m->coeffs.G, hl = 0.5 * m->coeffs.lambda;
-    for (size_t b = 0; b < m->nbonds; b++) {
-        size_t s = b & v->mask;
-        m->trial_sn[b] = mca_law_plastic_normal_stress(G2, hl, v->eps[s], bd->eps_p[b],
-                                                       m->theta[bd->i[b]], m->theta[bd->j[b]]);
-        m->trial_tau[b] = mca_law_plastic_shear_stress(G2, v->ut[s], bd->u_p[b], bd->r0[b]);
-        if (bd->unlinked && bd->unlinked[b] != 0) { /* broken: an unlinked contact's stress */
-            m->trial_sn[b] = v->eps[s] < 0 ? mca_law_contact_stress(m->trial_sn[b]) : 0.0;
-            m->trial_tau[b] = 0.0;
-        }
+    const double *unlinked = m->bond.unlinked + b0;
+    for (size_t k = 0; k < count; k++) {
+        if (unlinked[k] == 0)
+            continue;
+        double sn = in->eps[k] < 0 ? mca_law_contact_stress(out->sn[k]) : 0.0, tau = 0.0;
+        out->sn[k] = sn;
+        out->tau[k] = tau;
+        double a = 0.5 * in->r[k] * in->S * sn, c = 0.5 * in->r0[k] * in->S * tau;
+        double *term = out->terms + MCA_RING_TERMS * k;
+        qf_mca_love_weber_term(a, c, in->nx[k], in->ny[k], &term[0], &term[1], &term[2]);
+    }
+}
+
+void qf_mca_plastic_trial(qf_mca *m, size_t lo, size_t hi, int stored)
+{
+    mca_bonds *bd = &m->bond;
+    pair_values v = values_of(m, stored);
+    size_t b = (size_t)bd->start[lo], end = (size_t)bd->start[hi];
+    while (b < end) { /* in pieces that do not wrap around the ring */
+        size_t slot = b & bd->ring_mask, cnt = bd->ring_mask + 1 - slot;
+        if (cnt > end - b)
+            cnt = end - b;
+        size_t at = b & v.mask;
+        mca_trial_input in = {.i = bd->i + b,
+                              .j = bd->j + b,
+                              .theta = m->theta,
+                              .r0 = bd->r0 + b,
+                              .eps = v.eps + at,
+                              .ut = v.ut + at,
+                              .r = v.r + at,
+                              .nx = bd->nx + b,
+                              .ny = bd->ny + b,
+                              .eps_p = bd->eps_p + b,
+                              .u_p = bd->u_p + b,
+                              .G2 = 2.0 * m->coeffs.G,
+                              .hl = 0.5 * m->coeffs.lambda,
+                              .S = m->coeffs.S};
+        mca_trial_output out = {.sn = bd->ring_sn + slot,
+                                .tau = bd->ring_tau + slot,
+                                .terms = bd->ring_terms + MCA_RING_TERMS * slot};
+        qf_mca_trial_stresses(cnt, &in, &out);
+        if (bd->unlinked && m->scalars.unlinked_pairs) /* none broken: nothing to redo */
+            broken_trials(m, b, cnt, &in, &out);
+        b += cnt;
     }
 }
 
@@ -50,8 +86,8 @@ double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, si
     const mca_bonds *bd = &m->bond;
     double volume = 0.0;
     for (int q = 0; q < bd->nlinks[k]; q++)
-        volume += 0.25 * r[((size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1) & mask] *
-                  m->coeffs.S;
+        volume += qf_mca_face_volume(
+            r[((size_t)bd->inc[QF_MCA_MAX_BONDS * k + (size_t)q] >> 1) & mask], m->coeffs.S);
     return volume;
 }
 
@@ -60,76 +96,77 @@ double qf_mca_reference_volume(const qf_mca *m, size_t k)
     return qf_mca_automaton_volume(m, m->bond.r0, SIZE_MAX, k);
 }
 
-/* The return of automaton k: its pairs as it sees them (normal towards the neighbour; the
- * shear stress is the same at both ends), weighted as the Love-Weber average of the stress
- * readout, (r/2) S/V for the normal and (r0/2) S/V for the shear traction, over the volume V
- * its contact faces enclose (sum of (r/2) S/2), so that the return keeps the pressure at any
- * coordination (docs/mca-plasticity.md). */
-static void return_automaton(qf_mca *m, const pair_values *v, size_t k)
+/* Automata per piece of the return: the chunk of the sweep (mca_sweep.c) in one piece. */
+#define RETURN_PIECE 1024
+
+int64_t qf_mca_plastic_return_automata(qf_mca *m, size_t lo, size_t hi, double *work)
 {
     const mca_bonds *bd = &m->bond;
-    const mca_coeffs *coeffs = &m->coeffs;
-    size_t count = (size_t)bd->nlinks[k];
-    m->return_scale[k] = 1.0;
-    m->return_mean[k] = 0.0;
-    if (count == 0)
-        return;
-    mca_pair_end ends[QF_MCA_MAX_BONDS];
-    for (size_t q = 0; q < count; q++) {
-        int32_t e = bd->inc[QF_MCA_MAX_BONDS * k + q];
-        size_t b = (size_t)e >> 1;
-        double sign = e & 1 ? -1.0 : 1.0, r = v->r[b & v->mask];
-        mca_pair_end *end = &ends[q];
-        end->nx = sign * bd->nx[b];
-        end->ny = sign * bd->ny[b];
-        end->normal_weight = 0.5 * r * coeffs->S;
-        end->shear_weight = 0.5 * bd->r0[b] * coeffs->S;
-        end->sn = m->trial_sn[b];
-        end->tau = m->trial_tau[b];
+    int64_t last = -1;
+    for (size_t a = lo; a < hi; a += RETURN_PIECE) {
+        size_t z = hi - a < RETURN_PIECE ? hi : a + RETURN_PIECE;
+        /* The trial stress of each automaton: the Love-Weber average of its pairs as the
+         * readout forms it, (r/2) S on the normal and (r0/2) S on the shear traction (the
+         * terms qf_mca_plastic_trial left in the ring), over the volume V its contact faces
+         * enclose (sum of (r/2) S/2, the bits of qf_mca_automaton_volume), so that the return
+         * keeps the pressure at any coordination (docs/mca-plasticity.md). */
+        double stress[4 * RETURN_PIECE];
+        qf_mca_automaton_stresses(a, z, bd->ring_inc, bd->ring_terms, m->theta,
+                                  m->zz_plastic_strain, m->coeffs.lambda, m->coeffs.G, stress);
+        size_t returns = qf_mca_elastic_test(z - a, stress, bd->nlinks + a, m->plastic_strain + a,
+                                             &m->curve, m->return_scale + a, m->return_mean + a);
+        for (size_t k = a; returns && k < z; k++) {
+            if (m->return_scale[k] != 0.0)
+                continue; /* elastic */
+            mca_return ret; /* a NaN comes here and out as NaN */
+            double eps_p = m->plastic_strain[k];
+            qf_mca_return_stress(&m->curve, m->coeffs.G, eps_p, stress + 4 * (k - a), &ret);
+            m->return_scale[k] = ret.scale;
+            m->return_mean[k] = ret.mean;
+            if (ret.scale != 1.0) /* the ledger: the drop of the out-of-plane energy */
+                *work += qf_mca_zz_plastic_work(m->coeffs.G, qf_mca_reference_volume(m, k),
+                                                -2.0 * m->coeffs.G * m->zz_plastic_strain[k],
+                                                ret.zz_plastic_increment);
+            m->plastic_strain[k] = eps_p + ret.plastic_increment;
+            m->zz_plastic_strain[k] += ret.zz_plastic_increment;
+            last = (int64_t)k;
+            returns--;
+        }
     }
-    double per_volume = 1.0 / qf_mca_automaton_volume(m, v->r, v->mask, k);
-    for (size_t q = 0; q < count; q++) {
-        ends[q].normal_weight *= per_volume;
-        ends[q].shear_weight *= per_volume;
-    }
-    mca_return ret;
-    qf_mca_radial_return(&m->curve, coeffs->G, m->plastic_strain[k], qf_mca_zz_stress(m, k),
-                         count, ends, &ret);
-    m->return_scale[k] = ret.scale;
-    m->return_mean[k] = ret.mean;
-    if (ret.scale != 1.0) /* the ledger: the drop of the out-of-plane energy (mca_return.h) */
-        m->scalars.ledger.plastic += qf_mca_zz_plastic_work(
-            coeffs->G, qf_mca_reference_volume(m, k), -2.0 * coeffs->G * m->zz_plastic_strain[k],
-            ret.zz_plastic_increment);
-    m->plastic_strain[k] += ret.plastic_increment;
-    m->zz_plastic_strain[k] += ret.zz_plastic_increment;
+    return last;
 }
 
-void qf_mca_plastic_return(qf_mca *m, int stored)
+/* Pairs per piece of the corrections (their plastic work on the stack). */
+#define CORRECTION_PIECE 256
+
+void qf_mca_plastic_correct(qf_mca *m, size_t lo, size_t hi, double work[MCA_WORK_LANES])
 {
-    pair_values v = values_of(m, stored);
-    trial_stresses(m, &v);
-    for (size_t k = 0; k < m->n; k++)
-        return_automaton(m, &v, k);
     mca_bonds *bd = &m->bond;
-    double G = m->coeffs.G, hl = 0.5 * m->coeffs.lambda, work = 0.0;
-    for (size_t b = 0; b < m->nbonds; b++) {
-        size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
-        mca_return at_i = {.scale = m->return_scale[i], .mean = m->return_mean[i]};
-        mca_return at_j = {.scale = m->return_scale[j], .mean = m->return_mean[j]};
-        if (at_i.scale == 1.0 && at_j.scale == 1.0)
-            continue; /* both ends elastic (a NaN is corrected: it stays NaN) */
-        if (bd->unlinked && bd->unlinked[b] != 0)
-            continue; /* broken: no plastic flow of its own (pair switching) */
-        double d_eps, d_u;
-        qf_mca_pair_plastic_offsets(qf_mca_pair_yielding_end(&at_i, &at_j), G, bd->r0[b],
-                                    m->trial_sn[b], m->trial_tau[b], &d_eps, &d_u);
-        bd->eps_p[b] += d_eps;
-        bd->u_p[b] += d_u;
-        /* The ledger: the drop of the pair's stored energy (mca_return.h). */
-        double sn_elastic = m->trial_sn[b] - hl * (m->theta[i] + m->theta[j]);
-        work += qf_mca_pair_plastic_work(G, m->coeffs.S, bd->r0[b], sn_elastic, m->trial_tau[b],
-                                         d_eps, d_u);
+    /* Pair switching: a broken pair has no plastic flow of its own. */
+    int broken = bd->unlinked && m->scalars.unlinked_pairs;
+    size_t b = (size_t)bd->start[lo], end = (size_t)bd->start[hi];
+    double w[CORRECTION_PIECE];
+    while (b < end) { /* in pieces that do not wrap around the ring */
+        size_t slot = b & bd->ring_mask, cnt = bd->ring_mask + 1 - slot;
+        cnt = cnt < CORRECTION_PIECE ? cnt : CORRECTION_PIECE;
+        cnt = cnt < end - b ? cnt : end - b;
+        mca_correction c = {.i = bd->i + b,
+                            .j = bd->j + b,
+                            .scale = m->return_scale,
+                            .mean = m->return_mean,
+                            .theta = m->theta,
+                            .r0 = bd->r0 + b,
+                            .sn = bd->ring_sn + slot,
+                            .tau = bd->ring_tau + slot,
+                            .unlinked = broken ? bd->unlinked + b : NULL,
+                            .G = m->coeffs.G,
+                            .hl = 0.5 * m->coeffs.lambda,
+                            .S = m->coeffs.S};
+        qf_mca_correct_pairs(cnt, &c, bd->eps_p + b, bd->u_p + b, w);
+        /* Pair b's work into lane b mod MCA_WORK_LANES: each lane sums its pairs in pair
+         * order whatever the pieces, and the lanes' chains run side by side. */
+        for (size_t k = 0; k < cnt; k++)
+            work[(b + k) % MCA_WORK_LANES] += w[k];
+        b += cnt;
     }
-    m->scalars.ledger.plastic += work;
 }

@@ -195,14 +195,32 @@ static void destroy_all(setup *u, int count)
         qf_mca_destroy(u[k].m);
 }
 
-/* The friction set-up at N = 2500 and 10000 with plasticity off and on (radial_return, pair),
- * timed round-robin in one run. */
+/* The slope of log(N / rate) against log(N): the exponent of the cost per step in N. */
+static double cost_exponent(const double *n, const double *rate, int count)
+{
+    double mx = 0, my = 0, sxx = 0, sxy = 0;
+    for (int k = 0; k < count; k++) {
+        mx += log(n[k]) / count;
+        my += log(n[k] / rate[k]) / count;
+    }
+    for (int k = 0; k < count; k++) {
+        double dx = log(n[k]) - mx;
+        sxx += dx * dx;
+        sxy += dx * (log(n[k] / rate[k]) - my);
+    }
+    return sxy / sxx;
+}
+
+/* The friction set-up at N = 2500 ... 160000 with plasticity off and on (radial_return, pair),
+ * timed round-robin in one run: the ratio of the rates to the elastic one and the exponent of
+ * each. */
 #define PLASTICITY_KINDS 3
 static int plasticity_cost(void)
 {
-    setup u[2 * PLASTICITY_KINDS] = {{0}};
+    enum { SIZES = 4 };
+    setup u[SIZES * PLASTICITY_KINDS] = {{0}};
     const char *kinds[PLASTICITY_KINDS] = {"none", "radial_return", "pair"};
-    int sides[2] = {50, 100}, bad = 0, count = 2 * PLASTICITY_KINDS;
+    int sides[SIZES] = {50, 100, 200, 400}, bad = 0, count = SIZES * PLASTICITY_KINDS;
     for (int k = 0; k < count && !bad; k++)
         bad = make_with(&u[k], "friction", sides[k / PLASTICITY_KINDS], 1, 1,
                         kinds[k % PLASTICITY_KINDS]);
@@ -212,17 +230,24 @@ static int plasticity_cost(void)
     }
     printf("plasticity, friction set-up (automaton-steps/s, medians of %d calls, round-robin):\n",
            REPEATS);
-    for (int k = 0; k < count; k += PLASTICITY_KINDS) {
-        double off = median(u[k].cpu);
-        printf("  N = %6.0f: none %.3g (wall %.3g), %.0f bytes/automaton\n", u[k].n, off,
-               median(u[k].wall), qf_mca_testing_bytes(u[k].m) / u[k].n);
+    double n[SIZES], rate[PLASTICITY_KINDS][SIZES];
+    for (int k = 0; k < SIZES; k++) {
+        setup *off = &u[PLASTICITY_KINDS * k];
+        n[k] = off->n;
+        rate[0][k] = median(off->cpu);
+        printf("  N = %6.0f: none %.3g (wall %.3g), %.0f bytes/automaton\n", n[k], rate[0][k],
+               median(off->wall), qf_mca_testing_bytes(off->m) / n[k]);
         for (int q = 1; q < PLASTICITY_KINDS; q++) {
-            setup *on = &u[k + q];
+            setup *on = &u[PLASTICITY_KINDS * k + q];
+            rate[q][k] = median(on->cpu);
             printf("    %-13s %.3g (wall %.3g): %.2f x, %.0f bytes/automaton\n", kinds[q],
-                   median(on->cpu), median(on->wall), median(on->cpu) / off,
-                   qf_mca_testing_bytes(on->m) / on->n);
+                   rate[q][k], median(on->wall), rate[q][k] / rate[0][k],
+                   qf_mca_testing_bytes(on->m) / n[k]);
         }
     }
+    printf("  CPU cost per step ~ N^%.3f (none), N^%.3f (radial_return), N^%.3f (pair)\n",
+           cost_exponent(n, rate[0], SIZES), cost_exponent(n, rate[1], SIZES),
+           cost_exponent(n, rate[2], SIZES));
     destroy_all(u, count);
     return 0;
 }
@@ -235,7 +260,7 @@ int main(int argc, char **argv)
         return plasticity_cost();
     int sides[] = {50, 100, 200, 400};
     setup u[8] = {{0}}; /* destroying a NULL handle is a no-op */
-    double lx[4], ly[4];
+    double nk[4], rates[4];
     printf("friction set-up, rotation and viscosity on (medians of %d calls, round-robin over "
            "N; wall and CPU):\n",
            REPEATS);
@@ -251,20 +276,12 @@ int main(int argc, char **argv)
         printf("  N = %6.0f: %.3g automaton-steps/s (CPU %.3g), %.3g s per step, %.0f "
                "bytes/automaton\n",
                n, rate, cpu, n / cpu, qf_mca_testing_bytes(u[k].m) / n);
-        lx[k] = log(n);
-        ly[k] = log(n / cpu);
+        nk[k] = n;
+        rates[k] = cpu;
     }
     destroy_all(u, 4);
-    double mx = 0, my = 0, sxx = 0, sxy = 0;
-    for (int k = 0; k < 4; k++) {
-        mx += lx[k] / 4;
-        my += ly[k] / 4;
-    }
-    for (int k = 0; k < 4; k++) {
-        sxx += (lx[k] - mx) * (lx[k] - mx);
-        sxy += (lx[k] - mx) * (ly[k] - my);
-    }
-    printf("  CPU cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n", sxy / sxx);
+    printf("  CPU cost per step ~ N^%.3f (fit over N = 2500 ... 160000)\n",
+           cost_exponent(nk, rates, 4));
     printf("feature cost at N = 10000 (automaton-steps/s, round-robin):\n");
     const char *b[] = {"friction", "periodic"};
     int count = 0;
