@@ -136,6 +136,24 @@ int64_t qf_mca_plastic_return_automata(qf_mca *m, size_t lo, size_t hi, double *
     return last;
 }
 
+/* Pair b0 + k's work w[k] into lane (b0 + k) mod MCA_WORK_LANES, k < count: each lane sums
+ * its pairs in pair order whatever the pieces, the lanes side by side (one vector add per
+ * MCA_WORK_LANES pairs, the lanes rotated to the piece's first pair). */
+static void add_to_lanes(double work[MCA_WORK_LANES], size_t b0, const double *w, size_t count)
+{
+    double acc[MCA_WORK_LANES];
+    for (size_t j = 0; j < MCA_WORK_LANES; j++)
+        acc[j] = work[(b0 + j) % MCA_WORK_LANES];
+    size_t k = 0;
+    for (; k + MCA_WORK_LANES <= count; k += MCA_WORK_LANES)
+        for (size_t j = 0; j < MCA_WORK_LANES; j++)
+            acc[j] += w[k + j];
+    for (size_t j = 0; k + j < count; j++)
+        acc[j] += w[k + j];
+    for (size_t j = 0; j < MCA_WORK_LANES; j++)
+        work[(b0 + j) % MCA_WORK_LANES] = acc[j];
+}
+
 /* Pairs per piece of the corrections (their plastic work on the stack). */
 #define CORRECTION_PIECE 256
 
@@ -163,10 +181,7 @@ void qf_mca_plastic_correct(qf_mca *m, size_t lo, size_t hi, double work[MCA_WOR
                             .hl = 0.5 * m->coeffs.lambda,
                             .S = m->coeffs.S};
         qf_mca_correct_pairs(cnt, &c, bd->eps_p + b, bd->u_p + b, w);
-        /* Pair b's work into lane b mod MCA_WORK_LANES: each lane sums its pairs in pair
-         * order whatever the pieces, and the lanes' chains run side by side. */
-        for (size_t k = 0; k < cnt; k++)
-            work[(b + k) % MCA_WORK_LANES] += w[k];
+        add_to_lanes(work, b, w, cnt);
         b += cnt;
     }
 }
