@@ -7,17 +7,37 @@
 
 #include "mca_domain.h"
 
-/* After the trial stresses of a step (the pairs' strains and u_t in the sweep's ring, or with
- * stored in the pair arrays, and every automaton's theta): returns every automaton with linked
- * pairs to its yield surface, adds the increments to its eps_p and eps_p,zz and corrects each
- * pair from its more-yielded end by adding to its offsets. Needs a ring that holds every pair
- * (a reach of n). */
-void qf_mca_plastic_return(qf_mca *m, int stored);
+/* The plastic stages of a step, run by the sweep (mca_sweep.c) between the volumetric
+ * strains and the forces, each on the automata [lo, hi) or the linked pairs whose i end is in
+ * it, a reach apart (the pairs' strains, u_t and distances in the sweep's ring, or with
+ * stored in the pair arrays):
+ *  - trial: the trial sigma_n and tau of the pairs from the total law with their offsets, into
+ *    the ring (ring_sn, ring_tau); needs the theta of both ends;
+ *  - return_automata: the radial return of the automata (qf_mca_return_stress on the
+ *    Love-Weber average of the trial stresses); adds the increments to their eps_p and
+ *    eps_p,zz and leaves the scale factor M and the mean stress of each in return_scale and
+ *    return_mean; needs the trial stresses of every pair of the automaton; returns the last
+ *    automaton that yielded (-1: none did: every scale is 1); adds the plastic work of each
+ *    return (qf_mca_zz_plastic_work) to *work in automaton order;
+ *  - correct: each pair corrected from its more-yielded end by adding to its offsets; needs
+ *    the return of both ends; adds the plastic work of each correction
+ *    (qf_mca_pair_plastic_work) to work[b mod MCA_WORK_LANES] in pair order.
+ * With pair switching a broken pair's trial stresses are those of an unlinked contact (the
+ * normal stress clipped to compression while it touches, no shear) and it is not corrected.
+ * The sweep books the two sums when the step ends, so that fused and single steps agree. */
+/* The lanes of the corrections' plastic work: pair b's into lane b mod 4, each summed in pair
+ * order (a fixed order whatever the pieces of a sweep, and four add chains side by side). */
+#define MCA_WORK_LANES 4
+
+void qf_mca_plastic_trial(qf_mca *m, size_t lo, size_t hi, int stored);
+int64_t qf_mca_plastic_return_automata(qf_mca *m, size_t lo, size_t hi, double *work);
+void qf_mca_plastic_correct(qf_mca *m, size_t lo, size_t hi, double work[MCA_WORK_LANES]);
 
 /* The volume V that automaton k's contact faces enclose, sum of (r/2) S/2 over its linked
  * pairs in incidence order, with the pair distances r[b & mask] (the sweep's ring, or the
- * stored distances with mask = SIZE_MAX): the volume its return averages over and its
- * out-of-plane energy is counted in, so that the two agree bit for bit. */
+ * stored distances with mask = SIZE_MAX): the volume its out-of-plane energy is counted in.
+ * The return averages over the same sum of the same terms (qf_mca_face_volume, in incidence
+ * order), so that the two agree bit for bit. */
 double qf_mca_automaton_volume(const qf_mca *m, const double *r, size_t mask, size_t k);
 
 /* The same volume at the pairs' reference distances r0: the volume the out-of-plane elastic

@@ -11,9 +11,10 @@
  *     sigma_zz(i) = lambda theta_i - 2G eps_p,zz(i)      (total eps_zz = 0: plane strain)
  *
  * with eps_p,zz(i) the out-of-plane plastic strain of automaton i. A step of the domain takes
- * the trial (elastic) pair stresses, calls qf_mca_radial_return for every automaton, then
- * for every pair picks the end whose correction it takes (qf_mca_pair_yielding_end) and adds
- * qf_mca_pair_plastic_offsets to its offsets, and adds each automaton's increments to its
+ * the trial (elastic) pair stresses, returns every automaton (qf_mca_return_stress on its
+ * homogenised trial stress, which it forms from its pairs as qf_mca_radial_return does from
+ * pair ends), then for every pair picks the end whose correction it takes
+ * (qf_mca_pair_yielding_end) and adds qf_mca_pair_plastic_offsets to its offsets, and adds each automaton's increments to its
  * eps_p and eps_p,zz. Recomputing the stresses from the total law then gives the corrected
  * ones, and the stored elastic energy drops by exactly the plastic work of
  * qf_mca_pair_plastic_work and qf_mca_zz_plastic_work.
@@ -21,6 +22,7 @@
 #ifndef QF_MCA_RETURN_H
 #define QF_MCA_RETURN_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "mca_hardening.h"
@@ -49,6 +51,26 @@ typedef struct mca_return {
 /* Love-Weber stress of `count` pair ends: s[0..2] = sxx, syy, sxy, Pa. */
 void qf_mca_homogenised_stress(size_t count, const mca_pair_end *ends, double s[3]);
 
+/* The term of one pair end in the Love-Weber stress: the branch q n times the traction
+ * S (sigma_n n + tau t), t = (-n_y, n_x), symmetrised, with a = normal weight times sigma_n
+ * and b = shear weight times tau (the same for n and -n). Inline and written once: for
+ * qf_mca_homogenised_stress and for the pairs of a domain (mca_plastic_kernels.c). */
+static inline void qf_mca_love_weber_term(double a, double b, double nx, double ny, double *sxx,
+                                          double *syy, double *sxy)
+{
+    double nxy = nx * ny;
+    *sxx = a * nx * nx - b * nxy;
+    *syy = a * ny * ny + b * nxy;
+    *sxy = a * nxy + 0.5 * b * (nx * nx - ny * ny);
+}
+
+/* von Mises intensity of (sxx, syy, sxy, szz), Pa (inline for the domain's loop, as above). */
+static inline double qf_mca_von_mises_of(double sxx, double syy, double sxy, double szz)
+{
+    double dxy = sxx - syy, dyz = syy - szz, dzx = szz - sxx;
+    return sqrt(0.5 * (dxy * dxy + dyz * dyz + dzx * dzx) + 3.0 * sxy * sxy);
+}
+
 /* von Mises intensity of (sxx, syy, sxy, szz), Pa. */
 double qf_mca_von_mises(const double stress[4]);
 
@@ -63,6 +85,16 @@ double qf_mca_von_mises(const double stress[4]);
  */
 void qf_mca_radial_return(const mca_hardening *curve, double G, double eps_p, double szz,
                           size_t count, const mca_pair_end *ends, mca_return *out);
+
+/* The same return for the homogenised trial stress (sxx, syy, sxy, szz) = stress[0..3] formed
+ * by the caller (qf_mca_radial_return: from the pair ends; the domain: from its pairs' terms,
+ * mca_plastic.c). */
+void qf_mca_return_stress(const mca_hardening *curve, double G, double eps_p,
+                          const double stress[4], mca_return *out);
+
+/* The share (r/4) S of a pair at distance r with face area S in the volume its ends'
+ * contact faces enclose (qf_mca_automaton_volume, the terms of the domain's return). */
+static inline double qf_mca_face_volume(double r, double S) { return 0.25 * r * S; }
 
 /* The volume sum_j q_j S_j / 2 enclosed by the contact faces of an automaton's pairs (each
  * face with the centre: a triangle of base S_j/t_z and height q_j, times t_z); at full
@@ -86,8 +118,16 @@ void qf_mca_pair_plastic_offsets(const mca_return *end, double G, double r0, dou
 /* Plastic work of a pair correction, J: the drop of the pair's stored energy S r0 G
  * [(eps - eps_p)^2 + ((u_t - u_p)/r0)^2], with sn_elastic = sn - lambda (theta_i + theta_j)/2
  * and tau the trial stresses and S the face area. */
-double qf_mca_pair_plastic_work(double G, double area, double r0, double sn_elastic,
-                                double tau, double d_eps_p, double d_u_p);
+static inline double qf_mca_pair_plastic_work(double G, double area, double r0,
+                                              double sn_elastic, double tau, double d_eps_p,
+                                              double d_u_p)
+{
+    /* S r0 G [e^2 - (e - de)^2] = S r0 de (2G e - G de), with 2G e = sn_elastic; the same
+     * for the shear strain (u_t - u_p)/r0, 2G times which is tau. Inline for the vectorised
+     * corrections (mca_plastic_kernels.c). */
+    double d_gamma = d_u_p / r0;
+    return area * r0 * (d_eps_p * (sn_elastic - G * d_eps_p) + d_gamma * (tau - G * d_gamma));
+}
 
 /* Plastic work of an automaton's out-of-plane increment, J: the drop of V G eps_p,zz^2, with
  * szz_elastic = szz - lambda theta = -2G eps_p,zz the trial value and V its volume. */

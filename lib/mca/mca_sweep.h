@@ -8,6 +8,7 @@
 #define QF_MCA_SWEEP_H
 
 #include "mca_domain.h"
+#include "mca_plastic.h"
 
 /* What a sweep found in one of its steps. */
 typedef struct mca_tally {
@@ -33,6 +34,12 @@ typedef struct mca_tally {
      * broke, in pair order (added to the domain's totals when the step ends). */
     uint64_t breaks, welds;
     double released;
+    /* Plasticity (radial return): the plastic work of the step's returns in automaton order
+     * and of its pair corrections in pair order per lane (mca_plastic.h), J, booked when the
+     * step ends, so that fused and single steps sum them alike. */
+    double return_work, correction_work[MCA_WORK_LANES];
+    int64_t last_return; /* plasticity: the last automaton the step has returned so far (-1:
+                          * none; the pairs before it need no correction) */
 } mca_tally;
 typedef struct mca_sweep mca_sweep;
 /* What the caller of a fused sweep does between steps t and t + 1 (with opens_next, else
@@ -48,7 +55,7 @@ struct mca_sweep {
     int kick;       /* the closing half kick of velocity Verlet, the state screen and the
                      * prediction of the next step's rebuild test (free_range) */
     int plastic_return; /* the radial return of every automaton after the trial stresses
-                         * (plasticity; needs a reach of n: the stages as separate passes) */
+                         * and the pairs' corrections before the forces (plasticity) */
     int pair_return; /* the pairs' plastic update before their forces (plasticity = pair) */
     int decide;     /* pair switching: decide breaks and welds from this sweep's forces
                      * (a step or a loading increment; they act from the next sweep) */

@@ -141,7 +141,7 @@ static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int d
 /* The forces of every pair as linked by the kernels of switching off (their bits), then the
  * few pairs that are unlinked or may switch again one by one. Without plasticity a linked
  * pair can only break beyond the breaking strain; with it the stress criterion is looked at
- * for every pair (plastic domains run one step per pass anyway). */
+ * for every pair, one by one. */
 void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int stored, int decide,
                           mca_tally *tally)
 {
