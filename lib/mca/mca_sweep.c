@@ -416,6 +416,23 @@ static int end_step(const mca_sweep *how, const mca_tally *tally, int t)
  * soon as a step needs what a block cannot give it (a contact rebuild, a blow-up, a lost automaton)
  * and returns -1: the caller then restores and runs those steps one by one.
  */
+/* The end of a step of the sweep: the sums its stages kept in its tally, added to the
+ * domain's in step order (so that fused and single steps give the same bits): the energy
+ * ledger's plastic work, the broken pairs' viscous dissipation and what the absorbing band
+ * took out, and with decisions the step's switches. */
+static void close_step(qf_mca *m, const mca_sweep *how, const mca_tally *k)
+{
+    mca_ledger *ledger = &m->scalars.ledger;
+    _Static_assert(MCA_WORK_LANES == 4, "the lanes summed below");
+    const double *lane = k->correction_work;
+    ledger->plastic += k->pair_plastic_work;
+    ledger->plastic += k->return_work + ((lane[0] + lane[1]) + (lane[2] + lane[3]));
+    ledger->viscous += how->h * k->broken_viscous_power;
+    ledger->absorbed += k->absorbed;
+    if (how->decide)
+        qf_mca_switch_commit(m, k);
+}
+
 int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
 {
     int64_t n = (int64_t)m->n, R = (int64_t)m->reach, lag = how->fused ? qf_mca_step_lag(m) : 0;
@@ -456,17 +473,8 @@ int qf_mca_sweep_steps(qf_mca *m, const mca_sweep *how, mca_tally *tally)
             clip(q - last, n, &lo, &hi);
             if (lo < hi)
                 k->suspect |= stage_gather(m, lo, hi, how, k);
-            if (hi == (size_t)n && lo < hi) { /* the step's end: its sums, in step order */
-                m->scalars.ledger.plastic += k->pair_plastic_work;
-                _Static_assert(MCA_WORK_LANES == 4, "the lanes summed below");
-                const double *lane = k->correction_work;
-                m->scalars.ledger.plastic +=
-                    k->return_work + ((lane[0] + lane[1]) + (lane[2] + lane[3]));
-                m->scalars.ledger.viscous += how->h * k->broken_viscous_power;
-                m->scalars.ledger.absorbed += k->absorbed;
-                if (how->decide)
-                    qf_mca_switch_commit(m, k); /* the step's switches */
-            }
+            if (hi == (size_t)n && lo < hi)
+                close_step(m, how, k);
             if (how->fused && hi == (size_t)n && lo < hi && end_step(how, k, t))
                 return -1;
         }
