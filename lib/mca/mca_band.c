@@ -32,9 +32,9 @@ qf_status qf_mca_band_check(qf_mca_config *full, char *msg, size_t msg_size)
                               (long long)full->rows,
                               full->roughness > 0 ? " with a rough interface" : "");
     if (isnan(full->absorbing_rate)) {
-        double E = full->youngs_modulus, nu = full->poisson_ratio;
-        double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), G = E / (2 * (1 + nu));
-        double cp = sqrt((lambda + 2 * G) / full->density);
+        mca_coeffs co; /* the Lame constants of the pair law */
+        qf_mca_coeffs_from(full, &co);
+        double cp = sqrt((co.lambda + 2 * co.G) / full->density);
         double band = (double)full->absorbing_rows * full->diameter * sqrt(3.0) / 2.0;
         full->absorbing_rate = 2.0 * cp / band;
     }
