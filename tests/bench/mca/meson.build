@@ -25,4 +25,8 @@ if get_option('benchmarks')
       args: [files('compare_lammps.py'), '--bench', bench_mca, '--deck', deck],
       suite: ['bench', 'mca'], timeout: 1800, verbose: true)
   endif
+
+  # The friction scene run to see whether a quasi-fluid layer forms (docs/validation-mca.md);
+  # run by hand: build/tests/bench/mca/validate_friction preset=soft pair_switching=1 ...
+  executable('validate_friction', 'validate_friction.c', dependencies: test_deps)
 endif
