@@ -318,13 +318,19 @@ int main(int argc, char **argv)
     for (int k = 0; k < 2; k++) {
         if (isnan(h_ref[k]))
             continue;
-        rigidity(y, v, bins, v0, y_int - 3 * h_ref[k], y_int + 3 * h_ref[k], &below, &above);
-        printf("rigid bulk beyond 3 %s = %.3g d: max |u| below %.4f, max |1 - u| above %.4f "
-               "(bins below %d, above %d)\n",
-               h_name[k], 3 * h_ref[k] / d, below, above,
-               (int)floor((y_int - 3 * h_ref[k] - layout.origin) / layout.pitch) + 1,
-               (int)(bins - 1 - (size_t)fmax(0, ceil((y_int + 3 * h_ref[k] - layout.origin) /
-                                                      layout.pitch))));
+        double y_lo = y_int - 3 * h_ref[k], y_hi = y_int + 3 * h_ref[k];
+        size_t n_lo = 0, n_hi = 0;
+        for (size_t b = 0; b < bins; b++)
+            n_lo += !isnan(v[b]) && y[b] < y_lo, n_hi += !isnan(v[b]) && y[b] > y_hi;
+        rigidity(y, v, bins, v0, y_lo, y_hi, &below, &above);
+        if (n_lo == 0 || n_hi == 0)
+            printf("rigid bulk beyond 3 %s = %.3g d: the domain has %zu rows below and %zu "
+                   "above (none to test on a side means the domain is too small)\n",
+                   h_name[k], 3 * h_ref[k] / d, n_lo, n_hi);
+        else
+            printf("rigid bulk beyond 3 %s = %.3g d: max |u| below %.4f (%zu rows), max "
+                   "|1 - u| above %.4f (%zu rows)\n",
+                   h_name[k], 3 * h_ref[k] / d, below, n_lo, above, n_hi);
     }
     double span = t_end - steady_t0;
     printf("switching in the window: %llu breaks, %llu welds (%.4g and %.4g per ns), "
