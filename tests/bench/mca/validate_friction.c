@@ -103,6 +103,23 @@ static void rigidity(const double *y, const double *v, size_t bins, double v0, d
     }
 }
 
+/* The normal load applied gradually (load_time > 0): the pressure rises linearly over
+ * load_time, then the sliding velocity over ramp; the callback is dropped once both are full,
+ * so that the steps fuse again. */
+typedef struct loading {
+    double pressure, velocity, load_time, ramp;
+} loading;
+
+static int load_drive(qf_drive *drive, void *user)
+{
+    const loading *l = user;
+    double t = drive->time;
+    drive->pressure = l->pressure * fmax(fmin(t / l->load_time, 1.0), 1e-3);
+    double u = l->ramp > 0 ? (t - l->load_time) / l->ramp : (t >= l->load_time ? 1.0 : 0.0);
+    drive->velocity = l->velocity * fmax(fmin(u, 1.0), 0.0);
+    return 0;
+}
+
 /* The lattice pairs now: the most stretched and the most compressed, (r - d)/d with r the
  * minimum-image distance, and how many are apart (r > 1.05 d: broken, as a linked pair breaks
  * at 1.04 d, and out of contact, so that they cannot weld until they meet again). */
@@ -143,7 +160,7 @@ static void last_good(qf_mca *m, size_t n, double lx, double d)
 int main(int argc, char **argv)
 {
     const char *preset = "soft";
-    double duration = 3e-8, sample = 1e-10;
+    double duration = 3e-8, sample = 1e-10, load_time = 0;
     int segments = 6;
     for (int k = 1; k < argc; k++)
         if (strncmp(argv[k], "preset=", 7) == 0)
@@ -167,6 +184,8 @@ int main(int argc, char **argv)
             segments = atoi(eq + 1);
         } else if (strncmp(argv[k], "sample=", 7) == 0) {
             sample = atof(eq + 1);
+        } else if (strncmp(argv[k], "load_time=", 10) == 0) {
+            load_time = atof(eq + 1);
         } else {
             char name[64];
             size_t len = (size_t)(eq - argv[k]);
@@ -178,8 +197,13 @@ int main(int argc, char **argv)
                 return fail(argv[k], qf_mca_config_last_error(&c));
         }
     }
-    if (!(duration > 0) || segments < 1 || !(sample > 0))
-        return fail("arguments", "duration and sample must be > 0, segments >= 1");
+    if (!(duration > 0) || segments < 1 || !(sample > 0) || !(load_time >= 0))
+        return fail("arguments",
+                    "duration and sample must be > 0, segments >= 1, load_time >= 0");
+    /* With a gradual load the drive ramps the velocity after it; the library's ramp is off. */
+    loading load = {c.pressure, c.velocity, load_time, c.ramp_time};
+    if (load_time > 0)
+        c.ramp_time = 0;
 
     char msg[QF_ERROR_MESSAGE_SIZE] = "";
     qf_mca *m = NULL;
@@ -188,6 +212,14 @@ int main(int argc, char **argv)
     qf_mca_config full;
     full.struct_size = sizeof full;
     qf_mca_get_config(m, &full);
+    /* The time from which the top slides at V0 with the full load. */
+    double sliding_from = full.ramp_time;
+    if (load_time > 0) {
+        full.ramp_time = load.ramp;
+        sliding_from = load_time + load.ramp;
+        if (qf_mca_set_drive(m, load_drive, &load) != QF_OK)
+            return fail("drive", qf_mca_last_error(m));
+    }
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
     size_t n = (size_t)st.automata;
@@ -199,11 +231,11 @@ int main(int argc, char **argv)
     uint64_t per_segment = (samples + (uint64_t)segments - 1) / (uint64_t)segments;
     printf("# preset=%s d=%.3g m V0=%.3g m/s sigma_0=%.4g Pa P=%.4g Pa eta=%.3g Pa s "
            "columns=%lld rows=%lld automata=%zu dt=%.4g s pair_switching=%lld plasticity=%lld "
-           "absorbing_rows=%lld roughness=%.3g seed=%lld\n",
+           "absorbing_rows=%lld roughness=%.3g seed=%lld load_time=%.3g s\n",
            preset, d, v0, full.ultimate_strength, full.pressure, full.viscosity,
            (long long)full.columns, (long long)full.rows, n, dt, (long long)full.pair_switching,
            (long long)full.plasticity, (long long)full.absorbing_rows, full.roughness,
-           (long long)full.roughness_seed);
+           (long long)full.roughness_seed, load_time);
     printf("# eq. (1) h = eta V0/sigma_0 = %.4g m = %.3g d; %llu samples of %llu steps "
            "(%.4g s), duration %.4g s\n",
            eq1, eq1 / d, (unsigned long long)samples, (unsigned long long)per_sample,
@@ -222,6 +254,7 @@ int main(int argc, char **argv)
                     malloc(n * sizeof(uint64_t))};
     double *mu = malloc(samples * sizeof *mu);
     size_t mu_n = 0;
+    double mu_from = 0; /* start of the first interval of the series, s */
     mca_profile seg, steady;
     int seg_open = 0, steady_open = 0;
     uint64_t steady_breaks = 0, steady_welds = 0;
@@ -251,6 +284,8 @@ int main(int argc, char **argv)
             steady_welds = st.pair_welds;
             steady_t0 = s * per_sample * dt;
         }
+        if (load_time > 0 && s * per_sample * dt >= sliding_from)
+            qf_mca_set_drive(m, NULL, NULL); /* full load and speed from here on */
         if (qf_mca_step(m, per_sample) != QF_OK) {
             fprintf(stderr, "validate_friction: step: %s\n", qf_mca_last_error(m));
             last_good(m, n, full.length, d);
@@ -260,9 +295,12 @@ int main(int argc, char **argv)
         double t = (double)(s + 1) * (double)per_sample * dt;
         /* The drive's work over the interval is the time integral of -F_x V(t): after the
          * ramp V = V0, and the mean shear force follows exactly. */
-        if (t - (double)per_sample * dt >= full.ramp_time)
+        if (t - (double)per_sample * dt >= sliding_from) {
+            if (mu_n == 0)
+                mu_from = t - (double)per_sample * dt;
             mu[mu_n++] = (e.drive_work - last_work) /
                          (v0 * (double)per_sample * dt * area * full.pressure);
+        }
         last_work = e.drive_work;
         if (read_counters(m, &cnt, n))
             return fail("counters", qf_mca_last_error(m));
@@ -343,7 +381,7 @@ int main(int argc, char **argv)
         printf("friction: steady from %.2f ns (%s), mu = %.4f +- %.4f (%zu blocks of %zu, "
                "plateau %d); shear %.4g Pa; h tau/(eta V0) = %.3g (h_int), h sigma_0/(eta V0) "
                "= %.3g\n",
-               (full.ramp_time + (double)sm.steady.start * per_sample * dt) * 1e9,
+               (mu_from + (double)sm.steady.start * per_sample * dt) * 1e9,
                sm.steady.steady ? "steady" : "NOT steady in the first half", sm.mean.mean,
                sm.mean.error, sm.mean.blocks, sm.mean.block, sm.mean.plateau,
                sm.mean.mean * full.pressure,
