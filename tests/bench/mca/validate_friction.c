@@ -3,7 +3,7 @@
  * The friction scene run to see whether a quasi-fluid layer forms (docs/validation-mca.md):
  *
  *   validate_friction [preset=soft] [duration=3e-8] [segments=6] [sample=1e-10]
- *                     [name=value ...]
+ *                     [load_time=0] [name=value ...]
  *
  * runs a named scene (the MCA parameters by name override it; pair_switching is not set here,
  * give it) for `duration` seconds of simulated time and prints
@@ -19,7 +19,10 @@
  *    an exact time mean, not a snapshot), the start of its steady part (MSER-5) and its mean
  *    with the block-averaged error;
  *  - the wall time.
- * The profiles are sampled every `sample` seconds. Exits non-zero only if the library fails.
+ * The profiles are sampled every `sample` seconds. With load_time > 0 the pressure rises
+ * linearly over load_time before the velocity ramp starts (the scene's ramp_time then counts
+ * from load_time); with duration = load_time nothing slides. Exits non-zero only if the
+ * library fails (a step that fails prints the lattice pairs of the last good step).
  */
 #include <math.h>
 #include <stdio.h>
@@ -120,6 +123,28 @@ static int load_drive(qf_drive *drive, void *user)
     return 0;
 }
 
+/* A profile window and the domain's counters and time at its start. */
+typedef struct window {
+    mca_profile p;
+    uint64_t breaks, welds;
+    double t0;
+    int open;
+} window;
+
+static int open_window(const qf_mca *m, const mca_profile_layout *layout, double t, window *w,
+                       char *msg, size_t size)
+{
+    if (qf_mca_profile_init(&w->p, layout, msg, size) != QF_OK)
+        return 1;
+    qf_mca_stats st = {.struct_size = sizeof st};
+    qf_mca_stats_get(m, &st);
+    w->breaks = st.pair_breaks;
+    w->welds = st.pair_welds;
+    w->t0 = t;
+    w->open = 1;
+    return 0;
+}
+
 /* The lattice pairs now: the most stretched and the most compressed, (r - d)/d with r the
  * minimum-image distance, and how many are apart (r > 1.05 d: broken, as a linked pair breaks
  * at 1.04 d, and out of contact, so that they cannot weld until they meet again). */
@@ -173,7 +198,7 @@ int main(int argc, char **argv)
         const char *eq = strchr(argv[k], '=');
         if (eq == NULL) {
             fprintf(stderr, "usage: validate_friction [preset=NAME] [duration=S] [segments=K] "
-                            "[sample=S] [name=value ...]\n");
+                            "[sample=S] [load_time=S] [name=value ...]\n");
             return 2;
         }
         if (strncmp(argv[k], "preset=", 7) == 0)
@@ -255,35 +280,17 @@ int main(int argc, char **argv)
     double *mu = malloc(samples * sizeof *mu);
     size_t mu_n = 0;
     double mu_from = 0; /* start of the first interval of the series, s */
-    mca_profile seg, steady;
-    int seg_open = 0, steady_open = 0;
-    uint64_t steady_breaks = 0, steady_welds = 0;
-    double steady_t0 = 0;
+    window seg = {.open = 0}, steady = {.open = 0};
     qf_mca_energy e = {.struct_size = sizeof e};
     qf_mca_energy_get(m, &e);
     double last_work = e.drive_work, wall0 = now();
     printf("# segment t_from_ns t_to_ns h_10_90/d h_int/d breaks welds\n");
-    uint64_t seg_breaks = 0, seg_welds = 0;
-    double seg_t0 = 0;
     for (uint64_t s = 0; s < samples; s++) {
-        if (s % per_segment == 0) {
-            if (qf_mca_profile_init(&seg, &layout, msg, sizeof msg) != QF_OK)
-                return fail("profile", msg);
-            seg_open = 1;
-            qf_mca_stats_get(m, &st);
-            seg_breaks = st.pair_breaks;
-            seg_welds = st.pair_welds;
-            seg_t0 = s * per_sample * dt;
-        }
-        if (s == samples / 2) {
-            if (qf_mca_profile_init(&steady, &layout, msg, sizeof msg) != QF_OK)
-                return fail("profile", msg);
-            steady_open = 1;
-            qf_mca_stats_get(m, &st);
-            steady_breaks = st.pair_breaks;
-            steady_welds = st.pair_welds;
-            steady_t0 = s * per_sample * dt;
-        }
+        double t_now = (double)(s * per_sample) * dt;
+        if (s % per_segment == 0 && open_window(m, &layout, t_now, &seg, msg, sizeof msg))
+            return fail("profile", msg);
+        if (s == samples / 2 && open_window(m, &layout, t_now, &steady, msg, sizeof msg))
+            return fail("profile", msg);
         if (load_time > 0 && s * per_sample * dt >= sliding_from)
             qf_mca_set_drive(m, NULL, NULL); /* full load and speed from here on */
         if (qf_mca_step(m, per_sample) != QF_OK) {
@@ -304,48 +311,47 @@ int main(int argc, char **argv)
         last_work = e.drive_work;
         if (read_counters(m, &cnt, n))
             return fail("counters", qf_mca_last_error(m));
-        if (add_sample(m, &seg, &cnt, msg, sizeof msg) != QF_OK)
+        if (add_sample(m, &seg.p, &cnt, msg, sizeof msg) != QF_OK)
             return fail("sample", msg);
-        if (steady_open && add_sample(m, &steady, &cnt, msg, sizeof msg) != QF_OK)
+        if (steady.open && add_sample(m, &steady.p, &cnt, msg, sizeof msg) != QF_OK)
             return fail("sample", msg);
         if ((s + 1) % per_segment == 0 || s + 1 == samples) {
             mca_layer l;
-            thickness(&seg, y, v0, &l);
+            thickness(&seg.p, y, v0, &l);
             qf_mca_stats_get(m, &st);
-            printf("segment %6.2f %6.2f %7.3f %7.3f %8llu %8llu\n", seg_t0 * 1e9, t * 1e9,
+            printf("segment %6.2f %6.2f %7.3f %7.3f %8llu %8llu\n", seg.t0 * 1e9, t * 1e9,
                    l.width / d, l.integral / d,
-                   (unsigned long long)(st.pair_breaks - seg_breaks),
-                   (unsigned long long)(st.pair_welds - seg_welds));
+                   (unsigned long long)(st.pair_breaks - seg.breaks),
+                   (unsigned long long)(st.pair_welds - seg.welds));
             fflush(stdout);
-            qf_mca_profile_free(&seg);
-            seg_open = 0;
+            qf_mca_profile_free(&seg.p);
+            seg.open = 0;
         }
     }
     double wall = now() - wall0;
-    (void)seg_open;
 
     /* The steady window. */
     double *v = malloc(bins * sizeof *v), *mix = malloc(bins * sizeof *v),
            *eps = malloc(bins * sizeof *v), *br = malloc(bins * sizeof *v),
            *wr = malloc(bins * sizeof *v), *ke = malloc(bins * sizeof *v);
     size_t count;
-    qf_mca_profile_get(&steady, MCA_PROFILE_VELOCITY, v, bins, &count);
-    qf_mca_profile_get(&steady, MCA_PROFILE_MIXING, mix, bins, &count);
-    qf_mca_profile_get(&steady, MCA_PROFILE_PLASTIC_STRAIN, eps, bins, &count);
-    qf_mca_profile_get(&steady, MCA_PROFILE_BREAK_RATE, br, bins, &count);
-    qf_mca_profile_get(&steady, MCA_PROFILE_WELD_RATE, wr, bins, &count);
-    qf_mca_profile_get(&steady, MCA_PROFILE_KINETIC_ENERGY, ke, bins, &count);
+    qf_mca_profile_get(&steady.p, MCA_PROFILE_VELOCITY, v, bins, &count);
+    qf_mca_profile_get(&steady.p, MCA_PROFILE_MIXING, mix, bins, &count);
+    qf_mca_profile_get(&steady.p, MCA_PROFILE_PLASTIC_STRAIN, eps, bins, &count);
+    qf_mca_profile_get(&steady.p, MCA_PROFILE_BREAK_RATE, br, bins, &count);
+    qf_mca_profile_get(&steady.p, MCA_PROFILE_WELD_RATE, wr, bins, &count);
+    qf_mca_profile_get(&steady.p, MCA_PROFILE_KINETIC_ENERGY, ke, bins, &count);
     double t_end = (double)(samples * per_sample) * dt;
     printf("# steady window %.2f .. %.2f ns: row (y - y_interface)/d v/V0 mixing eps_p "
            "break_rate_per_ns weld_rate_per_ns kinetic_J\n",
-           steady_t0 * 1e9, t_end * 1e9);
+           steady.t0 * 1e9, t_end * 1e9);
     for (size_t b = 0; b < bins; b++)
         printf("row %3zu %7.2f %8.4f %6.3f %8.5f %9.4f %9.4f %.3e\n", b, (y[b] - y_int) / d,
                v[b] / v0, mix[b], eps[b], br[b] * 1e-9, wr[b] * 1e-9, ke[b]);
     mca_layer l;
-    thickness(&steady, y, v0, &l);
+    thickness(&steady.p, y, v0, &l);
     qf_mca_stats_get(m, &st);
-    uint64_t wb = st.pair_breaks - steady_breaks, ww = st.pair_welds - steady_welds;
+    uint64_t wb = st.pair_breaks - steady.breaks, ww = st.pair_welds - steady.welds;
     printf("layer: h_10_90 = %.4g m = %.3g d (from %.2f d to %.2f d about the interface); "
            "h_int = %.4g m = %.3g d; eq. (1) %.4g m = %.3g d\n",
            l.width, l.width / d, (l.lower - y_int) / d, (l.upper - y_int) / d, l.integral,
@@ -370,7 +376,7 @@ int main(int argc, char **argv)
                    "|1 - u| above %.4f (%zu rows)\n",
                    h_name[k], 3 * h_ref[k] / d, below, n_lo, above, n_hi);
     }
-    double span = t_end - steady_t0;
+    double span = t_end - steady.t0;
     printf("switching in the window: %llu breaks, %llu welds (%.4g and %.4g per ns), "
            "welds/breaks = %.3f; since creation %llu breaks, %llu welds; linked pairs %llu\n",
            (unsigned long long)wb, (unsigned long long)ww, wb / span * 1e-9, ww / span * 1e-9,
@@ -397,7 +403,7 @@ int main(int argc, char **argv)
     printf("wall %.1f s for %llu steps of %zu automata (%.3g automaton-steps/s)\n", wall,
            (unsigned long long)(samples * per_sample), n,
            (double)(samples * per_sample) * (double)n / wall);
-    qf_mca_profile_free(&steady);
+    qf_mca_profile_free(&steady.p);
     free(v), free(mix), free(eps), free(br), free(wr), free(ke);
     free(y), free(mu), free(cnt.buf), free(cnt.breaks), free(cnt.welds);
     qf_mca_destroy(m);
