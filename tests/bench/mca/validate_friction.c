@@ -291,8 +291,10 @@ int main(int argc, char **argv)
             return fail("profile", msg);
         if (s == samples / 2 && open_window(m, &layout, t_now, &steady, msg, sizeof msg))
             return fail("profile", msg);
-        if (load_time > 0 && s * per_sample * dt >= sliding_from)
-            qf_mca_set_drive(m, NULL, NULL); /* full load and speed from here on */
+        /* Full load and speed from here on: the callback's last call (the step before) set
+         * them, and the domain keeps them. */
+        if (load_time > 0 && t_now - dt >= sliding_from)
+            qf_mca_set_drive(m, NULL, NULL);
         if (qf_mca_step(m, per_sample) != QF_OK) {
             fprintf(stderr, "validate_friction: step: %s\n", qf_mca_last_error(m));
             last_good(m, n, full.length, d);
