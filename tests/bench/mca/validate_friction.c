@@ -10,7 +10,7 @@
  *  - the layer thicknesses (10-90 % width and integral 6 Int u(1 - u) dy) of the velocity
  *    profile averaged over each of `segments` equal parts of the run, so that a layer that
  *    keeps spreading shows as a growing h;
- *  - the steady window, the second half of the run: the profile v_x/V0, mixing, plastic strain
+ *  - the window, the second half of the run: the profile v_x/V0, mixing, plastic strain
  *    and the break and weld rates per row, both thicknesses, the largest |u| further than 3 h
  *    below the initial interface and |1 - u| further than 3 h above it (h the integral
  *    thickness, and again with eq. (1)'s eta V0/sigma_0), the breaks and welds of the window;
@@ -332,7 +332,7 @@ int main(int argc, char **argv)
     }
     double wall = now() - wall0;
 
-    /* The steady window. */
+    /* The window: the second half of the run (whether it is steady is for MSER to say). */
     double *v = malloc(bins * sizeof *v), *mix = malloc(bins * sizeof *v),
            *eps = malloc(bins * sizeof *v), *br = malloc(bins * sizeof *v),
            *wr = malloc(bins * sizeof *v), *ke = malloc(bins * sizeof *v);
@@ -344,8 +344,8 @@ int main(int argc, char **argv)
     qf_mca_profile_get(&steady.p, MCA_PROFILE_WELD_RATE, wr, bins, &count);
     qf_mca_profile_get(&steady.p, MCA_PROFILE_KINETIC_ENERGY, ke, bins, &count);
     double t_end = (double)(samples * per_sample) * dt;
-    printf("# steady window %.2f .. %.2f ns: row (y - y_interface)/d v/V0 mixing eps_p "
-           "break_rate_per_ns weld_rate_per_ns kinetic_J\n",
+    printf("# window (second half of the run) %.2f .. %.2f ns: row (y - y_interface)/d v/V0 "
+           "mixing eps_p break_rate_per_ns weld_rate_per_ns kinetic_J\n",
            steady.t0 * 1e9, t_end * 1e9);
     for (size_t b = 0; b < bins; b++)
         printf("row %3zu %7.2f %8.4f %6.3f %8.5f %9.4f %9.4f %.3e\n", b, (y[b] - y_int) / d,
