@@ -286,6 +286,24 @@ typedef enum qf_mca_array {
 QF_API qf_status qf_mca_copy_array(const qf_mca *mca, int which, double *buffer,
                                    size_t capacity, size_t *count);
 
+/**
+ * Sets the state of all automata from the host: `which` is ::QF_MCA_POSITIONS or
+ * ::QF_MCA_VELOCITIES (2 values per automaton), ::QF_MCA_ANGLES or ::QF_MCA_OMEGAS (1 each),
+ * in the layout qf_mca_copy_array() gives; `count` must be that length. The values must be
+ * finite; the entries of the rigid rows (the driven top and the fixed base of the friction
+ * set-up) must hold the values the domain has for them now; a free automaton's y must lie in
+ * the range the step keeps (two diameters beyond the base and the top), its speed within
+ * d/(2 dt) per component, its spin within 1/dt; without rotation angles and spins stay 0; no
+ * linked pair may be strained beyond 0.5. A refused call (::QF_ERR_INVALID_ARGUMENT,
+ * ::QF_ERR_OUT_OF_RANGE, naming the array, the index, the value and the bound) changes
+ * nothing. After a set the contact list is rebuilt if the skin test asks for it, the forces,
+ * torques and pair strains are those of the set state, and the energy ledger's start energy
+ * moves with the set so that its residual stays; time, step, the pairs' history (u_t follows
+ * the pairs' turn to the new positions), plastic strains and counters go on
+ * (docs/checkpoint.md).
+ */
+QF_API qf_status qf_mca_set_array(qf_mca *mca, int which, const double *values, size_t count);
+
 /** Block-averaged homogenised stress (sxx, syy, sxy) over the mobile automata, Pa. */
 QF_API qf_status qf_mca_mean_stress(const qf_mca *mca, double stress[3]);
 

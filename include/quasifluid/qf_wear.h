@@ -250,6 +250,26 @@ QF_API qf_status qf_wear_observe(const qf_wear *wear, qf_observation *obs);
 /** Sets time, step and worn depth back to zero (callbacks, inputs and their rate stay). */
 QF_API qf_status qf_wear_reset(qf_wear *wear);
 
+/** The accumulators of the wear estimator: what the updates add to. */
+typedef struct qf_wear_accumulators {
+    size_t struct_size; /**< caller sets sizeof(qf_wear_accumulators) */
+    double time;        /**< accumulated time, s */
+    uint64_t step;      /**< updates taken */
+    double worn_depth;  /**< worn depth (removed volume per unit area), m */
+} qf_wear_accumulators;
+
+/** sizeof(qf_wear_accumulators) as compiled into the library. */
+QF_API size_t qf_wear_accumulators_size(void);
+/** Copies time, step and worn depth (set acc->struct_size first). */
+QF_API qf_status qf_wear_accumulators_get(const qf_wear *wear, qf_wear_accumulators *acc);
+/**
+ * Sets time, step and worn depth from the host (acc->struct_size must be the library's size;
+ * time and worn_depth finite and >= 0, else ::QF_ERR_OUT_OF_RANGE naming the field, nothing
+ * changed). The inputs, their rate, the generator and the last results stay; updates go on
+ * from the set values as from an accumulation that reached them.
+ */
+QF_API qf_status qf_wear_accumulators_set(qf_wear *wear, const qf_wear_accumulators *acc);
+
 /**
  * Saves the wear estimator's whole state (accumulators, inputs, prefactor, generator, the last Monte Carlo and engine results, the pressure table) into `buffer` as a checkpoint
  * (docs/checkpoint.md). `*size` is set to the bytes it needs; with `buffer` NULL nothing else

@@ -154,8 +154,7 @@ static qf_status apply_drive(qf_mca *m)
 /* The bounds of the state screen for a step h (the top's y offset as at the screen). */
 static void screen_bounds(const qf_mca *m, double h, mca_sweep *how)
 {
-    how->ylo = -2.0 * m->coeffs.d;
-    how->yhi = m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d;
+    qf_mca_lost_bounds(m, &how->ylo, &how->yhi);
     how->vmax = 0.5 * m->coeffs.d / h;
     how->wmax = 1.0 / h;
 }

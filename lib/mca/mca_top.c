@@ -32,6 +32,12 @@ void qf_mca_top_place(qf_mca *m, double vx)
     }
 }
 
+void qf_mca_lost_bounds(const qf_mca *m, double *ylo, double *yhi)
+{
+    *ylo = -2.0 * m->coeffs.d;
+    *yhi = m->coeffs.ly + m->scalars.top_y + 2.0 * m->coeffs.d;
+}
+
 void qf_mca_top_sum_forces(qf_mca *m)
 {
     double fx = 0.0, fy = 0.0;

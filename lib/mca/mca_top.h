@@ -23,5 +23,8 @@ void qf_mca_top_close(qf_mca *m, double h);
 /* The largest squared displacement since the last rebuild of the row at its next position for
  * a step h, and that step's squared displacement; both 0 without the friction set-up. */
 void qf_mca_top_ahead(const qf_mca *m, double h, double *moved2, double *stride2);
+/* The y range an automaton of the friction set-up stays in (two diameters beyond the base
+ * and the top as it is now): beyond it the automaton is lost. */
+void qf_mca_lost_bounds(const qf_mca *m, double *ylo, double *yhi);
 
 #endif

@@ -25,4 +25,5 @@ lib_sources += files(
   'mca_layer.c',
   'mca_window.c',
   'mca_checkpoint.c',
+  'mca_set_state.c',
 )

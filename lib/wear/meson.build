@@ -6,4 +6,5 @@ lib_sources += files(
   'wear_engine.c',
   'wear_table.c',
   'wear_checkpoint.c',
+  'wear_set_state.c',
 )
