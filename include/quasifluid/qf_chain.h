@@ -270,6 +270,10 @@ QF_API size_t qf_chain_stats_size(void);
  * adaptive integrators' step size) into `buffer` as a checkpoint (docs/checkpoint.md).
  * `*size` is set to the bytes it needs; with `buffer` NULL nothing else is done (the size
  * query), with `capacity` below it ::QF_ERR_BUFFER_TOO_SMALL. Callbacks are not saved.
+ * Saving (into a buffer or a file) and cloning restart the msbdf integrator's multistep
+ * history, which GSL keeps private, in this chain as in the loaded one, so both go on bit for
+ * bit; an msbdf run that saves thus differs from one that does not by the integrator's error
+ * (docs/checkpoint.md).
  */
 QF_API qf_status qf_chain_save(qf_chain *chain, void *buffer, size_t capacity, size_t *size);
 /**
@@ -279,7 +283,7 @@ QF_API qf_status qf_chain_save(qf_chain *chain, void *buffer, size_t capacity, s
 QF_API qf_status qf_chain_save_file(qf_chain *chain, const char *path);
 /**
  * Creates a chain from a checkpoint of `size` bytes: it continues bit for bit as the saved one
- * would (the msbdf integrator restarts its multistep history: docs/checkpoint.md). A
+ * does (every integrator; see qf_chain_save for msbdf). A
  * checkpoint that is truncated, changed, of a newer format or of another model is refused
  * with ::QF_ERR_FORMAT and a message saying what is wrong; `*chain` is then NULL.
  */

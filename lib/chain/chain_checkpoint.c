@@ -124,6 +124,12 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
     return QF_OK;
 }
 
+/* GSL's driver starts afresh in the saved chain as it does in a loaded one: msbdf's
+ * multistep history (its Nordsieck array and order control), which GSL keeps private, and the
+ * explicit methods' derivative at the start of the next interval (the same bits recomputed)
+ * are dropped, so both go on alike (docs/checkpoint.md). */
+static void saved(void *handle) { qf_chain_gsl_reset(handle); }
+
 /* positions, velocities, accelerations and the window's positions: 8 bytes a value */
 static double state_bytes(const void *cfg)
 {
@@ -140,6 +146,7 @@ static const qf_ckpt_model chain_checkpoint = {
     qf_chain_ckpt_destroy,
     restored,
     state_bytes,
+    saved,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(chain, chain_checkpoint)

@@ -87,6 +87,10 @@ typedef struct qf_ckpt_model {
     void (*destroy)(void *handle);
     qf_status (*restored)(void *handle, char *msg, size_t msg_size);
     double (*state_bytes)(const void *cfg);
+    /* After a checkpoint of the handle was written (into a buffer or a file, or for a clone):
+     * what the handle drops so that it goes on as a copy loaded from it will (state a loaded
+     * copy cannot have, such as GSL's multistep history); NULL for none. */
+    void (*saved)(void *handle);
 } qf_ckpt_model;
 
 /* Writes the checkpoint of `handle` (config `cfg`, a full-size config of m->params) into
@@ -176,19 +180,24 @@ qf_status qf_ckpt_read_file(const char *path, void **data, size_t *size, char *m
         if (h == NULL || size == NULL)                                                         \
             return QF_ERR_NULL_ARGUMENT;                                                       \
         qf_status status = qf_handle_idle(&h->core, "qf_" #model "_save");                     \
-        return status != QF_OK ? status                                                        \
-                               : qf_ckpt_save(&(ckpt), &h->cfg, h, buffer, capacity, size,     \
-                                              h->core.last_error, sizeof h->core.last_error); \
+        if (status == QF_OK)                                                                   \
+            status = qf_ckpt_save(&(ckpt), &h->cfg, h, buffer, capacity, size,                 \
+                                  h->core.last_error, sizeof h->core.last_error);              \
+        if (status == QF_OK && buffer != NULL && (ckpt).saved)                                 \
+            (ckpt).saved(h);                                                                   \
+        return status;                                                                         \
     }                                                                                          \
     qf_status qf_##model##_save_file(qf_##model *h, const char *path)                         \
     {                                                                                          \
         if (h == NULL || path == NULL)                                                         \
             return QF_ERR_NULL_ARGUMENT;                                                       \
         qf_status status = qf_handle_idle(&h->core, "qf_" #model "_save_file");                \
-        return status != QF_OK ? status                                                        \
-                               : qf_ckpt_save_file(&(ckpt), &h->cfg, h, path,                  \
-                                                   h->core.last_error,                         \
-                                                   sizeof h->core.last_error);                 \
+        if (status == QF_OK)                                                                   \
+            status = qf_ckpt_save_file(&(ckpt), &h->cfg, h, path, h->core.last_error,          \
+                                       sizeof h->core.last_error);                             \
+        if (status == QF_OK && (ckpt).saved)                                                   \
+            (ckpt).saved(h);                                                                   \
+        return status;                                                                         \
     }                                                                                          \
     qf_status qf_##model##_load(const void *data, size_t size, qf_##model **out, char *msg,   \
                                 size_t msg_size)                                               \
@@ -227,6 +236,8 @@ qf_status qf_ckpt_read_file(const char *path, void **data, size_t *size, char *m
         }                                                                                      \
         void *copy = NULL;                                                                     \
         status = qf_ckpt_clone(&(ckpt), &h->cfg, h, &copy, msg, msg_size);                     \
+        if (status == QF_OK && (ckpt).saved)                                                   \
+            (ckpt).saved(h);                                                                   \
         *out = copy;                                                                           \
         return status;                                                                         \
     }

@@ -238,7 +238,7 @@ static double state_bytes(const void *cfg)
 
 static const qf_ckpt_model mca_checkpoint = {
     "mca",         &qf_mca_param_table, mca_fields, sizeof mca_fields / sizeof mca_fields[0],
-    qf_mca_ckpt_create, qf_mca_ckpt_destroy, restored, state_bytes,
+    qf_mca_ckpt_create, qf_mca_ckpt_destroy, restored, state_bytes, NULL,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(mca, mca_checkpoint)

@@ -80,6 +80,7 @@ static const qf_ckpt_model surface_checkpoint = {
     qf_surface_ckpt_destroy,
     restored,
     state_bytes,
+    NULL,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(surface, surface_checkpoint)

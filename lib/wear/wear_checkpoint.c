@@ -162,6 +162,7 @@ static const qf_ckpt_model wear_checkpoint = {
     qf_wear_ckpt_destroy,
     restored,
     NULL,
+    NULL,
 };
 
 QF_DEFINE_CHECKPOINT_FUNCTIONS(wear, wear_checkpoint)

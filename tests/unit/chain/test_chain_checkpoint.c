@@ -49,19 +49,14 @@ static qf_chain *load(const unsigned char *buf, size_t size)
     return c;
 }
 
-/* The same state, observation and work counters; but the first output interval of a loaded
- * rkf45 or rk8pd chain evaluates the derivative at its start once more, which GSL's driver
- * had kept from the step before the save (the same bits: the same function at the same
- * point), so `adaptive` allows the loaded run one more evaluation. */
-static void assert_same_run(qf_chain *a, qf_chain *b, int adaptive, const char *what)
+/* The same state, observation and work counters. */
+static void assert_same_run(qf_chain *a, qf_chain *b, const char *what)
 {
     qf_observation oa = observe(a), ob = observe(b);
     qf_chain_stats sa, sb;
     sa.struct_size = sb.struct_size = sizeof sa;
     assert_int_equal(qf_chain_stats_get(a, &sa), QF_OK);
     assert_int_equal(qf_chain_stats_get(b, &sb), QF_OK);
-    if (adaptive && sb.rhs_evaluations == sa.rhs_evaluations + 1)
-        sb.rhs_evaluations--;
     if (hash_of(a) != hash_of(b) || memcmp(&oa, &ob, sizeof oa) != 0 ||
         memcmp(&sa, &sb, sizeof sa) != 0) {
         print_error("%s: the restarted run left the uninterrupted one\n", what);
@@ -69,14 +64,14 @@ static void assert_same_run(qf_chain *a, qf_chain *b, int adaptive, const char *
     }
 }
 
-/* 30 steps, saved, 50 more: the window (2 s, 40 steps) wraps on both sides of the save. */
+/* 30 steps, saved, 50 more: the window (2 s, 40 steps) wraps on both sides of the save. Every
+ * integrator, msbdf included: the save drops GSL's driver state in the saved chain as the
+ * load starts without it, so both go on alike, work counters included. */
 static void test_restart_is_bit_identical(void **state)
 {
     (void)state;
     for (int stress = 0; stress <= 1; stress++)
         for (size_t k = 0; k < N_INTEGRATORS; k++) {
-            if (k == 4) /* msbdf: its multistep history restarts (test below) */
-                continue;
             qf_chain_config cfg;
             run_config(&cfg, integrators[k], stress);
             qf_chain *a = make_chain(&cfg);
@@ -88,46 +83,65 @@ static void test_restart_is_bit_identical(void **state)
             char what[64];
             snprintf(what, sizeof what, "%s, %s drive, at the load", integrators[k],
                      stress ? "stress" : "velocity");
-            assert_same_run(a, b, 0, what);
+            assert_same_run(a, b, what);
             assert_int_equal(qf_chain_step(a, 50), QF_OK);
             assert_int_equal(qf_chain_step(b, 50), QF_OK);
             assert_int_equal(qf_chain_advance(a, 0.73), QF_OK);
             assert_int_equal(qf_chain_advance(b, 0.73), QF_OK);
             snprintf(what, sizeof what, "%s, %s drive, 50 steps on", integrators[k],
                      stress ? "stress" : "velocity");
-            assert_same_run(a, b, k >= 2, what);
+            assert_same_run(a, b, what);
             qf_chain_destroy(a);
             qf_chain_destroy(b);
         }
 }
 
-/* msbdf restarts its multistep history at a load (GSL keeps it private): the continuation
- * is a fresh start of the same integrator from the same state, so it agrees to the
- * tolerances, not to the bit. */
-static void test_msbdf_restart_within_tolerance(void **state)
+/* What a save costs an msbdf run: its multistep history (which GSL keeps private) starts
+ * afresh at the save, so a run that saves part-way differs from one that never does. The two
+ * are fresh and continued histories of the same integrator from the same state, so they agree
+ * to its error: against a run at rtol 1e-12, each is off by about as much as they differ. */
+static void test_msbdf_save_restarts_the_history(void **state)
 {
     (void)state;
     qf_chain_config cfg;
     run_config(&cfg, "msbdf", 0);
-    qf_chain *a = make_chain(&cfg);
+    qf_chain *a = make_chain(&cfg), *s = make_chain(&cfg);
     assert_int_equal(qf_chain_step(a, 30), QF_OK);
+    assert_int_equal(qf_chain_step(s, 30), QF_OK);
     size_t size;
-    unsigned char *buf = save(a, &size);
-    qf_chain *b = load(buf, size);
-    free(buf);
-    assert_true(hash_of(a) == hash_of(b));
+    free(save(s, &size));
+    assert_true(hash_of(a) == hash_of(s));
     assert_int_equal(qf_chain_step(a, 50), QF_OK);
-    assert_int_equal(qf_chain_step(b, 50), QF_OK);
-    double xa[13], xb[13];
+    assert_int_equal(qf_chain_step(s, 50), QF_OK);
+    assert_true(hash_of(a) != hash_of(s));
+    qf_chain_config tight = cfg;
+    assert_int_equal(qf_chain_config_set(&tight, "rtol", 1e-12), QF_OK);
+    assert_int_equal(qf_chain_config_set(&tight, "atol", 1e-14), QF_OK);
+    qf_chain *t = make_chain(&tight);
+    assert_int_equal(qf_chain_step(t, 80), QF_OK);
+    double xa[13], xs[13], xt[13];
     size_t n;
     assert_int_equal(qf_chain_copy_array(a, QF_CHAIN_POSITIONS, xa, 13, &n), QF_OK);
-    assert_int_equal(qf_chain_copy_array(b, QF_CHAIN_POSITIONS, xb, 13, &n), QF_OK);
+    assert_int_equal(qf_chain_copy_array(s, QF_CHAIN_POSITIONS, xs, 13, &n), QF_OK);
+    assert_int_equal(qf_chain_copy_array(t, QF_CHAIN_POSITIONS, xt, 13, &n), QF_OK);
+    double apart = 0, error_a = 0, error_s = 0, scale = 0;
+    for (size_t i = 0; i < 13; i++) {
+        apart = fmax(apart, fabs(xs[i] - xa[i]));
+        error_a = fmax(error_a, fabs(xa[i] - xt[i]));
+        error_s = fmax(error_s, fabs(xs[i] - xt[i]));
+        scale = fmax(scale, fabs(xt[i]));
+    }
+    print_message("# msbdf, saved after 30 of 80 intervals: %.3g apart (of %.3g); off the rtol "
+                  "1e-12 run by %.3g without the save, %.3g with it\n",
+                  apart, scale, error_a, error_s);
     /* rtol 1e-6 and atol 1e-8 per internal step, over 50 intervals of a few steps each: the
      * two solutions are within the global error of either, 1e-5 of the displacement */
     for (size_t i = 0; i < 13; i++)
-        assert_close(xb[i], xa[i], 1e-6, 1e-5);
+        assert_close(xs[i], xa[i], 1e-6, 1e-5);
+    assert_true(apart <= 2.0 * fmax(error_a, error_s));
     qf_chain_destroy(a);
-    qf_chain_destroy(b);
+    qf_chain_destroy(s);
+    qf_chain_destroy(t);
 }
 
 static int faster(qf_drive *d, void *user)
@@ -160,7 +174,7 @@ static void test_restart_keeps_the_drives_dt(void **state)
     free(buf);
     assert_int_equal(qf_chain_step(a, 25), QF_OK);
     assert_int_equal(qf_chain_step(b, 25), QF_OK);
-    assert_same_run(a, b, 0, "material units, automatic dt after a drive");
+    assert_same_run(a, b, "material units, automatic dt after a drive");
     qf_chain_destroy(a);
     qf_chain_destroy(b);
 }
@@ -320,7 +334,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_restart_is_bit_identical),
-        cmocka_unit_test(test_msbdf_restart_within_tolerance),
+        cmocka_unit_test(test_msbdf_save_restarts_the_history),
         cmocka_unit_test(test_restart_keeps_the_drives_dt),
         cmocka_unit_test(test_clone_is_independent),
         cmocka_unit_test(test_every_byte_change_and_truncation_is_refused),
