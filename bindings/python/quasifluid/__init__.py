@@ -17,7 +17,7 @@ from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
 from ._structs import (ChainLayer, ChainStats, EnginePoint, EngineResult, MCAEnergy,
                        MCALoadState, MCAStats, Observation, SurfaceFit, SurfaceStats,
-                       WearEstimate, WearMCResult)
+                       WearAccumulators, WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 from .wear import MeanSquareDisplacement, WearEstimator, WearProfile
@@ -37,7 +37,7 @@ LIBRARY_ABI = _library.qf_abi_version()
 __all__ = [
     "Chain", "ChainLayer", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
-    "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
+    "WearEstimator", "WearAccumulators", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
     "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",
     "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAStats", "MeanStress",
     "PairStates", "StableDt",

@@ -152,6 +152,16 @@ WearEstimateStruct = _structure("WearEstimateStruct", WEAR_ESTIMATE_ROWS, "qf_we
 WearEstimate = _record("WearEstimate", WEAR_ESTIMATE_ROWS,
                        "The closed-form wear estimate with every term (qf_wear_estimate).")
 
+WEAR_ACCUMULATORS_ROWS = [
+    ("time", c_double, "s", "accumulated time"),
+    ("step", c_uint64, "1", "updates taken"),
+    ("worn_depth", c_double, "m", "worn depth (removed volume per unit area)"),
+]
+WearAccumulatorsStruct = _structure("WearAccumulatorsStruct", WEAR_ACCUMULATORS_ROWS,
+                                    "qf_wear_accumulators")
+WearAccumulators = _record("WearAccumulators", WEAR_ACCUMULATORS_ROWS,
+                           "What the wear estimator's updates add to (qf_wear_accumulators).")
+
 WEAR_MC_ROWS = [
     ("particles", c_uint64, "1", "walkers simulated"),
     ("cells", c_uint64, "1", "M = round(L/h): lattice cells across the zone"),
@@ -327,6 +337,7 @@ STRUCT_MIRRORS = {
     "qf_chain_stats_size": ChainStatsStruct,
     "qf_chain_layer_size": ChainLayerStruct,
     "qf_wear_estimate_size": WearEstimateStruct,
+    "qf_wear_accumulators_size": WearAccumulatorsStruct,
     "qf_wear_mc_result_size": WearMCResultStruct,
     "qf_wear_engine_point_size": EnginePointStruct,
     "qf_wear_engine_result_size": EngineResultStruct,

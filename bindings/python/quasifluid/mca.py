@@ -167,6 +167,42 @@ class MCADomain(SteppingHandle):
             flat = flat.astype("int64")
         return flat if width == 1 else flat.reshape(-1, width)
 
+    #: the arrays :meth:`set_array` takes
+    SETTABLE = ("positions", "velocities", "angles", "omegas")
+
+    def set_array(self, name, values):
+        """Sets the array ``name`` (one of :data:`SETTABLE`) of all automata from the host,
+        in the layout :meth:`array` gives: (n, 2) or 2n values for positions (m) and
+        velocities (m/s), n for angles (rad) and omegas (rad/s); numpy or sequences.
+
+        The entries of the rigid top and base rows must hold their current values; bad
+        values raise (naming the array, the index, the value and the bound) and change
+        nothing. The forces and contacts follow the set state; time, step and the pairs'
+        history go on (docs/checkpoint.md).
+        """
+        if name not in self.SETTABLE:
+            raise errors.error_for(-1, "set_array: %r cannot be set (one of %s)"
+                                   % (name, ", ".join(self.SETTABLE)))
+        pointer, count, keep, _ = _arrays.doubles_in(values, name)
+        with self._exclusive("set_array"):
+            return self._call("set_array", self.ARRAYS[name][0], pointer, count)
+
+    def set_positions(self, values):
+        """(x, y) of every automaton, unwrapped, m (see :meth:`set_array`)."""
+        return self.set_array("positions", values)
+
+    def set_velocities(self, values):
+        """(vx, vy) of every automaton, m/s (see :meth:`set_array`)."""
+        return self.set_array("velocities", values)
+
+    def set_angles(self, values):
+        """Rotation angle of every automaton, rad (see :meth:`set_array`)."""
+        return self.set_array("angles", values)
+
+    def set_omegas(self, values):
+        """Angular velocity of every automaton, rad/s (see :meth:`set_array`)."""
+        return self.set_array("omegas", values)
+
     def positions(self, numpy=None):
         """(x, y) per automaton, unwrapped, m: shape (n, 2)."""
         return self.array("positions", numpy)

@@ -82,6 +82,29 @@ class WearEstimator(Handle):
         """Time, step and worn depth back to zero (callbacks and inputs stay)."""
         return self._call("reset")
 
+    def accumulators(self):
+        """Time, step and worn depth (:class:`WearAccumulators`)."""
+        return self._record("accumulators_get", s.WearAccumulatorsStruct, s.WearAccumulators)
+
+    def set_accumulators(self, accumulators=None, /, **fields):
+        """Sets time (s), step and worn depth (m): from a :class:`WearAccumulators`, or by
+        name (``set_accumulators(time=2.0, step=100, worn_depth=1e-9)``; fields not given
+        keep their values). Time and worn depth must be finite and >= 0; the inputs and
+        their rate stay, and updates go on from the set values."""
+        if accumulators is None:
+            accumulators = self.accumulators()
+        elif not isinstance(accumulators, s.WearAccumulators):
+            raise TypeError("set_accumulators: expected a quasifluid.WearAccumulators, not %r"
+                            % (accumulators,))
+        accumulators = dataclasses.replace(accumulators, **fields)
+        step = check_count("set_accumulators: step", accumulators.step)
+        struct = s.WearAccumulatorsStruct(
+            struct_size=ctypes.sizeof(s.WearAccumulatorsStruct),
+            time=check_real("set_accumulators: time", accumulators.time), step=step,
+            worn_depth=check_real("set_accumulators: worn_depth", accumulators.worn_depth))
+        with self._exclusive("set_accumulators"):
+            return self._call("accumulators_set", ctypes.byref(struct))
+
     def monte_carlo(self):
         """Runs the Monte Carlo of the transport now (:class:`WearMCResult`)."""
         return self._record("monte_carlo", s.WearMCResultStruct, s.WearMCResult)

@@ -434,3 +434,86 @@ def test_preset():
         set_preset(cfg, "fig3")
     assert "the presets are fig2 and soft" in info.value.message
     assert cfg.as_dict() == before
+
+
+# -- a state from the host -----------------------------------------------------------------
+def test_set_what_a_copy_gave_changes_no_bit():
+    with quasifluid.MCADomain(**FRICTION) as a, quasifluid.MCADomain(**FRICTION) as r:
+        a.step(50)
+        r.step(50)
+        for name in a.SETTABLE:
+            a.set_array(name, a.array(name, numpy=False))
+        assert a.state_hash() == r.state_hash()
+        a.step(50)
+        r.step(50)
+        assert a.state_hash() == r.state_hash()
+
+
+def test_set_state_into_a_clone_continues_like_the_original():
+    with quasifluid.MCADomain(**FRICTION, viscous_forces=0) as a:
+        a.step(50)
+        b = a.clone()
+        body = b.body_ids(numpy=False)
+        b.set_velocities([[vx * 0.5, vy + 1.0] if body[k] in (1, 2) else [vx, vy]
+                          for k, (vx, vy) in enumerate(b.velocities(numpy=False))])
+        assert b.state_hash() != a.state_hash()
+        b.set_velocities(a.velocities(numpy=False))
+        b.set_omegas(a.omegas(numpy=False))
+        assert b.state_hash() == a.state_hash()
+        a.step(40)
+        b.step(40)
+        assert b.state_hash() == a.state_hash()
+        b.close()
+
+
+@pytest.mark.skipif(not HAS_NUMPY, reason="numpy is not installed")
+def test_set_velocities_from_numpy_moves_the_block():
+    with quasifluid.MCADomain(**BLOCK) as m:
+        v = m.velocities(numpy=True)
+        v[:, 0] = 2.0
+        v[:, 1] = 0.0
+        m.set_velocities(v)
+        assert m.velocities(numpy=True)[:, 0].tolist() == [2.0] * len(v)
+        e = m.energy()  # at rest but for vx = 2 m/s: p = n m vx = 2 K / vx
+        assert e.momentum_x == pytest.approx(2.0 * e.kinetic / 2.0, rel=1e-12)
+
+
+def test_set_array_refusals_name_the_value_and_change_nothing(friction):
+    friction.step(5)
+    before = friction.state_hash()
+    x = friction.positions(numpy=False)
+    body = friction.body_ids(numpy=False)
+    k = body.index(BODIES["lower"])
+    bad = [list(p) for p in x]
+    bad[k][1] = float("nan")
+    with pytest.raises(errors.OutOfRangeError) as info:
+        friction.set_positions(bad)
+    assert "positions[%d] = nan" % (2 * k + 1) in info.value.message
+    base = body.index(BODIES["base"])
+    bad = [list(p) for p in x]
+    bad[base][0] += 1e-12
+    with pytest.raises(errors.InvalidArgumentError) as info:
+        friction.set_positions(bad)
+    assert "fixed base row" in info.value.message
+    with pytest.raises(errors.InvalidArgumentError) as info:
+        friction.set_positions(x[:-1])
+    assert "positions for a domain of" in info.value.message
+    with pytest.raises(errors.InvalidArgumentError):
+        friction.set_array("stress", friction.stress(numpy=False))
+    assert friction.state_hash() == before
+    friction.step(5)
+
+
+def test_set_array_from_a_callback_is_busy(block):
+    results = {}
+
+    def observer(obs):
+        try:
+            block.set_positions(block.positions(numpy=False))
+        except errors.BusyError:
+            results["set"] = "busy"
+        return 1
+
+    block.set_observer(observer)
+    assert block.step(5) is quasifluid.Status.STOPPED
+    assert results == {"set": "busy"}

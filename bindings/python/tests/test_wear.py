@@ -179,3 +179,35 @@ def test_pressure_table_text():
         assert w.engine_at(math.pi).gas_pressure == pytest.approx(1e6, rel=1e-12)  # kept
         with pytest.raises(ValueError):
             w.read_pressure_table("table\0.csv")
+
+
+def test_accumulators_set_and_go_on(wear):
+    wear.step(10, 1e-3)
+    acc = wear.accumulators()
+    assert acc.step == 10 and acc.worn_depth > 0
+    other = wear.clone()
+    other.step(5, 1e-3)
+    other.set_accumulators(acc)
+    assert other.state_hash() == wear.state_hash()
+    other.set_accumulators(time=1.0, worn_depth=2e-9)
+    assert other.accumulators() == quasifluid.WearAccumulators(1.0, 10, 2e-9)
+    rate = other.estimate().wear_velocity
+    other.update_inputs(other.estimate().velocity, other.estimate().pressure,
+                        float("nan"), 0.5)
+    assert other.accumulators() == quasifluid.WearAccumulators(1.5, 11, 2e-9 + rate * 0.5)
+    other.close()
+
+
+def test_accumulators_refusals_change_nothing(wear):
+    wear.step(3, 1e-3)
+    before = wear.state_hash()
+    with pytest.raises(errors.OutOfRangeError) as info:
+        wear.set_accumulators(worn_depth=-1.0)
+    assert "worn_depth = -1 m" in info.value.message
+    with pytest.raises(errors.OutOfRangeError):
+        wear.set_accumulators(time=float("inf"))
+    with pytest.raises(errors.OutOfRangeError):
+        wear.set_accumulators(step=-1)
+    with pytest.raises(TypeError):
+        wear.set_accumulators((1.0, 2, 3.0))
+    assert wear.state_hash() == before
