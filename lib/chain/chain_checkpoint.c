@@ -124,11 +124,16 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
     return QF_OK;
 }
 
-/* GSL's driver starts afresh in the saved chain as it does in a loaded one: msbdf's
- * multistep history (its Nordsieck array and order control), which GSL keeps private, and the
- * explicit methods' derivative at the start of the next interval (the same bits recomputed)
- * are dropped, so both go on alike (docs/checkpoint.md). */
-static void saved(void *handle) { qf_chain_gsl_reset(handle); }
+/* msbdf's multistep history (its Nordsieck array, order and order control), which GSL keeps
+ * private, starts afresh in the saved chain as it does in a loaded one, so both go on alike
+ * (docs/checkpoint.md). rkf45 and rk8pd keep theirs: the derivative at the start of the next
+ * interval, which a loaded chain recomputes with the same bits. */
+static void saved(void *handle)
+{
+    qf_chain *c = handle;
+    if (c->cfg.integrator == QF_CHAIN_MSBDF)
+        qf_chain_gsl_reset(c);
+}
 
 /* positions, velocities, accelerations and the window's positions: 8 bytes a value */
 static double state_bytes(const void *cfg)

@@ -22,7 +22,6 @@
  * counters) goes on as it was; that history is set only through a checkpoint.
  */
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "mca_domain.h"
@@ -118,16 +117,17 @@ static qf_status check_entry(qf_mca *m, int which, const double *values, size_t 
     return QF_OK;
 }
 
-/* The linked pairs at the positions (x, y): none strained beyond the step's blow-up limit. */
-static qf_status check_strains(qf_mca *m, const double *x, const double *y)
+/* The linked pairs at the positions xy (x0, y0, x1, y1, ...): none strained beyond the
+ * step's blow-up limit. */
+static qf_status check_strains(qf_mca *m, const double *xy)
 {
     const mca_bonds *bd = &m->bond;
     for (size_t b = 0; b < m->nbonds; b++) {
         if (bd->unlinked && bd->unlinked[b] != 0.0)
             continue;
         size_t i = (size_t)bd->i[b], j = (size_t)bd->j[b];
-        double dx = qf_mca_min_image(x[j] - x[i], m->scalars.lx);
-        double dy = y[j] - y[i];
+        double dx = qf_mca_min_image(xy[2 * j] - xy[2 * i], m->scalars.lx);
+        double dy = xy[2 * j + 1] - xy[2 * i + 1];
         if (m->coeffs.periodic_y)
             dy = qf_mca_min_image(dy, m->scalars.ly);
         double eps = (sqrt(dx * dx + dy * dy) - bd->r0[b]) / bd->r0[b];
@@ -163,18 +163,7 @@ static qf_status check(qf_mca *m, int which, const double *values, size_t count)
         if (status != QF_OK)
             return status;
     }
-    if (which != QF_MCA_POSITIONS)
-        return QF_OK;
-    double *x = malloc(2 * m->n * sizeof *x);
-    if (x == NULL)
-        return qf_handle_fail(&m->core, QF_ERR_OUT_OF_MEMORY, WHAT ": out of memory");
-    for (size_t k = 0; k < m->n; k++) {
-        x[k] = values[2 * k];
-        x[m->n + k] = values[2 * k + 1];
-    }
-    qf_status status = check_strains(m, x, x + m->n);
-    free(x);
-    return status;
+    return which == QF_MCA_POSITIONS ? check_strains(m, values) : QF_OK;
 }
 
 /* 1 when the values are those the domain holds, bit for bit. */

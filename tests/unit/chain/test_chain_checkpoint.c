@@ -49,14 +49,19 @@ static qf_chain *load(const unsigned char *buf, size_t size)
     return c;
 }
 
-/* The same state, observation and work counters. */
-static void assert_same_run(qf_chain *a, qf_chain *b, const char *what)
+/* The same state, observation and work counters; but the first output interval of a loaded
+ * rkf45 or rk8pd chain evaluates the derivative at its start once more, which GSL's driver
+ * had kept from the step before the save (the same bits: the same function at the same
+ * point), so `adaptive` allows the loaded run one more evaluation. */
+static void assert_same_run(qf_chain *a, qf_chain *b, int adaptive, const char *what)
 {
     qf_observation oa = observe(a), ob = observe(b);
     qf_chain_stats sa, sb;
     sa.struct_size = sb.struct_size = sizeof sa;
     assert_int_equal(qf_chain_stats_get(a, &sa), QF_OK);
     assert_int_equal(qf_chain_stats_get(b, &sb), QF_OK);
+    if (adaptive && sb.rhs_evaluations == sa.rhs_evaluations + 1)
+        sb.rhs_evaluations--;
     if (hash_of(a) != hash_of(b) || memcmp(&oa, &ob, sizeof oa) != 0 ||
         memcmp(&sa, &sb, sizeof sa) != 0) {
         print_error("%s: the restarted run left the uninterrupted one\n", what);
@@ -65,8 +70,8 @@ static void assert_same_run(qf_chain *a, qf_chain *b, const char *what)
 }
 
 /* 30 steps, saved, 50 more: the window (2 s, 40 steps) wraps on both sides of the save. Every
- * integrator, msbdf included: the save drops GSL's driver state in the saved chain as the
- * load starts without it, so both go on alike, work counters included. */
+ * integrator, msbdf included: the save restarts its multistep history in the saved chain as
+ * the load starts without it, so both go on alike, work counters included. */
 static void test_restart_is_bit_identical(void **state)
 {
     (void)state;
@@ -83,14 +88,14 @@ static void test_restart_is_bit_identical(void **state)
             char what[64];
             snprintf(what, sizeof what, "%s, %s drive, at the load", integrators[k],
                      stress ? "stress" : "velocity");
-            assert_same_run(a, b, what);
+            assert_same_run(a, b, 0, what);
             assert_int_equal(qf_chain_step(a, 50), QF_OK);
             assert_int_equal(qf_chain_step(b, 50), QF_OK);
             assert_int_equal(qf_chain_advance(a, 0.73), QF_OK);
             assert_int_equal(qf_chain_advance(b, 0.73), QF_OK);
             snprintf(what, sizeof what, "%s, %s drive, 50 steps on", integrators[k],
                      stress ? "stress" : "velocity");
-            assert_same_run(a, b, what);
+            assert_same_run(a, b, k == 2 || k == 3, what);
             qf_chain_destroy(a);
             qf_chain_destroy(b);
         }
@@ -174,7 +179,7 @@ static void test_restart_keeps_the_drives_dt(void **state)
     free(buf);
     assert_int_equal(qf_chain_step(a, 25), QF_OK);
     assert_int_equal(qf_chain_step(b, 25), QF_OK);
-    assert_same_run(a, b, "material units, automatic dt after a drive");
+    assert_same_run(a, b, 0, "material units, automatic dt after a drive");
     qf_chain_destroy(a);
     qf_chain_destroy(b);
 }
