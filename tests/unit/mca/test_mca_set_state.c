@@ -81,7 +81,10 @@ static void set_all(qf_mca *to, const qf_mca *from)
     }
 }
 
-static void assert_same_run(qf_mca *a, qf_mca *b, const char *what)
+/* The same state hash, observation and energies. With `moved`, for runs whose ledger's start
+ * energy moved at sets there and back: the ledger's start energy (and so the residual and the
+ * observed potential energy) to the round-off of the moves, 1e-13 of the energies. */
+static void assert_same(qf_mca *a, qf_mca *b, int moved, const char *what)
 {
     qf_observation oa = {.struct_size = sizeof oa}, ob = {.struct_size = sizeof ob};
     qf_mca_energy ea = {.struct_size = sizeof ea}, eb = {.struct_size = sizeof eb};
@@ -89,6 +92,16 @@ static void assert_same_run(qf_mca *a, qf_mca *b, const char *what)
     assert_int_equal(qf_mca_observe(b, &ob), QF_OK);
     assert_int_equal(qf_mca_energy_get(a, &ea), QF_OK);
     assert_int_equal(qf_mca_energy_get(b, &eb), QF_OK);
+    if (moved) {
+        double scale = ea.kinetic + ea.elastic;
+        assert_close(eb.start_energy, ea.start_energy, 1e-13 * scale, 0);
+        assert_close(eb.residual, ea.residual, 1e-13 * scale, 0);
+        assert_close(ob.potential_energy, oa.potential_energy,
+                     1e-13 * fabs(oa.potential_energy), 0);
+        ob.potential_energy = oa.potential_energy;
+        eb.start_energy = ea.start_energy;
+        eb.residual = ea.residual;
+    }
     if (hash_of(a) != hash_of(b) || memcmp(&oa, &ob, sizeof oa) != 0 ||
         memcmp(&ea, &eb, sizeof ea) != 0) {
         print_error("%s: the runs differ (hash %016llx against %016llx)\n", what,
@@ -97,30 +110,14 @@ static void assert_same_run(qf_mca *a, qf_mca *b, const char *what)
     }
 }
 
-/* As assert_same_run, for a run whose ledger's start energy moved at sets there and back:
- * the state bit for bit, the ledger's start energy (and so the residual and the observed
- * potential energy) to the round-off of the moves (1e-13 of the energies). */
-static void assert_same_state(qf_mca *a, qf_mca *b, const char *what)
+/* A domain of config c after `steps` steps, and (*clone) its clone. */
+static qf_mca *stepped(const qf_mca_config *c, uint64_t steps, qf_mca **clone)
 {
-    qf_observation oa = {.struct_size = sizeof oa}, ob = {.struct_size = sizeof ob};
-    qf_mca_energy ea = {.struct_size = sizeof ea}, eb = {.struct_size = sizeof eb};
-    assert_int_equal(qf_mca_observe(a, &oa), QF_OK);
-    assert_int_equal(qf_mca_observe(b, &ob), QF_OK);
-    assert_int_equal(qf_mca_energy_get(a, &ea), QF_OK);
-    assert_int_equal(qf_mca_energy_get(b, &eb), QF_OK);
-    if (hash_of(a) != hash_of(b)) {
-        print_error("%s: the states differ\n", what);
-        fail();
-    }
-    double scale = ea.kinetic + ea.elastic;
-    assert_close(eb.start_energy, ea.start_energy, 1e-13 * scale, 0);
-    assert_close(eb.residual, ea.residual, 1e-13 * scale, 0);
-    assert_close(ob.potential_energy, oa.potential_energy, 1e-13 * fabs(oa.potential_energy), 0);
-    ob.potential_energy = oa.potential_energy;
-    eb.start_energy = ea.start_energy;
-    eb.residual = ea.residual;
-    assert_memory_equal(&oa, &ob, sizeof oa);
-    assert_memory_equal(&ea, &eb, sizeof ea);
+    qf_mca *a = make(c);
+    assert_status(qf_mca_step(a, steps), QF_OK, qf_mca_last_error(a));
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    assert_status(qf_mca_clone(a, clone, msg, sizeof msg), QF_OK, msg);
+    return a;
 }
 
 /* A run that sets its own copied state back part-way stays bit for bit with one that does
@@ -132,10 +129,10 @@ static void set_what_copy_gave(const qf_mca_config *c, uint64_t before, uint64_t
     assert_status(qf_mca_step(a, before), QF_OK, qf_mca_last_error(a));
     assert_status(qf_mca_step(r, before), QF_OK, qf_mca_last_error(r));
     set_all(a, a);
-    assert_same_run(a, r, what);
+    assert_same(a, r, 0, what);
     assert_status(qf_mca_step(a, after), QF_OK, qf_mca_last_error(a));
     assert_status(qf_mca_step(r, after), QF_OK, qf_mca_last_error(r));
-    assert_same_run(a, r, what);
+    assert_same(a, r, 0, what);
     qf_mca_destroy(a);
     qf_mca_destroy(r);
 }
@@ -205,19 +202,15 @@ static void test_set_state_continues_like_a_restart(void **state)
     (void)state;
     qf_mca_config c = config("friction", "none", 0);
     c.viscous_forces = 0;
-    qf_mca *a = make(&c);
-    assert_status(qf_mca_step(a, 400), QF_OK, qf_mca_last_error(a));
-    qf_mca *b = NULL;
-    char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_mca_clone(a, &b, msg, sizeof msg), QF_OK, msg);
+    qf_mca *b = NULL, *a = stepped(&c, 400, &b);
     change(b, QF_MCA_VELOCITIES, 0.5, 1.0);
     change(b, QF_MCA_OMEGAS, -1.0, 0.0);
     assert_true(hash_of(a) != hash_of(b));
     set_all(b, a);
-    assert_same_state(a, b, "at the set");
+    assert_same(a, b, 1, "at the set");
     assert_status(qf_mca_step(a, 600), QF_OK, qf_mca_last_error(a));
     assert_status(qf_mca_step(b, 600), QF_OK, qf_mca_last_error(b));
-    assert_same_state(a, b, "after 600 more steps");
+    assert_same(a, b, 1, "after 600 more steps");
     qf_mca_destroy(a);
     qf_mca_destroy(b);
 }
@@ -236,11 +229,7 @@ static void test_positions_and_the_contact_list(void **state)
 {
     (void)state;
     qf_mca_config c = config("friction", "none", 0);
-    qf_mca *a = make(&c);
-    assert_status(qf_mca_step(a, 400), QF_OK, qf_mca_last_error(a));
-    qf_mca *b = NULL;
-    char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_mca_clone(a, &b, msg, sizeof msg), QF_OK, msg);
+    qf_mca *b = NULL, *a = stepped(&c, 400, &b);
     double d = c.diameter; /* the default skin is 0.1 d: rebuilt beyond 0.05 d */
     uint64_t before = rebuilds(b);
     change(b, QF_MCA_POSITIONS, 1.0, 1e-4 * d);
