@@ -263,9 +263,8 @@ QF_API size_t qf_wear_accumulators_size(void);
 /** Copies time, step and worn depth (set acc->struct_size first). */
 QF_API qf_status qf_wear_accumulators_get(const qf_wear *wear, qf_wear_accumulators *acc);
 /**
- * Sets time, step and worn depth from the host (acc->struct_size must be the library's size;
- * time and worn_depth finite and >= 0, else ::QF_ERR_OUT_OF_RANGE naming the field, nothing
- * changed). The inputs, their rate, the generator and the last results stay; updates go on
+ * Sets time, step and worn depth from the host (set acc->struct_size; time and worn_depth
+ * finite and >= 0, else ::QF_ERR_OUT_OF_RANGE naming the field, nothing changed). The inputs, their rate, the generator and the last results stay; updates go on
  * from the set values as from an accumulation that reached them.
  */
 QF_API qf_status qf_wear_accumulators_set(qf_wear *wear, const qf_wear_accumulators *acc);

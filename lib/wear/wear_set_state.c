@@ -35,12 +35,14 @@ qf_status qf_wear_accumulators_set(qf_wear *w, const qf_wear_accumulators *acc)
     if (acc == NULL)
         return qf_handle_fail(&w->core, QF_ERR_NULL_ARGUMENT,
                               "qf_wear_accumulators_set: accumulators is NULL");
-    /* Every field is needed: a smaller (older) struct would leave some unset. */
-    if (acc->struct_size != sizeof *acc)
+    /* The first release's fields are needed; fields appended later and missing from an older
+     * caller's struct would keep their values. */
+    size_t first = offsetof(qf_wear_accumulators, worn_depth) + sizeof acc->worn_depth;
+    if (acc->struct_size < first || acc->struct_size > sizeof *acc)
         return qf_handle_fail(&w->core, QF_ERR_ABI_MISMATCH,
-                              "qf_wear_accumulators_set: struct_size = %zu, the library's "
-                              "qf_wear_accumulators has %zu bytes",
-                              acc->struct_size, sizeof *acc);
+                              "qf_wear_accumulators_set: struct_size = %zu, must be %zu to %zu "
+                              "bytes",
+                              acc->struct_size, first, sizeof *acc);
     if (!(isfinite(acc->time) && acc->time >= 0))
         return qf_handle_fail(&w->core, QF_ERR_OUT_OF_RANGE,
                               "qf_wear_accumulators_set: time = %g s: must be finite and >= 0",

@@ -37,9 +37,9 @@ LIBRARY_ABI = _library.qf_abi_version()
 __all__ = [
     "Chain", "ChainLayer", "ChainStats", "ClosedError", "Config", "Drive", "Error", "Observation",
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
-    "WearEstimator", "WearAccumulators", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
-    "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",
-    "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAStats", "MeanStress",
+    "WearEstimator", "WearAccumulators", "WearEstimate", "WearMCResult", "EnginePoint",
+    "EngineResult", "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats",
+    "SurfaceFit", "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAStats", "MeanStress",
     "PairStates", "StableDt",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

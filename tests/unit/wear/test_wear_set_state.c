@@ -127,8 +127,14 @@ static void test_refusals(void **state)
     acc.worn_depth = NAN;
     refused(w, &acc, QF_ERR_OUT_OF_RANGE, "worn_depth = nan m");
     acc = read(w);
+    char expected[96];
     acc.struct_size = sizeof acc - 8;
-    refused(w, &acc, QF_ERR_ABI_MISMATCH, "struct_size = ");
+    snprintf(expected, sizeof expected, "struct_size = %zu, must be %zu to %zu bytes",
+             sizeof acc - 8, sizeof acc, sizeof acc);
+    refused(w, &acc, QF_ERR_ABI_MISMATCH, expected);
+    acc.struct_size = sizeof acc + 8; /* a caller built against newer headers */
+    snprintf(expected, sizeof expected, "struct_size = %zu, must be", sizeof acc + 8);
+    refused(w, &acc, QF_ERR_ABI_MISMATCH, expected);
     refused(w, NULL, QF_ERR_NULL_ARGUMENT, "");
     assert_int_equal(qf_wear_accumulators_size(), sizeof acc);
     assert_status(qf_wear_step(w, 10, 1e-3), QF_OK, qf_wear_last_error(w));
