@@ -21,3 +21,10 @@ const cli_command cli_commands[] = {
 };
 
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
+
+const cli_command cli_state_commands[] = {
+    {"snapshot", "write an MCA checkpoint as XYZ (OVITO), VTK (ParaView), PNG or SVG files",
+     cmd_snapshot},
+};
+
+const size_t cli_state_command_count = sizeof cli_state_commands / sizeof cli_state_commands[0];

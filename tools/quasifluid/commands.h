@@ -31,10 +31,16 @@ typedef struct cli_command {
 extern const cli_command cli_commands[];
 extern const size_t cli_command_count;
 
+/** The commands that work on a saved state (a checkpoint) rather than run a model: no
+ *  name=value parameters, options of their own; listed apart in `quasifluid --help`. */
+extern const cli_command cli_state_commands[];
+extern const size_t cli_state_command_count;
+
 int cmd_chain(int argc, char **argv);
 int cmd_wear(int argc, char **argv);
 int cmd_engine(int argc, char **argv);
 int cmd_surface(int argc, char **argv);
 int cmd_mca(int argc, char **argv);
+int cmd_snapshot(int argc, char **argv);
 
 #endif

@@ -14,6 +14,9 @@ static void usage(FILE *out)
             "       quasifluid --help | --version\n\ncommands:\n");
     for (size_t i = 0; i < cli_command_count; i++)
         fprintf(out, "  %-10s %s\n", cli_commands[i].name, cli_commands[i].summary);
+    fprintf(out, "\non a saved state (`quasifluid <command> --help` shows its options):\n");
+    for (size_t i = 0; i < cli_state_command_count; i++)
+        fprintf(out, "  %-10s %s\n", cli_state_commands[i].name, cli_state_commands[i].summary);
     fprintf(out, "\n`quasifluid <command> --help` lists the command's parameters (name, unit, "
                  "default, bounds, doc).\nExit status: 0 ok, 1 runtime failure, 2 usage "
                  "error.\n");
@@ -38,6 +41,9 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < cli_command_count; i++)
         if (strcmp(first, cli_commands[i].name) == 0)
             return cli_commands[i].run(argc - 1, argv + 1);
+    for (size_t i = 0; i < cli_state_command_count; i++)
+        if (strcmp(first, cli_state_commands[i].name) == 0)
+            return cli_state_commands[i].run(argc - 1, argv + 1);
     fprintf(stderr, "quasifluid: unknown command '%s' (see quasifluid --help)\n", first);
     return CLI_EXIT_USAGE;
 }

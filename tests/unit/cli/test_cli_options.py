@@ -39,8 +39,9 @@ def run(*args, cwd=None):
 
 
 def commands():
+    """The model commands (the "commands:" list; those on a saved state follow apart)."""
     out = run("--help").stdout
-    names = re.findall(r"^  ([a-z]+)\s", out.split("commands:")[1], re.M)
+    names = re.findall(r"^  ([a-z]+)\s", out.split("commands:\n")[1].split("\n\n")[0], re.M)
     assert "chain" in names and len(names) >= 2, out
     return names
 

@@ -72,8 +72,9 @@ def run(command, args, cwd):
 
 
 def commands():
+    """The model commands (the "commands:" list; those on a saved state have no parameters)."""
     out = subprocess.run([QF, "--help"], capture_output=True, text=True).stdout
-    return re.findall(r"^  ([a-z]+)\s", out.split("commands:")[1], re.M)
+    return re.findall(r"^  ([a-z]+)\s", out.split("commands:\n")[1].split("\n\n")[0], re.M)
 
 
 def parameters(command):

@@ -19,3 +19,14 @@ if is_variable('quasifluid_exe') and mca_python.found()
       meson.project_source_root() / 'docs' / 'cli.md'],
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# `quasifluid snapshot`: the XYZ, VTK, PNG and SVG it writes from checkpoints that
+# mca_checkpoint_tool makes, parsed and compared with the same checkpoint's arrays.
+if is_variable('quasifluid_exe') and mca_python.found() and fs.exists(
+    meson.project_source_root() / 'tools' / 'quasifluid' / 'cmd_snapshot.c')
+  mca_checkpoint_tool = executable('mca_checkpoint_tool', 'mca_checkpoint_tool.c',
+    dependencies: [quasifluid_dep, m_dep])
+  test('cli_snapshot', mca_python,
+    args: [files('test_cli_snapshot.py'), quasifluid_exe, mca_checkpoint_tool],
+    suite: ['unit', 'mca', 'cli'], protocol: 'tap', env: test_env, timeout: 60)
+endif
