@@ -81,3 +81,14 @@ if is_variable('quasifluid_exe') and python3_prog.found()
     args: [files('test_cli_step_budget.py'), quasifluid_exe],
     suite: ['unit', 'cli', 'chain'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# The MCA snapshot calls, compiled from the program's sources (no cairo needed).
+if fs.exists(cli_writer_dir / 'cmd_snapshot.c')
+  test('test_mca_snapshot', executable('test_mca_snapshot', 'test_mca_snapshot.c',
+      cli_writer_dir / 'mca_snapshot_file.c', cli_writer_dir / 'mca_snapshot_state.c',
+      cli_writer_dir / 'mca_snapshot_xyz.c', cli_writer_dir / 'mca_snapshot_vtk.c',
+      cli_writer_dir / 'mca_snapshot_path.c',
+      include_directories: [test_include, include_directories('../../../tools/quasifluid')],
+      dependencies: test_deps),
+    suite: ['unit', 'cli'], protocol: 'tap', env: test_env)
+endif
