@@ -10,10 +10,9 @@
 
 #ifdef QF_CLI_HAVE_CAIRO
 #include <cairo.h>
-#include <errno.h>
-#include <string.h>
 
 #include "mca_picture_layout.h"
+#include "mca_snapshot_file.h"
 
 const int mca_picture_have_png = 1;
 
@@ -127,20 +126,12 @@ int mca_picture_png(const qf_mca *mca, const char *path, char *message, size_t s
         return 1;
     /* the same all-or-nothing rule as the text files: PATH.part, renamed when complete */
     char part[4096];
-    int n = snprintf(part, sizeof part, "%s.part", path);
-    if (n < 0 || (size_t)n >= sizeof part) {
-        snprintf(message, size, "cannot write '%s': the path is too long", path);
-        bad = 1;
-    }
+    bad = mca_part_path(path, part, sizeof part, message, size);
     if (!bad && render(&l, path, part, message, size) != 0) {
         remove(part);
         bad = 1;
     }
-    if (!bad && rename(part, path) != 0) {
-        snprintf(message, size, "writing '%s' failed: %s", path, strerror(errno));
-        remove(part);
-        bad = 1;
-    }
+    bad = bad || mca_part_commit(part, path, message, size);
     mca_layout_free(&l);
     return bad;
 }

@@ -17,6 +17,7 @@
 
 #include "cli_svg.h"
 #include "mca_picture.h"
+#include "mca_snapshot_file.h"
 #include "mca_snapshot_state.h"
 
 static double interface_height(const mca_state *s)
@@ -56,7 +57,15 @@ static int plot(const mca_state *s, const double *v, size_t bins, const char *pa
     };
     cli_svg_plot p = {title, "depth below the initial interface, nm", "v_x, m/s", 0, 0, series,
                       2, 0, 0};
-    int bad = cli_svg_write(path, &p, message, size);
+    /* complete or absent, as the other files: the plot goes to PATH.part, renamed when done */
+    char part[4096], reason[512] = "";
+    int bad = mca_part_path(path, part, sizeof part, message, size);
+    if (!bad && cli_svg_write(part, &p, reason, sizeof reason) != 0) {
+        snprintf(message, size, "writing '%s' failed (%s)", path, reason);
+        remove(part);
+        bad = 1;
+    }
+    bad = bad || mca_part_commit(part, path, message, size);
     free(depth);
     return bad;
 }

@@ -7,6 +7,26 @@
 #include <stdio.h>
 #include <string.h>
 
+int mca_part_path(const char *path, char *part, size_t part_size, char *message, size_t size)
+{
+    int n = snprintf(part, part_size, "%s.part", path);
+    if (n < 0 || (size_t)n >= part_size) {
+        snprintf(message, size, "cannot write '%s': the path is too long", path);
+        return 1;
+    }
+    return 0;
+}
+
+int mca_part_commit(const char *part, const char *path, char *message, size_t size)
+{
+    if (rename(part, path) != 0) {
+        snprintf(message, size, "writing '%s' failed: %s", path, strerror(errno));
+        remove(part);
+        return 1;
+    }
+    return 0;
+}
+
 int mca_out_open(mca_out *out, const char *path, char *message, size_t size)
 {
     memset(out, 0, sizeof *out);
@@ -15,11 +35,8 @@ int mca_out_open(mca_out *out, const char *path, char *message, size_t size)
         snprintf(message, size, "an empty path");
         return 1;
     }
-    int n = snprintf(out->part, sizeof out->part, "%s.part", path);
-    if (n < 0 || (size_t)n >= sizeof out->part) {
-        snprintf(message, size, "cannot write '%s': the path is too long", path);
+    if (mca_part_path(path, out->part, sizeof out->part, message, size) != 0)
         return 1;
-    }
     out->f = fopen(out->part, "w");
     if (out->f == NULL) {
         snprintf(message, size, "cannot write '%s': %s", path, strerror(errno));
@@ -79,12 +96,10 @@ int mca_out_finish(mca_out *out, char *message, size_t size)
             error = errno;
         }
         out->f = NULL;
-        if (!failed && rename(out->part, out->name) != 0) {
-            failed = 1;
-            error = errno;
-        }
         if (failed)
             remove_part(out);
+        else if (mca_part_commit(out->part, out->name, message, size) != 0)
+            return 1;
     }
     if (failed) {
         snprintf(message, size, "writing '%s' failed: %s", out->name,

@@ -39,4 +39,10 @@ int mca_out_finish(mca_out *out, char *message, size_t size);
 /** Abandons the output (removes the temporary file); for failures found by the caller. */
 void mca_out_abandon(mca_out *out);
 
+/** For files another writer makes (cairo's PNG, the SVG plot): PATH.part into `part`.
+ *  0, or 1 with "the path is too long" in `message`. */
+int mca_part_path(const char *path, char *part, size_t part_size, char *message, size_t size);
+/** Renames the complete `part` over `path`: 0, or 1 with the reason (`part` removed). */
+int mca_part_commit(const char *part, const char *path, char *message, size_t size);
+
 #endif

@@ -44,30 +44,33 @@ static qf_mca *small_domain(void)
     return m;
 }
 
+typedef int (*stream_writer)(const qf_mca *, FILE *, const char *, char *, size_t);
+
+/* Writes the domain with `write` to a temporary stream; its first two lines into a and b. */
+static void first_lines(stream_writer write, const qf_mca *m, char *a, char *b, size_t size)
+{
+    char msg[512] = "";
+    FILE *f = tmpfile();
+    assert_non_null(f);
+    assert_int_equal(write(m, f, "a stream", msg, sizeof msg), 0);
+    rewind(f);
+    assert_non_null(fgets(a, (int)size, f));
+    assert_non_null(fgets(b, (int)size, f));
+    fclose(f);
+}
+
 static void test_stream_writers(void **state)
 {
     (void)state;
     qf_mca *m = small_domain();
-    char msg[512] = "", line[512];
-    FILE *f = tmpfile();
-    assert_non_null(f);
-    assert_int_equal(mca_snapshot_write_xyz(m, f, "xyz stream", msg, sizeof msg), 0);
-    rewind(f);
-    assert_non_null(fgets(line, sizeof line, f));
-    assert_string_equal(line, "36\n");
-    assert_non_null(fgets(line, sizeof line, f));
-    assert_non_null(strstr(line, "Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1"));
-    assert_non_null(strstr(line, " step=3 "));
-    fclose(f);
-    f = tmpfile();
-    assert_non_null(f);
-    assert_int_equal(mca_snapshot_write_vtk(m, f, "vtk stream", msg, sizeof msg), 0);
-    rewind(f);
-    assert_non_null(fgets(line, sizeof line, f));
-    assert_string_equal(line, "# vtk DataFile Version 3.0\n");
-    assert_non_null(fgets(line, sizeof line, f));
-    assert_non_null(strstr(line, "step 3, 36 automata"));
-    fclose(f);
+    char msg[512] = "", a[512], b[512];
+    first_lines(mca_snapshot_write_xyz, m, a, b, sizeof a);
+    assert_string_equal(a, "36\n");
+    assert_non_null(strstr(b, "Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1"));
+    assert_non_null(strstr(b, " step=3 "));
+    first_lines(mca_snapshot_write_vtk, m, a, b, sizeof a);
+    assert_string_equal(a, "# vtk DataFile Version 3.0\n");
+    assert_non_null(strstr(b, "step 3, 36 automata"));
     assert_int_equal(mca_snapshot_write_xyz(m, NULL, "none", msg, sizeof msg), 1);
     assert_non_null(strstr(msg, "no stream"));
     qf_mca_destroy(m);

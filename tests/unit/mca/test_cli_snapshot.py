@@ -376,9 +376,10 @@ def bad_input_names_the_path():
     open(junk, "wb").write(b"not a checkpoint at all\n" * 10)
     r = snapshot(junk, "--xyz=a.xyz")
     assert r.returncode == 1 and junk in r.stderr, r.stderr
-    bad_dir = os.path.join(d, "no-such-dir", "a.vtk")
-    r = snapshot(FRICTION, f"--vtk={bad_dir}")
-    assert r.returncode == 1 and bad_dir in r.stderr, r.stderr
+    for kind in ["xyz", "vtk", "svg", "profile-svg"] + (["png"] if have_png() else []):
+        bad_dir = os.path.join(d, "no-such-dir", "a." + kind)
+        r = snapshot(FRICTION, f"--{kind}={bad_dir}")
+        assert r.returncode == 1 and f"'{bad_dir}'" in r.stderr, (kind, r.stderr)
     for args, text in [([FRICTION], "nothing to write"), ([FRICTION, "--xyz"], "needs a PATH"),
                        ([FRICTION, "--xyz="], "needs a PATH"), ([FRICTION, "--gif=a"], "--gif"),
                        (["--xyz=a.xyz"], "no CHECKPOINT"),
