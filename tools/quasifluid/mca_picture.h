@@ -5,7 +5,7 @@
  * - the domain in the manner of Fig. 2 of Popov & Psakhie (2006): every automaton a disc of
  *   its diameter at its position (wrapped into the periodic cell, with the discs on a seam
  *   drawn on both sides), coloured by its body of origin, darker the larger its equivalent
- *   plastic strain (black at the breaking strain eps_c), with a black rim when one of its
+ *   plastic strain (log scale, nearly black at the picture's largest), with a black rim when one of its
  *   pairs has broken; as SVG (one <circle> per automaton) or, when the program is built with
  *   cairo, as PNG;
  * - the x-averaged velocity against depth below the initial interface (the paper's Fig. 4)

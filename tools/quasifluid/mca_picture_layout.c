@@ -30,16 +30,32 @@ static const double *colour_of(double body)
     return body >= 0 && body < 4 && body == floor(body) ? body_rgb[(int)body] : unknown_rgb;
 }
 
-/* Darker with the plastic strain: the fill keeps 1 - 0.8 f of its brightness, f = eps_p/eps_c
- * capped at 1, so an automaton strained to the breaking strain is nearly black. */
-static void shade(double out[3], const double rgb[3], double plastic, double reference)
+/* Darker with the plastic strain, on a log scale: plastic strains in a friction run span
+ * from a fraction of the breaking strain eps_c in the bulk to hundreds of times it in the
+ * layer, so the fill keeps 1 - 0.8 f of its brightness with
+ *     f = ln(1 + eps_p/eps_c) / ln(1 + eps_top/eps_c),
+ * eps_top the largest plastic strain of the picture (at least eps_c): the most strained
+ * automaton is nearly black, and a picture whose strains stay below eps_c is not darkened as
+ * if they were large. */
+static void shade(double out[3], const double rgb[3], double plastic, double reference,
+                  double top)
 {
-    double f = reference > 0 && plastic > 0 ? fmin(1.0, plastic / reference) : 0.0;
+    double f = reference > 0 && plastic > 0
+                   ? fmin(1.0, log1p(plastic / reference) / log1p(top / reference))
+                   : 0.0;
     for (int c = 0; c < 3; c++)
         out[c] = rgb[c] * (1.0 - 0.8 * f);
 }
 
-static void legend(mca_layout *l, const mca_state *s)
+static double top_plastic_strain(const mca_state *s)
+{
+    double top = s->cfg.breaking_strain;
+    for (size_t i = 0; i < s->n; i++)
+        top = fmax(top, s->plastic_strain[i]); /* fmax ignores a NaN */
+    return top;
+}
+
+static void legend(mca_layout *l, const mca_state *s, double top)
 {
     static const char *const names[4] = {"top row (driven)", "upper body", "lower body",
                                          "base row (fixed)"};
@@ -49,8 +65,8 @@ static void legend(mca_layout *l, const mca_state *s)
         l->legend[b].text = names[b];
     }
     snprintf(l->plastic_text, sizeof l->plastic_text,
-             "darker: plastic strain (black at eps_c = %.3g)", s->cfg.breaking_strain);
-    shade(l->legend[4].rgb, body_rgb[2], 0.5 * s->cfg.breaking_strain, s->cfg.breaking_strain);
+             "darker: plastic strain, log scale to %.3g", top);
+    shade(l->legend[4].rgb, body_rgb[2], top, s->cfg.breaking_strain, top);
     l->legend[4].rim = 0;
     l->legend[4].text = l->plastic_text;
     memcpy(l->legend[5].rgb, body_rgb[2], sizeof l->legend[5].rgb);
@@ -95,16 +111,17 @@ int mca_layout_make(mca_layout *l, const mca_state *s, char *message, size_t siz
         return 1;
     }
     l->n = s->n;
+    double top = top_plastic_strain(s);
     for (size_t i = 0; i < s->n; i++) {
         mca_disc *d = &l->disc[i];
         d->x = l->left + s->wrapped[2 * i] * scale;
         d->y = l->bottom - (s->wrapped[2 * i + 1] - ylo) * scale;
-        shade(d->rgb, colour_of(s->body[i]), s->plastic_strain[i], s->cfg.breaking_strain);
+        shade(d->rgb, colour_of(s->body[i]), s->plastic_strain[i], s->cfg.breaking_strain, top);
         d->rim = s->breaks[i] > 0;
     }
     snprintf(l->title, sizeof l->title, "MCA domain at t = %.4g ns (step %" PRIu64 "), %zu automata",
              s->time * 1e9, s->step, s->n);
-    legend(l, s);
+    legend(l, s, top);
     return 0;
 }
 

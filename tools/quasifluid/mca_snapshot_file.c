@@ -73,14 +73,6 @@ static void remove_part(mca_out *out)
         remove(out->part);
 }
 
-void mca_out_abandon(mca_out *out)
-{
-    if (out->part[0] != '\0' && out->f != NULL)
-        fclose(out->f);
-    out->f = NULL;
-    remove_part(out);
-}
-
 int mca_out_finish(mca_out *out, char *message, size_t size)
 {
     int failed = out->failed, error = out->error;

@@ -36,8 +36,6 @@ void mca_out_printf(mca_out *out, const char *format, ...)
  * in `message`.
  */
 int mca_out_finish(mca_out *out, char *message, size_t size);
-/** Abandons the output (removes the temporary file); for failures found by the caller. */
-void mca_out_abandon(mca_out *out);
 
 /** For files another writer makes (cairo's PNG, the SVG plot): PATH.part into `part`.
  *  0, or 1 with "the path is too long" in `message`. */

@@ -260,14 +260,18 @@ def svg_has_a_disc_per_automaton_coloured_by_body_and_strain():
         assert abs(cx[k] - (cx[i] + (x[k] - x[i]) * scale)) < 0.02, k
         assert abs(cy[k] - (cy[i] - (y[k] - y[i]) * scale)) < 0.02, k
         assert abs(float(circles[k].get("r")) - ref["diameter"] / 2 * scale) < 0.01 * scale * 1e-8
-    # colour: the legend's swatch of the body, darker with plastic strain (1 - 0.8 eps/eps_c,
-    # black from eps_c on), a rim exactly where a pair broke
+    # colour: the legend's swatch of the body, darker with plastic strain on the log scale
+    # the legend states (1 - 0.8 ln(1 + eps/eps_c)/ln(1 + top/eps_c), top the largest
+    # strain), a rim exactly where a pair broke
     swatch = legend_colours(root)
     eps_c = ref["breaking_strain"]
+    top = max([eps_c] + ref["plastic_strain"])
+    texts = [t.text for t in root.iter(SVG + "text")]
+    assert f"darker: plastic strain, log scale to {top:.3g}" in texts, texts
     darker = 0
     for k, c in enumerate(circles):
         body, eps = BODIES[int(ref["body_ids"][k])], ref["plastic_strain"][k]
-        f = 1 - 0.8 * min(1.0, eps / eps_c)
+        f = 1 - 0.8 * min(1.0, math.log1p(eps / eps_c) / math.log1p(top / eps_c))
         want = [v * f for v in swatch[body]]
         assert all(abs(a - b) <= 1.5 for a, b in zip(rgb(c.get("fill")), want)), (k, eps, want)
         assert (c.get("stroke") == "black") == (ref["pair_breaks"][k] > 0), k
