@@ -10,6 +10,9 @@
 
 #ifdef QF_CLI_HAVE_CAIRO
 #include <cairo.h>
+#ifdef QF_CLI_HAVE_FONTCONFIG
+#include <fontconfig/fontconfig.h>
+#endif
 
 #include "mca_picture_layout.h"
 #include "mca_snapshot_file.h"
@@ -107,6 +110,14 @@ static int render(const mca_layout *l, const char *path, const char *part, char 
     if (status == CAIRO_STATUS_SUCCESS)
         status = cairo_surface_write_to_png(surface, part);
     cairo_surface_destroy(surface);
+    /* cairo keeps its font caches, and fontconfig (which cairo's text uses) its configuration,
+     * for the life of the process; with no cairo object left both are released, so that a
+     * picture leaves nothing allocated behind it (the sanitizer builds' leak checker counts
+     * what is left at exit) */
+    cairo_debug_reset_static_data();
+#ifdef QF_CLI_HAVE_FONTCONFIG
+    FcFini(); /* fontconfig's configuration and cache: initialised again by the next picture */
+#endif
     if (status != CAIRO_STATUS_SUCCESS) {
         snprintf(message, size, "writing '%s' failed: %s", path, cairo_status_to_string(status));
         return 1;

@@ -27,6 +27,13 @@ if fs.exists('cmd_snapshot.c')
   if cairo_dep.found()
     cli_deps += cairo_dep
     cli_c_args += '-DQF_CLI_HAVE_CAIRO'
+    # cairo draws text through fontconfig; the program releases fontconfig's state after a
+    # picture when it can reach it
+    fontconfig_dep = dependency('fontconfig', required: false)
+    if fontconfig_dep.found()
+      cli_deps += fontconfig_dep
+      cli_c_args += '-DQF_CLI_HAVE_FONTCONFIG'
+    endif
   else
     message('cairo not found: quasifluid snapshot writes SVG pictures only, no PNG')
   endif
