@@ -91,7 +91,6 @@ int mca_state_load(mca_state *s, const qf_mca *mca, char *message, size_t size)
         snprintf(message, size, "the domain has no automata: nothing to write");
         return 1;
     }
-    double *pairs = NULL;
     int bad = copy(mca, QF_MCA_POSITIONS, "positions", 2 * s->n, &s->position, message, size) ||
               copy(mca, QF_MCA_VELOCITIES, "velocities", 2 * s->n, &s->velocity, message, size) ||
               copy(mca, QF_MCA_ANGLES, "angles", s->n, &s->angle, message, size) ||
@@ -102,8 +101,7 @@ int mca_state_load(mca_state *s, const qf_mca *mca, char *message, size_t size)
                    message, size) ||
               copy(mca, QF_MCA_PAIR_BREAKS, "break counts", s->n, &s->breaks, message, size) ||
               copy(mca, QF_MCA_PAIR_WELDS, "weld counts", s->n, &s->welds, message, size) ||
-              copy(mca, QF_MCA_PAIRS, "linked pairs", SIZE_MAX, &pairs, message, size);
-    s->pair = pairs;
+              copy(mca, QF_MCA_PAIRS, "linked pairs", SIZE_MAX, &s->pair, message, size);
     if (!bad) {
         size_t values = 0;
         qf_mca_copy_array(mca, QF_MCA_PAIRS, NULL, 0, &values);
@@ -125,6 +123,15 @@ int mca_state_load(mca_state *s, const qf_mca *mca, char *message, size_t size)
             }
         }
     bad = bad || cell(s, mca, message, size);
+    /* a position the cell cannot wrap (not finite, or so far out that its image is no
+     * integer a long holds and its wrapped value has no digits left) is no snapshot */
+    for (size_t i = 0; !bad && i < 2 * s->n; i++)
+        if (!(fabs(s->position[i] / s->cell[i % 2]) < 1e15)) {
+            snprintf(message, size,
+                     "automaton %zu is at %s = %g m: not finite, or beyond 1e15 cell lengths",
+                     i / 2, i % 2 ? "y" : "x", s->position[i]);
+            bad = 1;
+        }
     if (bad) {
         mca_state_free(s);
         return 1;
