@@ -125,6 +125,17 @@ int mca_layout_make(mca_layout *l, const mca_state *s, char *message, size_t siz
     return 0;
 }
 
+int mca_layout_of(mca_layout *l, const qf_mca *mca, char *message, size_t size)
+{
+    memset(l, 0, sizeof *l);
+    mca_state s;
+    if (mca_state_load(&s, mca, message, size) != 0)
+        return 1;
+    int bad = mca_layout_make(l, &s, message, size);
+    mca_state_free(&s);
+    return bad;
+}
+
 void mca_layout_free(mca_layout *l)
 {
     free(l->disc);

@@ -42,6 +42,8 @@ typedef struct mca_layout {
 
 /** Lays out the state. 0, or 1 with the reason in `message`. */
 int mca_layout_make(mca_layout *l, const mca_state *s, char *message, size_t size);
+/** Copies the domain's state and lays it out (the state is not kept). 0, or 1 with the reason. */
+int mca_layout_of(mca_layout *l, const qf_mca *mca, char *message, size_t size);
 void mca_layout_free(mca_layout *l);
 /** Top left corner of legend entry k's row (a 12 px swatch, then its text), px. */
 void mca_layout_legend_position(const mca_layout *l, size_t k, double *x, double *y);

@@ -127,14 +127,12 @@ static int render(const mca_layout *l, const char *path, const char *part, char 
 
 int mca_picture_png(const qf_mca *mca, const char *path, char *message, size_t size)
 {
-    mca_state s;
-    if (mca_state_load(&s, mca, message, size) != 0)
-        return 1;
     mca_layout l;
-    int bad = mca_layout_make(&l, &s, message, size);
-    mca_state_free(&s);
-    if (bad)
+    if (mca_layout_of(&l, mca, message, size) != 0) {
+        mca_layout_free(&l);
         return 1;
+    }
+    int bad;
     /* the same all-or-nothing rule as the text files: PATH.part, renamed when complete */
     char part[4096];
     bad = mca_part_path(path, part, sizeof part, message, size);

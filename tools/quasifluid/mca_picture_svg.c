@@ -76,12 +76,8 @@ static void write_svg(mca_out *out, const mca_layout *l)
 
 int mca_picture_svg(const qf_mca *mca, const char *path, char *message, size_t size)
 {
-    mca_state s;
-    if (mca_state_load(&s, mca, message, size) != 0)
-        return 1;
     mca_layout l;
-    int bad = mca_layout_make(&l, &s, message, size);
-    mca_state_free(&s);
+    int bad = mca_layout_of(&l, mca, message, size);
     mca_out out;
     if (!bad)
         bad = mca_out_open(&out, path, message, size);

@@ -168,8 +168,9 @@ const char *mca_body_name(double body)
     return body >= 0 && body < 4 && body == floor(body) ? names[(int)body] : "unknown";
 }
 
-int mca_state_emit(const qf_mca *mca, mca_state_writer writer, FILE *f, const char *name,
-                   char *message, size_t size)
+/* Copies the state and writes it to `f`, or with `f` NULL to the path `name`. */
+static int emit(const qf_mca *mca, mca_state_writer writer, FILE *f, const char *name,
+                char *message, size_t size)
 {
     mca_state s;
     if (mca_state_load(&s, mca, message, size) != 0)
@@ -186,4 +187,20 @@ int mca_state_emit(const qf_mca *mca, mca_state_writer writer, FILE *f, const ch
     }
     mca_state_free(&s);
     return bad;
+}
+
+int mca_state_write(const qf_mca *mca, mca_state_writer writer, FILE *f, const char *name,
+                    char *message, size_t size)
+{
+    if (f == NULL) {
+        snprintf(message, size, "no stream to write the snapshot to");
+        return 1;
+    }
+    return emit(mca, writer, f, name, message, size);
+}
+
+int mca_state_save(const qf_mca *mca, mca_state_writer writer, const char *path,
+                   char *message, size_t size)
+{
+    return emit(mca, writer, NULL, path, message, size);
 }

@@ -54,12 +54,12 @@ const char *mca_body_name(double body);
 
 /** A format: writes the state to the output (its failures are remembered by `out`). */
 typedef void (*mca_state_writer)(mca_out *out, const mca_state *s);
-/**
- * Copies the domain's state and writes it with `writer`: to the caller's stream `f` (named
- * `name` in messages) or, with `f` NULL, to the path `name`, complete or not at all.
- * 0, or 1 with the reason in `message`.
- */
-int mca_state_emit(const qf_mca *mca, mca_state_writer writer, FILE *f, const char *name,
+/** Copies the domain's state and writes it with `writer` to the caller's stream `f` (named
+ *  `name` in messages; NULL refused). 0, or 1 with the reason in `message`. */
+int mca_state_write(const qf_mca *mca, mca_state_writer writer, FILE *f, const char *name,
+                    char *message, size_t size);
+/** The same to the file `path`, complete or not at all (mca_snapshot_file.h). */
+int mca_state_save(const qf_mca *mca, mca_state_writer writer, const char *path,
                    char *message, size_t size);
 
 #endif

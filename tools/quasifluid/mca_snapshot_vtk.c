@@ -91,14 +91,10 @@ static void write_vtk(mca_out *out, const mca_state *s)
 int mca_snapshot_write_vtk(const qf_mca *mca, FILE *f, const char *name, char *message,
                            size_t size)
 {
-    if (f == NULL) {
-        snprintf(message, size, "no stream to write the VTK snapshot to");
-        return 1;
-    }
-    return mca_state_emit(mca, write_vtk, f, name, message, size);
+    return mca_state_write(mca, write_vtk, f, name, message, size);
 }
 
 int mca_snapshot_save_vtk(const qf_mca *mca, const char *path, char *message, size_t size)
 {
-    return mca_state_emit(mca, write_vtk, NULL, path, message, size);
+    return mca_state_save(mca, write_vtk, path, message, size);
 }
