@@ -123,7 +123,12 @@ int cmd_snapshot(int argc, char **argv)
         if (outputs[k].path == NULL)
             continue;
         if (outputs[k].write(mca, outputs[k].path, message, sizeof message) != 0) {
-            fprintf(stderr, "quasifluid snapshot: %s\n", message);
+            /* the message names the file, or is about the domain: then the file is named here */
+            if (strstr(message, outputs[k].path) != NULL)
+                fprintf(stderr, "quasifluid snapshot: %s\n", message);
+            else
+                fprintf(stderr, "quasifluid snapshot: cannot write '%s' from '%s': %s\n",
+                        outputs[k].path, checkpoint, message);
             status = CLI_EXIT_RUNTIME;
         } else if (!quiet) {
             printf("wrote %s (%s)\n", outputs[k].path, outputs[k].what);
