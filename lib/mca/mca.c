@@ -445,9 +445,7 @@ static void save(qf_mca *m, qf_drive *drive)
     for (size_t k = 0; k < arrays; k++)
         memcpy(m->saved.arrays + k * m->n, a[k], m->n * sizeof(double));
     qf_mca_bonds_save(m);
-    if (m->contacts.count)
-        memcpy(m->contacts.backup, m->contacts.list, m->contacts.count * sizeof *m->contacts.list);
-    m->contacts.backup_count = m->contacts.count;
+    qf_mca_save_contacts(m);
     m->saved.scalars = m->scalars;
     m->saved.stats = m->stats;
     m->saved.next = m->next;
@@ -466,10 +464,12 @@ static void restore_arrays(qf_mca *m, const qf_drive *drive)
 }
 
 /* After an error: the state of the start of the call. The candidate list is rebuilt from the
- * restored positions: it only lists pairs, and a pair beyond contact contributes nothing. */
+ * restored positions: it only lists pairs, and a pair beyond contact contributes nothing; the
+ * list of the start of the call first, for the histories the rebuild carries over. */
 static void restore(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
+    qf_mca_restore_contacts(m);
     rebuild_contacts(m);
     qf_mca_forces(m);
     double *a[MCA_BACKUP_MOST];
@@ -486,10 +486,7 @@ static void restore(qf_mca *m, const qf_drive *drive)
 static qf_status restore_exactly(qf_mca *m, const qf_drive *drive)
 {
     restore_arrays(m, drive);
-    if (m->contacts.backup_count)
-        memcpy(m->contacts.list, m->contacts.backup,
-               m->contacts.backup_count * sizeof *m->contacts.list);
-    m->contacts.count = m->contacts.backup_count;
+    qf_mca_restore_contacts(m);
     m->stats = m->saved.stats;
     m->next = m->saved.next;
     qf_status status = qf_mca_index_contacts(m);

@@ -14,7 +14,8 @@
  *   the released energy and the break and weld counters per automaton;
  * - the linked pairs' state block (rotation, u_t, normal, distance, strain, with plasticity
  *   the plastic offsets, with plasticity = pair the accumulated plastic strains, with pair
- *   switching the state column) and their count, the unlinked contact list with its count;
+ *   switching the state column) and their count, the contact candidates with their count and,
+ *   with pair switching, their histories;
  * - the next step's rebuild prediction, the drive's current values, dt and the counters.
  *
  * The lattice (kinds, bodies, rows, the linked pairs' ends and reference geometry) follows
@@ -85,19 +86,28 @@ static qf_status resize_contacts(void *h, size_t bytes)
     size_t count = bytes / sizeof *c->list;
     if (count * sizeof *c->list != bytes)
         return QF_ERR_FORMAT;
-    if (count > c->cap) {
-        mca_contact *list = realloc(c->list, count * sizeof *list);
-        if (list != NULL)
-            c->list = list;
-        mca_contact *backup = realloc(c->backup, count * sizeof *backup);
-        if (backup != NULL)
-            c->backup = backup;
-        if (list == NULL || backup == NULL)
-            return QF_ERR_OUT_OF_MEMORY;
-        c->cap = count;
-    }
+    qf_status status = qf_mca_reserve_contacts(m, count);
+    if (status != QF_OK)
+        return status;
     c->count = count;
     return QF_OK;
+}
+
+/* With pair switching, the candidates' histories (records of the writer's layout, one per
+ * candidate of the list read before them); nothing without. */
+static qf_ckpt_span contact_history(void *h)
+{
+    qf_mca *m = h;
+    mca_contacts *c = &m->contacts;
+    return qf_ckpt_span_of(c->history, c->history ? c->count * sizeof *c->history : 0);
+}
+
+static qf_status resize_contact_history(void *h, size_t bytes)
+{
+    qf_mca *m = h;
+    mca_contacts *c = &m->contacts;
+    size_t count = c->history ? c->count : 0;
+    return bytes == count * sizeof *c->history ? QF_OK : QF_ERR_FORMAT;
 }
 
 #define M(name, type, member) QF_CKPT_MEMBER(name, type, qf_mca, member)
@@ -149,6 +159,8 @@ static const qf_ckpt_field mca_fields[] = {
     M("linked_pairs", QF_CKPT_SIZE, nbonds),
     A("pair_state", QF_CKPT_F64, pair_state),
     QF_CKPT_RESIZABLE("contacts", QF_CKPT_BYTES, contacts, resize_contacts),
+    QF_CKPT_RESIZABLE("contact_history", QF_CKPT_BYTES, contact_history,
+                      resize_contact_history),
     M("contacts_active", QF_CKPT_SIZE, contacts.active),
     M("next_valid", QF_CKPT_I32, next.valid),
     M("next_h", QF_CKPT_F64, next.h),
@@ -184,6 +196,18 @@ static qf_status restored(void *handle, char *msg, size_t msg_size)
                                   "mca checkpoint refused: contact %zu joins automata %d and %d "
                                   "of %zu",
                                   c, (int)p->i, (int)p->j, m->n);
+    }
+    for (size_t c = 0; m->contacts.history && c < m->contacts.count; c++) {
+        const mca_pair_history *p = &m->contacts.history[c];
+        double values[] = {p->th0, p->phi, p->ut, p->eps_p, p->u_p, p->kappa};
+        int finite = qf_ckpt_all_finite(values, sizeof values / sizeof *values);
+        if (!finite || p->linked > 1 || p->ever_linked > 1 ||
+            p->linked_force > 1 || (p->linked && !p->ever_linked))
+            return qf_message_set(msg, msg_size, QF_ERR_FORMAT,
+                                  "mca checkpoint refused: the history of contact %zu has "
+                                  "linked = %d, ever_linked = %d, linked_force = %d%s",
+                                  c, (int)p->linked, (int)p->ever_linked, (int)p->linked_force,
+                                  finite ? "" : " and a non-finite value");
     }
     if (m->contacts.active > m->contacts.count || !(m->next.valid == 0 || m->next.valid == 1) ||
         !(m->dt > 0 && isfinite(m->dt)))

@@ -40,6 +40,11 @@ void qf_mca_virial(const qf_mca *m, double virial[2])
         const mca_contact *p = &m->contacts.list[c];
         if (!p->active)
             continue;
+        if (m->contacts.history && m->contacts.history[c].linked_force) {
+            vxx += p->fx * p->r * p->nx; /* welded: the linked law, as the pairs above */
+            vyy += p->fy * p->r * p->ny;
+            continue;
+        }
         /* The elastic normal force only: the viscous one is no gradient of the stored energy. */
         vxx += S * p->sn * p->nx * p->r * p->nx;
         vyy += S * p->sn * p->ny * p->r * p->ny;

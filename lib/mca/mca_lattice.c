@@ -49,6 +49,8 @@ void qf_mca_free_arrays(qf_mca *m)
     free(m->contacts.start);
     free(m->contacts.inc);
     free(m->contacts.backup);
+    free(m->contacts.history);
+    free(m->contacts.history_backup);
     free(m->cells.head);
     free(m->cells.next);
 }

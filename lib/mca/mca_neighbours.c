@@ -1,14 +1,19 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Candidate unlinked contacts in O(N): cell lists of side >= r0 + skin over the (wrapped)
- * domain, minimum image in the periodic directions. A pair is a candidate when it is within
- * r0 + skin, not linked and not both rigid; the list stays valid until some automaton has
- * moved by more than skin/2 (then no pair can have closed the gap unseen).
+ * Contact candidates in O(N): cell lists of side >= r0 + skin over the (wrapped) domain,
+ * minimum image in the periodic directions. A pair is a candidate when it is within r0 + skin,
+ * not a pair of the linked list and not both rigid; the list stays valid until some automaton
+ * has moved by more than skin/2 (then no pair can have closed the gap unseen). With pair
+ * switching a candidate can weld (mca_switch.h); the candidates that were ever linked keep
+ * their history through the rebuilds, merged by their ends, and stay in the list even apart
+ * beyond the cut-off.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/hash.h"
 #include "mca_kernels.h"
 #include "mca_neighbours.h"
 
@@ -27,26 +32,144 @@ static int linked(const qf_mca *m, size_t i, size_t j)
     return 0;
 }
 
-static int push_contact(qf_mca *m, size_t i, size_t j)
+qf_status qf_mca_reserve_contacts(qf_mca *m, size_t cap)
 {
-    if (m->contacts.count == m->contacts.cap) {
-        size_t cap = m->contacts.cap ? 2 * m->contacts.cap : 64;
-        mca_contact *p = realloc(m->contacts.list, cap * sizeof *p);
-        mca_contact *b = realloc(m->contacts.backup, cap * sizeof *b);
-        if (p)
-            m->contacts.list = p;
-        if (b)
-            m->contacts.backup = b;
-        if (!p || !b)
-            return 0;
-        m->contacts.cap = cap;
+    mca_contacts *c = &m->contacts;
+    int with_history = m->coeffs.switching != 0;
+    if (cap < c->cap)
+        cap = c->cap;
+    if (cap == c->cap && (!with_history || c->history || cap == 0))
+        return QF_OK;
+    mca_contact *list = realloc(c->list, cap * sizeof *list);
+    if (list)
+        c->list = list;
+    mca_contact *backup = realloc(c->backup, cap * sizeof *backup);
+    if (backup)
+        c->backup = backup;
+    if (!list || !backup)
+        return QF_ERR_OUT_OF_MEMORY;
+    if (with_history) {
+        mca_pair_history *h = realloc(c->history, cap * sizeof *h);
+        if (h)
+            c->history = h;
+        mca_pair_history *hb = realloc(c->history_backup, cap * sizeof *hb);
+        if (hb)
+            c->history_backup = hb;
+        if (!h || !hb)
+            return QF_ERR_OUT_OF_MEMORY;
     }
-    mca_contact *p = &m->contacts.list[m->contacts.count++];
+    c->cap = cap;
+    return QF_OK;
+}
+
+/* A new candidate between i and j at the end of the list (no history); NULL out of memory. */
+static mca_contact *push_contact(qf_mca *m, size_t i, size_t j)
+{
+    mca_contacts *c = &m->contacts;
+    if (c->count == c->cap && qf_mca_reserve_contacts(m, c->cap ? 2 * c->cap : 64) != QF_OK)
+        return NULL;
+    if (c->history)
+        memset(&c->history[c->count], 0, sizeof *c->history);
+    mca_contact *p = &c->list[c->count++];
     memset(p, 0, sizeof *p);
     p->i = (int32_t)i;
     p->j = (int32_t)j;
     p->r0 = m->coeffs.d;
-    return 1;
+    return p;
+}
+
+void qf_mca_save_contacts(qf_mca *m)
+{
+    mca_contacts *c = &m->contacts;
+    if (c->count)
+        memcpy(c->backup, c->list, c->count * sizeof *c->list);
+    if (c->count && c->history)
+        memcpy(c->history_backup, c->history, c->count * sizeof *c->history);
+    c->backup_count = c->count;
+}
+
+void qf_mca_restore_contacts(qf_mca *m)
+{
+    mca_contacts *c = &m->contacts;
+    if (c->backup_count)
+        memcpy(c->list, c->backup, c->backup_count * sizeof *c->list);
+    if (c->backup_count && c->history)
+        memcpy(c->history, c->history_backup, c->backup_count * sizeof *c->history);
+    c->count = c->backup_count;
+}
+
+/* A candidate that was ever linked, kept over a rebuild of the list: its ends, the geometry
+ * its next rotation step starts from, its history, and whether the new list has it. */
+typedef struct carried_pair {
+    int32_t i, j;
+    double r0, nx, ny;
+    mca_pair_history history;
+    int found;
+} carried_pair;
+
+static int by_ends(const void *a, const void *b)
+{
+    const carried_pair *p = a, *q = b;
+    if (p->i != q->i)
+        return p->i < q->i ? -1 : 1;
+    return (p->j > q->j) - (p->j < q->j);
+}
+
+/* The candidates of the list that were ever linked, in increasing (i, j); *count of them
+ * (NULL with none, or out of memory: *count then SIZE_MAX). */
+static carried_pair *carry_history(const qf_mca *m, size_t *count)
+{
+    const mca_contacts *c = &m->contacts;
+    size_t kept = 0;
+    for (size_t k = 0; c->history && k < c->count; k++)
+        kept += c->history[k].ever_linked;
+    *count = kept;
+    if (!kept)
+        return NULL;
+    carried_pair *carried = malloc(kept * sizeof *carried);
+    if (!carried) {
+        *count = SIZE_MAX;
+        return NULL;
+    }
+    for (size_t k = 0, at = 0; k < c->count; k++) {
+        if (!c->history[k].ever_linked)
+            continue;
+        const mca_contact *p = &c->list[k];
+        carried[at++] = (carried_pair){.i = p->i, .j = p->j, .r0 = p->r0, .nx = p->nx,
+                                       .ny = p->ny, .history = c->history[k]};
+    }
+    qsort(carried, kept, sizeof *carried, by_ends);
+    return carried;
+}
+
+static void give_history(mca_contacts *c, size_t k, carried_pair *from)
+{
+    c->list[k].r0 = from->r0;
+    c->list[k].nx = from->nx;
+    c->list[k].ny = from->ny;
+    c->history[k] = from->history;
+    from->found = 1;
+}
+
+/* The carried pairs' histories into the new list: to the candidates with their ends, and the
+ * pairs the search no longer found (apart beyond the cut-off) appended in (i, j) order. */
+static qf_status merge_history(qf_mca *m, carried_pair *carried, size_t kept)
+{
+    mca_contacts *c = &m->contacts;
+    for (size_t k = 0; k < c->count; k++) {
+        carried_pair key = {.i = c->list[k].i, .j = c->list[k].j};
+        carried_pair *from = bsearch(&key, carried, kept, sizeof *carried, by_ends);
+        if (from)
+            give_history(c, k, from);
+    }
+    for (size_t q = 0; q < kept; q++) {
+        if (carried[q].found)
+            continue;
+        if (!push_contact(m, (size_t)carried[q].i, (size_t)carried[q].j))
+            return QF_ERR_OUT_OF_MEMORY;
+        give_history(c, c->count - 1, &carried[q]);
+    }
+    return QF_OK;
 }
 
 /* The contacts of each automaton in list order (the incidence lists of the sweep) and the
@@ -144,8 +267,15 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
         m->cells.next[k] = m->cells.head[c];
         m->cells.head[c] = (int32_t)k;
     }
+    /* With pair switching the pairs that were ever linked keep their history (the merge by
+     * their ends below). */
+    size_t kept;
+    carried_pair *carried = carry_history(m, &kept);
+    if (kept == SIZE_MAX)
+        return QF_ERR_OUT_OF_MEMORY;
     m->contacts.count = 0;
     double rc2 = rc * rc;
+    qf_status status = QF_OK;
     for (size_t cy = 0; cy < ncy; cy++) {
         for (size_t cx = 0; cx < ncx; cx++) {
             /* Distinct stencil cells around (cx, cy). */
@@ -179,14 +309,18 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
                             dy = qf_mca_min_image(dy, ly);
                         if (dx * dx + dy * dy > rc2 || linked(m, (size_t)i, (size_t)j))
                             continue;
-                        if (!push_contact(m, (size_t)i, (size_t)j))
-                            return QF_ERR_OUT_OF_MEMORY;
+                        if (status == QF_OK && !push_contact(m, (size_t)i, (size_t)j))
+                            status = QF_ERR_OUT_OF_MEMORY;
                     }
                 }
             }
         }
     }
-    qf_status status = qf_mca_index_contacts(m);
+    if (status == QF_OK && kept)
+        status = merge_history(m, carried, kept);
+    free(carried);
+    if (status == QF_OK)
+        status = qf_mca_index_contacts(m);
     if (status != QF_OK)
         return status;
     memcpy(m->xref, m->x, m->n * sizeof *m->x);
@@ -194,6 +328,25 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     m->stats.neighbour_rebuilds++;
     m->stats.candidate_pairs = m->contacts.count;
     return QF_OK;
+}
+
+uint64_t qf_mca_hash_pair_history(const qf_mca *m, uint64_t hash)
+{
+    const mca_contacts *c = &m->contacts;
+    uint64_t sum = 0; /* a sum of the pairs' own hashes: the same in any order */
+    for (size_t k = 0; c->history && k < c->count; k++) {
+        const mca_pair_history *h = &c->history[k];
+        if (!h->ever_linked)
+            continue;
+        const mca_contact *p = &c->list[k];
+        double values[] = {p->nx, p->ny, h->th0, h->phi, h->ut, h->eps_p, h->u_p, h->kappa};
+        uint64_t one = qf_hash_bytes(QF_HASH_INIT, &p->i, sizeof p->i);
+        one = qf_hash_bytes(one, &p->j, sizeof p->j);
+        one = qf_hash_bytes(one, values, sizeof values);
+        one = qf_hash_bytes(one, &h->linked, sizeof h->linked);
+        sum += one;
+    }
+    return qf_hash_bytes(hash, &sum, sizeof sum);
 }
 
 /* Branch-free (vectorised) test of the displacements of [lo, hi) since the rebuild. */

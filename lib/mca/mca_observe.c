@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "core/sized.h"
 #include "mca_energy.h"
+#include "mca_neighbours.h"
 #include "mca_observe.h"
 #include "mca_pair_plastic.h"
 #include "mca_plastic.h"
@@ -254,6 +255,7 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
         h = qf_hash_bytes(h, m->pair_breaks, n * sizeof(double));
         h = qf_hash_bytes(h, m->pair_welds, n * sizeof(double));
         h = qf_hash_bytes(h, &m->scalars.released_energy, sizeof m->scalars.released_energy);
+        h = qf_mca_hash_pair_history(m, h); /* the candidates that welded */
     }
     *hash = h;
     return QF_OK;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The pairs of automata: the linked pairs (bonds) as a structure of arrays, the unlinked contact
- * candidates as a list of records. Built by mca_lattice.c and mca_neighbours.c. */
+/* The pairs of automata: the linked pairs of the packing (bonds) as a structure of arrays, the
+ * contact candidates of the neighbour search as a list of records, with pair switching each
+ * with its history. Built by mca_lattice.c and mca_neighbours.c. */
 #ifndef QF_MCA_PAIRS_H
 #define QF_MCA_PAIRS_H
 
@@ -23,9 +24,28 @@ typedef struct mca_contact {
     int32_t active; /* 1 when touching at the last evaluation */
 } mca_contact;
 
-/* The unlinked contact candidates (mca_neighbours.c) and the list a call saved. */
+/* With pair switching, what a contact candidate keeps of its linked life (mca_switch.h): a
+ * candidate welds in place and then feels the law of a linked pair, from the shear
+ * displacement it builds up after the weld. A candidate that was ever linked stays in the list
+ * with this record through every rebuild of the list (merged by its ends, mca_neighbours.c).
+ * No padding, so that its bytes (state hash, checkpoint) are its values. */
+typedef struct mca_pair_history {
+    double th0;       /* theta_i + theta_j at the weld, rad (0 without rotations) */
+    double phi;       /* the pair's rotation since the weld, rad (accumulated continuously) */
+    double ut;        /* u_t at the last evaluation, m */
+    double eps_p, u_p; /* the plastic offsets of the pair law (plasticity = pair; else 0) */
+    double kappa;     /* the accumulated plastic strain (plasticity = pair) */
+    uint8_t linked;      /* 1 while welded */
+    uint8_t ever_linked; /* 1 once it has welded: it then stays in the list */
+    uint8_t linked_force; /* 1 when the force of the last evaluation was the linked law */
+    uint8_t unused[5];    /* 0 */
+} mca_pair_history;
+
+/* The contact candidates (mca_neighbours.c) and the list a call saved. */
 typedef struct mca_contacts {
     mca_contact *list;
+    /* With pair switching, the history of list[c] in history[c] (NULL without). */
+    mca_pair_history *history, *history_backup;
     size_t count, cap;
     size_t active; /* touching at the last evaluation */
     /* Contacts of each automaton in list order: inc[start[k] .. start[k + 1]) holds 2c where

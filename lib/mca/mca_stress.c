@@ -113,9 +113,23 @@ double qf_mca_elastic_energy(const qf_mca *m)
              mca_law_shear_energy(coeffs->G, coeffs->S, elastic_shear_displacement(bd, b),
                                   bd->r0[b]);
     }
-    for (size_t c = 0; c < m->contacts.count; c++)
-        if (m->contacts.list[c].active)
-            w += mca_law_pair_energy(coeffs->G, sr0, m->contacts.list[c].eps);
+    const mca_pair_history *history = m->contacts.history;
+    for (size_t c = 0; c < m->contacts.count; c++) {
+        const mca_contact *p = &m->contacts.list[c];
+        if (!history) {
+            if (p->active)
+                w += mca_law_pair_energy(coeffs->G, sr0, p->eps);
+            continue;
+        }
+        /* Pair switching: as a linked pair while welded, else its normal term while it
+         * touches, from its elastic strain (as the broken pairs above) */
+        const mca_pair_history *h = &history[c];
+        if (h->linked)
+            w += mca_law_pair_energy(coeffs->G, sr0, p->eps - h->eps_p) +
+                 mca_law_shear_energy(coeffs->G, coeffs->S, h->ut - h->u_p, p->r0);
+        else if (p->eps < 0)
+            w += mca_law_pair_energy(coeffs->G, sr0, p->eps - h->eps_p);
+    }
     for (size_t i = 0; i < m->n; i++)
         w += mca_law_volumetric_energy(coeffs->lambda, sr0, (double)m->ncount[i], m->theta[i]);
     return w + zz_energy(m);

@@ -120,6 +120,8 @@ double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
 {
     if (!p->active)
         return 0.0;
+    if (m->contacts.history && m->contacts.history[p - m->contacts.list].linked_force)
+        return 0.0; /* a welded candidate's force: the linked law, without a viscous part */
     const mca_coeffs *coeffs = &m->coeffs;
     size_t i = (size_t)p->i, j = (size_t)p->j;
     /* The viscous part of the force on the i end (the rest is the normal stress's). */
@@ -130,20 +132,27 @@ double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
     return power;
 }
 
-/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi); in a step
+/* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi) (a welded
+ * candidate's rotation too, mca_switch.h); in a step
  * with viscous forces (viscous_power not NULL), the power of the contacts' forces of the last
  * evaluation at the velocities of the step's opening half kick, before the new geometry. */
 static void stage_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_power)
 {
     mca_bonds *bd = &m->bond;
+    const mca_pair_history *history = m->contacts.history;
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         if (m->contacts.inc[q] & 1)
             continue;
-        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        size_t c = (size_t)m->contacts.inc[q] >> 1;
+        mca_contact *p = &m->contacts.list[c];
         if (viscous_power)
             *viscous_power += qf_mca_viscous_opening_power(m, p);
+        double old_nx = p->nx, old_ny = p->ny;
         geometry(m, p);
-        p->active = p->r < p->r0;
+        if (history && history[c].linked)
+            qf_mca_candidate_turn(m, c, old_nx, old_ny);
+        else
+            p->active = p->r < p->r0;
     }
     double ox[BOND_BLOCK], oy[BOND_BLOCK];
     mca_frame frame = frame_of(m);
@@ -223,7 +232,8 @@ static void contact_force(const qf_mca *m, mca_contact *p, double *viscous_power
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
  * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs; with
  * pair_return the pairs' plastic update before their forces; with pair switching the pairs of
- * the linked list by their state, and with decide the switches of those pairs (mca_switch.h). */
+ * the linked list and the candidates by their state, and with decide the switches of those
+ * pairs (mca_switch.h). */
 static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_return, int decide,
                          mca_tally *tally)
 {
@@ -259,10 +269,16 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_r
                                bd->ring_fy + 2 * slot, bd->ring_torque + slot, G2, hl, S);
         b += cnt;
     }
+    int history = m->contacts.history != NULL;
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         if (m->contacts.inc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
-        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        size_t c = (size_t)m->contacts.inc[q] >> 1;
+        if (history) { /* pair switching: by its state, and its switch (mca_switch.h) */
+            qf_mca_candidate_forces(m, c, pair_return, decide, tally);
+            continue;
+        }
+        mca_contact *p = &m->contacts.list[c];
         contact_force(m, p, &tally->viscous_power);
         tally->active += (size_t)p->active;
     }

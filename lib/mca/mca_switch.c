@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Pair switching: the pairs of the linked list by their state, their breaks and welds
- * (mca_switch.h) and the energy the breaks release (mca_released_energy.h). */
+/* Pair switching: the pairs of the linked list and the contact candidates by their state, their
+ * breaks and welds (mca_switch.h) and the energy the breaks release (mca_released_energy.h). */
 #include "mca_switch.h"
 
 #include <math.h>
 
 #include "mca_kernels.h"
 #include "mca_law.h"
+#include "mca_pair_plastic.h"
 #include "mca_released_energy.h"
 #include "mca_unlinked_law.h"
 
@@ -55,17 +56,42 @@ static void zero_shear(qf_mca *m, size_t b, size_t i, size_t j)
         bd->u_p[b] = 0.0;
 }
 
-/* The stored energy the break of pair b (strain e, u_t u) takes away: its shear term and,
- * out of contact, its normal term (in contact the pair keeps its normal stress). */
-static double break_energy(const qf_mca *m, size_t b, double e, double u)
+/* The stored energy the break of a pair of strain e (elastic part e_el), elastic shear
+ * displacement u_el and reference distance r0 takes away: its shear term and, out of contact,
+ * its normal term (in contact the pair keeps its normal stress). */
+static double released_by_break(const mca_coeffs *coeffs, double e, double e_el, double u_el,
+                                double r0)
 {
-    const mca_coeffs *coeffs = &m->coeffs;
-    const mca_bonds *bd = &m->bond;
-    double e_el = bd->eps_p ? e - bd->eps_p[b] : e, u_el = bd->u_p ? u - bd->u_p[b] : u;
-    double w = mca_law_shear_energy(coeffs->G, coeffs->S, u_el, bd->r0[b]);
+    double w = mca_law_shear_energy(coeffs->G, coeffs->S, u_el, r0);
     if (!(e < 0))
         w += mca_law_pair_energy(coeffs->G, coeffs->S * coeffs->d, e_el);
     return w;
+}
+
+/* The same for pair b of the linked list at strain e and u_t u. */
+static double break_energy(const qf_mca *m, size_t b, double e, double u)
+{
+    const mca_bonds *bd = &m->bond;
+    double e_el = bd->eps_p ? e - bd->eps_p[b] : e, u_el = bd->u_p ? u - bd->u_p[b] : u;
+    return released_by_break(&m->coeffs, e, e_el, u_el, bd->r0[b]);
+}
+
+/* A switch of the pair between automata i and j into the counters. */
+static void count_event(qf_mca *m, size_t i, size_t j, int weld, mca_tally *tally)
+{
+    double *counter = weld ? m->pair_welds : m->pair_breaks;
+    counter[i] += 1.0;
+    counter[j] += 1.0;
+    if (weld)
+        tally->welds++;
+    else
+        tally->breaks++;
+}
+
+/* 1 when an unlinked pair of strain e and (clipped) normal stress contact welds. */
+static int welds(const mca_coeffs *coeffs, double e, double contact)
+{
+    return e <= coeffs->weld_strain && -contact >= coeffs->weld_stress;
 }
 
 /* 1 when some pair of [0, count) is unlinked or strained beyond `strain` (the breaking
@@ -105,9 +131,7 @@ static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int d
             tally->released += break_energy(m, b, e, u);
             bd->unlinked[b] = 1.0;
             zero_shear(m, b, i, j);
-            m->pair_breaks[i] += 1.0;
-            m->pair_breaks[j] += 1.0;
-            tally->breaks++;
+            count_event(m, i, j, 0, tally);
             m->scalars.unlinked_pairs++;
         }
     } else {
@@ -122,12 +146,10 @@ static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int d
                                &f_y, &moment, &traction, &power);
             tally->broken_viscous_power += power;
         }
-        if (decide && e <= coeffs->weld_strain && -contact >= coeffs->weld_stress) {
+        if (decide && welds(coeffs, e, contact)) {
             bd->unlinked[b] = 0.0;
             zero_shear(m, b, i, j);
-            m->pair_welds[i] += 1.0;
-            m->pair_welds[j] += 1.0;
-            tally->welds++;
+            count_event(m, i, j, 1, tally);
             m->scalars.unlinked_pairs--;
         }
     }
@@ -171,6 +193,68 @@ void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int s
             continue; /* linked and staying so: the kernel's force */
         switch_pair(m, b, eps[k], ut[k], dist[k], decide, tally, fx + 2 * k, fy + 2 * k,
                     torque + k);
+    }
+}
+
+void qf_mca_candidate_turn(qf_mca *m, size_t c, double old_nx, double old_ny)
+{
+    mca_contact *p = &m->contacts.list[c];
+    mca_pair_history *h = &m->contacts.history[c];
+    /* The rotation of the normal since the last evaluation, as the linked list's pairs turn
+     * beyond their series (mca_sweep.c); a few candidates weld, so always with atan2. */
+    double cross = old_nx * p->ny - old_ny * p->nx, dot = old_nx * p->nx + old_ny * p->ny;
+    h->phi += atan2(cross, dot);
+    size_t i = (size_t)p->i, j = (size_t)p->j;
+    double spin = m->coeffs.rotation ? m->angle[i] + m->angle[j] - h->th0 : 0.0;
+    h->ut = mca_law_shear_displacement(p->r0, h->phi, spin);
+    p->active = 1; /* a linked pair counts in the volumetric strains, apart or not */
+}
+
+void qf_mca_candidate_forces(qf_mca *m, size_t c, int pair_return, int decide, mca_tally *tally)
+{
+    const mca_coeffs *coeffs = &m->coeffs;
+    mca_contact *p = &m->contacts.list[c];
+    mca_pair_history *h = &m->contacts.history[c];
+    double G2 = 2.0 * coeffs->G, hl = 0.5 * coeffs->lambda, S = coeffs->S;
+    size_t i = (size_t)p->i, j = (size_t)p->j;
+    h->linked_force = h->linked;
+    tally->active += (size_t)p->active;
+    if (h->linked) {
+        if (pair_return)
+            tally->pair_plastic_work +=
+                qf_mca_pair_plastic_update(&m->curve, m->cfg.youngs_modulus, coeffs->G, S, 1,
+                                           &p->eps, &p->r0, NULL, &h->eps_p, &h->kappa);
+        double sn = mca_law_plastic_normal_stress(G2, hl, p->eps, h->eps_p, m->theta[i],
+                                                  m->theta[j]);
+        double tau = mca_law_plastic_shear_stress(G2, h->ut, h->u_p, p->r0);
+        mca_law_bond_force(S, sn, tau, p->r0, p->r, p->nx, p->ny, &p->fx, &p->fy, &p->torque);
+        p->sn = sn;
+        p->tau = tau;
+        if (decide && breaks(m, i, j, p->eps, sn, tau)) {
+            tally->released +=
+                released_by_break(coeffs, p->eps, p->eps - h->eps_p, h->ut - h->u_p, p->r0);
+            h->linked = 0;
+            h->phi = h->ut = h->u_p = 0.0;
+            count_event(m, i, j, 0, tally);
+        }
+        return;
+    }
+    /* Unlinked: the law of the contacts, from the normal strain offset a weld left. */
+    p->fx = p->fy = p->torque = 0.0;
+    p->sn = p->tau = 0.0;
+    if (!p->active)
+        return;
+    double sn =
+        mca_law_plastic_normal_stress(G2, hl, p->eps, h->eps_p, m->theta[i], m->theta[j]);
+    p->sn = mca_law_contact_stress(sn);
+    mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, i, j, p->sn, p->r, p->nx, p->ny, &p->fx,
+                       &p->fy, &p->torque, &p->tau, &tally->viscous_power);
+    if (decide && welds(coeffs, p->eps, p->sn)) {
+        /* u_t = 0 from the angles of this step on: tau starts at 0, sigma_n goes on */
+        h->linked = h->ever_linked = 1;
+        h->th0 = coeffs->rotation ? m->angle[i] + m->angle[j] : 0.0;
+        h->phi = h->ut = h->u_p = 0.0;
+        count_event(m, i, j, 1, tally);
     }
 }
 

@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Pair switching (pair_switching = 1): the pairs of the linked list break (linked -> unlinked)
- * and weld (unlinked -> linked) in place, by their state column (mca_pairs.h). A switch is
+ * and weld (unlinked -> linked) in place, by their state column (mca_pairs.h), and so do the
+ * contact candidates of the neighbour search, by the state in their history record (a welded
+ * candidate keeps it through the rebuilds of the list, mca_neighbours.c). A switch is
  * decided by the force stage of a step from the stresses it has just evaluated, and acts from
  * the next step: every later stage of the same step has already read the pair, and the next
  * step reads it at least a step lag behind, so a fused block, the same steps one by one and
@@ -34,6 +36,17 @@ void qf_mca_switch_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc
  * linked: the bits of qf_mca_bond_forces (qf_mca_bond_plastic_forces). */
 void qf_mca_switch_forces(qf_mca *m, size_t b, size_t count, size_t slot, int stored, int decide,
                           mca_tally *tally);
+
+/* Contact candidate c, welded, after its geometry: its rotation since the weld from the
+ * normal old_nx, old_ny of the last evaluation, its u_t, and active (it counts in the
+ * volumetric strains). */
+void qf_mca_candidate_turn(qf_mca *m, size_t c, double old_nx, double old_ny);
+
+/* The force of contact candidate c by its state (welded: the linked law with its plastic
+ * offsets, after the pair plastic update with pair_return; else the contacts' law from its
+ * normal strain offset), its count into tally->active, and with decide its switch, counted
+ * into tally. Never welded: the bits of a candidate without pair switching. */
+void qf_mca_candidate_forces(qf_mca *m, size_t c, int pair_return, int decide, mca_tally *tally);
 
 /* A step's switches into the domain's totals (at the end of its force stage). */
 void qf_mca_switch_commit(qf_mca *m, const mca_tally *tally);

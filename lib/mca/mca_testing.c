@@ -113,6 +113,11 @@ const mca_contact *qf_mca_testing_contacts(const qf_mca *m, size_t *count)
     return m->contacts.list;
 }
 
+const mca_pair_history *qf_mca_testing_contact_history(const qf_mca *m)
+{
+    return m->contacts.history;
+}
+
 void qf_mca_testing_isolate(qf_mca *m, double lx)
 {
     m->contacts.count = 0;

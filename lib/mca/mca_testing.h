@@ -81,6 +81,8 @@ qf_status qf_mca_testing_keep_bonds(qf_mca *m, int (*keep)(size_t i, size_t j, v
                                     void *context);
 /* The contact candidates as they are. */
 const mca_contact *qf_mca_testing_contacts(const qf_mca *m, size_t *count);
+/* With pair switching, the candidates' histories in list order (NULL without). */
+const mca_pair_history *qf_mca_testing_contact_history(const qf_mca *m);
 /* Drops every contact candidate and sets the box length in x (a large one frees a body of
  * the period). */
 void qf_mca_testing_isolate(qf_mca *m, double lx);
