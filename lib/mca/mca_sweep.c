@@ -116,12 +116,11 @@ static void stage_drift(qf_mca *m, size_t lo, size_t hi, const mca_sweep *how)
         qf_mca_kick_drift(a, z, m->angle, m->omega, m->torque, how->hj, how->h);
 }
 
-double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
+/* The opening power of contact p whose last force was the contacts' law. */
+static inline double unlinked_opening_power(const qf_mca *m, const mca_contact *p)
 {
     if (!p->active)
         return 0.0;
-    if (m->contacts.history && m->contacts.history[p - m->contacts.list].linked_force)
-        return 0.0; /* a welded candidate's force: the linked law, without a viscous part */
     const mca_coeffs *coeffs = &m->coeffs;
     size_t i = (size_t)p->i, j = (size_t)p->j;
     /* The viscous part of the force on the i end (the rest is the normal stress's). */
@@ -132,6 +131,54 @@ double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
     return power;
 }
 
+/* 1 when the last force of contact c was the linked law (a welded candidate: no viscous
+ * part). */
+static inline int linked_force(const qf_mca *m, size_t c)
+{
+    return m->contacts.history && m->contacts.history[c].linked_force;
+}
+
+double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
+{
+    return linked_force(m, (size_t)(p - m->contacts.list)) ? 0.0 : unlinked_opening_power(m, p);
+}
+
+/* The geometry of the contacts whose i end is in [lo, hi), and with viscous_power the opening
+ * power of their last forces (before it). */
+static void contact_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_power)
+{
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        if (m->contacts.inc[q] & 1)
+            continue;
+        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
+        if (viscous_power)
+            *viscous_power += unlinked_opening_power(m, p);
+        geometry(m, p);
+        p->active = p->r < p->r0;
+    }
+}
+
+/* The same with pair switching: a welded candidate's force has no viscous part, and its
+ * rotation since the weld advances with its normal (mca_switch.h). */
+static void candidate_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_power)
+{
+    const mca_pair_history *history = m->contacts.history;
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
+        if (m->contacts.inc[q] & 1)
+            continue;
+        size_t c = (size_t)m->contacts.inc[q] >> 1;
+        mca_contact *p = &m->contacts.list[c];
+        if (viscous_power && !history[c].linked_force)
+            *viscous_power += unlinked_opening_power(m, p);
+        double old_nx = p->nx, old_ny = p->ny;
+        geometry(m, p);
+        if (history[c].linked)
+            qf_mca_candidate_turn(m, c, old_nx, old_ny);
+        else
+            p->active = p->r < p->r0;
+    }
+}
+
 /* Stage 1: kinematics of the linked pairs and contacts whose i end is in [lo, hi) (a welded
  * candidate's rotation too, mca_switch.h); in a step
  * with viscous forces (viscous_power not NULL), the power of the contacts' forces of the last
@@ -139,21 +186,10 @@ double qf_mca_viscous_opening_power(const qf_mca *m, const mca_contact *p)
 static void stage_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_power)
 {
     mca_bonds *bd = &m->bond;
-    const mca_pair_history *history = m->contacts.history;
-    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
-        if (m->contacts.inc[q] & 1)
-            continue;
-        size_t c = (size_t)m->contacts.inc[q] >> 1;
-        mca_contact *p = &m->contacts.list[c];
-        if (viscous_power)
-            *viscous_power += qf_mca_viscous_opening_power(m, p);
-        double old_nx = p->nx, old_ny = p->ny;
-        geometry(m, p);
-        if (history && history[c].linked)
-            qf_mca_candidate_turn(m, c, old_nx, old_ny);
-        else
-            p->active = p->r < p->r0;
-    }
+    if (m->contacts.history)
+        candidate_kinematics(m, lo, hi, viscous_power);
+    else
+        contact_kinematics(m, lo, hi, viscous_power);
     double ox[BOND_BLOCK], oy[BOND_BLOCK];
     mca_frame frame = frame_of(m);
     size_t end = (size_t)bd->start[hi];
@@ -229,6 +265,17 @@ static void contact_force(const qf_mca *m, mca_contact *p, double *viscous_power
                        p->nx, p->ny, &p->fx, &p->fy, &p->torque, &p->tau, viscous_power);
 }
 
+/* With pair switching, the forces of the candidates whose i end is in [lo, hi) by their states,
+ * and with decide their switches (mca_switch.h). */
+static void candidate_forces(qf_mca *m, size_t lo, size_t hi, int pair_return, int decide,
+                             mca_tally *tally)
+{
+    for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++)
+        if (!(m->contacts.inc[q] & 1)) /* the j end: the contact belongs to its i end's chunk */
+            qf_mca_candidate_forces(m, (size_t)m->contacts.inc[q] >> 1, pair_return, decide,
+                                    tally);
+}
+
 /* Stage 3: forces of the linked pairs and contacts whose i end is in [lo, hi), the former
  * into the ring (in pieces that do not wrap); the blow-up strain screen over those pairs; with
  * pair_return the pairs' plastic update before their forces; with pair switching the pairs of
@@ -269,16 +316,14 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_r
                                bd->ring_fy + 2 * slot, bd->ring_torque + slot, G2, hl, S);
         b += cnt;
     }
-    int history = m->contacts.history != NULL;
+    if (m->contacts.history) {
+        candidate_forces(m, lo, hi, pair_return, decide, tally);
+        return;
+    }
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         if (m->contacts.inc[q] & 1)
             continue; /* the j end: the contact belongs to its i end's chunk */
-        size_t c = (size_t)m->contacts.inc[q] >> 1;
-        if (history) { /* pair switching: by its state, and its switch (mca_switch.h) */
-            qf_mca_candidate_forces(m, c, pair_return, decide, tally);
-            continue;
-        }
-        mca_contact *p = &m->contacts.list[c];
+        mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         contact_force(m, p, &tally->viscous_power);
         tally->active += (size_t)p->active;
     }

@@ -11,7 +11,8 @@
  *   their interface;
  * - a friction run with candidate welds inside fused blocks: fused blocks, single steps and
  *   split calls give the same bits, and a checkpoint and a clone go on with the same bits;
- * - a blow-up after candidate welds restores them.
+ * - a blow-up after candidate welds restores them;
+ * - the energy ledger closes with welds to velocity Verlet's order.
  */
 #include <math.h>
 #include <stddef.h>
@@ -406,6 +407,53 @@ static void test_blow_up_restores_the_welds(void **state)
     qf_mca_destroy(m);
 }
 
+/* The loaded friction set-up (12 x 12, 30 ps) with candidate welds at dt = `fraction` of the
+ * stability limit: the ledger's residual relative to the input, and the welds. */
+static double loaded_residual(double fraction, size_t *welded)
+{
+    qf_mca_config c;
+    qf_mca_config_init(&c);
+    c.columns = 12;
+    c.rows = 12;
+    c.velocity = 0.0;
+    c.pair_switching = 1;
+    c.weld_overlap = 0.001;
+    c.weld_stress = 100e6;
+    double elastic, viscous;
+    assert_status(qf_mca_stable_dt(&c, &elastic, &viscous), QF_OK, "stable dt");
+    c.dt = fraction * fmin(elastic, viscous);
+    qf_mca *m = create(&c);
+    assert_status(qf_mca_advance(m, 3e-11), QF_OK, qf_mca_last_error(m));
+    qf_mca_energy e = {.struct_size = sizeof e};
+    assert_status(qf_mca_energy_get(m, &e), QF_OK, qf_mca_last_error(m));
+    *welded = welded_candidates(m);
+    assert_int_equal(stats_of(m).pair_breaks, 0);
+    qf_mca_destroy(m);
+    return e.residual / e.input_work;
+}
+
+/* A weld changes no stored energy (tau starts at 0, sigma_n goes on) and the viscous force
+ * the welded pair loses is booked where it acted: with welds the residual stays velocity
+ * Verlet's, O(dt^2) (halving dt quarters it, ratios within [3, 5]), as without switching
+ * (tests/validation/mca/test_mca_ledger.c). */
+static void test_ledger_closes_with_welds(void **state)
+{
+    (void)state;
+    double r[3];
+    size_t welded[3];
+    for (int k = 0; k < 3; k++)
+        r[k] = loaded_residual(0.4 / (double)(1 << k), &welded[k]);
+    print_message("# loaded, 30 ps: %zu / %zu / %zu candidates welded; residual %.3g / %.3g / "
+                  "%.3g of the input at dt = 0.4 / 0.2 / 0.1 of the limit\n",
+                  welded[0], welded[1], welded[2], r[0], r[1], r[2]);
+    for (int k = 0; k < 3; k++)
+        assert_true(welded[k] > 0);
+    for (int k = 0; k + 1 < 3; k++) {
+        double ratio = r[k] / r[k + 1];
+        assert_true(ratio > 3.0 && ratio < 5.0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -414,6 +462,7 @@ int main(void)
         cmocka_unit_test(test_normal_load_welds_the_interface),
         cmocka_unit_test(test_fused_single_split_and_checkpoint_same_bits),
         cmocka_unit_test(test_blow_up_restores_the_welds),
+        cmocka_unit_test(test_ledger_closes_with_welds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
