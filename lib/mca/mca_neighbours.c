@@ -330,6 +330,14 @@ qf_status qf_mca_rebuild_contacts(qf_mca *m)
     return QF_OK;
 }
 
+size_t qf_mca_linked_candidates(const qf_mca *m)
+{
+    size_t linked = 0;
+    for (size_t k = 0; m->contacts.history && k < m->contacts.count; k++)
+        linked += m->contacts.history[k].linked;
+    return linked;
+}
+
 uint64_t qf_mca_hash_pair_history(const qf_mca *m, uint64_t hash)
 {
     const mca_contacts *c = &m->contacts;

@@ -18,6 +18,8 @@ qf_status qf_mca_reserve_contacts(qf_mca *m, size_t cap);
 /* The list and the histories as they are into the saved copy a call restores, and back. */
 void qf_mca_save_contacts(qf_mca *m);
 void qf_mca_restore_contacts(qf_mca *m);
+/* The candidates welded now (0 without pair switching). */
+size_t qf_mca_linked_candidates(const qf_mca *m);
 /* hash with the candidates that were ever linked folded in (their ends, geometry and
  * history), independent of their order in the list (a rebuild may reorder them). */
 uint64_t qf_mca_hash_pair_history(const qf_mca *m, uint64_t hash);

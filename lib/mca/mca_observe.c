@@ -219,7 +219,8 @@ qf_status qf_mca_stats_get(const qf_mca *m, qf_mca_stats *stats)
     if (m == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_mca_stats full = m->stats;
-    full.linked_pairs = m->nbonds - m->scalars.unlinked_pairs; /* pair switching */
+    /* pair switching: the packing's pairs linked now and the welded candidates */
+    full.linked_pairs = m->nbonds - m->scalars.unlinked_pairs + qf_mca_linked_candidates(m);
     full.pair_breaks = m->scalars.breaks;
     full.pair_welds = m->scalars.welds;
     return qf_sized_copy_out(stats, &full, sizeof full);

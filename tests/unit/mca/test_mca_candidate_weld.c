@@ -19,31 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca/mca_testing.h"
-#include "qf_test.h"
-#include "quasifluid/quasifluid.h"
-
-static qf_mca *create(qf_mca_config *c)
-{
-    qf_mca *m = NULL;
-    char msg[QF_ERROR_MESSAGE_SIZE];
-    assert_status(qf_mca_create(c, &m, msg, sizeof msg), QF_OK, msg);
-    return m;
-}
-
-static qf_mca_stats stats_of(const qf_mca *m)
-{
-    qf_mca_stats s = {.struct_size = sizeof s};
-    assert_status(qf_mca_stats_get(m, &s), QF_OK, "stats");
-    return s;
-}
-
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h;
-    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
-    return h;
-}
+#include "switch_tests.h"
 
 /* The block is cut between rows CUT and CUT + 1. */
 #define CUT 3
@@ -110,6 +86,7 @@ static across across_of(qf_mca *m, size_t columns)
 static int compress_until_welded(qf_mca *m, size_t columns, const qf_mca_config *c)
 {
     double prev_sn = NAN, prev_eps = NAN, prev_slope = NAN;
+    uint64_t linked_before = stats_of(m).linked_pairs;
     for (int k = 0; k < 40; k++) {
         assert_status(qf_mca_apply_strain(m, 0, -0.001), QF_OK, qf_mca_last_error(m));
         across a = across_of(m, columns);
@@ -131,6 +108,7 @@ static int compress_until_welded(qf_mca *m, size_t columns, const qf_mca_config 
                       a.eps, a.sn, slope, prev_slope, a.tau);
         assert_int_equal(a.linked, a.count);
         assert_int_equal(stats_of(m).pair_welds, a.count);
+        assert_int_equal(stats_of(m).linked_pairs, linked_before + a.count);
         assert_true(a.eps <= -c->weld_overlap);
         assert_true(a.eps > -c->weld_overlap - 0.001); /* not an increment later */
         assert_true(-a.sn >= c->weld_stress);
@@ -318,18 +296,6 @@ static void test_normal_load_welds_the_interface(void **state)
     qf_mca_destroy(m);
 }
 
-static void assert_same(const qf_mca *a, const qf_mca *b)
-{
-    assert_int_equal(hash_of(a), hash_of(b));
-    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
-    qf_mca_stats sa = stats_of(a), sb = stats_of(b);
-    assert_int_equal(sa.steps, sb.steps);
-    assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
-    assert_int_equal(sa.pair_breaks, sb.pair_breaks);
-    assert_int_equal(sa.pair_welds, sb.pair_welds);
-    assert_int_equal(welded_candidates(a), welded_candidates(b));
-}
-
 static void test_fused_single_split_and_checkpoint_same_bits(void **state)
 {
     (void)state;
@@ -339,13 +305,7 @@ static void test_fused_single_split_and_checkpoint_same_bits(void **state)
     qf_mca *a = friction(columns, rows, 10.0, 20.0, 8); /* one call, fused blocks */
     qf_mca *b = friction(columns, rows, 10.0, 20.0, 1); /* one call, single steps */
     qf_mca *c = friction(columns, rows, 10.0, 20.0, 8); /* calls of 7 and 1 steps */
-    assert_status(qf_mca_step(a, steps), QF_OK, qf_mca_last_error(a));
-    assert_status(qf_mca_step(b, steps), QF_OK, qf_mca_last_error(b));
-    for (uint64_t done = 0; done < steps;) {
-        uint64_t k = done % 8 == 0 ? 7 : 1;
-        assert_status(qf_mca_step(c, k), QF_OK, qf_mca_last_error(c));
-        done += k;
-    }
+    step_three_ways(a, b, c, steps);
     mca_testing_info ia = qf_mca_testing_info(a);
     qf_mca_stats sa = stats_of(a);
     print_message("# %zu candidates welded; %llu welds, %llu breaks, %llu rebuilds in %llu "
@@ -360,6 +320,8 @@ static void test_fused_single_split_and_checkpoint_same_bits(void **state)
     assert_true(ia.step_lag < (int64_t)ia.automata);
     assert_same(a, b);
     assert_same(a, c);
+    assert_int_equal(welded_candidates(a), welded_candidates(b));
+    assert_int_equal(welded_candidates(a), welded_candidates(c));
     /* A checkpoint of the welded state and a clone go on with the same bits. */
     size_t size = 0;
     assert_status(qf_mca_save(a, NULL, 0, &size), QF_OK, qf_mca_last_error(a));
@@ -377,6 +339,7 @@ static void test_fused_single_split_and_checkpoint_same_bits(void **state)
         assert_status(qf_mca_step(goes_on[k], 80), QF_OK, qf_mca_last_error(goes_on[k]));
     assert_same(a, loaded);
     assert_same(a, clone);
+    assert_int_equal(welded_candidates(a), welded_candidates(clone));
     free(buffer);
     qf_mca_destroy(a);
     qf_mca_destroy(b);

@@ -17,32 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mca/mca_released_energy.h"
-#include "mca/mca_testing.h"
-#include "qf_test.h"
-#include "quasifluid/quasifluid.h"
-
-static qf_mca *create(qf_mca_config *c)
-{
-    qf_mca *m = NULL;
-    char msg[QF_ERROR_MESSAGE_SIZE];
-    assert_status(qf_mca_create(c, &m, msg, sizeof msg), QF_OK, msg);
-    return m;
-}
-
-static qf_mca_stats stats_of(const qf_mca *m)
-{
-    qf_mca_stats s = {.struct_size = sizeof s};
-    assert_status(qf_mca_stats_get(m, &s), QF_OK, "stats");
-    return s;
-}
-
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h;
-    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
-    return h;
-}
+#include "switch_tests.h"
 
 static double *copy_of(const qf_mca *m, int which, size_t *count)
 {
@@ -250,22 +225,6 @@ static qf_mca *friction(int columns, int rows, int fuse, double margin)
     return m;
 }
 
-/* a and b hold the same state bit for bit (the pair states, counters and released energy
- * are in the state hash) with the same events. */
-static void assert_same(const qf_mca *a, const qf_mca *b)
-{
-    assert_int_equal(hash_of(a), hash_of(b));
-    assert_int_equal(qf_mca_testing_hash(a), qf_mca_testing_hash(b));
-    qf_mca_stats sa = stats_of(a), sb = stats_of(b);
-    assert_int_equal(sa.steps, sb.steps);
-    assert_int_equal(sa.neighbour_rebuilds, sb.neighbour_rebuilds);
-    assert_int_equal(sa.pair_breaks, sb.pair_breaks);
-    assert_int_equal(sa.pair_welds, sb.pair_welds);
-    assert_int_equal(sa.linked_pairs, sb.linked_pairs);
-    double ea = qf_mca_released_energy(a), eb = qf_mca_released_energy(b);
-    assert_memory_equal(&ea, &eb, sizeof ea);
-}
-
 static void test_fused_single_split_same_bits_with_events(void **state)
 {
     (void)state;
@@ -275,13 +234,7 @@ static void test_fused_single_split_same_bits_with_events(void **state)
     qf_mca *a = friction(columns, rows, 8, 2.0);  /* one call, fused blocks */
     qf_mca *b = friction(columns, rows, 1, 2.0);  /* one call, single steps */
     qf_mca *c = friction(columns, rows, 8, 2.0);  /* calls of 7 and 1 steps, fused */
-    assert_status(qf_mca_step(a, steps), QF_OK, qf_mca_last_error(a));
-    assert_status(qf_mca_step(b, steps), QF_OK, qf_mca_last_error(b));
-    for (uint64_t done = 0; done < steps;) {
-        uint64_t k = done % 8 == 0 ? 7 : 1;
-        assert_status(qf_mca_step(c, k), QF_OK, qf_mca_last_error(c));
-        done += k;
-    }
+    step_three_ways(a, b, c, steps);
     mca_testing_info ia = qf_mca_testing_info(a);
     qf_mca_stats sa = stats_of(a);
     print_message("# %llu breaks, %llu welds in %llu steps; %llu fused, %llu reruns, step lag "
