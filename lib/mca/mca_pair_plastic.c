@@ -32,25 +32,24 @@ static int any_beyond(size_t count, const double *restrict eps, const double *re
     return any;
 }
 
-double qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G, double area,
-                                  size_t count, const double *eps, const double *r0,
-                                  const double *unlinked, double *eps_p, double *kappa)
+void qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G, double area,
+                                size_t count, const double *eps, const double *r0,
+                                const double *unlinked, double *eps_p, double *kappa,
+                                double *work)
 {
     /* The curve rises from A: a pair below the elastic limit is elastic whatever its kappa,
      * so a stretch of pairs that all are needs no search on the curve. */
     if (!any_beyond(count, eps, eps_p, E, curve->yield_stress[MCA_HARDENING_AB]))
-        return 0.0;
-    double work = 0.0;
+        return;
     for (size_t b = 0; b < count; b++) {
         if (unlinked && unlinked[b] != 0.0)
             continue; /* a broken pair carries no bar stress: its offsets wait for a weld */
         double before = eps_p[b];
         qf_mca_pair_response(curve, E, eps[b], &eps_p[b], &kappa[b]);
         if (eps_p[b] != before) /* the pair's own term 2G (eps - eps_p) of the law */
-            work += qf_mca_pair_plastic_work(G, area, r0[b], 2.0 * G * (eps[b] - before), 0.0,
-                                             eps_p[b] - before, 0.0);
+            *work += qf_mca_pair_plastic_work(G, area, r0[b], 2.0 * G * (eps[b] - before), 0.0,
+                                              eps_p[b] - before, 0.0);
     }
-    return work;
 }
 
 double qf_mca_pair_plastic_strain(const qf_mca *m, size_t k)

@@ -37,12 +37,15 @@ double qf_mca_pair_response(const mca_hardening *curve, double E, double eps, do
                             double *kappa);
 
 /* The update of `count` pairs of strains eps and reference distances r0 (one step or loading
- * increment), skipping the pairs marked in `unlinked` (pair switching; NULL without); returns its plastic work, J: the drop of the pairs' stored energy S r0 G
- * (eps - eps_p)^2 (qf_mca_pair_plastic_work, with G the shear modulus and S = area the face
- * area), for the energy ledger. */
-double qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G, double area,
-                                  size_t count, const double *eps, const double *r0,
-                                  const double *unlinked, double *eps_p, double *kappa);
+ * increment), skipping the pairs marked in `unlinked` (pair switching; NULL without); adds its
+ * plastic work, J, to *work pair by pair in pair order (so that the sum does not depend on
+ * how the pairs come in pieces): the drop of the pairs' stored energy S r0 G (eps - eps_p)^2
+ * (qf_mca_pair_plastic_work, with G the shear modulus and S = area the face area), for the
+ * energy ledger. */
+void qf_mca_pair_plastic_update(const mca_hardening *curve, double E, double G, double area,
+                                size_t count, const double *eps, const double *r0,
+                                const double *unlinked, double *eps_p, double *kappa,
+                                double *work);
 
 /* The equivalent plastic strain of automaton k in this mode: the mean kappa of its linked
  * pairs (0 without linked pairs). */

@@ -295,10 +295,10 @@ static void stage_forces(qf_mca *m, size_t lo, size_t hi, int stored, int pair_r
         const double *eps = stored ? bd->eps + b : bd->ring_eps + slot;
         const double *ut = stored ? bd->ut + b : bd->ring_ut + slot;
         const double *dist = stored ? bd->r + b : bd->ring_r + slot;
-        if (pair_return)
-            tally->pair_plastic_work += qf_mca_pair_plastic_update(
-                &m->curve, m->cfg.youngs_modulus, coeffs->G, S, cnt, eps, bd->r0 + b,
-                bd->unlinked ? bd->unlinked + b : NULL, bd->eps_p + b, bd->kappa + b);
+        if (pair_return) /* its work pair by pair: the same sum whatever the ring's pieces */
+            qf_mca_pair_plastic_update(&m->curve, m->cfg.youngs_modulus, coeffs->G, S, cnt, eps,
+                                       bd->r0 + b, bd->unlinked ? bd->unlinked + b : NULL,
+                                       bd->eps_p + b, bd->kappa + b, &tally->pair_plastic_work);
         if (bd->unlinked) {
             qf_mca_switch_forces(m, b, cnt, slot, stored, decide, tally);
             b += cnt;

@@ -221,9 +221,9 @@ void qf_mca_candidate_forces(qf_mca *m, size_t c, int pair_return, int decide, m
     tally->active += (size_t)p->active;
     if (h->linked) {
         if (pair_return)
-            tally->pair_plastic_work +=
-                qf_mca_pair_plastic_update(&m->curve, m->cfg.youngs_modulus, coeffs->G, S, 1,
-                                           &p->eps, &p->r0, NULL, &h->eps_p, &h->kappa);
+            qf_mca_pair_plastic_update(&m->curve, m->cfg.youngs_modulus, coeffs->G, S, 1,
+                                       &p->eps, &p->r0, NULL, &h->eps_p, &h->kappa,
+                                       &tally->pair_plastic_work);
         double sn = mca_law_plastic_normal_stress(G2, hl, p->eps, h->eps_p, m->theta[i],
                                                   m->theta[j]);
         double tau = mca_law_plastic_shear_stress(G2, h->ut, h->u_p, p->r0);
