@@ -11,6 +11,7 @@
  *   their interface;
  * - a friction run with candidate welds inside fused blocks: fused blocks, single steps and
  *   split calls give the same bits, and a checkpoint and a clone go on with the same bits;
+ *   with plasticity = pair and blocks that fail and run again, too;
  * - a blow-up after candidate welds restores them;
  * - the energy ledger closes with welds to velocity Verlet's order.
  */
@@ -348,6 +349,50 @@ static void test_fused_single_split_and_checkpoint_same_bits(void **state)
     qf_mca_destroy(clone);
 }
 
+/* With plasticity = pair (the welded candidates' own plastic update in the force stage) and
+ * blocks planned without margin, so that some fail the skin test and the call runs them again
+ * from its start: still the bits of single steps. */
+static void test_pair_plastic_welds_and_reruns_same_bits(void **state)
+{
+    (void)state;
+    const int columns = 60, rows = 30;
+    const uint64_t steps = 1200;
+    qf_mca *m[3];
+    for (int k = 0; k < 3; k++) {
+        qf_mca_config c;
+        qf_mca_config_init(&c);
+        c.columns = columns;
+        c.rows = rows;
+        c.velocity = 10.0;
+        c.ramp_time = 0;
+        c.velocity_noise = 20.0;
+        c.pair_switching = 1;
+        c.weld_overlap = 0.001;
+        c.weld_stress = 100e6;
+        c.elastic_limit = 150e6; /* the welded pairs yield under the load */
+        assert_status(qf_mca_config_set_string(&c, "plasticity", "pair"), QF_OK, "pair");
+        m[k] = create(&c);
+        assert_status(qf_mca_testing_set_fusion(m[k], k == 1 ? 1 : 8, 0.0), QF_OK, "fusion");
+    }
+    step_three_ways(m[0], m[1], m[2], steps);
+    mca_testing_info info = qf_mca_testing_info(m[0]);
+    size_t count, yielded = 0;
+    qf_mca_testing_contacts(m[0], &count);
+    const mca_pair_history *h = qf_mca_testing_contact_history(m[0]);
+    for (size_t q = 0; q < count; q++)
+        yielded += h[q].linked && h[q].eps_p != 0.0;
+    print_message("# plasticity = pair: %zu candidates welded, %zu of them yielded; %llu fused "
+                  "steps, %llu reruns\n",
+                  welded_candidates(m[0]), yielded, (unsigned long long)info.fused_steps,
+                  (unsigned long long)info.reruns);
+    assert_true(yielded > 0);
+    assert_true(info.reruns > 0 && info.fused_steps > steps / 2);
+    assert_same(m[0], m[1]);
+    assert_same(m[0], m[2]);
+    for (int k = 0; k < 3; k++)
+        qf_mca_destroy(m[k]);
+}
+
 static void test_blow_up_restores_the_welds(void **state)
 {
     (void)state;
@@ -424,6 +469,7 @@ int main(void)
         cmocka_unit_test(test_history_survives_a_rebuild),
         cmocka_unit_test(test_normal_load_welds_the_interface),
         cmocka_unit_test(test_fused_single_split_and_checkpoint_same_bits),
+        cmocka_unit_test(test_pair_plastic_welds_and_reruns_same_bits),
         cmocka_unit_test(test_blow_up_restores_the_welds),
         cmocka_unit_test(test_ledger_closes_with_welds),
     };
