@@ -33,7 +33,8 @@ typedef struct mca_pair_history {
     double th0;       /* theta_i + theta_j at the weld, rad (0 without rotations) */
     double phi;       /* the pair's rotation since the weld, rad (accumulated continuously) */
     double ut;        /* u_t at the last evaluation, m */
-    double eps_p, u_p; /* the plastic offsets of the pair law (plasticity = pair; else 0) */
+    double eps_p, u_p; /* the plastic offsets of the pair law (eps_p moves with plasticity =
+                        * pair; u_p stays 0: no model moves it for a candidate yet) */
     double kappa;     /* the accumulated plastic strain (plasticity = pair) */
     uint8_t linked;      /* 1 while welded */
     uint8_t ever_linked; /* 1 once it has welded: it then stays in the list */
