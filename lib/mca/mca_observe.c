@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "core/sized.h"
 #include "mca_energy.h"
+#include "mca_neighbours.h"
 #include "mca_observe.h"
 #include "mca_pair_plastic.h"
 #include "mca_plastic.h"
@@ -218,7 +219,8 @@ qf_status qf_mca_stats_get(const qf_mca *m, qf_mca_stats *stats)
     if (m == NULL || stats == NULL)
         return QF_ERR_NULL_ARGUMENT;
     qf_mca_stats full = m->stats;
-    full.linked_pairs = m->nbonds - m->scalars.unlinked_pairs; /* pair switching */
+    /* pair switching: the packing's pairs linked now and the welded candidates */
+    full.linked_pairs = m->nbonds - m->scalars.unlinked_pairs + qf_mca_linked_candidates(m);
     full.pair_breaks = m->scalars.breaks;
     full.pair_welds = m->scalars.welds;
     return qf_sized_copy_out(stats, &full, sizeof full);
@@ -254,6 +256,7 @@ qf_status qf_mca_state_hash(const qf_mca *m, uint64_t *hash)
         h = qf_hash_bytes(h, m->pair_breaks, n * sizeof(double));
         h = qf_hash_bytes(h, m->pair_welds, n * sizeof(double));
         h = qf_hash_bytes(h, &m->scalars.released_energy, sizeof m->scalars.released_energy);
+        h = qf_mca_hash_pair_history(m, h); /* the candidates that welded */
     }
     *hash = h;
     return QF_OK;
