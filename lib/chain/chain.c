@@ -38,7 +38,8 @@ static double *alloc_array(size_t count, int *ok)
 static void free_arrays(qf_chain *c)
 {
     double *arrays[] = {c->x, c->v, c->a, c->s, c->c, c->vs, c->backup,
-                        c->y, c->k1, c->k2, c->k3, c->k4, c->ytmp, c->dop_work};
+                        c->y, c->k1, c->k2, c->k3, c->k4, c->ytmp, c->dop_work,
+                        c->dop_xnew, c->dop_vnew};
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
         free(arrays[i]);
 }

@@ -86,7 +86,9 @@ struct qf_chain {
     int free_steps;
     chain_adaptive adapt, backup_adapt; /* dop853 */
     double *dop_work;                   /* dop853 stages and scratch */
+    double *dop_xnew, *dop_vnew; /* dop853's new state; accept swaps it with x and v */
     int dop_fsal;                       /* the first stage holds the derivative at the state */
+    int dop_first; /* which of dop853's two first-stage arrays is the current one */
     qf_chain_stats stats;
 };
 

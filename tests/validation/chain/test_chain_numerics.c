@@ -419,6 +419,65 @@ static void test_adaptive_accuracy(void **state)
     }
 }
 
+/*
+ * dop853 on a chain of 2 600 sheets, long enough that the step is computed in pieces along
+ * the chain (the stages of each piece over a margin of neighbours): from seeded displacements
+ * of up to 0.5, in both drives, its state at t = 4 must stay within the tolerance's reach of
+ * a much tighter rk8pd reference, sheet by sheet. A piece whose margin were a sheet short, or
+ * that read a neighbour's stage from the wrong step, would be off by the size of a stage
+ * increment there (>= 1e-4 at these step sizes), not by the 1e-10 the control allows per
+ * step; the bound 1e-8 is 100x that over the run's ~30 steps (measured: see the output).
+ */
+static void long_chain_state(const char *integrator, double tol, double *xv, size_t n1)
+{
+    qf_chain_config cfg = cv_config();
+    cv_set_s(&cfg, "drive", order_drive);
+    cv_set(&cfg, "shear_stress", 0.5);
+    cv_set(&cfg, "layers", (double)(n1 - 1));
+    cv_set(&cfg, "velocity", 1);
+    cv_set(&cfg, "ramp_time", 0);
+    cv_set(&cfg, "damping", 0.5);
+    cv_set(&cfg, "initial_noise", 0.5);
+    cv_set(&cfg, "seed", 3);
+    cv_set(&cfg, "duration", 4);
+    cv_set(&cfg, "average_time", 4);
+    cv_set(&cfg, "rtol", tol);
+    cv_set(&cfg, "atol", tol);
+    cv_set_s(&cfg, "integrator", integrator);
+    qf_chain *c = cv_create(&cfg);
+    assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
+    size_t cnt;
+    assert_status(qf_chain_copy_array(c, QF_CHAIN_POSITIONS, xv, n1, &cnt), QF_OK, "x");
+    assert_status(qf_chain_copy_array(c, QF_CHAIN_VELOCITIES, xv + n1, n1, &cnt), QF_OK, "v");
+    qf_chain_destroy(c);
+}
+
+static void test_dop853_long_chain(void **state)
+{
+    (void)state;
+    const size_t n1 = 2601;
+    const char *drives[] = {"velocity", "stress"};
+    double *ref = malloc(4 * n1 * sizeof *ref), *got = ref + 2 * n1;
+    assert_non_null(ref);
+    for (int d = 0; d < 2; d++) {
+        order_drive = drives[d];
+        long_chain_state("rk8pd", 1e-13, ref, n1);
+        long_chain_state("dop853", 1e-10, got, n1);
+        double err = 0, moved = 0;
+        size_t worst = 0;
+        for (size_t i = 0; i < 2 * n1; i++) {
+            if (fabs(got[i] - ref[i]) > err)
+                err = fabs(got[i] - ref[i]), worst = i % n1;
+            moved = fmax(moved, fabs(ref[i]));
+        }
+        printf("# dop853 on %zu sheets (%s drive): max deviation from rk8pd(1e-13) %.2e "
+               "(sheet %zu), largest |x| or |v| %.3g\n",
+               n1, drives[d], err, worst, moved);
+        assert_true(err < 1e-8);
+    }
+    free(ref);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -430,6 +489,7 @@ int main(void)
         cmocka_unit_test(test_order_dop853),
         cmocka_unit_test(test_order_host_drive),
         cmocka_unit_test(test_adaptive_accuracy),
+        cmocka_unit_test(test_dop853_long_chain),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
