@@ -5,13 +5,12 @@ equal error of the final state, and against a numpy Verlet loop in ns per layer-
 
 The case is the one of the peer workload shared/bench/scipy/chain_scipy.py: m = f0 = k = 1,
 damping a = 0.5 between sheets and from the last sheet to the fixed base (x = 0), sinusoidal
-base interface, top driven at V = 0.5 from t = 0 (no ramp). The peer perturbs the start by
-1e-3 sin(n); libquasifluid's public API cannot set positions, so both start from the same
-state we can give exactly: from rest (the default), or from our seeded `initial_noise`
-displacements (uniform, --case DAMPING:NOISE), read back with qf_chain_copy_array and given to
-scipy. Cases: the peer's damping 0.5 and an overdamped 5, short horizon 20. The peer numbers sheets from the base
-(x_1 ... x_N, top x_{N+1} = V t), libquasifluid from the top (x_0 = V t, x_1 ... x_N):
-our sheet n is the peer's sheet N + 1 - n.
+base interface, top driven at V = 0.5 from t = 0 (no ramp), and the peer's start: at rest,
+displaced by 1e-3 sin(n) (n = 1 ... N from the base). Both sides start from exactly that state:
+ours through qf_chain_set_array (positions; the velocities are 0 at creation, the top's the
+drive's). Cases (--case DAMPING, repeatable): the peer's damping 0.5 and an overdamped 5, short
+horizon 20. The peer numbers sheets from the base (x_1 ... x_N, top x_{N+1} = V t),
+libquasifluid from the top (x_0 = V t, x_1 ... x_N): our sheet n is the peer's sheet N + 1 - n.
 
 Errors: max over sheets of |x - x_ref| at the horizon, against a tight reference (scipy
 DOP853 rtol 1e-13; our rk8pd at rtol 1e-12 is checked against it, which also checks the
@@ -22,7 +21,7 @@ adaptive integrators run without a dt (their own steps, the last landing on the 
 solve_ivp does. Times are medians of repeated runs (setup excluded).
 
 Usage: compare_scipy.py --lib path/to/libquasifluid.so [--peer chain_scipy.py] [--csv FILE]
-                        [--quick] [--layers N ...] [--horizon T] [--case DAMPING:NOISE ...]
+                        [--quick] [--layers N ...] [--horizon T] [--case DAMPING ...]
 Exit 77 (skipped) when numpy or scipy is missing.
 """
 import argparse
@@ -42,8 +41,12 @@ except ImportError as e:  # pragma: no cover - depends on the machine
     sys.exit(77)
 
 M, F0, K, V = 1.0, 1.0, 1.0, 0.5
-A = 0.5  # damping; --damping changes it (the overdamped variant)
-NOISE = 0.0  # amplitude of our seeded initial displacements; scipy starts from the same x
+A = 0.5  # damping; --case changes it (the overdamped variant)
+
+
+def peer_start(n):
+    """The peer's initial positions, its sheets 1 ... N from the base."""
+    return 1e-3 * np.sin(np.arange(1, n + 1))
 
 
 # ---- libquasifluid through its C API (ctypes) ----
@@ -67,6 +70,8 @@ class Library:
         lib.qf_chain_last_error.restype = ctypes.c_char_p
         lib.qf_chain_copy_array.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
                                             ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]
+        lib.qf_chain_set_array.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                                           ctypes.c_size_t]
         lib.qf_chain_stats_size.restype = ctypes.c_size_t
         lib.qf_chain_stats_get.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
 
@@ -84,8 +89,7 @@ class Library:
         lib.qf_chain_config_init_sized(cfg, len(cfg))
         values = {"layers": n, "sheet_mass": M, "amplitude": F0, "period": 2 * math.pi / K,
                   "damping": A, "bottom_damping": A, "velocity": V, "ramp_time": 0.0,
-                  "duration": horizon, "average_time": horizon, "initial_noise": NOISE,
-                  "seed": 1}
+                  "duration": horizon, "average_time": horizon}
         if dt is not None:
             values["dt"] = dt
         if rtol is not None:
@@ -103,6 +107,13 @@ class Library:
         msg = ctypes.create_string_buffer(512)
         if lib.qf_chain_create(cfg, ctypes.byref(chain), msg, len(msg)) != 0:
             raise RuntimeError(msg.value.decode())
+        # the peer's start: our sheets 1..N are its sheets N..1, the top at x = 0
+        x = np.concatenate(([0.0], peer_start(n)[::-1]))
+        buf = (ctypes.c_double * (n + 1))(*x)
+        if lib.qf_chain_set_array(chain, 0, buf, n + 1) != 0:
+            msg = lib.qf_chain_last_error(chain).decode()
+            lib.qf_chain_destroy(chain)
+            raise RuntimeError(msg)
         return chain
 
     def positions(self, chain, n):
@@ -163,7 +174,7 @@ def make_rhs(n):
 def scipy_run(n, horizon, method, rtol):
     """(wall, CPU), final positions and RHS evaluations of solve_ivp (LSODA's count includes
     the evaluations of its finite-difference Jacobian)."""
-    y0 = np.concatenate((X0, np.zeros(n)))
+    y0 = np.concatenate((peer_start(n), np.zeros(n)))
     t0, c0 = time.perf_counter(), time.process_time()
     sol = solve_ivp(make_rhs(n), (0.0, horizon), y0, method=method, rtol=rtol,
                     atol=1e-3 * rtol)
@@ -204,9 +215,9 @@ def main():
     ap.add_argument("--layers", type=int, action="append",
                     help="chain length (repeatable); default 1000 and 100000")
     ap.add_argument("--horizon", type=float, default=20.0)
-    ap.add_argument("--case", action="append", metavar="DAMPING:NOISE",
-                    help="damping and initial displacement amplitude (repeatable); default "
-                         "0.5:0 (the peer's case from rest) and 5:0 (overdamped)")
+    ap.add_argument("--case", action="append", metavar="DAMPING",
+                    help="damping (repeatable); default 0.5 (the peer's case) and 5 "
+                         "(overdamped)")
     args = ap.parse_args()
     lib = Library(args.lib)
     rows = []
@@ -215,9 +226,8 @@ def main():
         rows.append(",".join(str(f) for f in fields))
 
     for n in args.layers or [1000, 100000]:
-        for case in args.case or ["0.5:0", "5:0"]:
-            damping, noise = (float(v) for v in case.split(":"))
-            run_case(lib, args, n, damping, noise, row)
+        for case in args.case or ["0.5", "5"]:
+            run_case(lib, args, n, float(case), row)
     numpy_verlet(lib, args, row)
     with open(args.csv, "w") as f:
         f.write("section,method,N,damping,dt_or_rtol,metric,value\n")
@@ -225,14 +235,16 @@ def main():
     print(f"\nCSV written to {args.csv}")
 
 
-def run_case(lib, args, n, damping, noise, case_row):
-    global A, NOISE, X0
-    A, NOISE = damping, noise
+def run_case(lib, args, n, damping, case_row):
+    global A
+    A = damping
     horizon = args.horizon
-    # the start: our seeded initial state, copied (in the peer's order) to scipy
+    # both start from the peer's state: check that ours holds it
     chain = lib.create(n, horizon, "verlet", 0.05)
-    X0 = lib.positions(chain, n)[1:][::-1].copy()
+    start_gap = float(np.max(np.abs(lib.positions(chain, n)[1:][::-1] - peer_start(n))))
     lib.lib.qf_chain_destroy(chain)
+    if start_gap != 0.0:
+        raise RuntimeError(f"our start differs from the peer's by {start_gap:g}")
     big = n > 10000
 
     def row(section, method, nn, par, metric, value):
@@ -244,9 +256,8 @@ def run_case(lib, args, n, damping, noise, case_row):
     _, x_ours_ref, _ = lib.run(n, horizon, check, None, 1e-12)
     scale = float(np.max(np.abs(x_ref)))
     ref_gap = float(np.max(np.abs(x_ours_ref - x_ref)))
-    start = "from rest" if NOISE == 0 else f"seeded initial displacements of up to {NOISE:g}"
     print(f"## libquasifluid against scipy solve_ivp (N = {n}, damping {A:g}, horizon "
-          f"{horizon:g}, {start})\n")
+          f"{horizon:g}, both from the peer's start 1e-3 sin(n))\n")
     print(f"Reference: scipy DOP853 rtol 1e-13 ({w_ref:.2f} s, {nfev_ref} RHS evaluations); "
           f"max |x_ref| = {scale:.4g}. Our {check} at rtol 1e-12 differs from it by "
           f"{ref_gap:.2e} (the two models agree: the sheet mapping is right).\n")
@@ -348,8 +359,8 @@ def run_case(lib, args, n, damping, noise, case_row):
 
 def numpy_verlet(lib, args, row):
     """The peer script's numpy Verlet, unchanged, against ours, ns per layer-step."""
-    global A, NOISE
-    A, NOISE = 0.5, 1e-3
+    global A
+    A = 0.5
     print("\n### Verlet loops: numpy (peer script) against libquasifluid, ns per layer-step\n")
     print("(the peer's numpy Verlet evaluates the damping at the half-step velocity: one force "
           "evaluation per step like ours, ours adds the predictor-corrector kick.)\n")
