@@ -38,14 +38,14 @@
  * tile starts, so that its stage derivatives stay in cache (the whole set, 12 arrays of
  * 2(N+1) doubles, does not from a few thousand sheets on, and a pass per stage over memory
  * made the step memory-bound: 1.9 misses of an 8 MB last-level cache per sheet-evaluation at
- * N = 1e5 in a cache simulation, against 0.12 tile by tile). The force is nearest-neighbour: stage j's derivative on a range
- * needs stage j's state one sheet beyond it on each side, and so a tile's stage j derivative
- * is computed over 12 - j extra sheets on each side and its state one sheet further (HALO for
- * the first stage), which the neighbouring tiles compute again with the same operations, so
- * the same bits (2 x 66 extra sheet-evaluations per tile of 11 x TILE; only where a sine
- * argument exceeds the vector sine's range, 8e5 rad, does its libm fallback, taken per call,
- * make the bits depend on the tiles). Only the state, the first stage's accelerations, the
- * new state and its accelerations are arrays of the whole chain. */
+ * N = 1e5 in a cache simulation, against 0.12 tile by tile). The force is nearest-neighbour:
+ * stage j's derivative on a range needs stage j's state one sheet beyond it on each side, and
+ * so a tile's stage j derivative is computed over 12 - j extra sheets on each side and its
+ * state one sheet further (HALO for the first stage), which the neighbouring tiles compute
+ * again with the same operations, so the same bits (2 x 66 extra sheet-evaluations per tile of
+ * 12 x TILE; only where a sine argument exceeds the vector sine's range, 8e5 rad, does its
+ * libm fallback, taken per call, make the bits depend on the tiles). Only the state, the first
+ * stage's accelerations, the new state and its accelerations are arrays of the whole chain. */
 #define BLOCK 256
 #define TILE 1024 /* a multiple of BLOCK, so that every lane of the sums keeps its sheets */
 #define HALO DOP853_STAGES
