@@ -425,8 +425,9 @@ static void test_adaptive_accuracy(void **state)
  * of up to 0.5, in both drives, its state at t = 4 must stay within the tolerance's reach of
  * a much tighter rk8pd reference, sheet by sheet. A piece whose margin were a sheet short, or
  * that read a neighbour's stage from the wrong step, would be off by the size of a stage
- * increment there (>= 1e-4 at these step sizes), not by the 1e-10 the control allows per
- * step; the bound 1e-8 is 100x that over the run's ~30 steps (measured: see the output).
+ * increment there, not by the 1e-10 the control allows per step (a margin one sheet short
+ * fails). The bound 1e-8 is 100x that tolerance, for the error's growth over the run;
+ * measured: 2.2e-11 in both drives.
  */
 static void long_chain_state(const char *integrator, double tol, double *xv, size_t n1)
 {
