@@ -431,20 +431,15 @@ static void test_adaptive_accuracy(void **state)
  */
 static void long_chain_state(const char *integrator, double tol, double *xv, size_t n1)
 {
-    qf_chain_config cfg = cv_config();
-    cv_set_s(&cfg, "drive", order_drive);
-    cv_set(&cfg, "shear_stress", 0.5);
+    qf_chain_config cfg = order_config(integrator, 4); /* one output interval: the run */
     cv_set(&cfg, "layers", (double)(n1 - 1));
-    cv_set(&cfg, "velocity", 1);
-    cv_set(&cfg, "ramp_time", 0);
+    cv_set(&cfg, "duration", 4);
+    cv_set(&cfg, "average_time", 4);
     cv_set(&cfg, "damping", 0.5);
     cv_set(&cfg, "initial_noise", 0.5);
     cv_set(&cfg, "seed", 3);
-    cv_set(&cfg, "duration", 4);
-    cv_set(&cfg, "average_time", 4);
     cv_set(&cfg, "rtol", tol);
     cv_set(&cfg, "atol", tol);
-    cv_set_s(&cfg, "integrator", integrator);
     qf_chain *c = cv_create(&cfg);
     assert_status(qf_chain_run(c), QF_OK, qf_chain_last_error(c));
     size_t cnt;
