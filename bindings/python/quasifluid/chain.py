@@ -61,6 +61,31 @@ class Chain(SteppingHandle):
 
         return _arrays.fill_doubles(count.value, fill, numpy, as_bool=(name == "sliding"))
 
+    #: the arrays a host can set (qf_chain_set_array)
+    SETTABLE = ("positions", "velocities")
+
+    def set_array(self, name, values):
+        """Sets ``positions`` (m) or ``velocities`` (m/s) of sheets 0..N from the host: N + 1
+        finite values, numpy or a sequence (another program's exact start, for example). In
+        the velocity drive the top sheet's velocity must be the one the drive prescribes now.
+        Bad values raise (naming the value) and change nothing; time, step and the ledgers
+        go on, the averaging window starts again (docs/checkpoint.md).
+        """
+        if name not in self.SETTABLE:
+            raise errors.error_for(-1, "set_array: %r cannot be set (one of %s)"
+                                   % (name, ", ".join(self.SETTABLE)))
+        pointer, count, keep, _ = _arrays.doubles_in(values, name)
+        with self._exclusive("set_array"):
+            return self._call("set_array", self.ARRAYS[name], pointer, count)
+
+    def set_positions(self, values):
+        """x_n of sheets 0..N, m (see :meth:`set_array`)."""
+        return self.set_array("positions", values)
+
+    def set_velocities(self, values):
+        """x_n' of sheets 0..N, m/s (see :meth:`set_array`)."""
+        return self.set_array("velocities", values)
+
     def positions(self, numpy=None):
         """x_n of sheets 0..N, m."""
         return self.array("positions", numpy)

@@ -188,3 +188,23 @@ def test_material_units_by_keyword():
         quasifluid.Chain(layers=4, damping=0.3)
     with quasifluid.Chain(layers=4, units="reduced", damping=0.3) as c:
         assert c.config()["damping"] == 0.3 and c.config()["spacing"] == 1
+
+
+def test_set_array_takes_another_chains_state_and_refuses_bad_values(chain):
+    with quasifluid.Chain(**SMALL) as other:
+        other.step(200)
+        chain.set_positions(other.positions(numpy=False))
+        chain.set_array("velocities", other.velocities(numpy=False))
+        assert chain.positions(numpy=False) == other.positions(numpy=False)
+        assert chain.velocities(numpy=False) == other.velocities(numpy=False)
+    before = chain.state_hash()
+    bad = chain.positions(numpy=False)
+    bad[3] = float("nan")
+    with pytest.raises(errors.Error) as info:
+        chain.set_positions(bad)
+    assert "nan" in info.value.message
+    with pytest.raises(errors.Error):
+        chain.set_positions(bad[:-1])
+    with pytest.raises(errors.Error):
+        chain.set_array("sliding", [0.0] * len(bad))
+    assert chain.state_hash() == before
