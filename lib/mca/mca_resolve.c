@@ -51,6 +51,18 @@ void qf_mca_coeffs_from(const qf_mca_config *cfg, mca_coeffs *co)
     co->weld_stress = isnan(cfg->weld_stress) ? cfg->elastic_limit : cfg->weld_stress;
 }
 
+int qf_mca_bytes_per_automaton(const qf_mca_config *cfg)
+{
+    int bytes = QF_MCA_BYTES_ELASTIC;
+    if (cfg->plasticity == QF_MCA_PLASTICITY_RADIAL_RETURN)
+        bytes += QF_MCA_BYTES_RADIAL_RETURN;
+    else if (cfg->plasticity == QF_MCA_PLASTICITY_PAIR)
+        bytes += QF_MCA_BYTES_PAIR_PLASTIC;
+    if (cfg->pair_switching)
+        bytes += QF_MCA_BYTES_SWITCHING;
+    return bytes;
+}
+
 double qf_mca_viscous_dt(const qf_mca_config *cfg)
 {
     if (cfg->viscous_forces == 0 || !(cfg->viscosity > 0))
@@ -231,8 +243,9 @@ qf_status qf_mca_resolve(const qf_mca_config *cfg, qf_mca_config *full, char *ms
                               (long long)full->columns, (long long)full->rows,
                               (long long)(full->columns * full->rows),
                               (long long)QF_MCA_MAX_AUTOMATA,
-                              QF_MCA_MAX_AUTOMATA * (double)QF_MCA_BYTES_PER_AUTOMATON / 1e9,
-                              QF_MCA_BYTES_PER_AUTOMATON);
+                              QF_MCA_MAX_AUTOMATA * (double)qf_mca_bytes_per_automaton(full) /
+                                  1e9,
+                              qf_mca_bytes_per_automaton(full));
     if (full->boundary == QF_MCA_BOUNDARY_PERIODIC && full->rows % 2 != 0)
         return qf_message_set(msg, msg_size, QF_ERR_OUT_OF_RANGE,
                               "mca parameter 'rows' = %lld: the periodic boundary needs an even "

@@ -222,6 +222,19 @@ static void test_domain_budget(void **state)
     c.rows = 4098;
     expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'columns' = 4096 x 'rows' = 4098 = 16785408 "
                                             "automata: must be <= 16777216");
+    /* The memory it names is that of the mode: elastic, then with each plastic mode and pair
+     * switching (bench_mca run measures 862, 1 054, 1 006 and 1 102 bytes at 2 500 automata,
+     * so each figure is at or above what the mode takes). */
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "(about 15 GB at 870 bytes per automaton)");
+    qf_mca_config_set_string(&c, "plasticity", "radial_return");
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "(about 18 GB at 1062 bytes per automaton)");
+    c.pair_switching = 1;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "(about 19 GB at 1110 bytes per automaton)");
+    qf_mca_config_set_string(&c, "plasticity", "pair");
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "(about 18 GB at 1062 bytes per automaton)");
+    c.pair_switching = 0;
+    expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "(about 17 GB at 1014 bytes per automaton)");
+    qf_mca_config_init(&c);
     c.columns = 10000000;
     c.rows = 6;
     expect_invalid(&c, QF_ERR_OUT_OF_RANGE, "'columns' = 10000000");
