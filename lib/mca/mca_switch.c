@@ -84,6 +84,18 @@ static int any_to_switch(size_t count, const double *restrict eps, const double 
     return any;
 }
 
+/* 1 when some pair of [0, count) has an end at or beyond point C of the hardening curve: only
+ * such a pair can break by the stress criterion (breaks). */
+QF_MCA_MULTIVERSIONED
+static int any_end_beyond_c(size_t count, const int32_t *restrict i, const int32_t *restrict j,
+                            const double *restrict plastic_strain, double at_c)
+{
+    int any = 0;
+    for (size_t k = 0; k < count; k++)
+        any |= (plastic_strain[i[k]] >= at_c) | (plastic_strain[j[k]] >= at_c);
+    return any;
+}
+
 /* Pair b (k in the block) by its state, and its switch with decide. */
 static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int decide,
                         mca_tally *tally, double *fx, double *fy, double *torque)
@@ -140,8 +152,10 @@ static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int d
 
 /* The forces of every pair as linked by the kernels of switching off (their bits), then the
  * few pairs that are unlinked or may switch again one by one. Without plasticity a linked
- * pair can only break beyond the breaking strain; with it the stress criterion is looked at
- * for every pair, one by one. */
+ * pair can only break beyond the breaking strain; with the automata's plastic strains
+ * (radial_return) also by the stress criterion, which is looked at one by one for the pairs
+ * with an end at or beyond point C (a linked pair that stays so keeps the kernel's force,
+ * which switch_pair would form again with the same bits). */
 void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int stored, int decide,
                           mca_tally *tally)
 {
@@ -162,12 +176,15 @@ void qf_mca_switch_forces(qf_mca *m, size_t b0, size_t count, size_t slot, int s
         qf_mca_bond_forces(count, bd->i + b0, bd->j + b0, m->theta, bd->r0 + b0, eps, ut, dist,
                            bd->nx + b0, bd->ny + b0, fx, fy, torque, G2, hl, S);
     double strain = decide ? coeffs->breaking_strain : HUGE_VAL;
-    if (!any_to_switch(count, eps, bd->unlinked + b0, strain, &tally->beyond) &&
-        !(decide && plastic))
+    const double *ps = decide ? m->plastic_strain : NULL;
+    double at_c = ps ? m->curve.plastic_strain[MCA_HARDENING_BEYOND_C] : HUGE_VAL;
+    int stress_test = ps && any_end_beyond_c(count, bd->i + b0, bd->j + b0, ps, at_c);
+    if (!any_to_switch(count, eps, bd->unlinked + b0, strain, &tally->beyond) && !stress_test)
         return;
     for (size_t k = 0; k < count; k++) {
         size_t b = b0 + k;
-        if (bd->unlinked[b] == 0 && !(eps[k] > strain) && !(decide && plastic))
+        int may_break = stress_test && (ps[bd->i[b]] >= at_c || ps[bd->j[b]] >= at_c);
+        if (bd->unlinked[b] == 0 && !(eps[k] > strain) && !may_break)
             continue; /* linked and staying so: the kernel's force */
         switch_pair(m, b, eps[k], ut[k], dist[k], decide, tally, fx + 2 * k, fy + 2 * k,
                     torque + k);
