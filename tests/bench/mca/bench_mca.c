@@ -12,7 +12,11 @@
  * `bench_mca run COLUMNS ROWS STEPS [name=value ...]` runs one friction set-up (5 nm
  * automata, 5 m/s, no ramp, unless overridden) for STEPS steps after a short warm-up and prints
  * `automata=N steps=S wall=T cpu=C ...` (seconds; the breaks and welds counted since creation
- * with pair_switching=1): the measurement compare_lammps.py uses.
+ * with pair_switching=1): the measurement compare_lammps.py uses. Of the timed steps alone it
+ * also prints the switches per step (events_per_step: breaks + welds), the share of them run
+ * in fused blocks (fused_share) and the contact rebuilds (timed_rebuilds); from the
+ * per-automaton counters, the automata that switched a pair since creation and the most
+ * events of one automaton; and the state hash (a change that must keep the bits keeps it).
  */
 #include <math.h>
 #include <stdio.h>
@@ -35,6 +39,33 @@ static double cpu_now(void)
     struct timespec t;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* How the switches since creation are spread over the automata (the public per-automaton
+ * counters): the automata with at least one break or weld, and the most events of one. */
+typedef struct switch_spread {
+    size_t automata;
+    double most;
+} switch_spread;
+
+static int switch_spread_of(const qf_mca *m, size_t n, switch_spread *out)
+{
+    double *breaks = malloc(n * sizeof *breaks), *welds = malloc(n * sizeof *welds);
+    size_t count = 0;
+    int bad = !breaks || !welds ||
+              qf_mca_copy_array(m, QF_MCA_PAIR_BREAKS, breaks, n, &count) != QF_OK ||
+              qf_mca_copy_array(m, QF_MCA_PAIR_WELDS, welds, n, &count) != QF_OK || count != n;
+    *out = (switch_spread){0, 0};
+    for (size_t k = 0; k < n && !bad; k++) {
+        double e = breaks[k] + welds[k];
+        out->automata += e > 0;
+        out->most = fmax(out->most, e);
+    }
+    if (bad)
+        fprintf(stderr, "bench_mca: the per-automaton break and weld counters\n");
+    free(breaks);
+    free(welds);
+    return bad;
 }
 
 /* One timed friction run for compare_lammps.py. */
@@ -85,6 +116,11 @@ static int run_one(int argc, char **argv)
         return 2;
     }
     s = qf_mca_step(m, steps / 20 + 1);
+    /* The counters before the timed call, so that what is printed about the switches, the
+     * fused steps and the rebuilds is that of the timed steps. */
+    qf_mca_stats before = {.struct_size = sizeof before};
+    qf_mca_stats_get(m, &before);
+    mca_testing_info info0 = qf_mca_testing_info(m);
     double w0 = now(), c0 = cpu_now();
     if (s == QF_OK)
         s = qf_mca_step(m, steps);
@@ -97,13 +133,26 @@ static int run_one(int argc, char **argv)
     mca_testing_info info = qf_mca_testing_info(m);
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
+    switch_spread spread;
+    if (switch_spread_of(m, info.automata, &spread) != 0) {
+        qf_mca_destroy(m);
+        return 1;
+    }
+    uint64_t hash = 0;
+    qf_mca_state_hash(m, &hash);
+    uint64_t events = st.pair_breaks + st.pair_welds - before.pair_breaks - before.pair_welds;
     printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f "
-           "rebuilds=%llu reruns=%llu fused_steps=%llu breaks=%llu welds=%llu\n",
+           "rebuilds=%llu reruns=%llu fused_steps=%llu breaks=%llu welds=%llu "
+           "events_per_step=%.6g fused_share=%.4f timed_rebuilds=%llu "
+           "automata_switched=%zu most_events_of_one=%.0f state_hash=%016llx\n",
            info.automata, (unsigned long long)steps, wall, cpu,
            qf_mca_testing_bytes(m) / (double)info.automata,
            (unsigned long long)st.neighbour_rebuilds, (unsigned long long)info.reruns,
            (unsigned long long)info.fused_steps, (unsigned long long)st.pair_breaks,
-           (unsigned long long)st.pair_welds);
+           (unsigned long long)st.pair_welds, (double)events / (double)steps,
+           (double)(info.fused_steps - info0.fused_steps) / (double)steps,
+           (unsigned long long)(st.neighbour_rebuilds - before.neighbour_rebuilds),
+           spread.automata, spread.most, (unsigned long long)hash);
     qf_mca_destroy(m);
     return 0;
 }

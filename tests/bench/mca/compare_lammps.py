@@ -16,13 +16,20 @@ so its bonds are central springs (no shear, no bending, no many-body volumetric 
 our linked pairs carry the normal stress with the many-body term, the shear stress from the
 pair rotation and the torques. The ratio is therefore a conservative one for us.
 
+--plastic compares the runs in which links break and form again: LAMMPS with the deck's
+create=1 (fix bond/break every 10 steps at 0.5 % tensile strain, fix bond/create every 10 steps
+for unlinked pairs closer than 0.995 d), ours with plasticity=radial_return pair_switching=1
+(von Mises plasticity of every automaton, pairs that break at the breaking criteria and weld
+under compression, tested every step). --pressure sets the normal load of both (the deck's pn).
+
 Runs alternate (LAMMPS, ours, LAMMPS, ours, ...) so that load changes of the shared machine hit
 both; each figure is the median of --repeat runs. LAMMPS's figure is N S / T with T its "Loop
 time" (wall; its CPU share is printed next to it); ours is wall and process CPU time of the
 stepping only (creation and a short warm-up excluded, as LAMMPS's loop time excludes setup).
 
 Usage: compare_lammps.py --bench build/tests/bench/mca/bench_mca --deck in.mca_bonded
-           [--lmp lmp] [--repeat 3] [--sizes 100x50:4000,200x100:1000]
+           [--lmp lmp] [--repeat 3] [--sizes 100x50:4000,200x100:1000] [--plastic]
+           [--pressure PA]
 Exit 77 (skipped) when LAMMPS or the deck is missing.
 """
 import argparse
@@ -35,10 +42,11 @@ import sys
 import tempfile
 
 
-def run_lammps(lmp, deck, nx, ny, steps, workdir):
+def run_lammps(lmp, deck, nx, ny, steps, workdir, pressure, create):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     out = subprocess.run([lmp, "-in", deck, "-var", "nx", str(nx), "-var", "ny", str(ny),
-                          "-var", "nsteps", str(steps), "-log", "none"],
+                          "-var", "nsteps", str(steps), "-var", "pn", "%g" % pressure,
+                          "-var", "create", "1" if create else "0", "-log", "none"],
                          cwd=workdir, env=env, capture_output=True, text=True, check=False)
     text = out.stdout + out.stderr
     m = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
@@ -48,19 +56,26 @@ def run_lammps(lmp, deck, nx, ny, steps, workdir):
     loop, procs, s, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))
     c = re.search(r"([0-9.]+)% CPU use", text)
     cpu = loop * float(c.group(1)) / 100.0 if c else float("nan")
-    return atoms, s, loop, cpu, procs
+    # The bonds at the start (the thermo line of step 0) and at the end (the deck's BENCH line).
+    b0 = re.search(r"^\s+0\s+\d+\s+(\d+)\s", text, re.M)
+    b1 = re.search(r"bonds_now=(\d+)", text)
+    bonds = (int(b0.group(1)) if b0 else -1, int(b1.group(1)) if b1 else -1)
+    return atoms, s, loop, cpu, procs, bonds
 
 
-def run_ours(bench, columns, rows, steps, pressure):
+def run_ours(bench, columns, rows, steps, pressure, plastic):
+    extra = ["plasticity=radial_return", "pair_switching=1"] if plastic else []
     out = subprocess.run([bench, "run", str(columns), str(rows), str(steps),
-                          "pressure=%g" % pressure],
+                          "pressure=%g" % pressure] + extra,
                          capture_output=True, text=True, check=False)
     m = re.search(r"automata=(\d+) steps=(\d+) wall=([0-9.eE+-]+) cpu=([0-9.eE+-]+)"
                   r" bytes_per_automaton=(\d+)", out.stdout)
-    if out.returncode != 0 or not m:
+    e = re.search(r"events_per_step=([0-9.eE+-]+)", out.stdout)
+    if out.returncode != 0 or not m or not e:
         sys.exit("compare_lammps: bench_mca failed (exit %d):\n%s%s"
                  % (out.returncode, out.stdout, out.stderr))
-    return int(m.group(1)), int(m.group(2)), float(m.group(3)), float(m.group(4)), int(m.group(5))
+    return (int(m.group(1)), int(m.group(2)), float(m.group(3)), float(m.group(4)),
+            int(m.group(5)), float(e.group(1)))
 
 
 def main():
@@ -71,7 +86,11 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--sizes", default="100x50:4000,200x100:4000",
                     help="LAMMPS nx x ny : steps, comma separated (N = nx (ny+2) 2)")
-    ap.add_argument("--pressure", type=float, default=5e9, help="normal load, Pa (deck: 5 GPa)")
+    ap.add_argument("--pressure", type=float, default=5e9,
+                    help="normal load of both, Pa (deck: 5 GPa)")
+    ap.add_argument("--plastic", action="store_true",
+                    help="links break and form: LAMMPS create=1, ours radial_return and "
+                         "pair_switching")
     a = ap.parse_args()
     lmp = a.lmp or shutil.which("lmp") or shutil.which("lmp_serial")
     if not lmp or not shutil.which(lmp):
@@ -83,10 +102,14 @@ def main():
     if a.repeat < 1:
         sys.exit("compare_lammps: --repeat must be >= 1")
     deck = os.path.abspath(a.deck)
-    print("LAMMPS %s, deck %s, %d alternating runs per size, medians" % (lmp, deck, a.repeat))
-    print("%8s %6s | %12s %12s | %12s %12s | %7s %7s | %s"
+    print("LAMMPS %s, deck %s, %d alternating runs per size, medians; pressure %g Pa; %s"
+          % (lmp, deck, a.repeat, a.pressure,
+             "LAMMPS create=1, ours plasticity=radial_return pair_switching=1" if a.plastic
+             else "LAMMPS create=0, ours elastic with fixed pairs"))
+    print("%8s %6s | %12s %12s | %12s %12s | %7s %7s | %s | %s"
           % ("N", "steps", "LAMMPS wall", "LAMMPS cpu", "ours wall", "ours cpu",
-             "ratio w", "ratio c", "bytes/automaton"))
+             "ratio w", "ratio c", "bytes/automaton",
+             "LAMMPS bonds start -> end, ours events/step"))
     with tempfile.TemporaryDirectory() as work:
         for spec in a.sizes.split(","):
             dims, steps = spec.split(":")
@@ -99,20 +122,24 @@ def main():
             lw, lc, ow, oc = [], [], [], []
             n_l = n_o = None
             mem = 0
+            bonds, events = (-1, -1), 0.0
             for _ in range(a.repeat):
-                n_l, s_l, t, c, _p = run_lammps(lmp, deck, nx, ny, steps, work)
+                n_l, s_l, t, c, _p, bonds = run_lammps(lmp, deck, nx, ny, steps, work,
+                                                       a.pressure, a.plastic)
                 lw.append(n_l * s_l / t)
                 lc.append(n_l * s_l / c)
-                n_o, s_o, t, c, mem = run_ours(a.bench, columns, rows, steps, a.pressure)
+                n_o, s_o, t, c, mem, events = run_ours(a.bench, columns, rows, steps,
+                                                       a.pressure, a.plastic)
                 ow.append(n_o * s_o / t)
                 oc.append(n_o * s_o / c)
             ml, mlc = statistics.median(lw), statistics.median(lc)
             mo, moc = statistics.median(ow), statistics.median(oc)
-            print("%8d %6d | %12.4g %12.4g | %12.4g %12.4g | %7.2f %7.2f | %d"
-                  % (n_o, steps, ml, mlc, mo, moc, mo / ml, moc / mlc, mem))
+            print("%8d %6d | %12.4g %12.4g | %12.4g %12.4g | %7.2f %7.2f | %d | %d -> %d, %.3g"
+                  % (n_o, steps, ml, mlc, mo, moc, mo / ml, moc / mlc, mem, bonds[0],
+                     bonds[1], events), flush=True)
             if n_l != n_o:
                 print("  (LAMMPS has %d atoms, ours %d automata)" % (n_l, n_o))
-    print("particle-steps per second on one core; ratio = ours / LAMMPS (goal >= 3)")
+    print("particle-steps per second on one core; ratio = ours / LAMMPS")
     return 0
 
 
