@@ -5,7 +5,9 @@
  *     N = 2 500, 10 000, 40 000, 160 000 and the fitted exponent of the cost per step in N
  *     (O(N) expected: 1.0 +- 0.1), with the memory per automaton (heap of the handle over N);
  *  2. what each feature costs at N = 10 000: rotation and viscous forces on/off, friction and
- *     periodic boundaries.
+ *     periodic boundaries;
+ *  3. (also alone: `bench_mca plasticity [SIDE ...]`) plasticity = radial_return and pair,
+ *     each without and with pair switching, against the elastic step in the same run.
  * Each figure is the median of 5 timed calls of 2e7 automaton-steps, the set-ups of a table
  * timed round-robin. Prints the tables; exits non-zero only if the library fails.
  *
@@ -175,12 +177,13 @@ typedef struct setup {
 } setup;
 
 static int make_with(setup *u, const char *boundary, int side, int rotation, int viscous,
-                     const char *plasticity)
+                     const char *plasticity, int switching)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
     qf_mca_config_set_string(&c, "boundary", boundary);
     qf_mca_config_set_string(&c, "plasticity", plasticity);
+    c.pair_switching = switching;
     c.columns = side;
     c.rows = side;
     c.rotation = rotation;
@@ -204,7 +207,7 @@ static int make_with(setup *u, const char *boundary, int side, int rotation, int
 
 static int make(setup *u, const char *boundary, int side, int rotation, int viscous)
 {
-    return make_with(u, boundary, side, rotation, viscous, "none");
+    return make_with(u, boundary, side, rotation, viscous, "none", 0);
 }
 
 /* Timed call r of set-up u. */
@@ -260,27 +263,46 @@ static double cost_exponent(const double *n, const double *rate, int count)
     return sxy / sxx;
 }
 
-/* The friction set-up at N = 2500 ... 160000 with plasticity off and on (radial_return, pair),
- * timed round-robin in one run: the ratio of the rates to the elastic one and the exponent of
- * each. */
-#define PLASTICITY_KINDS 3
-static int plasticity_cost(void)
+/* The friction set-up at N = 2500 ... 160000 (or the sides given) with plasticity and pair
+ * switching off and on (radial_return, pair; each without and with switching), timed
+ * round-robin in one run: the ratio of each rate to the elastic one and the exponent of each. */
+#define PLASTICITY_KINDS 5
+static int plasticity_cost(int argc, char **argv)
 {
-    enum { SIZES = 4 };
-    setup u[SIZES * PLASTICITY_KINDS] = {{0}};
-    const char *kinds[PLASTICITY_KINDS] = {"none", "radial_return", "pair"};
-    int sides[SIZES] = {50, 100, 200, 400}, bad = 0, count = SIZES * PLASTICITY_KINDS;
+    enum { MAX_SIZES = 8 };
+    static const struct {
+        const char *plasticity;
+        int switching;
+        const char *name;
+    } kinds[PLASTICITY_KINDS] = {{"none", 0, "none"},
+                                 {"radial_return", 0, "radial_return"},
+                                 {"radial_return", 1, "+ switching"},
+                                 {"pair", 0, "pair"},
+                                 {"pair", 1, "+ switching"}};
+    int sides[MAX_SIZES] = {50, 100, 200, 400}, sizes = 4;
+    if (argc > 2) { /* bench_mca plasticity SIDE ... */
+        sizes = argc - 2 < MAX_SIZES ? argc - 2 : MAX_SIZES;
+        for (int k = 0; k < sizes; k++)
+            if ((sides[k] = atoi(argv[2 + k])) < 4) {
+                fprintf(stderr, "bench_mca: side %s: must be >= 4\n", argv[2 + k]);
+                return 2;
+            }
+    }
+    setup u[MAX_SIZES * PLASTICITY_KINDS] = {{0}};
+    int bad = 0, count = sizes * PLASTICITY_KINDS;
     for (int k = 0; k < count && !bad; k++)
         bad = make_with(&u[k], "friction", sides[k / PLASTICITY_KINDS], 1, 1,
-                        kinds[k % PLASTICITY_KINDS]);
+                        kinds[k % PLASTICITY_KINDS].plasticity,
+                        kinds[k % PLASTICITY_KINDS].switching);
     if (bad || time_all(u, count)) {
         destroy_all(u, count);
         return 1;
     }
-    printf("plasticity, friction set-up (automaton-steps/s, medians of %d calls, round-robin):\n",
+    printf("plasticity and pair switching, friction set-up (automaton-steps/s, CPU, medians of "
+           "%d calls, round-robin):\n",
            REPEATS);
-    double n[SIZES], rate[PLASTICITY_KINDS][SIZES];
-    for (int k = 0; k < SIZES; k++) {
+    double n[MAX_SIZES], rate[PLASTICITY_KINDS][MAX_SIZES];
+    for (int k = 0; k < sizes; k++) {
         setup *off = &u[PLASTICITY_KINDS * k];
         n[k] = off->n;
         rate[0][k] = median(off->cpu);
@@ -288,15 +310,23 @@ static int plasticity_cost(void)
                median(off->wall), qf_mca_testing_bytes(off->m) / n[k]);
         for (int q = 1; q < PLASTICITY_KINDS; q++) {
             setup *on = &u[PLASTICITY_KINDS * k + q];
+            qf_mca_stats st = {.struct_size = sizeof st};
+            qf_mca_stats_get(on->m, &st);
             rate[q][k] = median(on->cpu);
-            printf("    %-13s %.3g (wall %.3g): %.2f x, %.0f bytes/automaton\n", kinds[q],
-                   rate[q][k], median(on->wall), rate[q][k] / rate[0][k],
-                   qf_mca_testing_bytes(on->m) / n[k]);
+            printf("    %-13s %.3g (wall %.3g): %.2f x, %.0f bytes/automaton, %.3g switches "
+                   "per step\n",
+                   kinds[q].name, rate[q][k], median(on->wall), rate[q][k] / rate[0][k],
+                   qf_mca_testing_bytes(on->m) / n[k],
+                   (double)(st.pair_breaks + st.pair_welds) / (double)st.steps);
         }
     }
-    printf("  CPU cost per step ~ N^%.3f (none), N^%.3f (radial_return), N^%.3f (pair)\n",
-           cost_exponent(n, rate[0], SIZES), cost_exponent(n, rate[1], SIZES),
-           cost_exponent(n, rate[2], SIZES));
+    if (sizes > 1) {
+        printf("  CPU cost per step ~ N^%.3f (none)", cost_exponent(n, rate[0], sizes));
+        for (int q = 1; q < PLASTICITY_KINDS; q++)
+            printf(", N^%.3f (%s%s)", cost_exponent(n, rate[q], sizes),
+                   kinds[q].switching ? kinds[q].plasticity : "", kinds[q].name);
+        printf("\n");
+    }
     destroy_all(u, count);
     return 0;
 }
@@ -306,7 +336,7 @@ int main(int argc, char **argv)
     if (argc > 1 && strcmp(argv[1], "run") == 0)
         return run_one(argc, argv);
     if (argc > 1 && strcmp(argv[1], "plasticity") == 0)
-        return plasticity_cost();
+        return plasticity_cost(argc, argv);
     int sides[] = {50, 100, 200, 400};
     setup u[8] = {{0}}; /* destroying a NULL handle is a no-op */
     double nk[4], rates[4];
@@ -346,5 +376,5 @@ int main(int argc, char **argv)
         printf("  %-8s rotation %d viscous %d: %.3g (CPU %.3g)\n", b[k / 4], 1 - (k / 2) % 2,
                1 - k % 2, median(u[k].wall), median(u[k].cpu));
     destroy_all(u, count);
-    return plasticity_cost();
+    return plasticity_cost(0, NULL);
 }
