@@ -16,6 +16,7 @@ Instruction counts that stay flat in N show that the work per automaton is O(1) 
 is linear); last-level misses that rise with N are the memory-bound share of the cost.
 
 Usage: count_memory.py --bench build/tests/bench/mca/bench_mca [--llc BYTES] [--sizes 50,100]
+           [name=value ...]    (passed to bench_mca run: plasticity=radial_return pair_switching=1)
 Exit 77 (skipped) when valgrind is missing.
 """
 import argparse
@@ -29,10 +30,10 @@ import sys
 STEPS = {50: (200, 400), 100: (50, 100), 200: (12, 24), 400: (4, 8)}
 
 
-def counts(valgrind, bench, side, steps, llc):
+def counts(valgrind, bench, side, steps, llc, extra):
     cmd = [valgrind, "--tool=cachegrind", "--cache-sim=yes", "--cachegrind-out-file=/dev/null",
            "--I1=32768,8,64", "--D1=49152,12,64", "--LL=%d,16,64" % llc,
-           bench, "run", str(side), str(side), str(steps)]
+           bench, "run", str(side), str(side), str(steps)] + extra
     out = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if out.returncode != 0:
         sys.exit("count_memory: %s failed:\n%s" % (" ".join(cmd), out.stderr[-2000:]))
@@ -51,20 +52,23 @@ def main():
     ap.add_argument("--bench", required=True, help="build/tests/bench/mca/bench_mca")
     ap.add_argument("--llc", type=int, default=32 << 20, help="last-level cache bytes")
     ap.add_argument("--sizes", default="50,100,200,400", help="columns (= rows) per block")
+    ap.add_argument("settings", nargs="*", metavar="name=value",
+                    help="parameters of the set-up, passed to bench_mca run")
     args = ap.parse_args()
     valgrind = shutil.which("valgrind")
     if not valgrind:
         print("count_memory: valgrind not installed: skipped")
         return 77
     sides = [int(s) for s in args.sizes.split(",")]
-    print("friction set-up (bench_mca run: 5 nm, 5 m/s, rotation and viscosity on), per "
-          "automaton-step, last level %d KiB:" % (args.llc >> 10))
+    print("friction set-up (bench_mca run: 5 nm, 5 m/s, rotation and viscosity on%s), per "
+          "automaton-step, last level %d KiB:"
+          % ("".join(", " + v for v in args.settings), args.llc >> 10))
     print("%8s %14s %18s %18s" % ("N", "instructions", "L1d misses (B)", "LL misses (B)"))
     xs, ys = [], []
     for side in sides:
         a, b = STEPS.get(side, (4, 8))
-        ca = counts(valgrind, args.bench, side, a, args.llc)
-        cb = counts(valgrind, args.bench, side, b, args.llc)
+        ca = counts(valgrind, args.bench, side, a, args.llc, args.settings)
+        cb = counts(valgrind, args.bench, side, b, args.llc, args.settings)
         # bench_mca run steps S after a warm-up of S/20 + 1 steps.
         steps = (b + b // 20) - (a + a // 20)
         n = side * side
