@@ -24,5 +24,11 @@ if get_option('benchmarks')
     benchmark('mca_lammps', lammps_python,
       args: [files('compare_lammps.py'), '--bench', bench_mca, '--deck', deck],
       suite: ['bench', 'mca'], timeout: 1800, verbose: true)
+    # Links that break and form: LAMMPS create=1 against radial_return and pair switching, at
+    # the library's default load (the deck's 5 GPa breaks our block); about 1 min of CPU.
+    benchmark('mca_lammps_plastic', lammps_python,
+      args: [files('compare_lammps.py'), '--bench', bench_mca, '--deck', deck, '--plastic',
+             '--pressure', '3.825e8', '--sizes', '50x24:4000,100x49:4000'],
+      suite: ['bench', 'mca'], timeout: 1800, verbose: true)
   endif
 endif
