@@ -323,8 +323,8 @@ static int plasticity_cost(int argc, char **argv)
     if (sizes > 1) {
         printf("  CPU cost per step ~ N^%.3f (none)", cost_exponent(n, rate[0], sizes));
         for (int q = 1; q < PLASTICITY_KINDS; q++)
-            printf(", N^%.3f (%s%s)", cost_exponent(n, rate[q], sizes),
-                   kinds[q].switching ? kinds[q].plasticity : "", kinds[q].name);
+            printf(", N^%.3f (%s%s)", cost_exponent(n, rate[q], sizes), kinds[q].plasticity,
+                   kinds[q].switching ? " + switching" : "");
         printf("\n");
     }
     destroy_all(u, count);
