@@ -26,9 +26,9 @@ extern const qf_param_table qf_mca_param_table;
  * what each feature adds to it (measured 862, radial_return +192, pair +144, switching +48
  * bytes at 2 500 automata; 667 ... 934 at 160 000). */
 #define QF_MCA_BYTES_ELASTIC 870
-#define QF_MCA_BYTES_RADIAL_RETURN 192 /* the automata's plastic strains, their saved copies */
+#define QF_MCA_BYTES_RADIAL_RETURN 192 /* plastic state of automata and pairs, saved copies */
 #define QF_MCA_BYTES_PAIR_PLASTIC 144  /* three doubles per pair and their saved copies */
-#define QF_MCA_BYTES_SWITCHING 48      /* the pair-state column, the event counters */
+#define QF_MCA_BYTES_SWITCHING 48      /* pair-state column, event counters, saved copies */
 
 /* The constants of the pair law and of the automata, from a resolved config. */
 typedef struct mca_coeffs {
