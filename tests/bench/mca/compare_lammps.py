@@ -59,8 +59,10 @@ def run_lammps(lmp, deck, nx, ny, steps, workdir, pressure, create):
     # The bonds at the start (the thermo line of step 0) and at the end (the deck's BENCH line).
     b0 = re.search(r"^\s+0\s+\d+\s+(\d+)\s", text, re.M)
     b1 = re.search(r"bonds_now=(\d+)", text)
-    bonds = (int(b0.group(1)) if b0 else -1, int(b1.group(1)) if b1 else -1)
-    return atoms, s, loop, cpu, procs, bonds
+    if not b0 or not b1:
+        sys.exit("compare_lammps: no bond count at the start or the end in LAMMPS's output:\n%s"
+                 % text[-2000:])
+    return atoms, s, loop, cpu, procs, (int(b0.group(1)), int(b1.group(1)))
 
 
 def run_ours(bench, columns, rows, steps, pressure, plastic):
@@ -122,7 +124,7 @@ def main():
             lw, lc, ow, oc = [], [], [], []
             n_l = n_o = None
             mem = 0
-            bonds, events = (-1, -1), 0.0
+            bonds, events = (0, 0), 0.0
             for _ in range(a.repeat):
                 n_l, s_l, t, c, _p, bonds = run_lammps(lmp, deck, nx, ny, steps, work,
                                                        a.pressure, a.plastic)
