@@ -64,7 +64,7 @@ static int switch_spread_of(const qf_mca *m, size_t n, switch_spread *out)
         out->most = fmax(out->most, e);
     }
     if (bad)
-        fprintf(stderr, "bench_mca: the per-automaton break and weld counters\n");
+        fprintf(stderr, "bench_mca: could not copy the per-automaton break and weld counters\n");
     free(breaks);
     free(welds);
     return bad;
@@ -86,6 +86,10 @@ static int run_one(int argc, char **argv)
     c.velocity = 5.0;
     c.ramp_time = 0;
     uint64_t steps = strtoull(argv[4], NULL, 10);
+    if (steps < 1) { /* the rates and shares per step need a step */
+        fprintf(stderr, "bench_mca: STEPS = %s: must be >= 1\n", argv[4]);
+        return 2;
+    }
     int fuse = QF_MCA_FUSE_DEFAULT;
     for (int k = 5; k < argc; k++) {
         if (strncmp(argv[k], "fuse=", 5) == 0) { /* steps per fused sweep (1: none) */
@@ -141,7 +145,11 @@ static int run_one(int argc, char **argv)
         return 1;
     }
     uint64_t hash = 0;
-    qf_mca_state_hash(m, &hash);
+    if (qf_mca_state_hash(m, &hash) != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(m));
+        qf_mca_destroy(m);
+        return 1;
+    }
     uint64_t events = st.pair_breaks + st.pair_welds - before.pair_breaks - before.pair_welds;
     printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f "
            "rebuilds=%llu reruns=%llu fused_steps=%llu breaks=%llu welds=%llu "
