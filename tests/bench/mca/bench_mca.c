@@ -288,8 +288,12 @@ static int plasticity_cost(int argc, char **argv)
                                  {"pair", 0, "pair"},
                                  {"pair", 1, "+ switching"}};
     int sides[MAX_SIZES] = {50, 100, 200, 400}, sizes = 4;
+    if (argc > 2 + MAX_SIZES) {
+        fprintf(stderr, "bench_mca: %d sides: at most %d\n", argc - 2, MAX_SIZES);
+        return 2;
+    }
     if (argc > 2) { /* bench_mca plasticity SIDE ... */
-        sizes = argc - 2 < MAX_SIZES ? argc - 2 : MAX_SIZES;
+        sizes = argc - 2;
         for (int k = 0; k < sizes; k++)
             if ((sides[k] = atoi(argv[2 + k])) < 4) {
                 fprintf(stderr, "bench_mca: side %s: must be >= 4\n", argv[2 + k]);
