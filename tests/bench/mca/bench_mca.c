@@ -5,14 +5,20 @@
  *     N = 2 500, 10 000, 40 000, 160 000 and the fitted exponent of the cost per step in N
  *     (O(N) expected: 1.0 +- 0.1), with the memory per automaton (heap of the handle over N);
  *  2. what each feature costs at N = 10 000: rotation and viscous forces on/off, friction and
- *     periodic boundaries.
+ *     periodic boundaries;
+ *  3. (also alone: `bench_mca plasticity [SIDE ...]`) plasticity = radial_return and pair,
+ *     each without and with pair switching, against the elastic step in the same run.
  * Each figure is the median of 5 timed calls of 2e7 automaton-steps, the set-ups of a table
  * timed round-robin. Prints the tables; exits non-zero only if the library fails.
  *
  * `bench_mca run COLUMNS ROWS STEPS [name=value ...]` runs one friction set-up (5 nm
  * automata, 5 m/s, no ramp, unless overridden) for STEPS steps after a short warm-up and prints
  * `automata=N steps=S wall=T cpu=C ...` (seconds; the breaks and welds counted since creation
- * with pair_switching=1): the measurement compare_lammps.py uses.
+ * with pair_switching=1): the measurement compare_lammps.py uses. Of the timed steps alone it
+ * also prints the switches per step (events_per_step: breaks + welds), the share of them run
+ * in fused blocks (fused_share) and the contact rebuilds (timed_rebuilds); from the
+ * per-automaton counters, the automata that switched a pair since creation and the most
+ * events of one automaton; and the state hash (a change that must keep the bits keeps it).
  */
 #include <math.h>
 #include <stdio.h>
@@ -37,6 +43,33 @@ static double cpu_now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+/* How the switches since creation are spread over the automata (the public per-automaton
+ * counters): the automata with at least one break or weld, and the most events of one. */
+typedef struct switch_spread {
+    size_t automata;
+    double most;
+} switch_spread;
+
+static int switch_spread_of(const qf_mca *m, size_t n, switch_spread *out)
+{
+    double *breaks = malloc(n * sizeof *breaks), *welds = malloc(n * sizeof *welds);
+    size_t count = 0;
+    int bad = !breaks || !welds ||
+              qf_mca_copy_array(m, QF_MCA_PAIR_BREAKS, breaks, n, &count) != QF_OK ||
+              qf_mca_copy_array(m, QF_MCA_PAIR_WELDS, welds, n, &count) != QF_OK || count != n;
+    *out = (switch_spread){0, 0};
+    for (size_t k = 0; k < n && !bad; k++) {
+        double e = breaks[k] + welds[k];
+        out->automata += e > 0;
+        out->most = fmax(out->most, e);
+    }
+    if (bad)
+        fprintf(stderr, "bench_mca: could not copy the per-automaton break and weld counters\n");
+    free(breaks);
+    free(welds);
+    return bad;
+}
+
 /* One timed friction run for compare_lammps.py. */
 static int run_one(int argc, char **argv)
 {
@@ -53,6 +86,10 @@ static int run_one(int argc, char **argv)
     c.velocity = 5.0;
     c.ramp_time = 0;
     uint64_t steps = strtoull(argv[4], NULL, 10);
+    if (steps < 1) { /* the rates and shares per step need a step */
+        fprintf(stderr, "bench_mca: STEPS = %s: must be >= 1\n", argv[4]);
+        return 2;
+    }
     int fuse = QF_MCA_FUSE_DEFAULT;
     for (int k = 5; k < argc; k++) {
         if (strncmp(argv[k], "fuse=", 5) == 0) { /* steps per fused sweep (1: none) */
@@ -85,6 +122,11 @@ static int run_one(int argc, char **argv)
         return 2;
     }
     s = qf_mca_step(m, steps / 20 + 1);
+    /* The counters before the timed call, so that what is printed about the switches, the
+     * fused steps and the rebuilds is that of the timed steps. */
+    qf_mca_stats before = {.struct_size = sizeof before};
+    qf_mca_stats_get(m, &before);
+    mca_testing_info info0 = qf_mca_testing_info(m);
     double w0 = now(), c0 = cpu_now();
     if (s == QF_OK)
         s = qf_mca_step(m, steps);
@@ -97,13 +139,30 @@ static int run_one(int argc, char **argv)
     mca_testing_info info = qf_mca_testing_info(m);
     qf_mca_stats st = {.struct_size = sizeof st};
     qf_mca_stats_get(m, &st);
+    switch_spread spread;
+    if (switch_spread_of(m, info.automata, &spread) != 0) {
+        qf_mca_destroy(m);
+        return 1;
+    }
+    uint64_t hash = 0;
+    if (qf_mca_state_hash(m, &hash) != QF_OK) {
+        fprintf(stderr, "bench_mca: %s\n", qf_mca_last_error(m));
+        qf_mca_destroy(m);
+        return 1;
+    }
+    uint64_t events = st.pair_breaks + st.pair_welds - before.pair_breaks - before.pair_welds;
     printf("automata=%zu steps=%llu wall=%.6f cpu=%.6f bytes_per_automaton=%.0f "
-           "rebuilds=%llu reruns=%llu fused_steps=%llu breaks=%llu welds=%llu\n",
+           "rebuilds=%llu reruns=%llu fused_steps=%llu breaks=%llu welds=%llu "
+           "events_per_step=%.6g fused_share=%.4f timed_rebuilds=%llu "
+           "automata_switched=%zu most_events_of_one=%.0f state_hash=%016llx\n",
            info.automata, (unsigned long long)steps, wall, cpu,
            qf_mca_testing_bytes(m) / (double)info.automata,
            (unsigned long long)st.neighbour_rebuilds, (unsigned long long)info.reruns,
            (unsigned long long)info.fused_steps, (unsigned long long)st.pair_breaks,
-           (unsigned long long)st.pair_welds);
+           (unsigned long long)st.pair_welds, (double)events / (double)steps,
+           (double)(info.fused_steps - info0.fused_steps) / (double)steps,
+           (unsigned long long)(st.neighbour_rebuilds - before.neighbour_rebuilds),
+           spread.automata, spread.most, (unsigned long long)hash);
     qf_mca_destroy(m);
     return 0;
 }
@@ -126,12 +185,13 @@ typedef struct setup {
 } setup;
 
 static int make_with(setup *u, const char *boundary, int side, int rotation, int viscous,
-                     const char *plasticity)
+                     const char *plasticity, int switching)
 {
     qf_mca_config c;
     qf_mca_config_init(&c);
     qf_mca_config_set_string(&c, "boundary", boundary);
     qf_mca_config_set_string(&c, "plasticity", plasticity);
+    c.pair_switching = switching;
     c.columns = side;
     c.rows = side;
     c.rotation = rotation;
@@ -155,7 +215,7 @@ static int make_with(setup *u, const char *boundary, int side, int rotation, int
 
 static int make(setup *u, const char *boundary, int side, int rotation, int viscous)
 {
-    return make_with(u, boundary, side, rotation, viscous, "none");
+    return make_with(u, boundary, side, rotation, viscous, "none", 0);
 }
 
 /* Timed call r of set-up u. */
@@ -211,27 +271,50 @@ static double cost_exponent(const double *n, const double *rate, int count)
     return sxy / sxx;
 }
 
-/* The friction set-up at N = 2500 ... 160000 with plasticity off and on (radial_return, pair),
- * timed round-robin in one run: the ratio of the rates to the elastic one and the exponent of
- * each. */
-#define PLASTICITY_KINDS 3
-static int plasticity_cost(void)
+/* The friction set-up at N = 2500 ... 160000 (or the sides given) with plasticity and pair
+ * switching off and on (radial_return, pair; each without and with switching), timed
+ * round-robin in one run: the ratio of each rate to the elastic one and the exponent of each. */
+#define PLASTICITY_KINDS 5
+static int plasticity_cost(int argc, char **argv)
 {
-    enum { SIZES = 4 };
-    setup u[SIZES * PLASTICITY_KINDS] = {{0}};
-    const char *kinds[PLASTICITY_KINDS] = {"none", "radial_return", "pair"};
-    int sides[SIZES] = {50, 100, 200, 400}, bad = 0, count = SIZES * PLASTICITY_KINDS;
+    enum { MAX_SIZES = 8 };
+    static const struct {
+        const char *plasticity;
+        int switching;
+        const char *name;
+    } kinds[PLASTICITY_KINDS] = {{"none", 0, "none"},
+                                 {"radial_return", 0, "radial_return"},
+                                 {"radial_return", 1, "+ switching"},
+                                 {"pair", 0, "pair"},
+                                 {"pair", 1, "+ switching"}};
+    int sides[MAX_SIZES] = {50, 100, 200, 400}, sizes = 4;
+    if (argc > 2 + MAX_SIZES) {
+        fprintf(stderr, "bench_mca: %d sides: at most %d\n", argc - 2, MAX_SIZES);
+        return 2;
+    }
+    if (argc > 2) { /* bench_mca plasticity SIDE ... */
+        sizes = argc - 2;
+        for (int k = 0; k < sizes; k++)
+            if ((sides[k] = atoi(argv[2 + k])) < 4) {
+                fprintf(stderr, "bench_mca: side %s: must be >= 4\n", argv[2 + k]);
+                return 2;
+            }
+    }
+    setup u[MAX_SIZES * PLASTICITY_KINDS] = {{0}};
+    int bad = 0, count = sizes * PLASTICITY_KINDS;
     for (int k = 0; k < count && !bad; k++)
         bad = make_with(&u[k], "friction", sides[k / PLASTICITY_KINDS], 1, 1,
-                        kinds[k % PLASTICITY_KINDS]);
+                        kinds[k % PLASTICITY_KINDS].plasticity,
+                        kinds[k % PLASTICITY_KINDS].switching);
     if (bad || time_all(u, count)) {
         destroy_all(u, count);
         return 1;
     }
-    printf("plasticity, friction set-up (automaton-steps/s, medians of %d calls, round-robin):\n",
+    printf("plasticity and pair switching, friction set-up (automaton-steps/s, CPU, medians of "
+           "%d calls, round-robin):\n",
            REPEATS);
-    double n[SIZES], rate[PLASTICITY_KINDS][SIZES];
-    for (int k = 0; k < SIZES; k++) {
+    double n[MAX_SIZES], rate[PLASTICITY_KINDS][MAX_SIZES];
+    for (int k = 0; k < sizes; k++) {
         setup *off = &u[PLASTICITY_KINDS * k];
         n[k] = off->n;
         rate[0][k] = median(off->cpu);
@@ -239,15 +322,23 @@ static int plasticity_cost(void)
                median(off->wall), qf_mca_testing_bytes(off->m) / n[k]);
         for (int q = 1; q < PLASTICITY_KINDS; q++) {
             setup *on = &u[PLASTICITY_KINDS * k + q];
+            qf_mca_stats st = {.struct_size = sizeof st};
+            qf_mca_stats_get(on->m, &st);
             rate[q][k] = median(on->cpu);
-            printf("    %-13s %.3g (wall %.3g): %.2f x, %.0f bytes/automaton\n", kinds[q],
-                   rate[q][k], median(on->wall), rate[q][k] / rate[0][k],
-                   qf_mca_testing_bytes(on->m) / n[k]);
+            printf("    %-13s %.3g (wall %.3g): %.2f x, %.0f bytes/automaton, %.3g switches "
+                   "per step\n",
+                   kinds[q].name, rate[q][k], median(on->wall), rate[q][k] / rate[0][k],
+                   qf_mca_testing_bytes(on->m) / n[k],
+                   (double)(st.pair_breaks + st.pair_welds) / (double)st.steps);
         }
     }
-    printf("  CPU cost per step ~ N^%.3f (none), N^%.3f (radial_return), N^%.3f (pair)\n",
-           cost_exponent(n, rate[0], SIZES), cost_exponent(n, rate[1], SIZES),
-           cost_exponent(n, rate[2], SIZES));
+    if (sizes > 1) {
+        printf("  CPU cost per step ~ N^%.3f (none)", cost_exponent(n, rate[0], sizes));
+        for (int q = 1; q < PLASTICITY_KINDS; q++)
+            printf(", N^%.3f (%s%s)", cost_exponent(n, rate[q], sizes), kinds[q].plasticity,
+                   kinds[q].switching ? " + switching" : "");
+        printf("\n");
+    }
     destroy_all(u, count);
     return 0;
 }
@@ -257,7 +348,7 @@ int main(int argc, char **argv)
     if (argc > 1 && strcmp(argv[1], "run") == 0)
         return run_one(argc, argv);
     if (argc > 1 && strcmp(argv[1], "plasticity") == 0)
-        return plasticity_cost();
+        return plasticity_cost(argc, argv);
     int sides[] = {50, 100, 200, 400};
     setup u[8] = {{0}}; /* destroying a NULL handle is a no-op */
     double nk[4], rates[4];
@@ -297,5 +388,5 @@ int main(int argc, char **argv)
         printf("  %-8s rotation %d viscous %d: %.3g (CPU %.3g)\n", b[k / 4], 1 - (k / 2) % 2,
                1 - k % 2, median(u[k].wall), median(u[k].cpu));
     destroy_all(u, count);
-    return plasticity_cost();
+    return plasticity_cost(0, NULL);
 }
