@@ -350,6 +350,102 @@ QF_API qf_status qf_mca_stats_get(const qf_mca *mca, qf_mca_stats *stats);
 /** sizeof(qf_mca_stats) as compiled into the library. */
 QF_API size_t qf_mca_stats_size(void);
 
+/* ---------------------------------------------------------------------------------------- */
+/* Readouts of the friction layer (docs/mca-readouts.md)                                      */
+/* ---------------------------------------------------------------------------------------- */
+
+/**
+ * Opens the readout window of a `friction` domain: from now on the domain is sampled after
+ * every step whose number is a multiple of `every_n_steps` (>= 1), as the steps are taken.
+ * Each sample adds the friction coefficient, the shear stress at the top, the normal stress
+ * and the sliding velocity to their time series, and the automata to the profiles (in bins
+ * one row high, averaged over x and over the samples). A window already open is discarded
+ * and a new one begins. The window is not part of a checkpoint or a clone. A stepping call
+ * that fails and restores its starting state (::QF_ERR_UNSTABLE, ::QF_ERR_LOST,
+ * ::QF_ERR_OUT_OF_MEMORY) discards the samples of the window (their states are undone).
+ * ::QF_ERR_NOT_SUPPORTED for the periodic boundary, ::QF_ERR_INVALID_ARGUMENT for 0,
+ * ::QF_ERR_BUSY from a callback.
+ */
+QF_API qf_status qf_mca_readouts_start(qf_mca *mca, uint64_t every_n_steps);
+/** Closes the readout window and frees it; the readouts then read as without one. */
+QF_API qf_status qf_mca_readouts_stop(qf_mca *mca);
+
+/**
+ * The steady readouts of the window. The start of the steady state is found on the friction
+ * coefficient's series by MSER-5 (it must lie in the series' first half); the means and their
+ * block-averaged errors are over the samples from there on, the profiles and the layer
+ * thicknesses over the samples from `profile_from` on (the first boundary of the profiles'
+ * accumulation at or after the steady start: they are summed in up to 64 consecutive parts
+ * of equal length). Every value that cannot be had is NaN and `reason` says why: no window,
+ * fewer than 50 samples, no steady part in the first half of the series, a steady part too
+ * short for the block error, no layer inside the velocity profile.
+ */
+typedef struct qf_mca_readouts {
+    size_t struct_size;      /**< caller sets sizeof(qf_mca_readouts) */
+    uint64_t every_n_steps;  /**< sampling interval in steps; 0 = no window */
+    uint64_t samples;        /**< samples taken */
+    uint64_t steady_samples; /**< samples of the steady part */
+    double window_start;     /**< time of the first sample, s */
+    double window_end;       /**< time of the last sample, s */
+    int64_t steady;          /**< 1: a steady part was found */
+    double steady_from;      /**< time at which the steady part starts, s */
+    double profile_from;     /**< time from which the profiles are averaged, s */
+    double friction_coefficient;       /**< mean of shear_stress/normal_stress, 1 */
+    double friction_coefficient_error; /**< its standard error by block averaging, 1 */
+    int64_t error_settled;   /**< 1: the block error reached its plateau; 0: the steady part
+                              *   is too short for its correlation time and the error is a
+                              *   lower bound */
+    double shear_stress;       /**< mean shear stress transmitted to the top, Pa */
+    double shear_stress_error; /**< its standard error by block averaging, Pa */
+    double normal_stress;      /**< mean normal stress, Pa */
+    double sliding_velocity;   /**< mean sliding velocity V0 of the top, m/s */
+    double layer_depth;        /**< thickness between the heights where the mean velocity is
+                                *   0.1 V0 and 0.9 V0, m */
+    double layer_depth_integral; /**< integral thickness 6 Int u(1 - u) dy, u = v/V0, m */
+    double layer_lower;        /**< height of the 0.1 V0 crossing above the base row, m */
+    double layer_upper;        /**< height of the 0.9 V0 crossing, m */
+    double eq1_layer_depth;    /**< eta V0/sigma_0 of eq. (1) (viscosity, the current drive
+                                *   velocity, ultimate_strength), m */
+    double break_rate;         /**< pair breaks per second in the profiles' window */
+    double weld_rate;          /**< pair welds per second in the profiles' window */
+    double current_friction_coefficient; /**< of the last sample, 1 */
+    char reason[QF_ERROR_MESSAGE_SIZE]; /**< why values are NaN; "" when none is */
+} qf_mca_readouts;
+
+/** Copies the readouts (set readouts->struct_size first). Read-only: callable from callbacks. */
+QF_API qf_status qf_mca_readouts_get(const qf_mca *mca, qf_mca_readouts *readouts);
+/** sizeof(qf_mca_readouts) as compiled into the library. */
+QF_API size_t qf_mca_readouts_size(void);
+
+/** The profiles of the readout window (qf_mca_profile_copy): one value per bin one row high
+ *  (bin b: current height within half a row pitch of b x pitch; `rows` bins) unless said; NaN
+ *  where nothing was counted. */
+typedef enum qf_mca_profile_kind {
+    /** depth of the bin's centre below the mean height of the initial interface (between
+     *  rows rows/2 - 1 and rows/2), m: positive in the lower body, negative in the upper */
+    QF_MCA_PROFILE_DEPTH = 0,
+    QF_MCA_PROFILE_VELOCITY = 1,       /**< mean v_x, m/s */
+    QF_MCA_PROFILE_MIXING = 2,         /**< share of automata whose body of origin is not the
+                                        *   bin's majority body at the start, 1 */
+    QF_MCA_PROFILE_PLASTIC_STRAIN = 3, /**< mean equivalent plastic strain, 1 */
+    QF_MCA_PROFILE_KINETIC_ENERGY = 4, /**< mean kinetic energy of one automaton, J */
+    QF_MCA_PROFILE_BREAK_RATE = 5,     /**< pair breaks per second in the bin (each event
+                                        *   half in the bin of each of its automata) */
+    QF_MCA_PROFILE_WELD_RATE = 6,      /**< pair welds per second in the bin */
+    QF_MCA_PROFILE_OCCUPANCY = 7,      /**< mean number of automata in the bin */
+    /** per initial row (`rows` values): mean square vertical displacement, m^2 */
+    QF_MCA_PROFILE_ROW_DISPLACEMENT = 8
+} qf_mca_profile_kind;
+
+/**
+ * Copies a profile of the steady window into `buffer` (capacity in doubles), with the size
+ * query of qf_mca_copy_array: `buffer` NULL sets only `*count`. Without a steady part every
+ * value but the depths is NaN (qf_mca_readouts_get says why). ::QF_ERR_INVALID_ARGUMENT for
+ * an unknown profile, ::QF_ERR_NOT_SUPPORTED without a window.
+ */
+QF_API qf_status qf_mca_profile_copy(const qf_mca *mca, int which, double *buffer,
+                                     size_t capacity, size_t *count);
+
 /**
  * Saves the domain's whole state (automata, pairs and contacts, the rigid top, the clock, the drive, the counters) into `buffer` as a checkpoint
  * (docs/checkpoint.md). `*size` is set to the bytes it needs; with `buffer` NULL nothing else

@@ -12,6 +12,7 @@
 #include "mca_lattice.h"
 #include "mca_neighbours.h"
 #include "mca_observe.h"
+#include "mca_readouts.h"
 #include "mca_stress.h"
 #include "mca_sweep.h"
 #include "mca_top.h"
@@ -22,6 +23,7 @@ void qf_mca_destroy(qf_mca *m)
         return;
     if (m->rng)
         gsl_rng_free(m->rng);
+    qf_mca_readouts_close(m);
     qf_mca_free_arrays(m);
     free(m->band_rate);
     free(m);
@@ -219,10 +221,16 @@ static void count_step(qf_mca *m, double h)
     m->scalars.ledger.viscous += 0.5 * h * m->scalars.ledger.viscous_power;
 }
 
-/* The observer after a step that is due one and has not had it in this call (a call that
- * runs steps again after a failed fused block passes steps it has observed). */
+/* The readout window's sample and the observer after a step that is due them and has not
+ * had them (a call that runs steps again after a failed fused block passes steps they have
+ * seen). The sample comes first, so that the observer sees it. */
 static qf_status observe(qf_mca *m)
 {
+    if (qf_mca_readouts_due(m, m->scalars.step)) {
+        qf_status status = qf_mca_readouts_sample(m);
+        if (status != QF_OK)
+            return status;
+    }
     if (!qf_handle_observer_due(&m->core, m->scalars.step) || m->scalars.step <= m->observed)
         return QF_OK;
     m->observed = m->scalars.step;
@@ -379,6 +387,10 @@ static int plan_block(const qf_mca *m, double h, uint64_t left)
     uint64_t steps = left < (uint64_t)m->fusion.max_steps ? left : (uint64_t)m->fusion.max_steps;
     if (m->core.observe_fn) {
         uint64_t due = m->core.observe_every - m->scalars.step % m->core.observe_every;
+        steps = due < steps ? due : steps;
+    }
+    if (m->readouts) { /* a block ends where the readout window samples */
+        uint64_t due = m->readouts->every - m->scalars.step % m->readouts->every;
         steps = due < steps ? due : steps;
     }
     double top2, top_stride2, lim = sqrt(qf_mca_skin_limit2(m));
@@ -565,8 +577,10 @@ static qf_status run_steps(qf_mca *m, uint64_t count, double t_end, const char *
     m->fusion.single_steps_until = 0;
     m->core.busy = 0;
     qf_mca_measure_pairs(m);
-    if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY)
+    if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST || status == QF_ERR_OUT_OF_MEMORY) {
         restore(m, &drive);
+        qf_mca_readouts_discard(m);
+    }
     return status;
 }
 

@@ -20,6 +20,8 @@
 /* Kinds of automata for the integrator. */
 enum { MCA_FREE = 0, MCA_TOP = 1, MCA_FIXED = 2 };
 
+typedef struct mca_readouts mca_readouts; /* the readout window (mca_readouts.h) */
+
 /* Dynamic scalars; everything a rollback restores besides the arrays. */
 typedef struct mca_scalars {
     double time;
@@ -113,6 +115,7 @@ struct qf_mca {
      * band_rate[k - free_lo]; band_hi = 0 without a band. */
     size_t band_hi;
     double *band_rate;
+    mca_readouts *readouts; /* the readout window, NULL when none is open */
 };
 
 #endif

@@ -11,6 +11,7 @@
 #include "mca_observe.h"
 #include "mca_pair_plastic.h"
 #include "mca_plastic.h"
+#include "mca_readouts.h"
 #include "mca_stress.h"
 #include "mca_top.h"
 
@@ -31,6 +32,13 @@ void qf_mca_fill_observation(const qf_mca *m, qf_observation *o)
         o->normal_stress = m->drive.pressure;
         o->shear_stress = shear;
         o->friction_coefficient = shear / m->drive.pressure;
+        /* With a readout window: its steady means, NaN until a steady part is found. */
+        const qf_mca_readouts *r = qf_mca_readouts_now(m, NULL);
+        if (r != NULL) {
+            o->shear_stress = r->shear_stress;
+            o->friction_coefficient = r->friction_coefficient;
+            o->layer_depth = r->layer_depth;
+        }
     }
     qf_mca_energy e;
     qf_mca_ledger_read(m, &e);

@@ -111,13 +111,14 @@ static qf_status check_sample(const mca_profile *p, const mca_profile_sample *s,
     if (s->y == NULL || s->vx == NULL || s->vy == NULL)
         return qf_message_set(msg, msg_size, QF_ERR_NULL_ARGUMENT,
                               "profile: a sample needs y, vx and vy");
-    if (!isfinite(s->time) || (p->samples > 0 && !(s->time > p->last_time)))
+    int baseline = p->samples > 0 || p->continued;
+    if (!isfinite(s->time) || (baseline && !(s->time > p->last_time)))
         return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                               "profile: sample time %.9g s must be finite and after the "
                               "previous sample's %.9g s",
                               s->time, p->last_time);
     int switching = s->breaks != NULL && s->welds != NULL;
-    if ((s->breaks != NULL) != (s->welds != NULL) || (p->samples > 0 && switching != p->switching))
+    if ((s->breaks != NULL) != (s->welds != NULL) || (baseline && switching != p->switching))
         return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                               "profile: break and weld counters must be given together, in "
                               "every sample of a window or in none");
@@ -126,7 +127,7 @@ static qf_status check_sample(const mca_profile *p, const mca_profile_sample *s,
             return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                                   "profile: height of automaton %zu = %g at t = %.9g s", i,
                                   s->y[i], s->time);
-        if (switching && p->samples > 0 &&
+        if (switching && baseline &&
             (s->breaks[i] < p->last[2 * i] || s->welds[i] < p->last[2 * i + 1]))
             return qf_message_set(msg, msg_size, QF_ERR_INVALID_ARGUMENT,
                                   "profile: the break or weld counter of automaton %zu "
@@ -163,7 +164,7 @@ qf_status qf_mca_profile_add(mca_profile *p, const mca_profile_sample *s, char *
         msd[l->row[i]] += dy * dy;
         if (switching) {
             /* Each event is counted by both of its automata: half a count at each end. */
-            if (p->samples > 0) {
+            if (p->samples > 0 || p->continued) {
                 breaks[b] += 0.5 * (double)(s->breaks[i] - p->last[2 * i]);
                 welds[b] += 0.5 * (double)(s->welds[i] - p->last[2 * i + 1]);
             }
@@ -171,12 +172,36 @@ qf_status qf_mca_profile_add(mca_profile *p, const mca_profile_sample *s, char *
             p->last[2 * i + 1] = s->welds[i];
         }
     }
-    if (p->samples == 0)
+    if (p->samples == 0 && !p->continued)
         p->first_time = s->time;
     p->last_time = s->time;
     p->switching = switching;
     p->samples++;
     return QF_OK;
+}
+
+void qf_mca_profile_continue(mca_profile *p, const mca_profile *prev)
+{
+    memcpy(p->last, prev->last, 2 * (p->layout.n ? p->layout.n : 1) * sizeof *p->last);
+    p->first_time = p->last_time = prev->last_time;
+    p->switching = prev->switching;
+    p->continued = prev->samples > 0 || prev->continued;
+}
+
+void qf_mca_profile_merge(mca_profile *into, const mca_profile *later)
+{
+    const mca_profile_layout *l = &into->layout;
+    size_t sums = S_PER_BIN * l->bins + l->rows;
+    for (size_t k = 0; k < sums; k++)
+        into->sums[k] += later->sums[k];
+    if (into->samples == 0 && !into->continued) {
+        into->first_time = later->first_time;
+        into->continued = later->continued;
+    }
+    memcpy(into->last, later->last, 2 * (l->n ? l->n : 1) * sizeof *into->last);
+    into->samples += later->samples;
+    into->last_time = later->last_time;
+    into->switching = later->switching;
 }
 
 qf_status qf_mca_profile_get(const mca_profile *p, int which, double *out, size_t capacity,
@@ -207,7 +232,7 @@ qf_status qf_mca_profile_get(const mca_profile *p, int which, double *out, size_
     }
     const double *n = bin_sums(p, S_COUNT);
     double span = p->last_time - p->first_time;
-    int rates = p->switching && p->samples > 1;
+    int rates = p->switching && p->samples > (p->continued ? 0u : 1u);
     static const int sum_of[] = {
         [MCA_PROFILE_VELOCITY] = S_VX,          [MCA_PROFILE_MIXING] = S_FOREIGN,
         [MCA_PROFILE_PLASTIC_STRAIN] = S_PLASTIC, [MCA_PROFILE_KINETIC_ENERGY] = S_KINETIC,

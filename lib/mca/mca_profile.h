@@ -70,6 +70,8 @@ typedef struct mca_profile {
     size_t samples;
     double first_time, last_time;
     int switching;        /* counters given (set by the first sample) */
+    int continued;        /* the window follows another (qf_mca_profile_continue): its
+                           * baseline is that window's last sample */
 } mca_profile;
 
 /* Starts a window over `layout` (its arrays are read here and at every sample; they must
@@ -82,6 +84,13 @@ void qf_mca_profile_free(mca_profile *p);
  * that decreased. The first sample's counters are the window's baseline. */
 qf_status qf_mca_profile_add(mca_profile *p, const mca_profile_sample *s, char *msg,
                              size_t msg_size);
+/* Makes the empty window `p` the continuation of `prev` (same layout): its first sample then
+ * counts the events and the time since prev's last sample, so that windows laid end to end
+ * and merged (qf_mca_profile_merge) give the rates of one window over their whole span. */
+void qf_mca_profile_continue(mca_profile *p, const mca_profile *prev);
+/* Adds the window `later` (same layout, following `into`: empty, or continued from it) to
+ * `into`, which then holds the sums over both; an empty `into` takes later's start. */
+void qf_mca_profile_merge(mca_profile *into, const mca_profile *later);
 /* Copies a readout into out[0..capacity): `*count` is set to its length (bins or rows); with
  * `out` NULL only that. QF_ERR_BUFFER_TOO_SMALL, QF_ERR_INVALID_ARGUMENT for an unknown
  * readout. Rates need two samples and the counters, else they are NaN. */

@@ -24,5 +24,6 @@ lib_sources += files(
   'mca_profile.c',
   'mca_layer.c',
   'mca_window.c',
+  'mca_readouts.c',
   'mca_checkpoint.c',
 )
