@@ -18,6 +18,9 @@ const cli_command cli_commands[] = {
 #ifdef QF_CLI_HAVE_MCA
     {"mca", "run the movable-cellular-automata domain", cmd_mca},
 #endif
+#ifdef QF_CLI_HAVE_FRICTION
+    {"friction", "run the MCA friction scene: layer thickness, mu, profiles", cmd_friction},
+#endif
 };
 
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];

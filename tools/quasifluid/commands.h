@@ -36,5 +36,6 @@ int cmd_wear(int argc, char **argv);
 int cmd_engine(int argc, char **argv);
 int cmd_surface(int argc, char **argv);
 int cmd_mca(int argc, char **argv);
+int cmd_friction(int argc, char **argv);
 
 #endif

@@ -3,7 +3,7 @@
 cli_sources = files('main.c', 'commands.c', 'cli_params.c', 'cli_json.c', 'cli_csv.c',
   'cli_svg.c', 'cli_observation.c', 'cmd_chain.c')
 cli_c_args = []
-foreach sub : ['wear', 'engine', 'surface', 'mca']
+foreach sub : ['wear', 'engine', 'surface', 'mca', 'friction']
   if fs.exists('cmd_' + sub + '.c')
     cli_sources += files('cmd_' + sub + '.c')
     cli_c_args += '-DQF_CLI_HAVE_' + sub.to_upper()

@@ -12,7 +12,7 @@ def documented_keys(path, block):
     text = open(path, encoding="utf-8").read()
     m = re.search(rf"<!-- {block} -->(.*?)<!-- /{block} -->", text, re.S)
     assert m, f"{os.path.basename(path)} has no {block} block"
-    return re.findall(r"^- `([a-z_]+)`: (\w+)", m.group(1), re.M)
+    return re.findall(r"^- `([a-z0-9_]+)`: (\w+)", m.group(1), re.M)
 
 
 def check_type(key, kind, value):

@@ -32,6 +32,7 @@ SMALL = {
     "engine": ["crank_steps=360", "profile_points=41"],
     "surface": ["points=64"],
     "mca": ["steps=1"],
+    "friction": ["columns=8", "rows=8", "duration=1e-12"],
 }
 
 def run(*args, cwd=None):

@@ -53,6 +53,7 @@ SIZES = {
     "engine": {"crank_steps": "360", "profile_points": "41"},
     "surface": {"points": "64", "steps": "2"},
     "mca": {"columns": "6", "rows": "6", "steps": "2"},
+    "friction": {"columns": "8", "rows": "8"},
 }
 SHORTEN = ["duration", "ramp_time", "average_time"]  # divided by 100 when they have a default
 ROW = re.compile(r"^  (\S+)\s+(\S+)\s+(\S+)\s+([\[(]\S+, \S+[\])]|\S*\|\S*)?")

@@ -19,3 +19,11 @@ if is_variable('quasifluid_exe') and mca_python.found()
       meson.project_source_root() / 'docs' / 'cli.md'],
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 60)
 endif
+
+# `quasifluid friction`: its --json contract is read from docs/cli.md; SIGINT sent to a child.
+if is_variable('quasifluid_exe') and mca_python.found()
+  test('cli_friction', mca_python,
+    args: [files('test_cli_friction.py'), quasifluid_exe,
+      meson.project_source_root() / 'docs' / 'cli.md'],
+    suite: ['unit', 'mca'], protocol: 'tap', env: test_env, timeout: 120)
+endif

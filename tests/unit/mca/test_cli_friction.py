@@ -1,0 +1,195 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""`quasifluid friction`: the --json contract (keys and types read from docs/cli.md), the
+readouts against the profile they come from, the CSV of observations, no progress line off a
+terminal and one on a terminal, a run without a steady part (nulls and the reason on stderr),
+bad input, and SIGINT sent to a running child (status 130, the JSON of what it had).
+
+Usage: test_cli_friction.py QUASIFLUID DOCS_CLI_MD   (output: TAP)
+"""
+import csv
+import json
+import math
+import os
+import pty
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cli"))
+import contract  # noqa: E402
+from contract import check_type  # noqa: E402
+from tap import case, run_cases  # noqa: E402
+
+QF, CLI_MD = (os.path.abspath(p) for p in sys.argv[1:3])
+# A small scene that slips at once and settles within a few thousand steps (16 x 16 automata,
+# V0 = 100 m/s, plasticity and pair switching, an absorbing band).
+SCENE = ["columns=16", "rows=16", "ramp_time=2e-12", "velocity_noise=1", "seed=3",
+         "velocity=100", "absorbing_rows=4", "plasticity=radial_return", "pair_switching=1",
+         "sample_every=10"]
+STEADY = SCENE + ["duration=6e-11"]
+KEYS = contract.documented_keys(CLI_MD, "friction-keys")
+PROFILE_KEYS = contract.documented_keys(CLI_MD, "friction-profile-keys")
+
+
+def run(*args, **kw):
+    return subprocess.run([QF, "friction", *args], capture_output=True, text=True, timeout=60,
+                          **kw)
+
+
+def check_object(obj, keys):
+    assert list(obj) == [k for k, _ in keys], (list(obj), keys)
+    for key, kind in keys:
+        check_type(key, kind, obj[key])
+
+
+def steady():
+    """The steady run's JSON and its CSV rows (one run for the cases that read them)."""
+    if not hasattr(steady, "obj"):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "obs.csv")
+            r = run("--json", "--csv=" + path, *STEADY)
+            assert r.returncode == 0, r.stderr
+            assert r.stderr == "", r.stderr  # no progress line off a terminal
+            steady.obj = json.loads(r.stdout)
+            steady.rows = list(csv.DictReader(open(path)))
+    return steady.obj
+
+
+@case
+def json_keys_are_the_documented_ones():
+    obj = steady()
+    check_object(obj, KEYS)
+    assert obj["profile"], obj
+    for point in obj["profile"]:
+        check_object(point, PROFILE_KEYS)
+    assert len(obj["profile"]) == 16
+
+
+@case
+def readouts_are_those_of_the_run():
+    obj = steady()
+    assert obj["simulated_time"] == 6e-11
+    assert obj["automata"] == 256
+    assert obj["steps"] > 0 and obj["automaton_steps_per_second"] > 0
+    assert 0 < obj["steady_from"] < obj["simulated_time"]
+    assert obj["friction_coefficient_error"] > 0
+    assert obj["breaks"] > 0 and obj["welds"] > 0
+    # eq. (1) at the defaults' viscosity and ultimate strength, V0 = 100 m/s
+    assert abs(obj["eq1_layer_depth"] / (0.41 * 100 / 552e6) - 1) < 1e-12, obj
+    # the thicknesses are those of the printed velocity profile (linear between bins)
+    prof = obj["profile"]
+    depth = [p["depth"] for p in prof]
+    pitch = depth[0] - depth[1]
+    assert abs(pitch / (2.5e-9 * math.sqrt(3) / 2) - 1) < 1e-12
+    u = [p["velocity"] / 100.0 for p in prof]
+    integral = 0.0
+    for k in range(15):
+        a, b = u[k], u[k + 1]
+        integral += pitch * ((a + b) / 2 - (a * a + a * b + b * b) / 3)
+    assert abs(6 * integral / obj["layer_depth_integral"] - 1) < 1e-9, (6 * integral, obj)
+    lo = next(k for k in range(16) if u[k] >= 0.1)
+    hi = next(k for k in range(15, -1, -1) if u[k] <= 0.9)
+    ylo = (lo - 1 + (0.1 - u[lo - 1]) / (u[lo] - u[lo - 1])) * pitch
+    yhi = (hi + (0.9 - u[hi]) / (u[hi + 1] - u[hi])) * pitch
+    assert abs((yhi - ylo) / obj["layer_depth"] - 1) < 1e-9, (yhi - ylo, obj["layer_depth"])
+    # the layer lies inside the domain; the base does not move
+    assert 0 < obj["layer_depth"] < 15 * pitch
+    assert abs(prof[0]["velocity"]) < 0.1
+
+
+@case
+def observations_as_csv():
+    obj = steady()
+    rows = steady.rows
+    assert len(rows) == obj["steps"] // 10, len(rows)
+    assert [float(r["step"]) for r in rows[:2]] == [10, 20]
+    assert math.isnan(float(rows[0]["layer_depth"]))  # no steady window yet
+    last = rows[-1]
+    assert float(last["time"]) <= obj["simulated_time"]
+    # the last row is the window's steady means as the run had them then
+    assert math.isfinite(float(last["friction_coefficient"])), last
+
+
+@case
+def text_summary_and_progress_on_a_terminal():
+    # stderr a terminal: the progress line (always written once at the end)
+    master, slave = pty.openpty()
+    p = subprocess.Popen([QF, "friction", *STEADY], stdout=subprocess.PIPE, stderr=slave,
+                         text=True)
+    os.close(slave)
+    out = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        out += chunk
+    summary = p.stdout.read()
+    assert p.wait(timeout=60) == 0
+    os.close(master)
+    assert "friction       mu = " in summary and "layer" in summary, summary
+    text = out.decode()
+    assert "\rfriction: t = " in text and "steps/s" in text and "left, mu = " in text, text
+    assert "h = " in text
+
+
+@case
+def no_steady_part_is_null_with_its_reason():
+    r = run("--json", *SCENE, "duration=3e-12")
+    assert r.returncode == 0, (r.returncode, r.stderr)
+    assert "no steady readouts" in r.stderr and "samples" in r.stderr, r.stderr
+    obj = json.loads(r.stdout)
+    check_object(obj, KEYS)
+    for key in ("layer_depth", "layer_depth_integral", "friction_coefficient",
+                "friction_coefficient_error", "shear_stress", "steady_from"):
+        assert obj[key] is None, (key, obj[key])
+    assert all(p["velocity"] is None for p in obj["profile"])
+
+
+@case
+def bad_input_is_refused():
+    for args, words in ((["preset=bogus"], "fig2 and soft"),
+                        (["sample_every=0"], "sample_every"),
+                        (["duration=-1"], "duration"),
+                        (["boundary=periodic"], "boundary"),
+                        (["columns=-3"], "columns"),
+                        (["no_such=1"], "no_such"),
+                        (["dt=1e-300"], "max_steps"),
+                        (["youngs_modulus=1e24"], "youngs_modulus"),
+                        (["preset=soft", "columns=8"], "preset = soft")):
+        r = run(*args)
+        assert r.returncode == 2, (args, r.returncode, r.stderr)
+        assert words in r.stderr and r.stdout == "", (args, r.stderr)
+
+
+@case
+def sigint_stops_cleanly_and_writes_what_it_has():
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "obs.csv")
+        p = subprocess.Popen([QF, "friction", "--json", "--csv=" + path, *SCENE,
+                              "duration=1e-6"], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+        # wait for the run to be under way (the CSV has rows), then interrupt it
+        deadline = time.time() + 30
+        while time.time() < deadline:
+            if os.path.exists(path) and os.path.getsize(path) > 2000:
+                break
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=60)
+        rows = list(csv.DictReader(open(path)))
+    assert p.returncode == 130, (p.returncode, err)
+    assert "interrupted at t = " in err, err
+    obj = json.loads(out)
+    check_object(obj, KEYS)
+    assert 0 < obj["simulated_time"] < 1e-6
+    assert obj["steps"] > 0 and rows
+    assert float(rows[-1]["step"]) <= obj["steps"]
+
+
+run_cases()

@@ -1,0 +1,381 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * `quasifluid friction [preset=fig2|soft] [duration=SECONDS] [name=value ...]`: the friction
+ * scene of the MCA domain run over `duration` of simulated time with a readout window, then
+ * the steady readouts: layer thicknesses, friction coefficient with its block error, shear
+ * stress, the profiles across the layer. On a terminal a progress line on stderr; --csv=PATH
+ * writes the observations; Ctrl-C stops after the current sample and writes what there is.
+ *
+ * The command's own names are the rows of `extras` (an enum index each): a new one is a row
+ * there and its parse in parse_run.
+ */
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli_csv.h"
+#include "cli_json.h"
+#include "cli_params.h"
+#include "commands.h"
+#include "quasifluid/qf_mca.h"
+
+CLI_MODEL_DEFINE(friction_model, mca);
+
+/* Exit status of a run stopped by SIGINT (128 + the signal, as a shell reports it). */
+#define EXIT_INTERRUPTED 130
+/* Samples of the readout window when sample_every is automatic, and the fewest steps
+ * between two. */
+#define AUTO_SAMPLES 2000
+/* Seconds of wall time between two progress lines. */
+#define PROGRESS_INTERVAL 0.5
+
+static const char synopsis[] =
+    "Runs the friction scene of the movable-cellular-automata domain (boundary=friction: a\n"
+    "rigid top driven at `velocity` under `pressure`, an upper and a lower body, a fixed\n"
+    "base) over `duration` seconds of simulated time, sampling the domain every\n"
+    "`sample_every` steps, and prints the steady readouts: the start of the steady state\n"
+    "(MSER-5 on the friction coefficient after the velocity ramp), the friction coefficient\n"
+    "and shear stress averaged from there with their block-averaged errors, the thickness of\n"
+    "the sheared layer (between 0.1 and 0.9 of V0, and 6 Int u(1-u) dy) against eq. (1)'s\n"
+    "eta V0/sigma_0, and the profiles across the layer. `preset` is applied before every\n"
+    "other name, wherever it stands. On a terminal a progress line goes to stderr; --csv=PATH\n"
+    "writes the observations; Ctrl-C stops the run and writes what it has (exit status 130).\n"
+    "Readouts a run cannot give (no steady part yet) are NaN (null in JSON), and the reason\n"
+    "is printed on stderr.";
+
+enum { EXTRA_PRESET, EXTRA_DURATION, EXTRA_SAMPLE_EVERY, EXTRA_MAX_STEPS, EXTRA_COUNT };
+
+/* Steps a run may take unless max_steps says otherwise: a guard against a time step made tiny
+ * by a typo (a run of 10^9 steps of 2 500 automata takes hours). */
+#define DEFAULT_MAX_STEPS UINT64_C(1000000000)
+
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int signal_number)
+{
+    (void)signal_number;
+    interrupted = 1;
+}
+
+static double seconds(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* What the observer keeps between its calls. */
+typedef struct run_state {
+    qf_mca *mca;
+    cli_csv csv;
+    int csv_open;
+    uint64_t rows;
+    int progress;   /* stderr is a terminal */
+    double start_wall, next_progress, end_time, start_time;
+    uint64_t start_step;
+} run_state;
+
+static void print_progress(run_state *rs, const qf_observation *obs, int last)
+{
+    qf_mca_readouts r = {.struct_size = sizeof r};
+    qf_mca_readouts_get(rs->mca, &r);
+    double wall = seconds() - rs->start_wall;
+    double done = (obs->time - rs->start_time) / (rs->end_time - rs->start_time);
+    double left = done > 0 ? wall * (1.0 - done) / done : NAN;
+    double rate = wall > 0 ? (double)(obs->step - rs->start_step) / wall : NAN;
+    double mu = r.steady ? r.friction_coefficient : r.current_friction_coefficient;
+    fprintf(stderr, "\rfriction: t = %.4g of %.4g ns, %.3g steps/s, %.0f s left, mu = %.4g%s, "
+            "h = %.3g nm   %s",
+            obs->time * 1e9, rs->end_time * 1e9, rate, left, mu, r.steady ? "" : " (now)",
+            r.layer_depth * 1e9, last ? "\n" : "");
+    fflush(stderr);
+}
+
+static int observe(const qf_observation *obs, void *user)
+{
+    run_state *rs = user;
+    if (rs->csv_open) {
+        cli_csv_observation_row(&rs->csv, obs);
+        rs->rows++;
+    }
+    if (rs->progress && seconds() >= rs->next_progress) {
+        print_progress(rs, obs, 0);
+        rs->next_progress = seconds() + PROGRESS_INTERVAL;
+    }
+    return interrupted ? 1 : 0; /* > 0: the stepping call stops cleanly */
+}
+
+/* The preset, before cli_parse applies the other names: 0 or CLI_EXIT_USAGE; *preset is its
+ * name (NULL without one). */
+static int apply_preset(qf_mca_config *cfg, int argc, char **argv, const char **preset)
+{
+    *preset = NULL;
+    for (int k = 1; k < argc; k++) {
+        if (strncmp(argv[k], "preset=", 7) != 0)
+            continue;
+        const char *name = argv[k] + 7;
+        *preset = name;
+        if (strcmp(name, "none") != 0 && qf_mca_config_set_preset(cfg, name) != QF_OK) {
+            cli_error("friction", "%s", qf_mca_config_last_error(cfg));
+            return CLI_EXIT_USAGE;
+        }
+    }
+    return 0;
+}
+
+typedef struct run_plan {
+    double duration;
+    uint64_t every, max_steps;
+} run_plan;
+
+/* The command's own names after cli_parse, for a domain of time step dt; 0 or
+ * CLI_EXIT_USAGE. */
+static int parse_run(const cli_extra *extras, double dt, run_plan *plan)
+{
+    plan->duration = 2e-9;
+    if (cli_parse_real("friction", &extras[EXTRA_DURATION], 1e-15, 1.0, &plan->duration))
+        return CLI_EXIT_USAGE;
+    plan->max_steps = DEFAULT_MAX_STEPS;
+    if (cli_parse_uint("friction", &extras[EXTRA_MAX_STEPS], 1, QF_MAX_STEPS_PER_CALL,
+                       &plan->max_steps))
+        return CLI_EXIT_USAGE;
+    double steps = ceil(plan->duration / dt);
+    if (!(steps <= (double)plan->max_steps)) {
+        cli_error("friction", "duration = %g s needs %.3g steps of dt = %g s (the step follows "
+                  "from diameter, density, youngs_modulus, poisson_ratio and viscosity, or "
+                  "is dt): more than max_steps = %llu (at most 2^42 = %llu)", plan->duration,
+                  steps, dt, (unsigned long long)plan->max_steps, QF_MAX_STEPS_PER_CALL);
+        return CLI_EXIT_USAGE;
+    }
+    plan->every = steps > AUTO_SAMPLES ? (uint64_t)floor(steps / AUTO_SAMPLES) : 1;
+    if (cli_parse_uint("friction", &extras[EXTRA_SAMPLE_EVERY], 1, UINT64_C(1000000000),
+                       &plan->every))
+        return CLI_EXIT_USAGE;
+    return 0;
+}
+
+typedef struct outcome {
+    qf_observation obs;
+    qf_mca_readouts r;
+    qf_mca_stats stats;
+    double rate; /* automaton-steps per second of wall time */
+    size_t bins;
+    double *profile[6]; /* depth, velocity, mixing, plastic strain, break rate, weld rate */
+} outcome;
+
+static const int profile_kind[6] = {QF_MCA_PROFILE_DEPTH,          QF_MCA_PROFILE_VELOCITY,
+                                    QF_MCA_PROFILE_MIXING,         QF_MCA_PROFILE_PLASTIC_STRAIN,
+                                    QF_MCA_PROFILE_BREAK_RATE,     QF_MCA_PROFILE_WELD_RATE};
+static const char *const profile_key[6] = {"depth",          "velocity",   "mixing",
+                                           "plastic_strain", "break_rate", "weld_rate"};
+
+static void outcome_free(outcome *o)
+{
+    for (int k = 0; k < 6; k++)
+        free(o->profile[k]);
+}
+
+static qf_status gather(qf_mca *m, outcome *o)
+{
+    o->r.struct_size = sizeof o->r;
+    o->stats.struct_size = sizeof o->stats;
+    o->obs.struct_size = sizeof o->obs;
+    qf_status st = qf_mca_readouts_get(m, &o->r);
+    if (st == QF_OK)
+        st = qf_mca_observe(m, &o->obs);
+    if (st == QF_OK)
+        st = qf_mca_stats_get(m, &o->stats);
+    if (st == QF_OK)
+        st = qf_mca_profile_copy(m, QF_MCA_PROFILE_DEPTH, NULL, 0, &o->bins);
+    for (int k = 0; st == QF_OK && k < 6; k++) {
+        o->profile[k] = malloc(o->bins * sizeof(double));
+        st = o->profile[k] ? qf_mca_profile_copy(m, profile_kind[k], o->profile[k], o->bins,
+                                                 &o->bins)
+                           : QF_ERR_OUT_OF_MEMORY;
+    }
+    return st;
+}
+
+static void write_json(const outcome *o)
+{
+    const qf_mca_readouts *r = &o->r;
+    cli_json j;
+    cli_json_init(&j, stdout);
+    cli_json_begin_object(&j, NULL);
+    cli_json_number(&j, "layer_depth", r->layer_depth);
+    cli_json_number(&j, "layer_depth_integral", r->layer_depth_integral);
+    cli_json_number(&j, "eq1_layer_depth", r->eq1_layer_depth);
+    cli_json_number(&j, "friction_coefficient", r->friction_coefficient);
+    cli_json_number(&j, "friction_coefficient_error", r->friction_coefficient_error);
+    cli_json_number(&j, "shear_stress", r->shear_stress);
+    cli_json_number(&j, "steady_from", r->steady_from);
+    cli_json_number(&j, "simulated_time", o->obs.time);
+    cli_json_uint(&j, "steps", o->stats.steps);
+    cli_json_uint(&j, "automata", o->stats.automata);
+    cli_json_number(&j, "automaton_steps_per_second", o->rate);
+    cli_json_uint(&j, "breaks", o->stats.pair_breaks);
+    cli_json_uint(&j, "welds", o->stats.pair_welds);
+    cli_json_begin_array(&j, "profile");
+    for (size_t b = 0; b < o->bins; b++) {
+        cli_json_begin_object(&j, NULL);
+        for (int k = 0; k < 6; k++)
+            cli_json_number(&j, profile_key[k], o->profile[k][b]);
+        cli_json_end_object(&j);
+    }
+    cli_json_end_array(&j);
+    cli_json_end_object(&j);
+}
+
+static void print_summary(const outcome *o, const char *csv_path, uint64_t rows)
+{
+    const qf_mca_readouts *r = &o->r;
+    printf("quasifluid friction: %llu automata, %llu steps to t = %.6g s (%.3g automaton-steps/s)\n",
+           (unsigned long long)o->stats.automata, (unsigned long long)o->stats.steps,
+           o->obs.time, o->rate);
+    printf("  steady from    %.6g s (%llu samples of %llu, every %llu steps)\n", r->steady_from,
+           (unsigned long long)r->steady_samples, (unsigned long long)r->samples,
+           (unsigned long long)r->every_n_steps);
+    printf("  friction       mu = %.5g +- %.2g%s, shear stress %.5g Pa\n",
+           r->friction_coefficient, r->friction_coefficient_error,
+           r->error_settled ? "" : " (error not settled: a lower bound)", r->shear_stress);
+    printf("  layer          %.4g m (0.1-0.9 V0), %.4g m (6 Int u(1-u) dy); eq. (1): %.4g m\n",
+           r->layer_depth, r->layer_depth_integral, r->eq1_layer_depth);
+    printf("  pairs          %llu breaks, %llu welds since the start\n",
+           (unsigned long long)o->stats.pair_breaks, (unsigned long long)o->stats.pair_welds);
+    printf("  %10s %12s %8s %10s\n", "depth (m)", "v_x (m/s)", "mixing", "eps_p");
+    for (size_t b = o->bins; b-- > 0;)
+        printf("  %10.4g %12.5g %8.3g %10.3g\n", o->profile[0][b], o->profile[1][b],
+               o->profile[2][b], o->profile[3][b]);
+    if (csv_path)
+        printf("  wrote %s (%llu observations)\n", csv_path, (unsigned long long)rows);
+}
+
+int cmd_friction(int argc, char **argv)
+{
+    cli_extra extras[EXTRA_COUNT] = {
+        [EXTRA_PRESET] = {"preset", "", "none", "fig2|soft|none: the named scene, applied "
+                          "before the other names", NULL},
+        [EXTRA_DURATION] = {"duration", "s", "2e-9", "simulated time of the run", NULL},
+        [EXTRA_SAMPLE_EVERY] = {"sample_every", "1", "auto",
+                                "steps between two samples of the readout window and two "
+                                "observations (auto: about 2000 in the run)", NULL},
+        [EXTRA_MAX_STEPS] = {"max_steps", "1", "1e9", "a run that needs more steps is refused "
+                             "before it starts (at most 2^42)", NULL},
+    };
+    cli_spec spec = {"friction", synopsis, &friction_model, extras, EXTRA_COUNT, NULL, NULL, 0};
+    qf_mca_config cfg;
+    qf_mca_config_init(&cfg);
+    const char *preset = NULL;
+    if (apply_preset(&cfg, argc, argv, &preset) != 0)
+        return CLI_EXIT_USAGE;
+    cli_options opt;
+    int r = cli_parse(&spec, &cfg, argc, argv, &opt);
+    if (r != 0)
+        return r;
+    if (cli_handle_help(&spec, &opt))
+        return CLI_EXIT_OK;
+    if (opt.svg_path) {
+        cli_error("friction", "the friction command writes no SVG file");
+        return CLI_EXIT_USAGE;
+    }
+    if (opt.json && opt.csv_path && strcmp(opt.csv_path, "-") == 0) {
+        cli_error("friction", "--json and --csv=- would both write to stdout: give --csv a file");
+        return CLI_EXIT_USAGE;
+    }
+    if (cfg.boundary != QF_MCA_BOUNDARY_FRICTION) {
+        cli_error("friction", "boundary = periodic has no sliding interface: the friction "
+                  "command needs boundary = friction");
+        return CLI_EXIT_USAGE;
+    }
+    if (qf_mca_config_validate(&cfg) != QF_OK) {
+        if (preset) /* the preset's values and the line's together */
+            cli_error("friction", "with preset = %s: %s", preset, qf_mca_config_last_error(&cfg));
+        else
+            cli_error("friction", "%s", qf_mca_config_last_error(&cfg));
+        return CLI_EXIT_USAGE;
+    }
+    char message[QF_ERROR_MESSAGE_SIZE] = "";
+    run_state rs;
+    memset(&rs, 0, sizeof rs);
+    if (qf_mca_create(&cfg, &rs.mca, message, sizeof message) != QF_OK) {
+        cli_error("friction", "%s", message);
+        return CLI_EXIT_RUNTIME;
+    }
+    qf_mca *m = rs.mca;
+    run_plan plan;
+    qf_mca_stats stats = {.struct_size = sizeof stats};
+    qf_mca_stats_get(m, &stats);
+    if (parse_run(extras, stats.dt, &plan) != 0) {
+        qf_mca_destroy(m);
+        return CLI_EXIT_USAGE;
+    }
+    if (opt.csv_path) {
+        if (cli_csv_open(&rs.csv, "friction", opt.csv_path) != 0) {
+            qf_mca_destroy(m);
+            return CLI_EXIT_RUNTIME;
+        }
+        rs.csv_open = 1;
+        cli_csv_observation_header(&rs.csv);
+    }
+    rs.progress = isatty(STDERR_FILENO) && !opt.quiet;
+    rs.start_wall = seconds();
+    rs.next_progress = rs.start_wall + PROGRESS_INTERVAL;
+    rs.end_time = plan.duration;
+    qf_mca_readouts_start(m, plan.every);
+    qf_mca_set_observer(m, observe, &rs, plan.every);
+    struct sigaction action, previous;
+    memset(&action, 0, sizeof action);
+    action.sa_handler = on_sigint;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous);
+    qf_status status = qf_mca_advance(m, plan.duration);
+    sigaction(SIGINT, &previous, NULL);
+    double wall = seconds() - rs.start_wall;
+    int exit_status = CLI_EXIT_OK;
+    if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST) {
+        /* What the scene was loaded with: the usual cause of a blow-up or a lost automaton. */
+        cli_error("friction", "%s (load: pressure = %g Pa, velocity = %g m/s, top_mass_factor = "
+                  "%g)", qf_mca_last_error(m), cfg.pressure, cfg.velocity, cfg.top_mass_factor);
+        exit_status = CLI_EXIT_RUNTIME;
+    } else if (status != QF_OK && status != QF_STOPPED) {
+        cli_error("friction", "%s", qf_mca_last_error(m));
+        exit_status = CLI_EXIT_RUNTIME;
+    }
+    outcome out;
+    memset(&out, 0, sizeof out);
+    qf_status read = gather(m, &out);
+    if (read == QF_OK && !isfinite(out.r.eq1_layer_depth)) {
+        cli_error("friction", "eq. (1)'s eta V0/sigma_0 = %g m is not finite (viscosity = %g "
+                  "Pa*s, velocity = %g m/s, ultimate_strength = %g Pa)", out.r.eq1_layer_depth,
+                  cfg.viscosity, cfg.velocity, cfg.ultimate_strength);
+        exit_status = CLI_EXIT_RUNTIME;
+    } else if (read != QF_OK) {
+        cli_error("friction", "reading the readouts: %s", qf_mca_last_error(m));
+        exit_status = CLI_EXIT_RUNTIME;
+    } else if (exit_status == CLI_EXIT_OK) { /* a failed run restored its start: no output */
+        out.rate = wall > 0 ? (double)out.stats.automata * (double)out.stats.steps / wall : NAN;
+        if (rs.progress)
+            print_progress(&rs, &out.obs, 1);
+        if (opt.json)
+            write_json(&out);
+        else if (!opt.quiet)
+            print_summary(&out, opt.csv_path, rs.rows);
+        if (status == QF_STOPPED)
+            cli_error("friction", "interrupted at t = %.6g s of %.6g s: the readouts are those "
+                      "of the samples so far", out.obs.time, plan.duration);
+        /* Not a failure of the run: the missing readouts are null (NaN) and this says why. */
+        if (!out.r.steady || isnan(out.r.layer_depth))
+            cli_error("friction", "no steady readouts: %s", out.r.reason);
+    }
+    if (status == QF_STOPPED && exit_status != CLI_EXIT_USAGE)
+        exit_status = EXIT_INTERRUPTED;
+    if (rs.csv_open && cli_csv_close(&rs.csv, "friction", opt.csv_path) != 0)
+        exit_status = CLI_EXIT_RUNTIME;
+    outcome_free(&out);
+    qf_mca_destroy(m);
+    return exit_status;
+}
