@@ -28,7 +28,7 @@ python_env = environment(sanitizer_env + {
 
 foreach t : ['test_loader', 'test_api', 'test_errors', 'test_params', 'test_chain',
              'test_callbacks', 'test_interrupt', 'test_arrays', 'test_hash', 'test_leak',
-             'test_wear', 'test_surface', 'test_mca', 'test_checkpoint']
+             'test_wear', 'test_surface', 'test_mca', 'test_mca_readouts', 'test_checkpoint']
   test(t, py3_test,
     args: [files('run_pytest.py'), python_tests_dir / t + '.py'],
     env: python_env, suite: 'python',

@@ -16,7 +16,7 @@ from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
 from ._structs import (ChainLayer, ChainStats, EnginePoint, EngineResult, MCAEnergy,
-                       MCALoadState, MCAStats, Observation, SurfaceFit, SurfaceStats,
+                       MCALoadState, MCAReadouts, MCAStats, Observation, SurfaceFit, SurfaceStats,
                        WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
@@ -39,7 +39,7 @@ __all__ = [
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
     "WearEstimator", "WearEstimate", "WearMCResult", "EnginePoint", "EngineResult",
     "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats", "SurfaceFit",
-    "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAStats", "MeanStress",
+    "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAReadouts", "MCAStats", "MeanStress",
     "PairStates", "StableDt",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]

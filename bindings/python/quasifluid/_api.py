@@ -166,6 +166,11 @@ _MCA = {
     "qf_mca_load_increment": (status, [c_void_p, c_int, c_double]),
     "qf_mca_load_state_get": (status, [c_void_p, POINTER(s.MCALoadStateStruct)]),
     "qf_mca_load_state_size": (c_size_t, []),
+    "qf_mca_readouts_start": (status, [c_void_p, c_uint64]),
+    "qf_mca_readouts_stop": (status, [c_void_p]),
+    "qf_mca_readouts_get": (status, [c_void_p, POINTER(s.MCAReadoutsStruct)]),
+    "qf_mca_readouts_size": (c_size_t, []),
+    "qf_mca_profile_copy": (status, [c_void_p, c_int, _DOUBLE_P, c_size_t, _SIZE_P]),
 }
 
 #: name -> (restype, argtypes) for every function the package may call.

@@ -26,11 +26,13 @@ def _structure(name, rows, doc):
                                              "ROWS": tuple(rows)})
 
 
-def _record(name, rows, doc):
-    """A frozen dataclass with one field per row (struct_size left out)."""
+def _record(name, rows, doc, text_rows=()):
+    """A frozen dataclass with one field per row (struct_size left out), then one str field
+    per text row (name, unit, doc: a char array of the struct)."""
     py_types = {c_uint64: int, c_int64: int, c_double: float, c_int: int, c_size_t: int}
+    rows = list(rows) + [(r[0], str, r[1], r[2]) for r in text_rows]
     cls = dataclasses.make_dataclass(
-        name, [(r[0], py_types[r[1]]) for r in rows], frozen=True)
+        name, [(r[0], py_types.get(r[1], r[1])) for r in rows], frozen=True)
     lines = [doc, "", "Fields (SI units; NaN where the model cannot know a value):", ""]
     lines += ["- ``%s`` [%s]: %s" % (r[0], r[2], r[3]) for r in rows]
     cls.__doc__ = "\n".join(lines)
@@ -39,8 +41,10 @@ def _record(name, rows, doc):
 
 
 def record_from(record_cls, struct):
-    """Copies a ctypes struct into its frozen record."""
-    return record_cls(*[getattr(struct, f.name) for f in dataclasses.fields(record_cls)])
+    """Copies a ctypes struct into its frozen record (char arrays decoded as UTF-8)."""
+    values = [getattr(struct, f.name) for f in dataclasses.fields(record_cls)]
+    return record_cls(*[v.decode("utf-8", "replace") if isinstance(v, bytes) else v
+                        for v in values])
 
 
 # -- qf_param_info -------------------------------------------------------------------------
@@ -314,6 +318,41 @@ MCALoadState = _record("MCALoadState", MCA_LOAD_STATE_ROWS,
                        "Homogenised state of a periodic MCA block under quasi-static loading "
                        "(qf_mca_load_state).")
 
+MCA_READOUTS_ROWS = [
+    ("every_n_steps", c_uint64, "1", "sampling interval in steps; 0 = no window"),
+    ("samples", c_uint64, "1", "samples taken"),
+    ("steady_samples", c_uint64, "1", "samples of the steady part"),
+    ("window_start", c_double, "s", "time of the first sample"),
+    ("window_end", c_double, "s", "time of the last sample"),
+    ("steady", c_int64, "1", "1: a steady part was found"),
+    ("steady_from", c_double, "s", "time at which the steady part starts (MSER-5)"),
+    ("profile_from", c_double, "s", "time from which the profiles are averaged"),
+    ("friction_coefficient", c_double, "1", "steady mean of shear_stress/normal_stress"),
+    ("friction_coefficient_error", c_double, "1", "its standard error by block averaging"),
+    ("error_settled", c_int64, "1", "1: the block error reached its plateau (else a lower "
+     "bound)"),
+    ("shear_stress", c_double, "Pa", "steady mean shear stress transmitted to the top"),
+    ("shear_stress_error", c_double, "Pa", "its standard error by block averaging"),
+    ("normal_stress", c_double, "Pa", "steady mean normal stress"),
+    ("sliding_velocity", c_double, "m/s", "steady mean sliding velocity V0"),
+    ("layer_depth", c_double, "m", "thickness between the 0.1 V0 and 0.9 V0 heights"),
+    ("layer_depth_integral", c_double, "m", "integral thickness 6 Int u(1 - u) dy"),
+    ("layer_lower", c_double, "m", "height of the 0.1 V0 crossing above the base row"),
+    ("layer_upper", c_double, "m", "height of the 0.9 V0 crossing"),
+    ("eq1_layer_depth", c_double, "m", "eta V0 / sigma_0 of eq. (1)"),
+    ("break_rate", c_double, "1/s", "pair breaks per second in the profiles' window"),
+    ("weld_rate", c_double, "1/s", "pair welds per second in the profiles' window"),
+    ("current_friction_coefficient", c_double, "1", "friction coefficient of the last sample"),
+]
+MCAReadoutsStruct = type("MCAReadoutsStruct", (ctypes.Structure,), {
+    "_fields_": [("struct_size", c_size_t)] + [(r[0], r[1]) for r in MCA_READOUTS_ROWS] +
+                [("reason", ctypes.c_char * ERROR_MESSAGE_SIZE)],
+    "__doc__": "qf_mca_readouts", "ROWS": tuple(MCA_READOUTS_ROWS)})
+MCAReadouts = _record("MCAReadouts", MCA_READOUTS_ROWS,
+                      "Steady readouts of an MCA friction domain's readout window "
+                      "(qf_mca_readouts).",
+                      [("reason", "", "why values are NaN; empty when none is")])
+
 # -- callback types (int fn(T *, void *user)) ----------------------------------------------
 DRIVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(DriveStruct), c_void_p)
 OBSERVE_FN = ctypes.CFUNCTYPE(c_int, ctypes.POINTER(ObservationStruct), c_void_p)
@@ -332,6 +371,7 @@ STRUCT_MIRRORS = {
     "qf_wear_engine_result_size": EngineResultStruct,
     "qf_mca_stats_size": MCAStatsStruct,
     "qf_mca_load_state_size": MCALoadStateStruct,
+    "qf_mca_readouts_size": MCAReadoutsStruct,
 }
 #: Typed NULL function pointers (a CFUNCTYPE argument does not accept None).
 NULL_DRIVE_FN = DRIVE_FN()

@@ -9,7 +9,7 @@ from . import _arrays
 from . import _params
 from . import _structs as s
 from . import errors
-from ._handle import SteppingHandle, check_real
+from ._handle import SteppingHandle, check_count, check_real
 from ._lib import api
 
 #: Stability limits of velocity Verlet, s: elastic 2/omega_max and viscous 0.25 rho d^2/eta
@@ -18,6 +18,9 @@ StableDt = collections.namedtuple("StableDt", "elastic viscous")
 PairStates = collections.namedtuple("PairStates", "i j sigma_n tau u_t")
 #: Block-averaged homogenised stress over the mobile automata, Pa
 MeanStress = collections.namedtuple("MeanStress", "sxx syy sxy")
+#: The profiles of the readout window (qf_mca_profile_kind), by name
+PROFILES = {"depth": 0, "velocity": 1, "mixing": 2, "plastic_strain": 3, "kinetic_energy": 4,
+            "break_rate": 5, "weld_rate": 6, "occupancy": 7, "row_displacement": 8}
 #: qf_mca_body values of body_ids(), by name
 BODIES = {"top": 0, "upper": 1, "lower": 2, "base": 3}
 
@@ -226,6 +229,50 @@ class MCADomain(SteppingHandle):
     def pair_welds(self, numpy=None):
         """Weld events of each automaton's pairs since creation (pair_switching; else 0)."""
         return self.array("pair_welds", numpy)
+
+    # -- the readout window (friction boundary) ---------------------------------------------
+    def readouts_start(self, every_n_steps):
+        """Opens the readout window: the domain is sampled after every step whose number is a
+        multiple of ``every_n_steps`` (>= 1) as it runs (a window already open is discarded).
+        NotSupportedError for the periodic boundary."""
+        return self._call("readouts_start", check_count("readouts_start: every_n_steps",
+                                                        every_n_steps))
+
+    def readouts_stop(self):
+        """Closes the readout window."""
+        return self._call("readouts_stop")
+
+    def readouts(self):
+        """The steady readouts (:class:`quasifluid.MCAReadouts`): the start of the steady
+        state (MSER-5), the friction coefficient and shear stress with their block errors,
+        the two layer thicknesses; NaN where they cannot be had, and ``reason`` says why
+        (empty when nothing is missing)."""
+        struct = s.MCAReadoutsStruct(struct_size=ctypes.sizeof(s.MCAReadoutsStruct))
+        self._call("readouts_get", ctypes.byref(struct))
+        return s.record_from(s.MCAReadouts, struct)
+
+    def profile(self, name, numpy=None):
+        """A profile of the readout window's steady part (see :data:`PROFILES`): one value per
+        bin one row high from the base up (``row_displacement``: per initial row); NaN
+        without a steady part, except ``depth``. numpy as for :meth:`array`."""
+        try:
+            which = PROFILES[name]
+        except KeyError:
+            raise errors.error_for(-1, "unknown mca profile %r (one of %s)"
+                                   % (name, ", ".join(PROFILES))) from None
+        handle = self._handle()
+        count = ctypes.c_size_t()
+        self._check(api.qf_mca_profile_copy(handle, which, None, 0, ctypes.byref(count)))
+
+        def fill(pointer, capacity):
+            self._check(api.qf_mca_profile_copy(handle, which, pointer, capacity,
+                                                ctypes.byref(count)))
+
+        return _arrays.fill_doubles(count.value, fill, numpy)
+
+    def profiles(self, numpy=None):
+        """Every profile of :data:`PROFILES` by name (a dict)."""
+        return {name: self.profile(name, numpy) for name in PROFILES}
 
 
 def set_strength_grade(config, sigma_y2):
