@@ -50,8 +50,9 @@ static const char synopsis[] =
 enum { EXTRA_PRESET, EXTRA_DURATION, EXTRA_SAMPLE_EVERY, EXTRA_MAX_STEPS, EXTRA_COUNT };
 
 /* Steps a run may take unless max_steps says otherwise: a guard against a time step made tiny
- * by a typo (a run of 10^9 steps of 2 500 automata takes hours). */
-#define DEFAULT_MAX_STEPS UINT64_C(1000000000)
+ * by a typo (10^8 steps of 2 500 automata take about an hour; 100 ns of the fig2 scene at
+ * d = 2.5 nm takes 7 10^6). */
+#define DEFAULT_MAX_STEPS UINT64_C(100000000)
 
 static volatile sig_atomic_t interrupted;
 
@@ -263,7 +264,7 @@ int cmd_friction(int argc, char **argv)
         [EXTRA_SAMPLE_EVERY] = {"sample_every", "1", "auto",
                                 "steps between two samples of the readout window and two "
                                 "observations (auto: about 2000 in the run)", NULL},
-        [EXTRA_MAX_STEPS] = {"max_steps", "1", "1e9", "a run that needs more steps is refused "
+        [EXTRA_MAX_STEPS] = {"max_steps", "1", "1e8", "a run that needs more steps is refused "
                              "before it starts (at most 2^42)", NULL},
     };
     cli_spec spec = {"friction", synopsis, &friction_model, extras, EXTRA_COUNT, NULL, NULL, 0};
