@@ -242,7 +242,8 @@ static void print_summary(const outcome *o, const char *csv_path, uint64_t rows)
            (unsigned long long)r->every_n_steps);
     printf("  friction       mu = %.5g +- %.2g%s, shear stress %.5g Pa\n",
            r->friction_coefficient, r->friction_coefficient_error,
-           r->error_settled ? "" : " (error not settled: a lower bound)", r->shear_stress);
+           r->steady && !r->error_settled ? " (error not settled: a lower bound)" : "",
+           r->shear_stress);
     printf("  layer          %.4g m (0.1-0.9 V0), %.4g m (6 Int u(1-u) dy); eq. (1): %.4g m\n",
            r->layer_depth, r->layer_depth_integral, r->eq1_layer_depth);
     printf("  pairs          %llu breaks, %llu welds since the start\n",

@@ -356,6 +356,73 @@ static void test_profile_rates(void **state)
     qf_mca_profile_free(&p);
 }
 
+/* Windows laid end to end (qf_mca_profile_continue) and merged give the readouts of one
+ * window over the same samples: means over all of them, rates over the whole span with no
+ * event lost at the seams. */
+static void test_profile_parts_merge(void **state)
+{
+    (void)state;
+    static block b;
+    mca_profile whole, parts[3], merged;
+    char msg[QF_ERROR_MESSAGE_SIZE] = "";
+    start(&b, &whole);
+    for (int k = 0; k < 3; k++)
+        assert_status(qf_mca_profile_init(&parts[k], &b.layout, msg, sizeof msg), QF_OK, msg);
+    assert_status(qf_mca_profile_init(&merged, &b.layout, msg, sizeof msg), QF_OK, msg);
+    for (int t = 0; t < 9; t++) {
+        /* Samples 0-2 in part 0, 3-5 in part 1, 6-8 in part 2; events in every interval,
+         * the seams included. */
+        int k = t / 3;
+        if (t % 3 == 0 && k > 0)
+            qf_mca_profile_continue(&parts[k], &parts[k - 1]);
+        for (size_t i = 0; i < N; i++) {
+            b.vx[i] = (double)(t + 1) * (double)b.row[i];
+            b.y[i] = b.y0[i] + 0.1 * P * sin((double)(t * (int)i));
+            b.eps[i] = 1e-3 * (double)t;
+        }
+        b.breaks[(size_t)t * C] += 2;
+        b.welds[(size_t)t * C + 1] += 1;
+        mca_profile_sample s = sample_of(&b, 1e-9 * (t + 1), 1);
+        assert_status(qf_mca_profile_add(&whole, &s, msg, sizeof msg), QF_OK, msg);
+        assert_status(qf_mca_profile_add(&parts[k], &s, msg, sizeof msg), QF_OK, msg);
+    }
+    for (int k = 0; k < 3; k++)
+        qf_mca_profile_merge(&merged, &parts[k]);
+    assert_int_equal(merged.samples, 9);
+    assert_close(merged.first_time, whole.first_time, 0, 0);
+    assert_close(merged.last_time, whole.last_time, 0, 0);
+    for (int which = 0; which < MCA_PROFILE_READOUTS; which++) {
+        double a[R], m[R]; /* R bins and R initial rows */
+        get(&whole, which, a, R);
+        get(&merged, which, m, R);
+        for (size_t r = 0; r < R; r++) {
+            if (isnan(a[r])) {
+                assert_true(isnan(m[r]));
+                continue;
+            }
+            assert_close(m[r], a[r], 1e-300, 1e-13);
+        }
+    }
+    /* The later parts alone: their rates start at the seam, the previous part's last sample. */
+    mca_profile tail;
+    assert_status(qf_mca_profile_init(&tail, &b.layout, msg, sizeof msg), QF_OK, msg);
+    qf_mca_profile_merge(&tail, &parts[1]);
+    qf_mca_profile_merge(&tail, &parts[2]);
+    double br[R], total = 0.0;
+    get(&tail, MCA_PROFILE_BREAK_RATE, br, R);
+    for (int r = 0; r < R; r++)
+        total += br[r];
+    /* Samples 3-8, from the seam at sample 2 (3 ns) to 9 ns: one automaton's counter rose by
+     * 2 at each of the 6 samples, each event counting half at each of its automata: 6 breaks
+     * in 6 ns. */
+    assert_close(total, 6.0 / 6e-9, 0, 1e-13);
+    qf_mca_profile_free(&tail);
+    qf_mca_profile_free(&merged);
+    for (int k = 0; k < 3; k++)
+        qf_mca_profile_free(&parts[k]);
+    qf_mca_profile_free(&whole);
+}
+
 static void test_profile_layout_refusals(void **state)
 {
     (void)state;
@@ -455,6 +522,7 @@ int main(void)
         cmocka_unit_test(test_profile_velocity_energy),
         cmocka_unit_test(test_profile_mixing_displacement),
         cmocka_unit_test(test_profile_rates),
+        cmocka_unit_test(test_profile_parts_merge),
         cmocka_unit_test(test_profile_layout_refusals),
         cmocka_unit_test(test_window_of_a_domain),
     };
