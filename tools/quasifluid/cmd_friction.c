@@ -332,6 +332,7 @@ int cmd_friction(int argc, char **argv)
     struct sigaction action, previous;
     memset(&action, 0, sizeof action);
     action.sa_handler = on_sigint;
+    action.sa_flags = SA_RESETHAND; /* a second Ctrl-C ends the program at once */
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &previous);
     qf_status status = qf_mca_advance(m, plan.duration);
