@@ -372,13 +372,14 @@ QF_API qf_status qf_mca_readouts_stop(qf_mca *mca);
 
 /**
  * The steady readouts of the window. The start of the steady state is found on the friction
- * coefficient's series by MSER-5 (it must lie in the series' first half); the means and their
- * block-averaged errors are over the samples from there on, the profiles and the layer
- * thicknesses over the samples from `profile_from` on (the first boundary of the profiles'
- * accumulation at or after the steady start: they are summed in up to 64 consecutive parts
- * of equal length). Every value that cannot be had is NaN and `reason` says why: no window,
- * fewer than 50 samples, no steady part in the first half of the series, a steady part too
- * short for the block error, no layer inside the velocity profile.
+ * coefficient's series from the end of the velocity ramp on, by MSER-5 (it must lie in the
+ * first half of that series); the means and their block-averaged errors are over the samples
+ * from there on, the profiles and the layer thicknesses over the samples from `profile_from`
+ * on (the first boundary of the profiles' accumulation at or after the steady start: they are
+ * summed in up to 64 consecutive parts of equal length). Every value that cannot be had is
+ * NaN and `reason` says why: no window, fewer than 50 samples (after the ramp), no steady
+ * part in the first half of the series, a steady part too short for the block error, no layer
+ * inside the velocity profile.
  */
 typedef struct qf_mca_readouts {
     size_t struct_size;      /**< caller sets sizeof(qf_mca_readouts) */
