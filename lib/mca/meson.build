@@ -24,6 +24,7 @@ lib_sources += files(
   'mca_profile.c',
   'mca_layer.c',
   'mca_window.c',
+  'mca_readouts.c',
   'mca_checkpoint.c',
   'mca_set_state.c',
 )

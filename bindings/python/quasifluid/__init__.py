@@ -16,8 +16,8 @@ from . import errors
 from .errors import ClosedError, Error, Status
 from ._params import Config, Parameter
 from ._structs import (ChainLayer, ChainStats, EnginePoint, EngineResult, MCAEnergy,
-                       MCALoadState, MCAStats, Observation, SurfaceFit, SurfaceStats,
-                       WearAccumulators, WearEstimate, WearMCResult)
+                       MCALoadState, MCAReadouts, MCAStats, Observation, SurfaceFit,
+                       SurfaceStats, WearAccumulators, WearEstimate, WearMCResult)
 from ._callbacks import Drive
 from .chain import Chain, SlidingInterfaces
 from .wear import MeanSquareDisplacement, WearEstimator, WearProfile
@@ -39,7 +39,8 @@ __all__ = [
     "Parameter", "SlidingInterfaces", "Status", "errors", "LIBRARY_PATH", "LIBRARY_VERSION",
     "WearEstimator", "WearAccumulators", "WearEstimate", "WearMCResult", "EnginePoint",
     "EngineResult", "MeanSquareDisplacement", "WearProfile", "Surface", "SurfaceStats",
-    "SurfaceFit", "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAStats", "MeanStress",
+    "SurfaceFit", "SurfaceData", "PSD", "MCADomain", "MCAEnergy", "MCALoadState", "MCAReadouts",
+    "MCAStats", "MeanStress",
     "PairStates", "StableDt",
     "LIBRARY_ABI", "EXPECTED_ABI", "MODELS", "__version__",
 ]
