@@ -4,7 +4,9 @@
  * scene of the MCA domain run over `duration` of simulated time with a readout window, then
  * the steady readouts: layer thicknesses, friction coefficient with its block error, shear
  * stress, the profiles across the layer. On a terminal a progress line on stderr; --csv=PATH
- * writes the observations; Ctrl-C stops after the current sample and writes what there is.
+ * writes the observations; snapshot=PATTERN with snapshot_every=N writes the domain every N
+ * steps as extended XYZ or VTK; Ctrl-C stops after the current sample and writes what
+ * there is.
  *
  * The command's own names are the rows of `extras` (an enum index each): a new one is a row
  * there and its parse in parse_run.
@@ -21,6 +23,7 @@
 #include "cli_json.h"
 #include "cli_params.h"
 #include "commands.h"
+#include "mca_snapshot.h"
 #include "quasifluid/qf_mca.h"
 
 CLI_MODEL_DEFINE(friction_model, mca);
@@ -47,7 +50,15 @@ static const char synopsis[] =
     "Readouts a run cannot give (no steady part yet) are NaN (null in JSON), and the reason\n"
     "is printed on stderr.";
 
-enum { EXTRA_PRESET, EXTRA_DURATION, EXTRA_SAMPLE_EVERY, EXTRA_MAX_STEPS, EXTRA_COUNT };
+enum {
+    EXTRA_PRESET,
+    EXTRA_DURATION,
+    EXTRA_SAMPLE_EVERY,
+    EXTRA_MAX_STEPS,
+    EXTRA_SNAPSHOT,
+    EXTRA_SNAPSHOT_EVERY,
+    EXTRA_COUNT
+};
 
 /* Steps a run may take unless max_steps says otherwise: a guard against a time step made tiny
  * by a typo (10^8 steps of 2 500 automata take about an hour; 100 ns of the fig2 scene at
@@ -78,6 +89,13 @@ typedef struct run_state {
     int progress;   /* stderr is a terminal */
     double start_wall, next_progress, end_time, start_time;
     uint64_t start_step;
+    uint64_t sample_every;    /* steps between two CSV rows (the readout window's samples) */
+    const char *snapshot;     /* file-name pattern of the snapshots, or NULL */
+    int snapshot_vtk;         /* 1: VTK, 0: extended XYZ (from the pattern's extension) */
+    uint64_t snapshot_every;  /* steps between two snapshots */
+    uint64_t snapshots;       /* written so far */
+    int failed;               /* a snapshot could not be written: message holds why */
+    char message[512];
 } run_state;
 
 static void print_progress(run_state *rs, const qf_observation *obs, int last)
@@ -96,9 +114,34 @@ static void print_progress(run_state *rs, const qf_observation *obs, int last)
     fflush(stderr);
 }
 
+/* Writes the snapshot of the domain at `step` (its file name from the pattern); 0, or 1 with
+ * rs->message saying why not. */
+static int write_snapshot(run_state *rs, uint64_t step)
+{
+    char path[4096];
+    if (mca_snapshot_path(rs->snapshot, step, path, sizeof path, rs->message,
+                          sizeof rs->message) != 0)
+        return 1;
+    int failed = rs->snapshot_vtk
+                     ? mca_snapshot_save_vtk(rs->mca, path, rs->message, sizeof rs->message)
+                     : mca_snapshot_save_xyz(rs->mca, path, rs->message, sizeof rs->message);
+    if (failed)
+        return 1;
+    rs->snapshots++;
+    return 0;
+}
+
+/* The observer runs every gcd(sample_every, snapshot_every) steps: a CSV row at the samples,
+ * a snapshot at the multiples of snapshot_every. */
 static int observe(const qf_observation *obs, void *user)
 {
     run_state *rs = user;
+    if (rs->snapshot && obs->step % rs->snapshot_every == 0 && write_snapshot(rs, obs->step)) {
+        rs->failed = 1;
+        return 1; /* stops the run; the command reports the failure */
+    }
+    if (obs->step % rs->sample_every != 0)
+        return interrupted ? 1 : 0;
     if (rs->csv_open) {
         cli_csv_observation_row(&rs->csv, obs);
         rs->rows++;
@@ -131,7 +174,55 @@ static int apply_preset(qf_mca_config *cfg, int argc, char **argv, const char **
 typedef struct run_plan {
     double duration;
     uint64_t every, max_steps;
+    const char *snapshot;    /* pattern, or NULL */
+    int snapshot_vtk;
+    uint64_t snapshot_every; /* 0 without snapshots */
 } run_plan;
+
+/* snapshot=PATTERN and snapshot_every=N, both or neither; 0 or CLI_EXIT_USAGE. */
+static int parse_snapshots(const cli_extra *extras, run_plan *plan)
+{
+    const cli_extra *pattern = &extras[EXTRA_SNAPSHOT], *every = &extras[EXTRA_SNAPSHOT_EVERY];
+    plan->snapshot = NULL;
+    plan->snapshot_every = 0;
+    if (pattern->value == NULL && every->value == NULL)
+        return 0;
+    if (pattern->value == NULL || every->value == NULL) {
+        cli_error("friction", "%s = %s needs %s as well (snapshot=PATTERN with one run of # for "
+                  "the step, snapshot_every=STEPS)", pattern->value ? "snapshot" : "snapshot_every",
+                  pattern->value ? pattern->value : every->value,
+                  pattern->value ? "snapshot_every" : "snapshot");
+        return CLI_EXIT_USAGE;
+    }
+    if (cli_parse_uint("friction", every, 1, UINT64_C(1000000000), &plan->snapshot_every))
+        return CLI_EXIT_USAGE;
+    size_t len = strlen(pattern->value);
+    int xyz = len > 4 && strcmp(pattern->value + len - 4, ".xyz") == 0;
+    int vtk = len > 4 && strcmp(pattern->value + len - 4, ".vtk") == 0;
+    char path[4096], message[512];
+    if (!xyz && !vtk) {
+        cli_error("friction", "snapshot = %s: the pattern must end in .xyz (extended XYZ) or "
+                  ".vtk (legacy VTK)", pattern->value);
+        return CLI_EXIT_USAGE;
+    }
+    if (mca_snapshot_path(pattern->value, 0, path, sizeof path, message, sizeof message) != 0) {
+        cli_error("friction", "snapshot = %s: %s", pattern->value, message);
+        return CLI_EXIT_USAGE;
+    }
+    plan->snapshot = pattern->value;
+    plan->snapshot_vtk = vtk;
+    return 0;
+}
+
+static uint64_t gcd(uint64_t a, uint64_t b)
+{
+    while (b != 0) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
 
 /* The command's own names after cli_parse, for a domain of time step dt; 0 or
  * CLI_EXIT_USAGE. */
@@ -156,7 +247,7 @@ static int parse_run(const cli_extra *extras, double dt, run_plan *plan)
     if (cli_parse_uint("friction", &extras[EXTRA_SAMPLE_EVERY], 1, UINT64_C(1000000000),
                        &plan->every))
         return CLI_EXIT_USAGE;
-    return 0;
+    return parse_snapshots(extras, plan);
 }
 
 typedef struct outcome {
@@ -267,6 +358,13 @@ int cmd_friction(int argc, char **argv)
                                 "observations (auto: about 2000 in the run)", NULL},
         [EXTRA_MAX_STEPS] = {"max_steps", "1", "1e8", "a run that needs more steps is refused "
                              "before it starts (at most 2^42)", NULL},
+        [EXTRA_SNAPSHOT] = {"snapshot", "", "none",
+                            "file-name pattern of the snapshots, one run of # for the step "
+                            "(snap_######.xyz): .xyz extended XYZ (OVITO), .vtk legacy VTK "
+                            "(ParaView)", NULL},
+        [EXTRA_SNAPSHOT_EVERY] = {"snapshot_every", "1", "none",
+                                  "steps between two snapshots, the first at the start (needs "
+                                  "snapshot)", NULL},
     };
     cli_spec spec = {"friction", synopsis, &friction_model, extras, EXTRA_COUNT, NULL, NULL, 0};
     qf_mca_config cfg;
@@ -327,8 +425,20 @@ int cmd_friction(int argc, char **argv)
     rs.start_wall = seconds();
     rs.next_progress = rs.start_wall + PROGRESS_INTERVAL;
     rs.end_time = plan.duration;
+    rs.sample_every = plan.every;
+    rs.snapshot = plan.snapshot;
+    rs.snapshot_vtk = plan.snapshot_vtk;
+    rs.snapshot_every = plan.snapshot_every;
+    if (rs.snapshot && write_snapshot(&rs, 0) != 0) {
+        cli_error("friction", "%s", rs.message);
+        if (rs.csv_open)
+            cli_csv_close(&rs.csv, "friction", opt.csv_path);
+        qf_mca_destroy(m);
+        return CLI_EXIT_RUNTIME;
+    }
     qf_mca_readouts_start(m, plan.every);
-    qf_mca_set_observer(m, observe, &rs, plan.every);
+    qf_mca_set_observer(m, observe, &rs,
+                        rs.snapshot ? gcd(plan.every, plan.snapshot_every) : plan.every);
     struct sigaction action, previous;
     memset(&action, 0, sizeof action);
     action.sa_handler = on_sigint;
@@ -339,7 +449,10 @@ int cmd_friction(int argc, char **argv)
     sigaction(SIGINT, &previous, NULL);
     double wall = seconds() - rs.start_wall;
     int exit_status = CLI_EXIT_OK;
-    if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST) {
+    if (rs.failed) {
+        cli_error("friction", "%s", rs.message);
+        exit_status = CLI_EXIT_RUNTIME;
+    } else if (status == QF_ERR_UNSTABLE || status == QF_ERR_LOST) {
         /* What the scene was loaded with: the usual cause of a blow-up or a lost automaton. */
         cli_error("friction", "%s (load: pressure = %g Pa, velocity = %g m/s, top_mass_factor = "
                   "%g)", qf_mca_last_error(m), cfg.pressure, cfg.velocity, cfg.top_mass_factor);
@@ -367,6 +480,9 @@ int cmd_friction(int argc, char **argv)
             write_json(&out);
         else if (!opt.quiet)
             print_summary(&out, opt.csv_path, rs.rows);
+        if (rs.snapshots && !opt.json && !opt.quiet)
+            printf("  wrote %llu snapshot%s (%s)\n", (unsigned long long)rs.snapshots,
+                   rs.snapshots == 1 ? "" : "s", rs.snapshot);
         if (status == QF_STOPPED)
             cli_error("friction", "interrupted at t = %.6g s of %.6g s: the readouts are those "
                       "of the samples so far", out.obs.time, plan.duration);
@@ -374,7 +490,7 @@ int cmd_friction(int argc, char **argv)
         if (!out.r.steady || isnan(out.r.layer_depth))
             cli_error("friction", "no steady readouts: %s", out.r.reason);
     }
-    if (status == QF_STOPPED && exit_status != CLI_EXIT_USAGE)
+    if (status == QF_STOPPED && !rs.failed && exit_status != CLI_EXIT_USAGE)
         exit_status = EXIT_INTERRUPTED;
     if (rs.csv_open && cli_csv_close(&rs.csv, "friction", opt.csv_path) != 0)
         exit_status = CLI_EXIT_RUNTIME;

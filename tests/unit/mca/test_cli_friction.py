@@ -152,6 +152,45 @@ def no_steady_part_is_null_with_its_reason():
 
 
 @case
+def snapshots_every_n_steps_change_no_result():
+    args = [*SCENE, "duration=1e-11"]
+    plain = run("--json", *args)
+    assert plain.returncode == 0, plain.stderr
+    with tempfile.TemporaryDirectory() as tmp:
+        pattern = os.path.join(tmp, "snap_#####.xyz")
+        r = run("--json", "snapshot=" + pattern, "snapshot_every=15", *args)
+        assert r.returncode == 0, r.stderr
+        obj = json.loads(r.stdout)
+        names = sorted(os.listdir(tmp))
+        # the start and every 15 steps of the run (sample_every = 10: the observer runs every 5)
+        steps = [int(n[5:10]) for n in names]
+        assert steps == list(range(0, obj["steps"] + 1, 15)), (steps, obj["steps"])
+        with open(os.path.join(tmp, names[-1])) as f:
+            count = int(f.readline())
+            header = f.readline()
+            rows = f.read().splitlines()
+        assert count == obj["automata"] and len(rows) == count, (count, len(rows))
+        assert "step=%d" % steps[-1] in header and "Lattice=" in header, header
+        vtk = run("snapshot=" + os.path.join(tmp, "v_#.vtk"), "snapshot_every=1000", *args)
+        assert vtk.returncode == 0, vtk.stderr
+        with open(os.path.join(tmp, "v_0.vtk")) as f:
+            assert f.readline().startswith("# vtk DataFile")
+    ignore = ("automaton_steps_per_second",)  # wall time
+    assert {k: v for k, v in obj.items() if k not in ignore} == \
+        {k: v for k, v in json.loads(plain.stdout).items() if k not in ignore}
+    for args, words in ((["snapshot=a_#.xyz"], "snapshot_every"),
+                        (["snapshot_every=10"], "snapshot"),
+                        (["snapshot=a.xyz", "snapshot_every=10"], "#"),
+                        (["snapshot=a_#.png", "snapshot_every=10"], ".xyz"),
+                        (["snapshot=a_#.xyz", "snapshot_every=0"], "snapshot_every")):
+        r = run(*SCENE, "duration=1e-12", *args)
+        assert r.returncode == 2, (args, r.returncode, r.stderr)
+        assert words in r.stderr and r.stdout == "", (args, r.stderr)
+    r = run(*SCENE, "duration=1e-12", "snapshot=/nonexistent/dir/a_#.xyz", "snapshot_every=5")
+    assert r.returncode == 1 and "/nonexistent/dir" in r.stderr, (r.returncode, r.stderr)
+
+
+@case
 def bad_input_is_refused():
     for args, words in ((["preset=bogus"], "fig2 and soft"),
                         (["sample_every=0"], "sample_every"),
