@@ -57,6 +57,7 @@ enum {
     EXTRA_MAX_STEPS,
     EXTRA_SNAPSHOT,
     EXTRA_SNAPSHOT_EVERY,
+    EXTRA_CHECKPOINT_EVERY,
     EXTRA_COUNT
 };
 
@@ -64,6 +65,8 @@ enum {
  * by a typo (10^8 steps of 2 500 automata take about an hour; 100 ns of the fig2 scene at
  * d = 2.5 nm takes 7 10^6). */
 #define DEFAULT_MAX_STEPS UINT64_C(100000000)
+/* Round-off of the simulated time, in steps, that the step count disregards. */
+#define STEP_ROUND_OFF 1e-6
 
 static volatile sig_atomic_t interrupted;
 
@@ -173,10 +176,12 @@ static int apply_preset(qf_mca_config *cfg, int argc, char **argv, const char **
 
 typedef struct run_plan {
     double duration;
+    uint64_t steps;          /* the run's steps */
     uint64_t every, max_steps;
     const char *snapshot;    /* pattern, or NULL */
     int snapshot_vtk;
     uint64_t snapshot_every; /* 0 without snapshots */
+    uint64_t checkpoint_every; /* 0: --checkpoint saves at the end only */
 } run_plan;
 
 /* snapshot=PATTERN and snapshot_every=N, both or neither; 0 or CLI_EXIT_USAGE. */
@@ -224,18 +229,32 @@ static uint64_t gcd(uint64_t a, uint64_t b)
     return a;
 }
 
-/* The command's own names after cli_parse, for a domain of time step dt; 0 or
- * CLI_EXIT_USAGE. */
-static int parse_run(const cli_extra *extras, double dt, run_plan *plan)
+/* The command's own names after cli_parse, for a domain of time step dt at time `start` (0,
+ * or the checkpoint's time after --restart: `duration` is then the simulated time to go on
+ * to); 0 or CLI_EXIT_USAGE. */
+static int parse_run(const cli_extra *extras, double dt, double start, run_plan *plan)
 {
     plan->duration = 2e-9;
     if (cli_parse_real("friction", &extras[EXTRA_DURATION], 1e-15, 1.0, &plan->duration))
+        return CLI_EXIT_USAGE;
+    if (!(plan->duration > start)) {
+        cli_error("friction", "duration = %.17g s ends before the checkpoint's time %.17g s: "
+                  "after --restart, duration is the simulated time to go on to",
+                  plan->duration, start);
+        return CLI_EXIT_USAGE;
+    }
+    plan->checkpoint_every = 0;
+    if (cli_parse_uint("friction", &extras[EXTRA_CHECKPOINT_EVERY], 1, QF_MAX_STEPS_PER_CALL,
+                       &plan->checkpoint_every))
         return CLI_EXIT_USAGE;
     plan->max_steps = DEFAULT_MAX_STEPS;
     if (cli_parse_uint("friction", &extras[EXTRA_MAX_STEPS], 1, QF_MAX_STEPS_PER_CALL,
                        &plan->max_steps))
         return CLI_EXIT_USAGE;
-    double steps = ceil(plan->duration / dt);
+    /* Whole steps, the last at or after `duration` (a millionth of a step of round-off in the
+     * checkpoint's accumulated time taken as none), so that a run split at a checkpoint takes
+     * the same steps as the run in one go. */
+    double steps = ceil((plan->duration - start) / dt - STEP_ROUND_OFF);
     if (!(steps <= (double)plan->max_steps)) {
         cli_error("friction", "duration = %g s needs %.3g steps of dt = %g s (the step follows "
                   "from diameter, density, youngs_modulus, poisson_ratio and viscosity, or "
@@ -243,6 +262,7 @@ static int parse_run(const cli_extra *extras, double dt, run_plan *plan)
                   steps, dt, (unsigned long long)plan->max_steps, QF_MAX_STEPS_PER_CALL);
         return CLI_EXIT_USAGE;
     }
+    plan->steps = steps < 1 ? 1 : (uint64_t)steps;
     plan->every = steps > AUTO_SAMPLES ? (uint64_t)floor(steps / AUTO_SAMPLES) : 1;
     if (cli_parse_uint("friction", &extras[EXTRA_SAMPLE_EVERY], 1, UINT64_C(1000000000),
                        &plan->every))
@@ -255,6 +275,8 @@ typedef struct outcome {
     qf_mca_readouts r;
     qf_mca_stats stats;
     double rate; /* automaton-steps per second of wall time */
+    int restarted;            /* --restart: the run went on from a checkpoint */
+    uint64_t checkpoints_written; /* saves of --checkpoint */
     size_t bins;
     double *profile[6]; /* depth, velocity, mixing, plastic strain, break rate, weld rate */
 } outcome;
@@ -311,6 +333,8 @@ static void write_json(const outcome *o)
     cli_json_number(&j, "automaton_steps_per_second", o->rate);
     cli_json_uint(&j, "breaks", o->stats.pair_breaks);
     cli_json_uint(&j, "welds", o->stats.pair_welds);
+    cli_json_string(&j, "started_from", o->restarted ? "checkpoint" : "config");
+    cli_json_uint(&j, "checkpoints_written", o->checkpoints_written);
     cli_json_begin_array(&j, "profile");
     for (size_t b = 0; b < o->bins; b++) {
         cli_json_begin_object(&j, NULL);
@@ -347,12 +371,52 @@ static void print_summary(const outcome *o, const char *csv_path, uint64_t rows)
         printf("  wrote %s (%llu observations)\n", csv_path, (unsigned long long)rows);
 }
 
+/* Takes `steps` steps. With a checkpoint path the state is saved there every `every` steps
+ * (0: only at the end) and at the end, also after a Ctrl-C; the domain's bits do not depend
+ * on how its steps are grouped into calls, so the saves change nothing. */
+static qf_status run_steps(qf_mca *m, uint64_t steps, const char *path, uint64_t every,
+                           uint64_t *saves)
+{
+    qf_status status = QF_OK;
+    uint64_t done = 0;
+    while (path != NULL && every > 0 && status == QF_OK && steps - done > every) {
+        status = qf_mca_step(m, every);
+        done += every;
+        if (status == QF_OK && (status = qf_mca_save_file(m, path)) == QF_OK)
+            ++*saves;
+    }
+    if (status == QF_OK)
+        status = qf_mca_step(m, steps - done);
+    if ((status == QF_OK || status == QF_STOPPED) && path != NULL) {
+        qf_status saved = qf_mca_save_file(m, path);
+        if (saved != QF_OK)
+            return saved;
+        ++*saves;
+    }
+    return status;
+}
+
+/* The domain a run starts from: created from the config, or loaded from --restart=PATH (its
+ * config then replaces *cfg, for the messages). */
+static qf_status start_domain(qf_mca_config *cfg, const cli_options *opt, qf_mca **m,
+                              char *message, size_t size)
+{
+    if (opt->restart_path == NULL)
+        return qf_mca_create(cfg, m, message, size);
+    qf_status status = qf_mca_load_file(opt->restart_path, m, message, size);
+    if (status == QF_OK)
+        qf_mca_get_config(*m, cfg);
+    return status;
+}
+
 int cmd_friction(int argc, char **argv)
 {
     cli_extra extras[EXTRA_COUNT] = {
         [EXTRA_PRESET] = {"preset", "", "none", "fig2|soft|none: the named scene, applied "
                           "before the other names", NULL},
-        [EXTRA_DURATION] = {"duration", "s", "2e-9", "simulated time of the run", NULL},
+        [EXTRA_DURATION] = {"duration", "s", "2e-9",
+                            "simulated time of the run, in whole steps (the last at or after "
+                            "it); after --restart the time to go on to", NULL},
         [EXTRA_SAMPLE_EVERY] = {"sample_every", "1", "auto",
                                 "steps between two samples of the readout window and two "
                                 "observations (auto: about 2000 in the run)", NULL},
@@ -365,6 +429,9 @@ int cmd_friction(int argc, char **argv)
         [EXTRA_SNAPSHOT_EVERY] = {"snapshot_every", "1", "none",
                                   "steps between two snapshots, the first at the start (needs "
                                   "snapshot)", NULL},
+        [EXTRA_CHECKPOINT_EVERY] = {"checkpoint_every", "1", "end",
+                                    "steps between the saves of --checkpoint=PATH; end = only "
+                                    "at the end of the run", NULL},
     };
     cli_spec spec = {"friction", synopsis, &friction_model, extras, EXTRA_COUNT, NULL, NULL, 0};
     qf_mca_config cfg;
@@ -386,12 +453,28 @@ int cmd_friction(int argc, char **argv)
         cli_error("friction", "--json and --csv=- would both write to stdout: give --csv a file");
         return CLI_EXIT_USAGE;
     }
-    if (cfg.boundary != QF_MCA_BOUNDARY_FRICTION) {
+    if (extras[EXTRA_CHECKPOINT_EVERY].value != NULL && opt.checkpoint_path == NULL) {
+        cli_error("friction", "checkpoint_every = %s needs --checkpoint=PATH",
+                  extras[EXTRA_CHECKPOINT_EVERY].value);
+        return CLI_EXIT_USAGE;
+    }
+    if (opt.restart_path && (opt.parameters_given > 0 || preset)) {
+        cli_error("friction", "--restart=%s goes on with the checkpoint's config: give no preset "
+                  "and no name=value parameters of the domain (only duration, sample_every, "
+                  "max_steps, snapshot, snapshot_every, checkpoint_every)", opt.restart_path);
+        return CLI_EXIT_USAGE;
+    }
+    if (opt.restart_path && extras[EXTRA_DURATION].value == NULL) {
+        cli_error("friction", "--restart=%s needs duration= (the simulated time to go on to)",
+                  opt.restart_path);
+        return CLI_EXIT_USAGE;
+    }
+    if (!opt.restart_path && cfg.boundary != QF_MCA_BOUNDARY_FRICTION) {
         cli_error("friction", "boundary = periodic has no sliding interface: the friction "
                   "command needs boundary = friction");
         return CLI_EXIT_USAGE;
     }
-    if (qf_mca_config_validate(&cfg) != QF_OK) {
+    if (!opt.restart_path && qf_mca_config_validate(&cfg) != QF_OK) {
         if (preset) /* the preset's values and the line's together */
             cli_error("friction", "with preset = %s: %s", preset, qf_mca_config_last_error(&cfg));
         else
@@ -401,15 +484,23 @@ int cmd_friction(int argc, char **argv)
     char message[QF_ERROR_MESSAGE_SIZE] = "";
     run_state rs;
     memset(&rs, 0, sizeof rs);
-    if (qf_mca_create(&cfg, &rs.mca, message, sizeof message) != QF_OK) {
+    if (start_domain(&cfg, &opt, &rs.mca, message, sizeof message) != QF_OK) {
         cli_error("friction", "%s", message);
         return CLI_EXIT_RUNTIME;
     }
     qf_mca *m = rs.mca;
+    if (cfg.boundary != QF_MCA_BOUNDARY_FRICTION) { /* a checkpoint of a periodic block */
+        cli_error("friction", "--restart=%s holds a domain with boundary = periodic: the friction "
+                  "command needs boundary = friction", opt.restart_path);
+        qf_mca_destroy(m);
+        return CLI_EXIT_USAGE;
+    }
     run_plan plan;
     qf_mca_stats stats = {.struct_size = sizeof stats};
     qf_mca_stats_get(m, &stats);
-    if (parse_run(extras, stats.dt, &plan) != 0) {
+    qf_observation start = {.struct_size = sizeof start};
+    qf_mca_observe(m, &start);
+    if (parse_run(extras, stats.dt, start.time, &plan) != 0) {
         qf_mca_destroy(m);
         return CLI_EXIT_USAGE;
     }
@@ -425,11 +516,13 @@ int cmd_friction(int argc, char **argv)
     rs.start_wall = seconds();
     rs.next_progress = rs.start_wall + PROGRESS_INTERVAL;
     rs.end_time = plan.duration;
+    rs.start_time = start.time;
+    rs.start_step = stats.steps;
     rs.sample_every = plan.every;
     rs.snapshot = plan.snapshot;
     rs.snapshot_vtk = plan.snapshot_vtk;
     rs.snapshot_every = plan.snapshot_every;
-    if (rs.snapshot && write_snapshot(&rs, 0) != 0) {
+    if (rs.snapshot && write_snapshot(&rs, stats.steps) != 0) {
         cli_error("friction", "%s", rs.message);
         if (rs.csv_open)
             cli_csv_close(&rs.csv, "friction", opt.csv_path);
@@ -445,7 +538,9 @@ int cmd_friction(int argc, char **argv)
     action.sa_flags = SA_RESETHAND; /* a second Ctrl-C ends the program at once */
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &previous);
-    qf_status status = qf_mca_advance(m, plan.duration);
+    uint64_t saves = 0;
+    qf_status status = run_steps(m, plan.steps, opt.checkpoint_path, plan.checkpoint_every,
+                                 &saves);
     sigaction(SIGINT, &previous, NULL);
     double wall = seconds() - rs.start_wall;
     int exit_status = CLI_EXIT_OK;
@@ -473,13 +568,20 @@ int cmd_friction(int argc, char **argv)
         cli_error("friction", "reading the readouts: %s", qf_mca_last_error(m));
         exit_status = CLI_EXIT_RUNTIME;
     } else if (exit_status == CLI_EXIT_OK) { /* a failed run restored its start: no output */
-        out.rate = wall > 0 ? (double)out.stats.automata * (double)out.stats.steps / wall : NAN;
+        out.rate = wall > 0 ? (double)out.stats.automata *
+                                  (double)(out.stats.steps - rs.start_step) / wall
+                            : NAN;
+        out.restarted = opt.restart_path != NULL;
+        out.checkpoints_written = saves;
         if (rs.progress)
             print_progress(&rs, &out.obs, 1);
         if (opt.json)
             write_json(&out);
         else if (!opt.quiet)
             print_summary(&out, opt.csv_path, rs.rows);
+        if (saves && !opt.json && !opt.quiet)
+            printf("  saved %s (%llu checkpoint%s)\n", opt.checkpoint_path,
+                   (unsigned long long)saves, saves == 1 ? "" : "s");
         if (rs.snapshots && !opt.json && !opt.quiet)
             printf("  wrote %llu snapshot%s (%s)\n", (unsigned long long)rs.snapshots,
                    rs.snapshots == 1 ? "" : "s", rs.snapshot);

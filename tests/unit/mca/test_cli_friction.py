@@ -71,7 +71,9 @@ def json_keys_are_the_documented_ones():
 @case
 def readouts_are_those_of_the_run():
     obj = steady()
-    assert obj["simulated_time"] == 6e-11
+    # whole steps of dt, the last at or after the duration
+    dt = obj["simulated_time"] / obj["steps"]
+    assert 6e-11 <= obj["simulated_time"] < 6e-11 + dt * (1 + 1e-9), obj["simulated_time"]
     assert obj["automata"] == 256
     assert obj["steps"] > 0 and obj["automaton_steps_per_second"] > 0
     assert 0 < obj["steady_from"] < obj["simulated_time"]
@@ -188,6 +190,37 @@ def snapshots_every_n_steps_change_no_result():
         assert words in r.stderr and r.stdout == "", (args, r.stderr)
     r = run(*SCENE, "duration=1e-12", "snapshot=/nonexistent/dir/a_#.xyz", "snapshot_every=5")
     assert r.returncode == 1 and "/nonexistent/dir" in r.stderr, (r.returncode, r.stderr)
+
+
+@case
+def a_run_split_at_a_checkpoint_goes_on_bit_for_bit():
+    with tempfile.TemporaryDirectory() as tmp:
+        whole, first, second = (os.path.join(tmp, n) for n in ("a.qfc", "b.qfc", "c.qfc"))
+        r = run("--json", "--checkpoint=" + whole, *SCENE, "duration=2e-11")
+        assert r.returncode == 0, r.stderr
+        a = json.loads(r.stdout)
+        assert a["started_from"] == "config" and a["checkpoints_written"] == 1
+        r = run("--json", "--checkpoint=" + first, "checkpoint_every=7", *SCENE,
+                "duration=1e-11")
+        assert r.returncode == 0, r.stderr
+        b = json.loads(r.stdout)
+        assert b["checkpoints_written"] == -(-b["steps"] // 7), b  # every 7 steps and the end
+        r = run("--json", "--restart=" + first, "--checkpoint=" + second, "duration=2e-11")
+        assert r.returncode == 0, r.stderr
+        c = json.loads(r.stdout)
+        assert c["started_from"] == "checkpoint" and c["steps"] == a["steps"], (a, c)
+        assert c["simulated_time"] == a["simulated_time"]
+        assert open(whole, "rb").read() == open(second, "rb").read()  # the same state, bit for bit
+        for args, words in ((["--restart=" + first, "duration=2e-11", "columns=8"], "config"),
+                            (["--restart=" + first, "duration=2e-11", "preset=soft"], "config"),
+                            (["--restart=" + first], "duration="),
+                            (["--restart=" + first, "duration=5e-12"], "ends before"),
+                            (["checkpoint_every=5", *SCENE], "--checkpoint"),
+                            (["--restart=" + os.path.join(tmp, "none.qfc"), "duration=1"],
+                             "none.qfc")):
+            r = run(*args)
+            assert r.returncode in (1, 2) and words in r.stderr, (args, r.returncode, r.stderr)
+            assert r.stdout == "", (args, r.stdout)
 
 
 @case
