@@ -203,6 +203,18 @@ int qf_mca_strain_beyond(size_t count, const double *restrict eps, double limit)
     return any;
 }
 
+/* 1 when some pair of [0, count) is unlinked (its state column not 0): the screen that lets
+ * the plastic stages and the volumetric strains skip the per-pair state checks of pair
+ * switching where no pair is broken. */
+QF_MULTIVERSIONED
+int qf_mca_any_unlinked(size_t count, const double *restrict unlinked)
+{
+    int any = 0;
+    for (size_t b = 0; b < count; b++)
+        any |= unlinked[b] != 0;
+    return any;
+}
+
 /* theta_k = (2/N_k) sum eps for k in [lo, hi), 0 without pairs. */
 QF_MULTIVERSIONED
 void qf_mca_volumetric_strains(size_t lo, size_t hi, const double *restrict esum,

@@ -101,6 +101,7 @@ void qf_mca_bond_gather_forces(size_t lo, size_t hi, const int32_t *restrict rin
                                const double *restrict bond_torque, double *restrict fx,
                                double *restrict fy, double *restrict torque, int rot);
 int qf_mca_strain_beyond(size_t count, const double *restrict eps, double limit);
+int qf_mca_any_unlinked(size_t count, const double *restrict unlinked);
 void qf_mca_volumetric_strains(size_t lo, size_t hi, const double *restrict esum,
                                const int32_t *restrict ncount, double *restrict theta);
 void qf_mca_kick(size_t lo, size_t hi, double *restrict v, const double *restrict f, double hm);

@@ -4,6 +4,7 @@
 
 #include <stdint.h>
 
+#include "mca_kernels.h"
 #include "mca_law.h"
 #include "mca_plastic_kernels.h"
 #include "mca_return.h"
@@ -22,22 +23,36 @@ static pair_values values_of(const qf_mca *m, int stored)
     return (pair_values){bd->ring_eps, bd->ring_ut, bd->ring_r, bd->ring_mask};
 }
 
-/* Pair switching: the broken pairs of the run [b0, b0 + count) (in, out as the kernel had
- * them) have the stresses of an unlinked contact instead, the normal stress clipped to
- * compression while they touch and no shear, and their terms for the return from those. */
+/* Pairs per block of broken_trials' screen of the state column (vectorised), so that the
+ * blocks without a broken pair skip the check pair by pair. */
+#define TRIAL_BLOCK 64
+
+/* Pair k of a run (in, out as the kernel had them) as broken: the stresses of an unlinked
+ * contact instead, the normal stress clipped to compression while it touches and no shear,
+ * and its terms for the return from those. */
+static void broken_trial(const mca_trial_input *in, const mca_trial_output *out, size_t k)
+{
+    double sn = in->eps[k] < 0 ? mca_law_contact_stress(out->sn[k]) : 0.0, tau = 0.0;
+    out->sn[k] = sn;
+    out->tau[k] = tau;
+    double a = 0.5 * in->r[k] * in->S * sn, c = 0.5 * in->r0[k] * in->S * tau;
+    double *term = out->terms + MCA_RING_TERMS * k;
+    qf_mca_love_weber_term(a, c, in->nx[k], in->ny[k], &term[0], &term[1], &term[2]);
+}
+
+/* Pair switching: the broken pairs of the run [b0, b0 + count) as broken_trial, the blocks of
+ * TRIAL_BLOCK pairs without one skipped after a screen. */
 static void broken_trials(const qf_mca *m, size_t b0, size_t count, const mca_trial_input *in,
                           const mca_trial_output *out)
 {
     const double *unlinked = m->bond.unlinked + b0;
-    for (size_t k = 0; k < count; k++) {
-        if (unlinked[k] == 0)
-            continue;
-        double sn = in->eps[k] < 0 ? mca_law_contact_stress(out->sn[k]) : 0.0, tau = 0.0;
-        out->sn[k] = sn;
-        out->tau[k] = tau;
-        double a = 0.5 * in->r[k] * in->S * sn, c = 0.5 * in->r0[k] * in->S * tau;
-        double *term = out->terms + MCA_RING_TERMS * k;
-        qf_mca_love_weber_term(a, c, in->nx[k], in->ny[k], &term[0], &term[1], &term[2]);
+    for (size_t k0 = 0; k0 < count; k0 += TRIAL_BLOCK) {
+        size_t k1 = count - k0 < TRIAL_BLOCK ? count : k0 + TRIAL_BLOCK;
+        if (!qf_mca_any_unlinked(k1 - k0, unlinked + k0))
+            continue; /* none broken: the kernel's trial stresses stand */
+        for (size_t k = k0; k < k1; k++)
+            if (unlinked[k] != 0)
+                broken_trial(in, out, k);
     }
 }
 
@@ -160,7 +175,8 @@ static void add_to_lanes(double work[MCA_WORK_LANES], size_t b0, const double *w
 void qf_mca_plastic_correct(qf_mca *m, size_t lo, size_t hi, double work[MCA_WORK_LANES])
 {
     mca_bonds *bd = &m->bond;
-    /* Pair switching: a broken pair has no plastic flow of its own. */
+    /* Pair switching: a broken pair has no plastic flow of its own; a piece without one takes
+     * the corrections of switching off (unlinked NULL: the same bits, no state column read). */
     int broken = bd->unlinked && m->scalars.unlinked_pairs;
     size_t b = (size_t)bd->start[lo], end = (size_t)bd->start[hi];
     double w[CORRECTION_PIECE];
@@ -176,7 +192,9 @@ void qf_mca_plastic_correct(qf_mca *m, size_t lo, size_t hi, double work[MCA_WOR
                             .r0 = bd->r0 + b,
                             .sn = bd->ring_sn + slot,
                             .tau = bd->ring_tau + slot,
-                            .unlinked = broken ? bd->unlinked + b : NULL,
+                            .unlinked = broken && qf_mca_any_unlinked(cnt, bd->unlinked + b)
+                                            ? bd->unlinked + b
+                                            : NULL,
                             .G = m->coeffs.G,
                             .hl = 0.5 * m->coeffs.lambda,
                             .S = m->coeffs.S};

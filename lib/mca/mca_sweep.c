@@ -220,23 +220,49 @@ static void stage_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_po
     }
 }
 
-/* Stage 2: volumetric strains of the automata [lo, hi): their linked pairs (strains from the
- * ring, or with stored from the pair arrays), then their touching contacts in list order
- * (the order of the original scatter over the pairs). */
-static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
+/* Automata per block of the volumetric strains' screen for broken pairs (linked_strain_sums):
+ * small enough that the few blocks near a broken pair take the per-pair state checks and the
+ * rest do not, large enough that the screen (the block's pairs and a reach either side) costs
+ * little beside the sums. */
+#define STRAIN_BLOCK 64
+
+/* The strains of the linked pairs of the automata [lo, hi) summed into esum (strains from the
+ * ring, or with stored from the pair arrays). Pair switching: broken pairs count only while
+ * they touch, a per-pair state check that a block needs only if some pair with an end in it
+ * is unlinked. Those pairs have their i end within the bond reach of the block, so a screen of
+ * the state column over that run of pairs decides; it reads the column at the same point of
+ * the sweep as the checks would (a pair this step's strains read has its state of this step),
+ * and with none unlinked the kernel of switching off gives the same bits. */
+static void linked_strain_sums(qf_mca *m, size_t lo, size_t hi, int stored, double *esum)
 {
     mca_bonds *bd = &m->bond;
+    const int32_t *value_inc = stored ? bd->inc : bd->ring_inc;
+    const double *eps = stored ? bd->eps : bd->ring_eps;
+    if (!bd->unlinked || !m->scalars.unlinked_pairs) {
+        qf_mca_bond_strain_sums(lo, hi, value_inc, bd->nlinks, eps, esum, m->ncount);
+        return;
+    }
+    size_t reach = m->bond_reach;
+    for (size_t a = lo; a < hi; a += STRAIN_BLOCK) {
+        size_t z = hi - a < STRAIN_BLOCK ? hi : a + STRAIN_BLOCK;
+        size_t first = (size_t)bd->start[a > reach ? a - reach : 0];
+        size_t last = (size_t)bd->start[m->n - z > reach ? z + reach : m->n];
+        if (qf_mca_any_unlinked(last - first, bd->unlinked + first))
+            qf_mca_switch_strain_sums(a, z, bd->inc, value_inc, bd->nlinks, eps, bd->unlinked,
+                                      esum + (a - lo), m->ncount);
+        else
+            qf_mca_bond_strain_sums(a, z, value_inc, bd->nlinks, eps, esum + (a - lo),
+                                    m->ncount);
+    }
+}
+
+/* Stage 2: volumetric strains of the automata [lo, hi): their linked pairs
+ * (linked_strain_sums), then their touching contacts in list order (the order of the original
+ * scatter over the pairs). */
+static void stage_strains(qf_mca *m, size_t lo, size_t hi, int stored)
+{
     double esum[SWEEP_CHUNK];
-    /* Pair switching: broken pairs count only while they touch. With none unlinked (now: a
-     * pair this step's strains read has its state of this step) the kernel of switching off
-     * gives the same bits. */
-    if (bd->unlinked && m->scalars.unlinked_pairs)
-        qf_mca_switch_strain_sums(lo, hi, bd->inc, stored ? bd->inc : bd->ring_inc, bd->nlinks,
-                                  stored ? bd->eps : bd->ring_eps, bd->unlinked, esum, m->ncount);
-    else if (stored)
-        qf_mca_bond_strain_sums(lo, hi, bd->inc, bd->nlinks, bd->eps, esum, m->ncount);
-    else
-        qf_mca_bond_strain_sums(lo, hi, bd->ring_inc, bd->nlinks, bd->ring_eps, esum, m->ncount);
+    linked_strain_sums(m, lo, hi, stored, esum);
     for (int32_t q = m->contacts.start[lo]; m->contacts.count && q < m->contacts.start[hi]; q++) {
         const mca_contact *p = &m->contacts.list[m->contacts.inc[q] >> 1];
         size_t k = (size_t)(m->contacts.inc[q] & 1 ? p->j : p->i);
