@@ -203,16 +203,21 @@ int qf_mca_strain_beyond(size_t count, const double *restrict eps, double limit)
     return any;
 }
 
-/* 1 when some pair of [0, count) is unlinked (its state column not 0): the screen that lets
- * the plastic stages and the volumetric strains skip the per-pair state checks of pair
- * switching where no pair is broken. */
+/* 0 when every pair of [0, count) is linked: the screen that lets the plastic stages and the
+ * volumetric strains skip the per-pair state checks of pair switching where no pair is
+ * broken. The state column holds 0 (linked) or 1 (unlinked), so the OR of its bit patterns
+ * is 0 when all are linked: one vector OR per four pairs, no compare. A -0 (linked, as a
+ * checkpoint may hold it) answers 1, which only sends its block through the checks. */
 QF_MULTIVERSIONED
 int qf_mca_any_unlinked(size_t count, const double *restrict unlinked)
 {
-    int any = 0;
-    for (size_t b = 0; b < count; b++)
-        any |= unlinked[b] != 0;
-    return any;
+    uint64_t bits = 0;
+    for (size_t b = 0; b < count; b++) {
+        uint64_t state;
+        memcpy(&state, unlinked + b, sizeof state);
+        bits |= state;
+    }
+    return bits != 0;
 }
 
 /* theta_k = (2/N_k) sum eps for k in [lo, hi), 0 without pairs. */

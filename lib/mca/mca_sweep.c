@@ -224,7 +224,7 @@ static void stage_kinematics(qf_mca *m, size_t lo, size_t hi, double *viscous_po
  * small enough that the few blocks near a broken pair take the per-pair state checks and the
  * rest do not, large enough that the screen (the block's pairs and a reach either side) costs
  * little beside the sums. */
-#define STRAIN_BLOCK 64
+#define STRAIN_BLOCK 128
 
 /* The strains of the linked pairs of the automata [lo, hi) summed into esum (strains from the
  * ring, or with stored from the pair arrays). Pair switching: broken pairs count only while
