@@ -32,7 +32,11 @@ void qf_mca_switch_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc
     }
 }
 
-/* 1 when linked pair b between i and j breaks at strain e and stresses sn, tau. */
+/* 1 when linked pair b between i and j breaks at strain e and stresses sn, tau. A pair with an
+ * end at or beyond point C (the material there has no hardening left) breaks by its stress, or
+ * by its strain in either direction: in compression the pair stress of an automaton with few
+ * linked pairs stays below sigma_0 while the radial return lets it shorten without limit, and
+ * the uniaxial curve ends at |eps| = eps_c whatever the sign (docs/mca.md, pair switching). */
 static int breaks(const qf_mca *m, size_t i, size_t j, double e, double sn, double tau)
 {
     const mca_coeffs *coeffs = &m->coeffs;
@@ -42,7 +46,28 @@ static int breaks(const qf_mca *m, size_t i, size_t j, double e, double sn, doub
         return 0;
     double at_c = m->curve.plastic_strain[MCA_HARDENING_BEYOND_C];
     return (m->plastic_strain[i] >= at_c || m->plastic_strain[j] >= at_c) &&
-           sqrt(sn * sn + 3.0 * tau * tau) >= coeffs->ultimate_strength;
+           (e < -coeffs->breaking_strain ||
+            sqrt(sn * sn + 3.0 * tau * tau) >= coeffs->ultimate_strength);
+}
+
+/* The normal strain offset an unlinked pair of strain e, volumetric term hl (theta_i +
+ * theta_j) and offset *offset keeps (the plastic offset its bond had, kept at the break so that
+ * its force goes on): while the offset law pushes it stays; once that law gives no compression
+ * it moves towards 0 (the geometric overlap), as far as it can without a force, so that the
+ * contact repels by its geometric overlap as soon as it has been unloaded once. The change of
+ * the pair's stored normal energy goes to the energy released by breaking. */
+static void relax_contact_offset(const mca_coeffs *coeffs, double e, double volumetric,
+                                 double *offset, double *released)
+{
+    double G2 = 2.0 * coeffs->G, c = *offset;
+    double free_at = e + volumetric / G2; /* touching, sigma_n = G2 (free_at - c) */
+    if ((!(e >= 0) && !(free_at >= c)) || c == 0.0)
+        return; /* pushing (or NaN: left to the blow-up screen), or geometric already */
+    double relaxed = e < 0 && free_at < 0 ? free_at : 0.0, sr0 = coeffs->S * coeffs->d;
+    if (e < 0) /* the stored normal term of a touching contact (qf_mca_elastic_energy) */
+        *released += mca_law_pair_energy(coeffs->G, sr0, e - c) -
+                     mca_law_pair_energy(coeffs->G, sr0, e - relaxed);
+    *offset = relaxed;
 }
 
 /* u_t of pair b and its plastic offset to 0: phi = spin/2, so that r0 (phi - spin/2) is 0
@@ -88,10 +113,19 @@ static void count_event(qf_mca *m, size_t i, size_t j, int weld, mca_tally *tall
         tally->breaks++;
 }
 
-/* 1 when an unlinked pair of strain e and (clipped) normal stress contact welds. */
-static int welds(const mca_coeffs *coeffs, double e, double contact)
+/* 1 when an unlinked pair between i and j of strain e and (clipped) normal stress contact
+ * welds. With the automata's plastic strains (radial_return) only automata short of point C
+ * weld: beyond it the material is broken, and a bond between such automata would be born at
+ * its breaking criterion (breaks) and break again within a few steps. */
+static int welds(const qf_mca *m, size_t i, size_t j, double e, double contact)
 {
-    return e <= coeffs->weld_strain && -contact >= coeffs->weld_stress;
+    const mca_coeffs *coeffs = &m->coeffs;
+    if (!(e <= coeffs->weld_strain && -contact >= coeffs->weld_stress))
+        return 0;
+    if (!m->plastic_strain)
+        return 1;
+    double at_c = m->curve.plastic_strain[MCA_HARDENING_BEYOND_C];
+    return m->plastic_strain[i] < at_c && m->plastic_strain[j] < at_c;
 }
 
 /* 1 when some pair of [0, count) is unlinked or strained beyond `strain` (the breaking
@@ -158,7 +192,10 @@ static void switch_pair(qf_mca *m, size_t b, double e, double u, double r, int d
                                &f_y, &moment, &traction, &power);
             tally->broken_viscous_power += power;
         }
-        if (decide && welds(coeffs, e, contact)) {
+        if (decide && bd->eps_p)
+            relax_contact_offset(coeffs, e, hl * (m->theta[i] + m->theta[j]), &bd->eps_p[b],
+                                 &tally->released);
+        if (decide && welds(m, i, j, e, contact)) {
             bd->unlinked[b] = 0.0;
             zero_shear(m, b, i, j);
             count_event(m, i, j, 1, tally);
@@ -266,7 +303,10 @@ void qf_mca_candidate_forces(qf_mca *m, size_t c, int pair_return, int decide, m
     p->sn = mca_law_contact_stress(sn);
     mca_unlinked_force(coeffs, m->vx, m->vy, m->omega, i, j, p->sn, p->r, p->nx, p->ny, &p->fx,
                        &p->fy, &p->torque, &p->tau, &tally->viscous_power);
-    if (decide && welds(coeffs, p->eps, p->sn)) {
+    if (decide)
+        relax_contact_offset(coeffs, p->eps, hl * (m->theta[i] + m->theta[j]), &h->eps_p,
+                             &tally->released);
+    if (decide && welds(m, i, j, p->eps, p->sn)) {
         /* u_t = 0 from the angles of this step on: tau starts at 0, sigma_n goes on */
         h->linked = h->ever_linked = 1;
         h->th0 = coeffs->rotation ? m->angle[i] + m->angle[j] : 0.0;

@@ -24,12 +24,13 @@ from contract import check_type  # noqa: E402
 from tap import case, run_cases  # noqa: E402
 
 QF, CLI_MD = (os.path.abspath(p) for p in sys.argv[1:3])
-# A small scene that slips at once and settles within a few thousand steps (16 x 16 automata,
-# V0 = 100 m/s, plasticity and pair switching, an absorbing band).
+# A small scene that slips at once and settles within 8 000 steps (16 x 16 automata,
+# V0 = 100 m/s, plasticity and pair switching, an absorbing band): its bonds break within the
+# first 40 ps and a few weld.
 SCENE = ["columns=16", "rows=16", "ramp_time=2e-12", "velocity_noise=1", "seed=3",
          "velocity=100", "absorbing_rows=4", "plasticity=radial_return", "pair_switching=1",
          "sample_every=10"]
-STEADY = SCENE + ["duration=6e-11"]
+STEADY = SCENE + ["duration=1.2e-10"]
 KEYS = contract.documented_keys(CLI_MD, "friction-keys")
 PROFILE_KEYS = contract.documented_keys(CLI_MD, "friction-profile-keys")
 
@@ -71,7 +72,7 @@ def json_keys_are_the_documented_ones():
 @case
 def readouts_are_those_of_the_run():
     obj = steady()
-    assert obj["simulated_time"] == 6e-11
+    assert obj["simulated_time"] == 1.2e-10
     assert obj["automata"] == 256
     assert obj["steps"] > 0 and obj["automaton_steps_per_second"] > 0
     assert 0 < obj["steady_from"] < obj["simulated_time"]

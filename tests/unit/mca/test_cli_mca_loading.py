@@ -180,7 +180,10 @@ def with_pair_switching_the_block_breaks_at_point_c():
     step = curve[first - 1]["equivalent_plastic_strain"] - curve[first - 2]["equivalent_plastic_strain"]
     assert curve[first - 1]["equivalent_plastic_strain"] + step >= eps_p_c, (curve[first - 1], step)
     assert curve[first]["broken_pairs"] == 3 * 36, curve[first]  # every pair of the 6 x 6 block
-    assert all(p["stress_xx"] == 0 for p in curve[first:]), curve[first]
+    # broken and apart, the pairs touch again by their geometric overlap: the block carries
+    # no stress beyond round-off (1e-9 of the largest von Mises stress of the curve)
+    peak = max(p["von_mises_stress"] for p in curve)
+    assert all(abs(p["stress_xx"]) <= 1e-9 * peak for p in curve[first:]), curve[first]
 
 
 @case
