@@ -1,10 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* What the tests of pair switching share (test_mca_switch.c, test_mca_candidate_weld.c): a
- * domain from a config, its statistics and state hash, and the check that two domains hold the
- * same state bit for bit with the same events. */
+/* What the tests of pair switching share (test_mca_switch.c, test_mca_candidate_weld.c,
+ * test_mca_compressive_break.c): a domain from a config, its statistics and state hash, the
+ * check that two domains hold the same state bit for bit with the same events, and copies of
+ * its arrays. */
 #ifndef QF_TEST_SWITCH_TESTS_H
 #define QF_TEST_SWITCH_TESTS_H
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mca/mca_released_energy.h"
@@ -61,6 +64,27 @@ static inline void step_three_ways(qf_mca *a, qf_mca *b, qf_mca *c, uint64_t ste
         assert_status(qf_mca_step(c, k), QF_OK, qf_mca_last_error(c));
         done += k;
     }
+}
+
+/* A copy of array `which` (free it) and its length. */
+static inline double *copy_of(const qf_mca *m, int which, size_t *count)
+{
+    assert_status(qf_mca_copy_array(m, which, NULL, 0, count), QF_OK, "length");
+    double *a = malloc(*count * sizeof *a + 1);
+    assert_non_null(a);
+    assert_status(qf_mca_copy_array(m, which, a, *count, count), QF_OK, "copy");
+    return a;
+}
+
+/* The largest value of array `which`. */
+static inline double max_of(const qf_mca *m, int which)
+{
+    size_t count;
+    double *a = copy_of(m, which, &count), top = -HUGE_VAL;
+    for (size_t k = 0; k < count; k++)
+        top = fmax(top, a[k]);
+    free(a);
+    return top;
 }
 
 #endif

@@ -2,8 +2,7 @@
 /*
  * Pair switching with the radial return beyond point C (lib/mca/mca_switch.c; docs/mca.md): a
  * periodic block shortened in x and lengthened in y by the same strain in increments (an
- * isochoric flow: the pairs along x shorten at a normal stress below sigma_0, which the stress
- * criterion never reaches):
+ * isochoric flow: the pairs along x shorten at a normal stress below sigma_0):
  * - the pairs at 60 degrees break by their stress at point C; the pairs along x, whose stress
  *   stays below sigma_0 until then, break at the latest one increment after the strain
  *   criterion holds;
@@ -21,10 +20,7 @@
 static double x_pairs_sn(const qf_mca *m, size_t columns, size_t *count)
 {
     size_t len;
-    assert_status(qf_mca_copy_array(m, QF_MCA_PAIRS, NULL, 0, &len), QF_OK, "length");
-    double *p = malloc(len * sizeof *p + 1), sn = 0.0;
-    assert_non_null(p);
-    assert_status(qf_mca_copy_array(m, QF_MCA_PAIRS, p, len, &len), QF_OK, "pairs");
+    double *p = copy_of(m, QF_MCA_PAIRS, &len), sn = 0.0;
     *count = 0;
     for (size_t b = 0; b < len / 5; b++) {
         if ((size_t)p[5 * b] / columns != (size_t)p[5 * b + 1] / columns)
@@ -34,19 +30,6 @@ static double x_pairs_sn(const qf_mca *m, size_t columns, size_t *count)
     }
     free(p);
     return sn / (double)*count;
-}
-
-static double max_plastic_strain(const qf_mca *m)
-{
-    size_t n;
-    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, NULL, 0, &n), QF_OK, "length");
-    double *a = malloc(n * sizeof *a + 1), top = 0.0;
-    assert_non_null(a);
-    assert_status(qf_mca_copy_array(m, QF_MCA_PLASTIC_STRAIN, a, n, &n), QF_OK, "copy");
-    for (size_t k = 0; k < n; k++)
-        top = fmax(top, a[k]);
-    free(a);
-    return top;
 }
 
 static void test_shortened_pairs_break_beyond_c(void **state)
@@ -66,7 +49,7 @@ static void test_shortened_pairs_break_beyond_c(void **state)
     double sx = 1.0, sy = 1.0, de = 0.002, sn = 0.0;
     int broke = 0;
     for (int k = 0; k < 200 && !broke; k++) {
-        int due = max_plastic_strain(m) >= ep_c && sx - 1.0 < -c.breaking_strain;
+        int due = max_of(m, QF_MCA_PLASTIC_STRAIN) >= ep_c && sx - 1.0 < -c.breaking_strain;
         (void)sy;
         assert_status(qf_mca_apply_strain(m, -de, de), QF_OK, qf_mca_last_error(m));
         sx *= 1.0 - de;
@@ -83,7 +66,7 @@ static void test_shortened_pairs_break_beyond_c(void **state)
         }
         print_message("# pairs along x broke at strain %.4f: max eps_p %.4f (C %.4f), sigma_n "
                       "before %.4g Pa, sigma_0 %.4g Pa\n",
-                      sx - 1.0, max_plastic_strain(m), ep_c, sn, c.ultimate_strength);
+                      sx - 1.0, max_of(m, QF_MCA_PLASTIC_STRAIN), ep_c, sn, c.ultimate_strength);
         assert_int_equal(s.pair_breaks, 3 * n);
         assert_true(sx - 1.0 >= -c.breaking_strain - 2.0 * de);
         broke = 1;

@@ -19,15 +19,6 @@
 
 #include "switch_tests.h"
 
-static double *copy_of(const qf_mca *m, int which, size_t *count)
-{
-    assert_status(qf_mca_copy_array(m, which, NULL, 0, count), QF_OK, "length");
-    double *a = malloc(*count * sizeof *a + 1);
-    assert_non_null(a);
-    assert_status(qf_mca_copy_array(m, which, a, *count, count), QF_OK, "copy");
-    return a;
-}
-
 static double sum_of(const qf_mca *m, int which)
 {
     size_t count;
@@ -157,16 +148,6 @@ static void test_break_and_weld_under_uniaxial_strain(void **state)
     assert_true(sn > 0);
     assert_int_equal(stats_of(m).pair_breaks, n);
     qf_mca_destroy(m);
-}
-
-static double max_of(const qf_mca *m, int which)
-{
-    size_t count;
-    double *a = copy_of(m, which, &count), top = -HUGE_VAL;
-    for (size_t k = 0; k < count; k++)
-        top = fmax(top, a[k]);
-    free(a);
-    return top;
 }
 
 /* With plasticity a pair breaks beyond eps_c or by its stress once an end is at point C of
