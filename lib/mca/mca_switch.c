@@ -32,11 +32,7 @@ void qf_mca_switch_strain_sums(size_t lo, size_t hi, const int32_t *restrict inc
     }
 }
 
-/* 1 when linked pair b between i and j breaks at strain e and stresses sn, tau. A pair with an
- * end at or beyond point C (the material there has no hardening left) breaks by its stress, or
- * by its strain in either direction: in compression the pair stress of an automaton with few
- * linked pairs stays below sigma_0 while the radial return lets it shorten without limit, and
- * the uniaxial curve ends at |eps| = eps_c whatever the sign (docs/mca.md, pair switching). */
+/* 1 when linked pair b between i and j breaks at strain e and stresses sn, tau. */
 static int breaks(const qf_mca *m, size_t i, size_t j, double e, double sn, double tau)
 {
     const mca_coeffs *coeffs = &m->coeffs;
@@ -46,8 +42,7 @@ static int breaks(const qf_mca *m, size_t i, size_t j, double e, double sn, doub
         return 0;
     double at_c = m->curve.plastic_strain[MCA_HARDENING_BEYOND_C];
     return (m->plastic_strain[i] >= at_c || m->plastic_strain[j] >= at_c) &&
-           (e < -coeffs->breaking_strain ||
-            sqrt(sn * sn + 3.0 * tau * tau) >= coeffs->ultimate_strength);
+           sqrt(sn * sn + 3.0 * tau * tau) >= coeffs->ultimate_strength;
 }
 
 /* The normal strain offset an unlinked pair of strain e, volumetric term hl (theta_i +

@@ -11,8 +11,7 @@
  * an unlinked contact (compression only, viscous force; mca_unlinked_law.h) and counts in the
  * volumetric strains only while it touches.
  *   break: strain eps > breaking_strain, or (plasticity) sqrt(sigma_n^2 + 3 tau^2) >=
- *          ultimate_strength or eps < -breaking_strain while the equivalent plastic strain
- *          of an end is at point C;
+ *          ultimate_strength while the equivalent plastic strain of an end is at point C;
  *   weld:  unlinked, eps <= -weld_overlap and -sigma_n >= weld_stress (plasticity: both
  *          ends short of point C).
  * At either switch u_t and its plastic offset are set to 0 (tau = 0) and eps_p is kept, so

@@ -3,9 +3,9 @@
  * Pair switching with the radial return beyond point C (lib/mca/mca_switch.c; docs/mca.md): a
  * periodic block shortened in x and lengthened in y by the same strain in increments (an
  * isochoric flow: the pairs along x shorten at a normal stress below sigma_0):
- * - the pairs at 60 degrees break by their stress at point C; the pairs along x, whose stress
- *   stays below sigma_0 until then, break at the latest one increment after the strain
- *   criterion holds;
+ * - the pairs at 60 degrees break by their stress at point C, then the pairs along x, whose
+ *   stress stayed below sigma_0 until then, before their strain passes -breaking_strain by
+ *   more than an increment;
  * - the broken pairs, moved apart and pressed again, repel by their geometric overlap (not from
  *   the plastic shortening their bonds had), and do not weld, since their automata are beyond
  *   point C.
@@ -57,7 +57,7 @@ static void test_shortened_pairs_break_beyond_c(void **state)
         qf_mca_stats s = stats_of(m);
         /* the pairs at +-60 degrees (stretched and sheared) break first, by their stress
          * once an end is at C; the pairs along x stay linked at a stress below sigma_0
-         * until then, and break by their stress or strain within an increment */
+         * until then */
         if (s.pair_breaks < 3 * n) {
             assert_false(due);
             sn = x_pairs_sn(m, columns, &count);
