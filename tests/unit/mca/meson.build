@@ -1,7 +1,7 @@
 foreach t : ['test_mca_params', 'test_mca_elastic', 'test_mca_api', 'test_mca_sweep', 'test_mca_fused',
     'test_mca_plastic', 'test_mca_pair_plastic', 'test_mca_switch', 'test_mca_load',
     'test_mca_readouts', 'test_mca_window_api', 'test_mca_scene', 'test_mca_checkpoint',
-    'test_mca_set_state', 'test_mca_candidate_weld', 'test_mca_compressive_break']
+    'test_mca_set_state', 'test_mca_candidate_weld', 'test_mca_broken_contact']
   test(t, executable(t, t + '.c', include_directories: test_include, dependencies: test_deps),
     suite: ['unit', 'mca'], protocol: 'tap', env: test_env)
 endforeach

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the tests of pair switching share (test_mca_switch.c, test_mca_candidate_weld.c,
- * test_mca_compressive_break.c): a domain from a config, its statistics and state hash, the
+ * test_mca_broken_contact.c): a domain from a config, its statistics and state hash, the
  * check that two domains hold the same state bit for bit with the same events, and copies of
  * its arrays. */
 #ifndef QF_TEST_SWITCH_TESTS_H
