@@ -20,36 +20,12 @@ static size_t sheets(const qf_chain *c)
     return c->co.n + 1;
 }
 
-static qf_ckpt_span positions(void *h)
-{
-    qf_chain *c = h;
-    return qf_ckpt_span_of(c->x, sheets(c));
-}
-static qf_ckpt_span velocities(void *h)
-{
-    qf_chain *c = h;
-    return qf_ckpt_span_of(c->v, sheets(c));
-}
-static qf_ckpt_span accelerations(void *h)
-{
-    qf_chain *c = h;
-    return qf_ckpt_span_of(c->a, sheets(c));
-}
-static qf_ckpt_span window_positions(void *h)
-{
-    qf_chain *c = h;
-    return qf_ckpt_span_of(c->ring.x, c->ring.slots * sheets(c));
-}
-static qf_ckpt_span window_times(void *h)
-{
-    qf_chain *c = h;
-    return qf_ckpt_span_of(c->ring.t, c->ring.slots);
-}
-static qf_ckpt_span window_stress(void *h)
-{
-    qf_chain *c = h;
-    return qf_ckpt_span_of(c->ring.tau, c->ring.slots);
-}
+QF_CKPT_SPAN_FN(positions, qf_chain, c, c->x, sheets(c))
+QF_CKPT_SPAN_FN(velocities, qf_chain, c, c->v, sheets(c))
+QF_CKPT_SPAN_FN(accelerations, qf_chain, c, c->a, sheets(c))
+QF_CKPT_SPAN_FN(window_positions, qf_chain, c, c->ring.x, c->ring.slots * sheets(c))
+QF_CKPT_SPAN_FN(window_times, qf_chain, c, c->ring.t, c->ring.slots)
+QF_CKPT_SPAN_FN(window_stress, qf_chain, c, c->ring.tau, c->ring.slots)
 /* The step size the adaptive integrators go on with (none for verlet and rk4). GSL's driver
  * keeps no other state between the output intervals of rkf45 and rk8pd; msbdf's multistep
  * history is not reachable through GSL's interface (docs/checkpoint.md). */

@@ -49,6 +49,15 @@ static inline qf_ckpt_span qf_ckpt_span_of(void *data, size_t count)
     return s;
 }
 
+/* Defines `static qf_ckpt_span fn(void *h)`, a locate function: with `type *var` the handle h
+ * points at, the array `data` of `count` elements (expressions that may use var). */
+#define QF_CKPT_SPAN_FN(fn, type, var, data, count)                                           \
+    static qf_ckpt_span fn(void *h)                                                            \
+    {                                                                                          \
+        type *var = h;                                                                         \
+        return qf_ckpt_span_of((data), (count));                                               \
+    }
+
 /* One state field. With `locate` NULL the field is `count` elements stored in the handle
  * struct at `offset` (a scalar or a fixed array member); otherwise `locate` gives them (an
  * allocated array). The count in a file must match, unless the field has `resize`: an array

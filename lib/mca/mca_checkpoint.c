@@ -32,14 +32,9 @@
 #include "mca_neighbours.h"
 #include "mca_sweep.h"
 
-static qf_ckpt_span per_automaton(qf_mca *m, double *a) { return qf_ckpt_span_of(a, a ? m->n : 0); }
-
+/* A per-automaton array, absent (NULL, no elements) when its feature is off. */
 #define AUTOMATON_ARRAY(fn, member)                                                            \
-    static qf_ckpt_span fn(void *h)                                                            \
-    {                                                                                          \
-        qf_mca *m = h;                                                                         \
-        return per_automaton(m, m->member);                                                    \
-    }
+    QF_CKPT_SPAN_FN(fn, qf_mca, m, m->member, m->member ? m->n : 0)
 AUTOMATON_ARRAY(positions_x, x)
 AUTOMATON_ARRAY(positions_y, y)
 AUTOMATON_ARRAY(velocities_x, vx)
@@ -66,11 +61,7 @@ static qf_ckpt_span contact_counts(void *h)
     return qf_ckpt_span_of(m->ncount, m->n);
 }
 
-static qf_ckpt_span pair_state(void *h)
-{
-    qf_mca *m = h;
-    return qf_ckpt_span_of(m->bond.state, m->bond.fields * m->bond.cap);
-}
+QF_CKPT_SPAN_FN(pair_state, qf_mca, m, m->bond.state, m->bond.fields * m->bond.cap)
 
 /* The contact list as records of the writer's layout (bytes). */
 static qf_ckpt_span contacts(void *h)

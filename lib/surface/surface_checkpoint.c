@@ -12,21 +12,9 @@
 #include "core/checkpoint.h"
 #include "surface_internal.h"
 
-static qf_ckpt_span heights(void *h)
-{
-    qf_surface *s = h;
-    return qf_ckpt_span_of(s->z, s->fft.n);
-}
-static qf_ckpt_span spectrum(void *h)
-{
-    qf_surface *s = h;
-    return qf_ckpt_span_of(s->spec, qf_surface_spec_len(&s->fft));
-}
-static qf_ckpt_span generator(void *h)
-{
-    qf_surface *s = h;
-    return qf_ckpt_span_of(gsl_rng_state(s->rng), gsl_rng_size(s->rng));
-}
+QF_CKPT_SPAN_FN(heights, qf_surface, s, s->z, s->fft.n)
+QF_CKPT_SPAN_FN(spectrum, qf_surface, s, s->spec, qf_surface_spec_len(&s->fft))
+QF_CKPT_SPAN_FN(generator, qf_surface, s, gsl_rng_state(s->rng), gsl_rng_size(s->rng))
 
 #define M(name, type, member) QF_CKPT_MEMBER(name, type, qf_surface, member)
 

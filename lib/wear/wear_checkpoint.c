@@ -13,17 +13,9 @@
 #include "core/checkpoint.h"
 #include "wear_internal.h"
 
-static qf_ckpt_span generator(void *h)
-{
-    qf_wear *w = h;
-    return qf_ckpt_span_of(gsl_rng_state(w->rng), gsl_rng_size(w->rng));
-}
+QF_CKPT_SPAN_FN(generator, qf_wear, w, gsl_rng_state(w->rng), gsl_rng_size(w->rng))
 
-static qf_ckpt_span exit_times(void *h)
-{
-    qf_wear *w = h;
-    return qf_ckpt_span_of(w->exit_times, w->exit_count);
-}
+QF_CKPT_SPAN_FN(exit_times, qf_wear, w, w->exit_times, w->exit_count)
 static qf_status resize_exit_times(void *h, size_t count)
 {
     qf_wear *w = h;
@@ -37,16 +29,8 @@ static qf_status resize_exit_times(void *h, size_t count)
     return QF_OK;
 }
 
-static qf_ckpt_span profile_y(void *h)
-{
-    qf_wear *w = h;
-    return qf_ckpt_span_of(w->profile_y, w->profile_count);
-}
-static qf_ckpt_span profile_rate(void *h)
-{
-    qf_wear *w = h;
-    return qf_ckpt_span_of(w->profile_rate, w->profile_count);
-}
+QF_CKPT_SPAN_FN(profile_y, qf_wear, w, w->profile_y, w->profile_count)
+QF_CKPT_SPAN_FN(profile_rate, qf_wear, w, w->profile_rate, w->profile_count)
 /* The profile arrays hold profile_points; an engine run fills that many or none. */
 static qf_status resize_profile(void *h, size_t count)
 {
@@ -57,16 +41,8 @@ static qf_status resize_profile(void *h, size_t count)
     return QF_OK;
 }
 
-static qf_ckpt_span table_angle(void *h)
-{
-    qf_wear *w = h;
-    return qf_ckpt_span_of(w->table_angle, w->table_count);
-}
-static qf_ckpt_span table_pressure(void *h)
-{
-    qf_wear *w = h;
-    return qf_ckpt_span_of(w->table_pressure, w->table_count);
-}
+QF_CKPT_SPAN_FN(table_angle, qf_wear, w, w->table_angle, w->table_count)
+QF_CKPT_SPAN_FN(table_pressure, qf_wear, w, w->table_pressure, w->table_count)
 /* The table's arrays take the saved values; the restore installs them through the checks. */
 static qf_status resize_table(void *h, size_t count)
 {
