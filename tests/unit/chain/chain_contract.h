@@ -14,6 +14,7 @@
 
 #include "chain/chain_internal.h"
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static inline const qf_param_def *row_at(size_t i) { return &qf_chain_param_table.defs[i]; }
@@ -97,12 +98,7 @@ static inline qf_chain *make_chain(const qf_chain_config *cfg)
     return c;
 }
 
-static inline uint64_t hash_of(const qf_chain *c)
-{
-    uint64_t h = 0;
-    assert_int_equal(qf_chain_state_hash(c, &h), QF_OK);
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(chain)
 
 static inline qf_observation observe(const qf_chain *c)
 {

@@ -13,6 +13,7 @@
 #include "mca/mca_released_energy.h"
 #include "mca/mca_testing.h"
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static inline qf_mca *create(qf_mca_config *c)
@@ -30,12 +31,7 @@ static inline qf_mca_stats stats_of(const qf_mca *m)
     return s;
 }
 
-static inline uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h;
-    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(mca)
 
 /* a and b hold the same state bit for bit (the pair states, the candidates' histories, the
  * counters and the released energy are in the state hash) with the same events. */

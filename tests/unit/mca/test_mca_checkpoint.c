@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static qf_mca *make(const char *boundary, const char *plasticity)
@@ -30,26 +31,9 @@ static qf_mca *make(const char *boundary, const char *plasticity)
     return m;
 }
 
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h = 0;
-    assert_int_equal(qf_mca_state_hash(m, &h), QF_OK);
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(mca)
 
-static qf_mca *reload(qf_mca *m)
-{
-    size_t size = 0;
-    assert_status(qf_mca_save(m, NULL, 0, &size), QF_OK, qf_mca_last_error(m));
-    unsigned char *buf = malloc(size);
-    assert_non_null(buf);
-    assert_status(qf_mca_save(m, buf, size, &size), QF_OK, qf_mca_last_error(m));
-    qf_mca *b = NULL;
-    char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_mca_load(buf, size, &b, msg, sizeof msg), QF_OK, msg);
-    free(buf);
-    return b;
-}
+QF_TEST_DEFINE_RELOAD(mca)
 
 static void assert_same_run(qf_mca *a, qf_mca *b, const char *what)
 {

@@ -15,6 +15,7 @@
 
 #include "mca/mca_testing.h"
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 typedef struct setup {
@@ -53,12 +54,7 @@ static qf_mca *make(const setup *u, int fuse, double margin)
     return make_with(u, fuse, margin, 0);
 }
 
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h;
-    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(mca)
 
 static qf_mca_stats stats_of(const qf_mca *m)
 {

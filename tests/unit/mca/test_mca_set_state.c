@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static const int settable[] = {QF_MCA_POSITIONS, QF_MCA_VELOCITIES, QF_MCA_ANGLES,
@@ -53,12 +54,7 @@ static qf_mca *make(const qf_mca_config *c)
     return m;
 }
 
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h = 0;
-    assert_int_equal(qf_mca_state_hash(m, &h), QF_OK);
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(mca)
 
 /* A copy of array `which` (count set to its length). */
 static double *copy_of(const qf_mca *m, int which, size_t *count)

@@ -14,6 +14,7 @@
 
 #include "mca/mca_testing.h"
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static qf_mca *make(const char *boundary, int columns, int rows, int rotation, int viscous)
@@ -34,12 +35,7 @@ static qf_mca *make(const char *boundary, int columns, int rows, int rotation, i
     return m;
 }
 
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h;
-    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(mca)
 
 /* The stages forced apart by the whole domain: every stage finishes before the next. */
 static void separate_passes(qf_mca *m)

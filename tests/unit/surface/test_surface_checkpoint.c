@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static qf_surface *make(int dimension)
@@ -22,12 +23,7 @@ static qf_surface *make(int dimension)
     return s;
 }
 
-static uint64_t hash_of(const qf_surface *s)
-{
-    uint64_t h = 0;
-    assert_int_equal(qf_surface_state_hash(s, &h), QF_OK);
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(surface)
 
 static qf_surface *reload(qf_surface *s, unsigned char **buf, size_t *size)
 {

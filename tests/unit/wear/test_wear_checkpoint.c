@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static qf_wear *make(void)
@@ -26,26 +27,9 @@ static qf_wear *make(void)
     return w;
 }
 
-static uint64_t hash_of(const qf_wear *w)
-{
-    uint64_t h = 0;
-    assert_int_equal(qf_wear_state_hash(w, &h), QF_OK);
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(wear)
 
-static qf_wear *reload(qf_wear *w)
-{
-    size_t size = 0;
-    assert_status(qf_wear_save(w, NULL, 0, &size), QF_OK, qf_wear_last_error(w));
-    unsigned char *buf = malloc(size);
-    assert_non_null(buf);
-    assert_status(qf_wear_save(w, buf, size, &size), QF_OK, qf_wear_last_error(w));
-    qf_wear *b = NULL;
-    char msg[QF_ERROR_MESSAGE_SIZE] = "";
-    assert_status(qf_wear_load(buf, size, &b, msg, sizeof msg), QF_OK, msg);
-    free(buf);
-    return b;
-}
+QF_TEST_DEFINE_RELOAD(wear)
 
 /* A table of the four-stroke cycle (0 to 4 pi) with a peak at pi. */
 static void host_table(qf_wear *w)

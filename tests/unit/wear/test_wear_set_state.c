@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static qf_wear *make(void)
@@ -21,12 +22,7 @@ static qf_wear *make(void)
     return w;
 }
 
-static uint64_t hash_of(const qf_wear *w)
-{
-    uint64_t h = 0;
-    assert_int_equal(qf_wear_state_hash(w, &h), QF_OK);
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(wear)
 
 static qf_wear_accumulators read(const qf_wear *w)
 {

@@ -20,6 +20,7 @@
 
 #include "mca/mca_testing.h"
 #include "qf_test.h"
+#include "qf_test_state.h"
 #include "quasifluid/quasifluid.h"
 
 static qf_mca *create(const char *boundary, const char *plasticity, int columns, int rows)
@@ -703,12 +704,7 @@ static qf_mca *pressed_friction(int fuse)
     return m;
 }
 
-static uint64_t hash_of(const qf_mca *m)
-{
-    uint64_t h;
-    assert_status(qf_mca_state_hash(m, &h), QF_OK, "hash");
-    return h;
-}
+QF_TEST_DEFINE_HASH_OF(mca)
 
 static void same_bits_with_yielding(qf_mca *(*make)(int), uint64_t steps, const char *what)
 {
