@@ -247,6 +247,13 @@ int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_option
         if (r != 0)
             return r;
     }
+    /* A command with checkpoints saves every checkpoint_every steps only where it saves. */
+    const cli_extra *checkpoint_every = cli_find_extra(spec, "checkpoint_every");
+    if (checkpoint_every && checkpoint_every->value && opt->checkpoint_path == NULL) {
+        cli_error(spec->command, "checkpoint_every = %s needs --checkpoint=PATH",
+                  checkpoint_every->value);
+        return CLI_EXIT_USAGE;
+    }
     return 0;
 }
 

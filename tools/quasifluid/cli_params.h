@@ -94,7 +94,8 @@ typedef struct cli_spec {
  * spec->extras, everything else as name=value into `cfg` through the model. Returns 0, or
  * CLI_EXIT_USAGE after printing "quasifluid <command>: <message>" to stderr.
  * Arguments are applied left to right: a later value of the same name wins. With --help or
- * --help-markdown anywhere on the line only those flags are set and 0 is returned.
+ * --help-markdown anywhere on the line only those flags are set and 0 is returned. The extra
+ * `checkpoint_every` (of a command with checkpoints) is refused without --checkpoint=PATH.
  */
 int cli_parse(const cli_spec *spec, void *cfg, int argc, char **argv, cli_options *opt);
 

@@ -426,11 +426,6 @@ int cmd_chain(int argc, char **argv)
     if (cli_parse_uint("chain", &extras[EXTRA_OBSERVE_EVERY], 1, UINT64_MAX, &every) != 0)
         return CLI_EXIT_USAGE;
     uint64_t checkpoint_every = 0; /* 0 = at the end only */
-    if (extras[EXTRA_CHECKPOINT_EVERY].value != NULL && opt.checkpoint_path == NULL) {
-        cli_error("chain", "checkpoint_every = %s needs --checkpoint=PATH",
-                  extras[EXTRA_CHECKPOINT_EVERY].value);
-        return CLI_EXIT_USAGE;
-    }
     if (cli_parse_uint("chain", &extras[EXTRA_CHECKPOINT_EVERY], 1, UINT64_MAX,
                        &checkpoint_every) != 0)
         return CLI_EXIT_USAGE;

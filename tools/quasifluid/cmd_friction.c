@@ -453,11 +453,6 @@ int cmd_friction(int argc, char **argv)
         cli_error("friction", "--json and --csv=- would both write to stdout: give --csv a file");
         return CLI_EXIT_USAGE;
     }
-    if (extras[EXTRA_CHECKPOINT_EVERY].value != NULL && opt.checkpoint_path == NULL) {
-        cli_error("friction", "checkpoint_every = %s needs --checkpoint=PATH",
-                  extras[EXTRA_CHECKPOINT_EVERY].value);
-        return CLI_EXIT_USAGE;
-    }
     if (opt.restart_path && (opt.parameters_given > 0 || preset)) {
         cli_error("friction", "--restart=%s goes on with the checkpoint's config: give no preset "
                   "and no name=value parameters of the domain (only duration, sample_every, "
